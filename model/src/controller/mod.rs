@@ -1,0 +1,99 @@
+//! The controller that runs on the robot's computer: the CPG and the PD law, sampled at a fixed rate,
+//! with the measured hip and knee angles as its only input (so the same code drives the real robot).
+
+pub mod cpg;
+pub mod pd;
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+use crate::config::ControllerParams;
+use cpg::CpgParams;
+use pd::PdGains;
+
+/// Controller settings in SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerSettings {
+    pub cpg: CpgParams,
+    pub hip: PdGains,
+    pub knee: PdGains,
+    pub period: f64,
+    pub initial_phase: [f64; 2],
+}
+
+impl ControllerSettings {
+    pub fn from_config(c: &ControllerParams) -> Self {
+        ControllerSettings {
+            cpg: CpgParams {
+                frequency: c.frequency_hz,
+                hip_duty: c.hip_duty_factor,
+                knee_duty: c.knee_duty_factor,
+                hip_amplitude: c.hip_amplitude_deg.to_radians(),
+                knee_amplitude: c.knee_amplitude_deg.to_radians(),
+                hip_offset: c.hip_offset_deg.to_radians(),
+                knee_offset: c.knee_offset_deg.to_radians(),
+                hip_swing_steady: c.hip_swing_steady,
+                coupling: c.coupling_per_s,
+                phase_difference: c.phase_difference_cycles * TAU,
+            },
+            hip: PdGains { kp: c.hip_kp_a_per_rad, kd: c.hip_kd_as_per_rad },
+            knee: PdGains { kp: c.knee_kp_a_per_rad, kd: c.knee_kd_as_per_rad },
+            period: 1.0 / c.rate_hz,
+            initial_phase: [c.left_initial_phase_cycles * TAU, c.right_initial_phase_cycles * TAU],
+        }
+    }
+}
+
+/// The controller's state: what an FMU saves and restores.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControllerState {
+    pub phase: [f64; 2],
+    pub previous_error: Option<[f64; 4]>,
+    pub ticks: u64,
+}
+
+/// One sample's result. Motor order: left hip, left knee, right hip, right knee.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ControllerOutput {
+    pub currents: [f64; 4],
+    pub references: [f64; 4],
+    /// Oscillator phases (left, right) at this sample, rad in `[0, 2 pi)`.
+    pub phases: [f64; 2],
+}
+
+/// The CPG + PD controller.
+#[derive(Debug, Clone)]
+pub struct Controller {
+    pub settings: ControllerSettings,
+    pub state: ControllerState,
+}
+
+impl Controller {
+    pub fn new(settings: ControllerSettings) -> Self {
+        let state = ControllerState { phase: settings.initial_phase, previous_error: None, ticks: 0 };
+        Controller { settings, state }
+    }
+
+    /// Reference angles (motor order) at the current phases.
+    pub fn references(&self) -> [f64; 4] {
+        let l = self.settings.cpg.references(self.state.phase[0]);
+        let r = self.settings.cpg.references(self.state.phase[1]);
+        [l[0], l[1], r[0], r[1]]
+    }
+
+    /// One controller sample: measured angles (motor order) in, currents out; then the CPG advances one period.
+    pub fn step(&mut self, measured: [f64; 4]) -> ControllerOutput {
+        let s = &self.settings;
+        let references = self.references();
+        let error: [f64; 4] = std::array::from_fn(|i| references[i] - measured[i]);
+        let currents = std::array::from_fn(|i| {
+            let gains = if i % 2 == 0 { s.hip } else { s.knee };
+            pd::current(gains, error[i], self.state.previous_error.map(|p| p[i]), s.period)
+        });
+        let phases = self.state.phase;
+        self.state.previous_error = Some(error);
+        self.state.phase = s.cpg.advance(self.state.phase, s.period);
+        self.state.ticks += 1;
+        ControllerOutput { currents, references, phases }
+    }
+}

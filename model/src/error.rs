@@ -1,0 +1,49 @@
+//! Error types of the model library.
+
+use thiserror::Error;
+
+/// Why a configuration could not be built.
+#[derive(Debug, Error)]
+pub enum ConfigError {
+    #[error("unknown configuration `{0}` (known: gas-sol, sol, gas, or a path to a .json file)")]
+    UnknownPreset(String),
+    #[error("malformed configuration JSON: {0}")]
+    Json(String),
+    #[error("configuration key `{path}`: {message}")]
+    Field { path: String, message: String },
+    #[error("unknown configuration key `{0}`")]
+    UnknownKey(String),
+    #[error("{}", format_ranges(.0))]
+    OutOfRange(Vec<(String, String)>),
+}
+
+fn format_ranges(errors: &[(String, String)]) -> String {
+    let lines: Vec<String> = errors.iter().map(|(k, w)| format!("`{k}`: {w}")).collect();
+    format!("invalid configuration value(s): {}", lines.join("; "))
+}
+
+/// Why a recording could not be analysed.
+#[derive(Debug, Error, PartialEq)]
+pub enum AnalysisError {
+    #[error("recording has no column `{0}`")]
+    MissingColumn(String),
+    #[error("recording column `{name}` has a non-finite value at row {row}")]
+    NonFinite { name: String, row: usize },
+    #[error("recording time must increase strictly (row {0})")]
+    TimeNotIncreasing(usize),
+    #[error("recording too short: {0}")]
+    TooShort(String),
+    #[error("no gait cycles found: {0}")]
+    NoCycles(String),
+}
+
+/// Why a physics step failed; the state is no longer usable.
+#[derive(Debug, Error, Clone, Copy, PartialEq)]
+pub enum StepError {
+    #[error("the mass matrix stopped being positive definite at t = {t} s (the state diverged)")]
+    Singular { t: f64 },
+    #[error("the state stopped being finite at t = {t} s (the simulation diverged)")]
+    NonFinite { t: f64 },
+    #[error("non-finite input at t = {t} s")]
+    NonFiniteInput { t: f64 },
+}

@@ -1,0 +1,191 @@
+//! The static model: every parameter in SI, derived once from a validated [`Config`].
+//! Nothing here changes while a simulation runs (MuJoCo's `mjModel`).
+
+use crate::config::Config;
+
+/// Per-leg segment data in SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segments {
+    pub thigh_mass: f64,
+    pub shank_mass: f64,
+    pub foot_mass: f64,
+    pub toe_mass: f64,
+    pub thigh_inertia: f64,
+    pub shank_inertia: f64,
+    pub foot_inertia: f64,
+    pub toe_inertia: f64,
+    pub thigh_length: f64,
+    pub shank_length: f64,
+    pub toe_length: f64,
+    pub com_fraction: f64,
+    /// Points in the foot frame (forward, up) relative to the ankle, m.
+    pub heel: [f64; 2],
+    pub toe_joint: [f64; 2],
+    pub foot_com: [f64; 2],
+}
+
+/// Spring-tendons in SI (N/m, m, rad, N m/rad).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Springs {
+    pub k_sol: f64,
+    pub k_gas: f64,
+    pub r_sol: f64,
+    pub r_gas_ankle: f64,
+    pub r_gas_knee: f64,
+    pub sol_rest_ankle: f64,
+    pub gas_rest_ankle: f64,
+    pub gas_rest_knee: f64,
+    pub k_vas: f64,
+    pub r_vas: f64,
+    pub vas_rest_knee: f64,
+    pub k_toe: f64,
+    pub toe_rest: f64,
+    pub k_toe_tendon: f64,
+    pub toe_tendon_r_knee: f64,
+    pub toe_tendon_r_toe: f64,
+    pub toe_tendon_slack_knee: f64,
+}
+
+/// Motor and driver model in SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motor {
+    pub kt: f64,
+    pub gear: f64,
+    pub current_limit: f64,
+    pub resistance: f64,
+    /// Largest phase voltage the driver can apply (space-vector modulation: bus / sqrt 3), V.
+    pub voltage_limit: f64,
+    /// Back-EMF constant, phase peak, V s/rad (kt / 1.5 for amplitude-invariant FOC).
+    pub back_emf_constant: f64,
+    pub back_emf_limit: bool,
+    pub standby_power: f64,
+    /// Rotor inertia reflected to the joint, kg m^2.
+    pub armature: f64,
+}
+
+/// The whole static model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub config: Config,
+    pub seg: Segments,
+    pub springs: Springs,
+    pub motor: Motor,
+    pub trunk_mass: f64,
+    /// Translational inertia of everything in x and z (trunk, legs, boom), kg.
+    pub mass_x: f64,
+    pub mass_z: f64,
+    pub pitch: f64,
+    pub gravity: f64,
+    pub boom_friction: [f64; 2],
+    /// Joint ranges (hip, knee, ankle, toe), rad.
+    pub joint_min: [f64; 4],
+    pub joint_max: [f64; 4],
+    pub stop_stiffness: f64,
+    pub stop_damping: f64,
+    pub joint_damping: [f64; 4],
+    pub contact_stiffness: f64,
+    pub contact_damping: f64,
+    pub friction: f64,
+    pub friction_velocity: f64,
+    pub dt: f64,
+    pub control_period: f64,
+    pub substeps: usize,
+}
+
+impl Model {
+    /// Builds the model from a configuration (validate it first: [`Config::validate`]).
+    pub fn from_config(c: &Config) -> Self {
+        let b = &c.body;
+        let g = b.gyration_ratio;
+        let toe_mass = b.foot_mass_kg * b.toe_mass_fraction;
+        let foot_mass = b.foot_mass_kg - toe_mass;
+        let foot_len = b.heel_behind_ankle_m + b.ankle_to_toe_joint_m;
+        let seg = Segments {
+            thigh_mass: b.thigh_mass_kg,
+            shank_mass: b.shank_mass_kg,
+            foot_mass,
+            toe_mass,
+            thigh_inertia: b.thigh_mass_kg * (g * b.thigh_length_m).powi(2),
+            shank_inertia: b.shank_mass_kg * (g * b.shank_length_m).powi(2),
+            foot_inertia: foot_mass * g * g * (foot_len.powi(2) + b.ankle_height_m.powi(2)),
+            toe_inertia: toe_mass * (g * b.toe_length_m).powi(2),
+            thigh_length: b.thigh_length_m,
+            shank_length: b.shank_length_m,
+            toe_length: b.toe_length_m,
+            com_fraction: b.leg_com_fraction,
+            heel: [-b.heel_behind_ankle_m, -b.ankle_height_m],
+            toe_joint: [b.ankle_to_toe_joint_m, -b.ankle_height_m],
+            foot_com: [(b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0, -b.ankle_height_m / 2.0],
+        };
+        let s = &c.springs;
+        let springs = Springs {
+            k_sol: s.k_sol_n_per_mm * 1e3,
+            k_gas: s.k_gas_n_per_mm * 1e3,
+            r_sol: s.r_sol_m,
+            r_gas_ankle: s.r_gas_ankle_m,
+            r_gas_knee: s.r_gas_knee_m,
+            sol_rest_ankle: s.sol_rest_ankle_deg.to_radians(),
+            gas_rest_ankle: s.gas_rest_ankle_deg.to_radians(),
+            gas_rest_knee: s.gas_rest_knee_deg.to_radians(),
+            k_vas: s.k_vas_n_per_mm * 1e3,
+            r_vas: s.r_vas_m,
+            vas_rest_knee: s.vas_rest_knee_deg.to_radians(),
+            // N mm / deg -> N m / rad
+            k_toe: s.k_toe_nmm_per_deg * 1e-3 * 180.0 / std::f64::consts::PI,
+            toe_rest: s.toe_spring_rest_deg.to_radians(),
+            k_toe_tendon: s.k_toe_tendon_n_per_mm * 1e3,
+            toe_tendon_r_knee: s.toe_tendon_r_knee_m,
+            toe_tendon_r_toe: s.toe_tendon_r_toe_m,
+            toe_tendon_slack_knee: s.toe_tendon_slack_knee_deg.to_radians(),
+        };
+        let m = &c.motor;
+        let motor = Motor {
+            kt: m.torque_constant_nm_per_a,
+            gear: m.gear_ratio,
+            current_limit: m.current_limit_a,
+            resistance: m.phase_resistance_ohm,
+            voltage_limit: m.bus_voltage_v / 3f64.sqrt(),
+            back_emf_constant: m.torque_constant_nm_per_a / 1.5,
+            back_emf_limit: m.back_emf_limit,
+            standby_power: m.standby_power_w,
+            armature: m.rotor_inertia_kgm2 * m.gear_ratio * m.gear_ratio,
+        };
+        let st = &c.stops;
+        let control_period = 1.0 / c.controller.rate_hz;
+        let substeps = (control_period / c.protocol.physics_dt_s).round().max(1.0) as usize;
+        Model {
+            seg,
+            springs,
+            motor,
+            trunk_mass: b.trunk_mass_kg,
+            mass_x: b.trunk_mass_kg + b.boom_mass_x_kg,
+            mass_z: b.trunk_mass_kg + b.boom_mass_z_kg,
+            pitch: b.trunk_pitch_deg.to_radians(),
+            gravity: b.gravity_mps2,
+            boom_friction: [b.boom_friction_x_ns_per_m, b.boom_friction_z_ns_per_m],
+            joint_min: [st.hip_min_deg, st.knee_min_deg, st.ankle_min_deg, st.toe_min_deg].map(f64::to_radians),
+            joint_max: [st.hip_max_deg, st.knee_max_deg, st.ankle_max_deg, st.toe_max_deg].map(f64::to_radians),
+            stop_stiffness: st.stiffness_nm_per_rad,
+            stop_damping: st.damping_nms_per_rad,
+            joint_damping: [
+                st.actuated_joint_damping_nms_per_rad,
+                st.actuated_joint_damping_nms_per_rad,
+                st.ankle_damping_nms_per_rad,
+                st.toe_damping_nms_per_rad,
+            ],
+            contact_stiffness: c.contact.stiffness_n_per_m,
+            contact_damping: c.contact.damping_ns_per_m,
+            friction: c.contact.friction_coefficient,
+            friction_velocity: c.contact.friction_regularisation_mps,
+            dt: control_period / substeps as f64,
+            control_period,
+            substeps,
+            config: c.clone(),
+        }
+    }
+
+    /// Mass of the robot (trunk and both legs, without the boom), kg.
+    pub fn total_mass_kg(&self) -> f64 {
+        self.trunk_mass + 2.0 * (self.seg.thigh_mass + self.seg.shank_mass + self.seg.foot_mass + self.seg.toe_mass)
+    }
+}

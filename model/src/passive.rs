@@ -1,0 +1,142 @@
+//! Passive joint torques of one leg: spring-tendons, joint stops and joint friction (stage 2).
+//!
+//! Each tendon is a linear spring on a stretch that is linear in the joint angles,
+//! `s = g . q + s0`, one-sided: force `F = k s` for `s > 0`, else slack. Its joint torques are
+//! `tau = -F g` and its stiffness `dtau/dq = -k g g^T`, which the integrator treats implicitly.
+//! Each source writes its own buffer so that it can be recorded and tested alone.
+
+use nalgebra::Matrix4;
+
+use crate::model::Model;
+
+/// Forces of the elastic elements of one leg (N; the toe spring's in N m).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SpringForces {
+    pub sol: f64,
+    pub gas: f64,
+    pub vas: f64,
+    pub toe_spring_torque: f64,
+    pub toe_tendon: f64,
+}
+
+/// Passive torques of one leg on (hip, knee, ankle, toe), with their derivatives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassiveLeg {
+    pub tau_springs: [f64; 4],
+    pub tau_stops: [f64; 4],
+    pub tau_friction: [f64; 4],
+    /// d tau / d q (springs and stops), N m/rad.
+    pub stiffness: Matrix4<f64>,
+    /// d tau / d q' (stops and friction), N m s/rad.
+    pub damping: Matrix4<f64>,
+    pub forces: SpringForces,
+    /// Stored energy: SOL, GAS, VAS, toe spring, toe tendon, J.
+    pub energy: [f64; 5],
+    /// Ankle torque of SOL and GAS together (dorsiflexion positive), N m.
+    pub ankle_spring_torque: f64,
+}
+
+impl PassiveLeg {
+    pub fn total(&self) -> [f64; 4] {
+        std::array::from_fn(|i| self.tau_springs[i] + self.tau_stops[i] + self.tau_friction[i])
+    }
+}
+
+/// One-sided linear tendon; returns (force, energy) and adds its torques and stiffness.
+#[inline]
+fn tendon(k: f64, stretch: f64, grad: [f64; 4], tau: &mut [f64; 4], stiff: &mut Matrix4<f64>) -> (f64, f64) {
+    if stretch <= 0.0 || k == 0.0 {
+        return (0.0, 0.0);
+    }
+    let f = k * stretch;
+    for i in 0..4 {
+        tau[i] -= f * grad[i];
+        for j in 0..4 {
+            stiff[(i, j)] -= k * grad[i] * grad[j];
+        }
+    }
+    (f, 0.5 * k * stretch * stretch)
+}
+
+/// Passive torques of one leg at joint angles `q` and rates `v` (hip, knee, ankle, toe).
+pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
+    let s = &model.springs;
+    let (knee, ankle, toe) = (q[1], q[2], q[3]);
+    let mut tau = [0.0; 4];
+    let mut stiff = Matrix4::zeros();
+
+    let (sol, e_sol) = tendon(s.k_sol, s.r_sol * (ankle - s.sol_rest_ankle), [0.0, 0.0, s.r_sol, 0.0], &mut tau, &mut stiff);
+    let (gas, e_gas) = tendon(
+        s.k_gas,
+        s.r_gas_ankle * (ankle - s.gas_rest_ankle) - s.r_gas_knee * (knee - s.gas_rest_knee),
+        [0.0, -s.r_gas_knee, s.r_gas_ankle, 0.0],
+        &mut tau,
+        &mut stiff,
+    );
+    let ankle_spring_torque = tau[2];
+    let (vas, e_vas) = tendon(s.k_vas, s.r_vas * (knee - s.vas_rest_knee), [0.0, s.r_vas, 0.0, 0.0], &mut tau, &mut stiff);
+    // A rotational spring is a tendon of unit radius on the angle.
+    let (toe_spring_torque, e_toe) = tendon(s.k_toe, toe - s.toe_rest, [0.0, 0.0, 0.0, 1.0], &mut tau, &mut stiff);
+    let (toe_tendon, e_tt) = tendon(
+        s.k_toe_tendon,
+        s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee) - s.toe_tendon_r_toe * toe,
+        [0.0, s.toe_tendon_r_knee, 0.0, -s.toe_tendon_r_toe],
+        &mut tau,
+        &mut stiff,
+    );
+
+    let mut tau_stops = [0.0; 4];
+    let mut damping = Matrix4::zeros();
+    let mut tau_friction = [0.0; 4];
+    for j in 0..4 {
+        let below = model.joint_min[j] - q[j];
+        let above = q[j] - model.joint_max[j];
+        if below > 0.0 {
+            let t = model.stop_stiffness * below - model.stop_damping * v[j];
+            if t > 0.0 {
+                tau_stops[j] = t;
+                stiff[(j, j)] -= model.stop_stiffness;
+                damping[(j, j)] -= model.stop_damping;
+            }
+        } else if above > 0.0 {
+            let t = -model.stop_stiffness * above - model.stop_damping * v[j];
+            if t < 0.0 {
+                tau_stops[j] = t;
+                stiff[(j, j)] -= model.stop_stiffness;
+                damping[(j, j)] -= model.stop_damping;
+            }
+        }
+        tau_friction[j] = -model.joint_damping[j] * v[j];
+        damping[(j, j)] -= model.joint_damping[j];
+    }
+
+    PassiveLeg {
+        tau_springs: tau,
+        tau_stops,
+        tau_friction,
+        stiffness: stiff,
+        damping,
+        forces: SpringForces { sol, gas, vas, toe_spring_torque, toe_tendon },
+        energy: [e_sol, e_gas, e_vas, e_toe, e_tt],
+        ankle_spring_torque,
+    }
+}
+
+/// Ankle power by the paper's formula (Methods), W, positive when the springs deliver power (push-off).
+///
+/// `P_A = w_A (k_SOL r_SOL^2 a_A + k_GAS r_GAS^2 (a_A - a_K))` if `a_A >= a_K`, else `w_A k_SOL r_SOL^2 a_A`,
+/// with `a_A`, `a_K` measured from the springs' rest angles and `w_A` the plantarflexion velocity.
+/// The paper uses one GAS radius; the ankle's is taken.
+pub fn ankle_power_paper(model: &Model, knee: f64, ankle: f64, ankle_rate: f64) -> f64 {
+    let s = &model.springs;
+    let a_a = ankle - s.sol_rest_ankle;
+    let a_ag = ankle - s.gas_rest_ankle;
+    let a_k = knee - s.gas_rest_knee;
+    let w_pf = -ankle_rate;
+    let sol = s.k_sol * s.r_sol * s.r_sol * a_a;
+    if a_ag >= a_k {
+        w_pf * (sol + s.k_gas * s.r_gas_ankle * s.r_gas_ankle * (a_ag - a_k))
+    } else {
+        w_pf * sol
+    }
+}

@@ -1,0 +1,223 @@
+//! The plant: static model + state + inputs, stepped between two calls that set the inputs
+//! (MuJoCo's `mj_step1`/`mj_step2` split: the native loop, the FMU and the virtual robot all set
+//! motor currents at the same point).
+
+use crate::actuation;
+use crate::conventions::{MOTORS, NQ, Side, X, Z, q_index};
+use crate::dynamics::{self, Evaluated, VecN};
+use crate::error::StepError;
+use crate::integrator;
+use crate::kinematics::{self, V2};
+use crate::model::Model;
+use crate::passive::{self, SpringForces};
+use crate::state::State;
+
+/// What the plant is driven by.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Inputs {
+    /// Motor current commands, motor order of [`MOTORS`], A.
+    pub currents: [f64; 4],
+    /// Treadmill belt speed, m/s (0 = overground).
+    pub belt_speed: f64,
+}
+
+/// Everything the plant reports at one instant, SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outputs {
+    pub t: f64,
+    pub trunk_pos: [f64; 2],
+    pub trunk_vel: [f64; 2],
+    pub belt_speed: f64,
+    /// Per leg (left, right): hip, knee, ankle, toe angles, rad.
+    pub angles: [[f64; 4]; 2],
+    pub rates: [[f64; 4]; 2],
+    /// Achieved currents, motor order, A.
+    pub currents: [f64; 4],
+    pub motor_torques: [f64; 4],
+    /// Electrical power per motor, W (negative while regenerating).
+    pub motor_power: [f64; 4],
+    /// Sum of the motors' electrical power plus the drivers' standby power, W.
+    pub total_power: f64,
+    /// Ground reaction force per foot (fore-aft, vertical), N.
+    pub grf: [[f64; 2]; 2],
+    pub springs: [SpringForces; 2],
+    /// Stored energy per leg: SOL, GAS, VAS, toe spring, toe tendon, J.
+    pub spring_energy: [[f64; 5]; 2],
+    /// Ankle power by the paper's formula, W.
+    pub ankle_power_paper: [f64; 2],
+    /// Ankle power as SOL+GAS torque times ankle velocity, W.
+    pub ankle_power_spring: [f64; 2],
+    /// Kinetic plus gravitational energy, J.
+    pub mechanical_energy: f64,
+}
+
+/// A plant instance.
+#[derive(Debug, Clone)]
+pub struct Plant {
+    pub model: Model,
+    state: State,
+    inputs: Inputs,
+    scratch: Option<Evaluated>,
+}
+
+impl Plant {
+    pub fn new(model: Model, state: State) -> Self {
+        Plant { model, state, inputs: Inputs::default(), scratch: None }
+    }
+
+    /// The current state.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// The current inputs.
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    /// Sets the time without touching the rest of the state (the loop's `t = n T`).
+    pub fn set_time(&mut self, t: f64) {
+        self.state.t = t;
+    }
+
+    /// Sets the state (an FMU's `setFMUstate`); derived values are recomputed on demand.
+    pub fn set_state(&mut self, state: State) {
+        self.state = state;
+        self.scratch = None;
+    }
+
+    fn evaluated(&mut self) -> &Evaluated {
+        if self.scratch.is_none() {
+            self.scratch = Some(dynamics::evaluate(&self.model, &self.state, self.inputs.belt_speed));
+        }
+        self.scratch.as_ref().expect("just evaluated")
+    }
+
+    /// Sets the inputs for the next step; the belt speed changes state-dependent forces, so it drops the cache.
+    pub fn set_inputs(&mut self, inputs: Inputs) {
+        if inputs.belt_speed != self.inputs.belt_speed {
+            self.scratch = None;
+        }
+        self.inputs = inputs;
+    }
+
+    fn motor_torques(&self) -> (VecN, [f64; 4]) {
+        let mut tau = VecN::zeros();
+        let mut currents = [0.0; 4];
+        for (m, &(side, joint)) in MOTORS.iter().enumerate() {
+            let k = q_index(side, joint);
+            let i = actuation::achieved_current(&self.model.motor, self.inputs.currents[m], self.state.v[k]);
+            currents[m] = i;
+            tau[k] = actuation::joint_torque(&self.model.motor, i);
+        }
+        (tau, currents)
+    }
+
+    /// Advances by `h` seconds in equal physics steps no longer than the model's step.
+    pub fn step(&mut self, h: f64) -> Result<(), StepError> {
+        if !self.inputs.currents.iter().all(|c| c.is_finite()) || !self.inputs.belt_speed.is_finite() {
+            return Err(StepError::NonFiniteInput { t: self.state.t });
+        }
+        let n = (h / self.model.dt - 1e-9).ceil().max(1.0) as usize;
+        let dt = h / n as f64;
+        let t0 = self.state.t;
+        for k in 0..n {
+            self.evaluated();
+            let (tau, _) = self.motor_torques();
+            let eval = self.scratch.take().expect("evaluated above");
+            integrator::step(&eval, &tau, &mut self.state, dt)?;
+            // Time as t0 + k h, never accumulated.
+            self.state.t = t0 + (k + 1) as f64 * dt;
+        }
+        self.state.t = t0 + h;
+        Ok(())
+    }
+
+    /// The outputs at the current state and inputs.
+    pub fn outputs(&mut self) -> Outputs {
+        self.evaluated();
+        let (_, currents) = self.motor_torques();
+        let model = &self.model;
+        let eval = self.scratch.as_ref().expect("evaluated above");
+        let st = &self.state;
+        let mut angles = [[0.0; 4]; 2];
+        let mut rates = [[0.0; 4]; 2];
+        let mut grf = [[0.0; 2]; 2];
+        let mut ankle_power_paper = [0.0; 2];
+        let mut ankle_power_spring = [0.0; 2];
+        for side in Side::BOTH {
+            let s = side.index();
+            for j in 0..4 {
+                angles[s][j] = st.q[2 + 4 * s + j];
+                rates[s][j] = st.v[2 + 4 * s + j];
+            }
+            for c in &eval.contacts[s] {
+                grf[s][0] += c.force.x;
+                grf[s][1] += c.force.y;
+            }
+            ankle_power_paper[s] = passive::ankle_power_paper(model, angles[s][1], angles[s][2], rates[s][2]);
+            ankle_power_spring[s] = eval.passive[s].ankle_spring_torque * rates[s][2];
+        }
+        let mut motor_torques = [0.0; 4];
+        let mut motor_power = [0.0; 4];
+        for (m, &(side, joint)) in MOTORS.iter().enumerate() {
+            let rate = st.v[q_index(side, joint)];
+            motor_torques[m] = actuation::joint_torque(&model.motor, currents[m]);
+            motor_power[m] = actuation::electrical_power(&model.motor, currents[m], rate);
+        }
+        let mechanical_energy =
+            dynamics::kinetic_energy(eval, &st.v) + dynamics::potential_energy(model, eval, st);
+        Outputs {
+            t: st.t,
+            trunk_pos: [st.q[X], st.q[Z]],
+            trunk_vel: [st.v[X], st.v[Z]],
+            belt_speed: self.inputs.belt_speed,
+            angles,
+            rates,
+            currents,
+            motor_torques,
+            total_power: motor_power.iter().sum::<f64>() + model.motor.standby_power,
+            motor_power,
+            grf,
+            springs: [eval.passive[0].forces, eval.passive[1].forces],
+            spring_energy: [eval.passive[0].energy, eval.passive[1].energy],
+            ankle_power_paper,
+            ankle_power_spring,
+            mechanical_energy,
+        }
+    }
+
+    /// Joint and foot points of both legs (hip, knee, ankle, heel, toe joint, toe tip), m.
+    pub fn leg_points(&self) -> [[V2; 6]; 2] {
+        let hip = V2::new(self.state.q[X], self.state.q[Z]);
+        Side::BOTH.map(|side| kinematics::leg_points(&self.model, hip, joint_angles(&self.state, side)))
+    }
+}
+
+/// The four joint angles of one leg from a state.
+pub fn joint_angles(state: &State, side: Side) -> [f64; 4] {
+    let o = 2 + 4 * side.index();
+    [state.q[o], state.q[o + 1], state.q[o + 2], state.q[o + 3]]
+}
+
+/// A resting state with the given joint angles (per leg: hip, knee, ankle, toe), the trunk placed so
+/// that the lowest contact point is `clearance` above the ground, moving forward at `speed`.
+pub fn standing_state(model: &Model, joints: [[f64; 4]; 2], clearance: f64, speed: f64) -> State {
+    let mut state = State::zeros();
+    for side in Side::BOTH {
+        for j in 0..4 {
+            state.q[2 + 4 * side.index() + j] = joints[side.index()][j];
+        }
+    }
+    let lowest = Side::BOTH
+        .iter()
+        .flat_map(|&side| {
+            let pts = kinematics::leg_points(model, V2::zeros(), joint_angles(&state, side));
+            [pts[3].y, pts[4].y, pts[5].y]
+        })
+        .fold(f64::INFINITY, f64::min);
+    state.q[Z] = clearance - lowest;
+    state.v[X] = speed;
+    debug_assert_eq!(state.q.len(), NQ);
+    state
+}

@@ -1,0 +1,176 @@
+//! A recording: named columns of equal length, units in the names (`left_knee_angle_rad`).
+//! The same columns come from `simulate` and, later, from the hardware bridge, so that the
+//! analysis and the viewer read both. The column names are defined once, in [`channels`].
+
+use crate::controller::ControllerOutput;
+use crate::conventions::{Joint, MOTORS, Side};
+use crate::error::AnalysisError;
+use crate::plant::Outputs;
+
+/// Column names, in recording order.
+pub mod channels {
+    use super::*;
+
+    pub const TIME: &str = "time_s";
+    pub const TRUNK_X: &str = "trunk_x_m";
+    pub const TRUNK_Z: &str = "trunk_z_m";
+    pub const TRUNK_VX: &str = "trunk_vx_mps";
+    pub const TRUNK_VZ: &str = "trunk_vz_mps";
+    pub const BELT: &str = "belt_speed_mps";
+    pub const TOTAL_POWER: &str = "total_electrical_power_w";
+    pub const MECHANICAL_ENERGY: &str = "mechanical_energy_j";
+
+    pub fn angle(side: Side, joint: Joint) -> String {
+        format!("{}_{}_angle_rad", side.name(), joint.name())
+    }
+    pub fn velocity(side: Side, joint: Joint) -> String {
+        format!("{}_{}_velocity_radps", side.name(), joint.name())
+    }
+    pub fn reference(side: Side, joint: Joint) -> String {
+        format!("{}_{}_reference_rad", side.name(), joint.name())
+    }
+    pub fn current(side: Side, joint: Joint) -> String {
+        format!("{}_{}_current_a", side.name(), joint.name())
+    }
+    pub fn torque(side: Side, joint: Joint) -> String {
+        format!("{}_{}_motor_torque_nm", side.name(), joint.name())
+    }
+    pub fn power(side: Side, joint: Joint) -> String {
+        format!("{}_{}_electrical_power_w", side.name(), joint.name())
+    }
+    pub fn grf_x(side: Side) -> String {
+        format!("{}_grf_x_n", side.name())
+    }
+    pub fn grf_z(side: Side) -> String {
+        format!("{}_grf_z_n", side.name())
+    }
+    /// Spring-tendon force columns of one leg: SOL, GAS, VAS, toe spring (torque), toe tendon.
+    pub fn springs(side: Side) -> [String; 5] {
+        let s = side.name();
+        [
+            format!("{s}_sol_force_n"),
+            format!("{s}_gas_force_n"),
+            format!("{s}_vas_force_n"),
+            format!("{s}_toe_spring_torque_nm"),
+            format!("{s}_toe_tendon_force_n"),
+        ]
+    }
+    pub fn spring_energy(side: Side) -> String {
+        format!("{}_spring_energy_j", side.name())
+    }
+    pub fn ankle_power_paper(side: Side) -> String {
+        format!("{}_ankle_power_paper_w", side.name())
+    }
+    pub fn ankle_power_spring(side: Side) -> String {
+        format!("{}_ankle_power_spring_w", side.name())
+    }
+    pub fn cpg_phase(side: Side) -> String {
+        format!("{}_cpg_phase_rad", side.name())
+    }
+
+    /// Every column of a simulated recording, in order.
+    pub fn all() -> Vec<String> {
+        let mut v: Vec<String> = [TIME, TRUNK_X, TRUNK_Z, TRUNK_VX, TRUNK_VZ, BELT].map(String::from).into();
+        for side in Side::BOTH {
+            for joint in Joint::ALL {
+                v.push(angle(side, joint));
+            }
+            for joint in Joint::ALL {
+                v.push(velocity(side, joint));
+            }
+        }
+        for &(side, joint) in &MOTORS {
+            v.push(reference(side, joint));
+            v.push(current(side, joint));
+            v.push(torque(side, joint));
+            v.push(power(side, joint));
+        }
+        v.push(TOTAL_POWER.into());
+        for side in Side::BOTH {
+            v.push(grf_x(side));
+            v.push(grf_z(side));
+            v.extend(springs(side));
+            v.push(spring_energy(side));
+            v.push(ankle_power_paper(side));
+            v.push(ankle_power_spring(side));
+            v.push(cpg_phase(side));
+        }
+        v.push(MECHANICAL_ENERGY.into());
+        v
+    }
+}
+
+/// Named columns of equal length.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Recording {
+    pub names: Vec<String>,
+    pub columns: Vec<Vec<f64>>,
+}
+
+impl Recording {
+    /// An empty recording with the given columns.
+    pub fn with_columns(names: Vec<String>) -> Self {
+        let columns = vec![Vec::new(); names.len()];
+        Recording { names, columns }
+    }
+
+    /// An empty recording with every column that `simulate` writes.
+    pub fn simulated() -> Self {
+        Self::with_columns(channels::all())
+    }
+
+    pub fn len(&self) -> usize {
+        self.columns.first().map_or(0, Vec::len)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Reserves room for `rows` more rows.
+    pub fn reserve(&mut self, rows: usize) {
+        for c in &mut self.columns {
+            c.reserve(rows);
+        }
+    }
+
+    /// The column called `name`.
+    pub fn get(&self, name: &str) -> Result<&[f64], AnalysisError> {
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.columns[i].as_slice())
+            .ok_or_else(|| AnalysisError::MissingColumn(name.to_string()))
+    }
+
+    /// Appends one row of a simulated recording (columns as [`channels::all`]).
+    pub fn push_sample(&mut self, out: &Outputs, ctrl: &ControllerOutput) {
+        let mut row = self.columns.iter_mut();
+        let mut put = |x: f64| row.next().expect("row matches channels::all").push(x);
+        for x in [out.t, out.trunk_pos[0], out.trunk_pos[1], out.trunk_vel[0], out.trunk_vel[1], out.belt_speed] {
+            put(x);
+        }
+        for s in 0..2 {
+            out.angles[s].iter().for_each(|&x| put(x));
+            out.rates[s].iter().for_each(|&x| put(x));
+        }
+        for m in 0..4 {
+            put(ctrl.references[m]);
+            put(out.currents[m]);
+            put(out.motor_torques[m]);
+            put(out.motor_power[m]);
+        }
+        put(out.total_power);
+        for s in 0..2 {
+            let f = &out.springs[s];
+            for x in [out.grf[s][0], out.grf[s][1], f.sol, f.gas, f.vas, f.toe_spring_torque, f.toe_tendon] {
+                put(x);
+            }
+            put(out.spring_energy[s].iter().sum());
+            put(out.ankle_power_paper[s]);
+            put(out.ankle_power_spring[s]);
+            put(ctrl.phases[s]);
+        }
+        put(out.mechanical_energy);
+    }
+}

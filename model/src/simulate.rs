@@ -1,0 +1,147 @@
+//! The closed loop of the paper's protocol: plant + sensors + controller at the controller rate.
+//!
+//! Each controller sample at `t_n = n T`: read the (quantised) hip and knee angles, run the controller,
+//! hold its currents for one period while the plant takes its physics steps, and record the outputs
+//! at `t_n`. The walk ends early when the robot falls (hip below `fall_hip_height_m`) or diverges.
+
+use crate::config::Config;
+use crate::controller::{Controller, ControllerOutput, ControllerSettings};
+use crate::conventions::{MOTORS, Side, q_index};
+use crate::error::StepError;
+use crate::model::Model;
+use crate::plant::{Inputs, Outputs, Plant, standing_state};
+use crate::recording::Recording;
+use crate::state::State;
+
+/// How a walk ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Outcome {
+    /// Walked the whole duration.
+    Walked,
+    /// The hip dropped below the fall height at `t`.
+    Fell { t: f64, hip_height: f64 },
+    /// The state stopped being finite.
+    Diverged { t: f64, error: StepError },
+}
+
+impl Outcome {
+    pub fn fell(&self) -> bool {
+        !matches!(self, Outcome::Walked)
+    }
+    pub fn name(&self) -> &'static str {
+        match self {
+            Outcome::Walked => "walked",
+            Outcome::Fell { .. } => "fell",
+            Outcome::Diverged { .. } => "diverged",
+        }
+    }
+}
+
+/// The documented start state: hips and knees at the CPG's references for its initial phases,
+/// ankles at `initial_ankle_deg`, toes at 0, the lowest contact point `initial_clearance_m` above the
+/// ground, at rest but for `initial_speed_mps` forward.
+pub fn start_state(model: &Model, settings: &ControllerSettings) -> State {
+    let p = &model.config.protocol;
+    let ankle = p.initial_ankle_deg.to_radians();
+    let joints = Side::BOTH.map(|side| {
+        let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
+        [hip, knee, ankle, 0.0]
+    });
+    standing_state(model, joints, p.initial_clearance_m, p.initial_speed_mps)
+}
+
+/// The angle an encoder with `counts` per revolution reports (0 = ideal).
+fn quantise(angle: f64, counts: f64) -> f64 {
+    if counts <= 0.0 {
+        return angle;
+    }
+    let step = std::f64::consts::TAU / counts;
+    (angle / step).round() * step
+}
+
+/// A running closed-loop simulation.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    pub plant: Plant,
+    pub controller: Controller,
+    ticks: u64,
+}
+
+impl Simulation {
+    /// A simulation of `config` from its start state (the config must be validated).
+    pub fn new(config: &Config) -> Self {
+        let model = Model::from_config(config);
+        let settings = ControllerSettings::from_config(&config.controller);
+        let state = start_state(&model, &settings);
+        let mut plant = Plant::new(model, state);
+        plant.set_inputs(Inputs { currents: [0.0; 4], belt_speed: config.protocol.belt_speed_mps });
+        Simulation { plant, controller: Controller::new(settings), ticks: 0 }
+    }
+
+    /// The measured hip and knee angles, motor order.
+    pub fn measured(&self) -> [f64; 4] {
+        let counts = self.plant.model.config.controller.encoder_counts_per_joint_rev;
+        MOTORS.map(|(side, joint)| quantise(self.plant.state().q[q_index(side, joint)], counts))
+    }
+
+    /// One controller period; returns the outputs and controller sample at its start.
+    /// With `want_outputs` false the outputs are not computed (faster).
+    pub fn tick(&mut self, want_outputs: bool) -> Result<Option<(Outputs, ControllerOutput)>, StepError> {
+        let ctrl = self.controller.step(self.measured());
+        let belt = self.plant.inputs().belt_speed;
+        self.plant.set_inputs(Inputs { currents: ctrl.currents, belt_speed: belt });
+        let out = want_outputs.then(|| self.plant.outputs());
+        let period = self.controller.settings.period;
+        self.ticks += 1;
+        self.plant.step(period)?;
+        // Time as n T, never accumulated.
+        self.plant.set_time(self.ticks as f64 * period);
+        Ok(out.map(|o| (o, ctrl)))
+    }
+
+    /// Hip height now, m.
+    pub fn hip_height(&self) -> f64 {
+        self.plant.state().q[crate::conventions::Z]
+    }
+}
+
+/// The result of a walk.
+#[derive(Debug, Clone)]
+pub struct Run {
+    pub recording: Recording,
+    pub outcome: Outcome,
+}
+
+/// Walks `config` for `duration` seconds, recording every controller sample if `record`.
+/// `progress` is called about every simulated second with the simulated time.
+pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMut(f64)) -> Run {
+    let mut sim = Simulation::new(config);
+    let period = sim.controller.settings.period;
+    let ticks = (duration / period).round() as u64;
+    let mut recording = if record { Recording::simulated() } else { Recording::default() };
+    if record {
+        recording.reserve(ticks as usize + 1);
+    }
+    let fall_height = config.protocol.fall_hip_height_m;
+    let every = (1.0 / period).round().max(1.0) as u64;
+    let mut outcome = Outcome::Walked;
+    for n in 0..ticks {
+        match sim.tick(record) {
+            Ok(Some((out, ctrl))) => recording.push_sample(&out, &ctrl),
+            Ok(None) => {}
+            Err(error) => {
+                outcome = Outcome::Diverged { t: sim.plant.state().t, error };
+                break;
+            }
+        }
+        let z = sim.hip_height();
+        if z < fall_height {
+            outcome = Outcome::Fell { t: sim.plant.state().t, hip_height: z };
+            break;
+        }
+        if n % every == 0 {
+            progress(n as f64 * period);
+        }
+    }
+    Run { recording, outcome }
+}

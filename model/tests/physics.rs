@@ -1,0 +1,121 @@
+//! Physics checks that can fail: energy, spring torques at the paper's check-points, free fall.
+
+use ecowalker_model::conventions::{Joint, Side, X, Z, q_index};
+use ecowalker_model::{Inputs, Model, Plant, State, presets};
+
+fn frictionless_model() -> Model {
+    let sets: Vec<String> = [
+        "springs.k_sol_n_per_mm=0",
+        "springs.k_gas_n_per_mm=0",
+        "springs.k_vas_n_per_mm=0",
+        "springs.k_toe_nmm_per_deg=0",
+        "springs.k_toe_tendon_n_per_mm=0",
+        "stops.stiffness_nm_per_rad=0",
+        "stops.damping_nms_per_rad=0",
+        "stops.actuated_joint_damping_nms_per_rad=0",
+        "stops.ankle_damping_nms_per_rad=0",
+        "stops.toe_damping_nms_per_rad=0",
+        "motor.back_emf_limit=false",
+        "protocol.physics_dt_s=0.0001",
+    ]
+    .map(String::from)
+    .into();
+    let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &sets).unwrap();
+    Model::from_config(&c)
+}
+
+/// A robot high in the air with its legs swinging: no contact, no springs, no friction.
+fn swinging_plant(model: Model) -> Plant {
+    let mut s = State::zeros();
+    s.q[Z] = 5.0;
+    s.q[q_index(Side::Left, Joint::Hip)] = 0.6;
+    s.q[q_index(Side::Left, Joint::Knee)] = 0.8;
+    s.q[q_index(Side::Left, Joint::Ankle)] = -0.2;
+    s.q[q_index(Side::Right, Joint::Hip)] = -0.4;
+    s.q[q_index(Side::Right, Joint::Toe)] = 0.3;
+    s.v[q_index(Side::Right, Joint::Knee)] = 2.0;
+    s.v[X] = 0.3;
+    Plant::new(model, s)
+}
+
+/// Worst |E(t) - E(0)| over 10 s of legs swinging from a hip held still, with physics step `dt`,
+/// and the swing's energy scale (the range of the legs' potential energy).
+fn swing_energy_drift(dt: f64) -> (f64, f64) {
+    // A boom of a million kilograms (weight counterbalanced) holds the hip still: the legs swing as
+    // frictionless pendulum chains under gravity.
+    let mut model = frictionless_model();
+    model.mass_x += 1e6;
+    model.mass_z += 1e6;
+    model.trunk_mass = 0.0;
+    model.dt = dt;
+    let mut plant = swinging_plant(model);
+    let e0 = plant.outputs().mechanical_energy;
+    let mut worst = 0.0f64;
+    for _ in 0..10_000 {
+        plant.step(1e-3).unwrap();
+        let out = plant.outputs();
+        worst = worst.max((out.mechanical_energy - e0).abs());
+    }
+    // Potential energy range of the swing: the kinetic energy's peak is bounded by it.
+    let scale = 0.76 * 9.81 * 0.1;
+    (worst, scale)
+}
+
+#[test]
+fn frictionless_undamped_swinging_legs_conserve_energy() {
+    let (coarse, scale) = swing_energy_drift(1e-4);
+    let (fine, _) = swing_energy_drift(2.5e-5);
+    println!("energy drift over 10 s: {coarse:.3e} J at dt 0.1 ms, {fine:.3e} J at 0.025 ms (scale {scale:.2} J)");
+    assert!(coarse / scale < 0.01, "drift {coarse} J");
+    // The drift is the integrator's, not the model's: it shrinks with the step.
+    assert!(fine < coarse / 2.0, "drift does not converge: {coarse} -> {fine}");
+}
+
+#[test]
+fn legs_alone_conserve_energy_without_gravity() {
+    let mut c = presets::preset("gas-sol").unwrap();
+    c.body.gravity_mps2 = 0.0;
+    let m = frictionless_model();
+    let mut model = Model::from_config(&c);
+    model.springs = m.springs.clone();
+    model.stop_stiffness = 0.0;
+    model.stop_damping = 0.0;
+    model.joint_damping = [0.0; 4];
+    model.dt = 1e-4;
+    let mut plant = swinging_plant(model);
+    let e0 = plant.outputs().mechanical_energy;
+    let mut worst: f64 = 0.0;
+    for _ in 0..10_000 {
+        plant.step(1e-3).unwrap();
+        worst = worst.max((plant.outputs().mechanical_energy - e0).abs());
+    }
+    println!("kinetic energy {e0:.4} J, worst drift over 10 s {worst:.3e} J");
+    assert!(e0 > 0.01);
+    assert!(worst / e0 < 1e-3, "drift {worst} of {e0}");
+}
+
+#[test]
+fn dropped_robot_hits_the_ground_at_free_fall_time() {
+    let c = presets::preset("gas-sol").unwrap();
+    let model = Model::from_config(&c);
+    let drop = 0.05;
+    // Ankles at the springs' rest (-22 deg, max plantarflexion): no spring moves a foot in flight.
+    let ankle = c.springs.sol_rest_ankle_deg.to_radians();
+    let state = ecowalker_model::plant::standing_state(&model, [[0.0, 0.0, ankle, 0.0]; 2], drop, 0.0);
+    let mut plant = Plant::new(model, state);
+    plant.set_inputs(Inputs::default());
+    let dt = 1e-4;
+    let mut t_hit = None;
+    for k in 0..5000 {
+        let out = plant.outputs();
+        if out.grf[0][1] + out.grf[1][1] > 0.0 {
+            t_hit = Some(k as f64 * dt);
+            break;
+        }
+        plant.step(dt).unwrap();
+    }
+    let expected = (2.0 * drop / 9.81f64).sqrt();
+    let t = t_hit.expect("robot never touched the ground");
+    println!("impact at {t:.4} s, free fall {expected:.4} s");
+    assert!((t - expected).abs() < 2e-3, "impact at {t}, free fall {expected}");
+}
