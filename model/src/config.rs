@@ -108,7 +108,10 @@ pub struct SpringParams {
     pub toe_tendon_r_knee_m: f64,
     /// Toe tendon effective radius at the toe joint (assumed).
     pub toe_tendon_r_toe_m: f64,
-    /// Knee flexion beyond which the toe tendon tightens with the toe at 0 (paper: 20 deg).
+    /// Toe tendon effective radius at the ankle, which it crosses on the way from thigh to toe
+    /// (assumed; dorsiflexion slackens it, so it lifts the foot in swing). 0 = routed through the axis.
+    pub toe_tendon_r_ankle_m: f64,
+    /// Knee flexion beyond which the toe tendon tightens with toe and ankle at 0 (paper: 20 deg).
     pub toe_tendon_slack_knee_deg: f64,
 }
 
@@ -283,6 +286,7 @@ impl Config {
         c.range("springs.k_toe_tendon_n_per_mm", s.k_toe_tendon_n_per_mm, 0.0, 10000.0);
         c.range("springs.toe_tendon_r_knee_m", s.toe_tendon_r_knee_m, 0.0, 0.2);
         c.range("springs.toe_tendon_r_toe_m", s.toe_tendon_r_toe_m, 0.0, 0.2);
+        c.range("springs.toe_tendon_r_ankle_m", s.toe_tendon_r_ankle_m, 0.0, 0.2);
         c.range("springs.toe_tendon_slack_knee_deg", s.toe_tendon_slack_knee_deg, -10.0, 150.0);
 
         let st = &self.stops;

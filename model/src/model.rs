@@ -43,6 +43,7 @@ pub struct Springs {
     pub k_toe_tendon: f64,
     pub toe_tendon_r_knee: f64,
     pub toe_tendon_r_toe: f64,
+    pub toe_tendon_r_ankle: f64,
     pub toe_tendon_slack_knee: f64,
 }
 
@@ -136,6 +137,7 @@ impl Model {
             k_toe_tendon: s.k_toe_tendon_n_per_mm * 1e3,
             toe_tendon_r_knee: s.toe_tendon_r_knee_m,
             toe_tendon_r_toe: s.toe_tendon_r_toe_m,
+            toe_tendon_r_ankle: s.toe_tendon_r_ankle_m,
             toe_tendon_slack_knee: s.toe_tendon_slack_knee_deg.to_radians(),
         };
         let m = &c.motor;

@@ -79,8 +79,8 @@ pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
     let (toe_spring_torque, e_toe) = tendon(s.k_toe, toe - s.toe_rest, [0.0, 0.0, 0.0, 1.0], &mut tau, &mut stiff);
     let (toe_tendon, e_tt) = tendon(
         s.k_toe_tendon,
-        s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee) - s.toe_tendon_r_toe * toe,
-        [0.0, s.toe_tendon_r_knee, 0.0, -s.toe_tendon_r_toe],
+        s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee) - s.toe_tendon_r_ankle * ankle - s.toe_tendon_r_toe * toe,
+        [0.0, s.toe_tendon_r_knee, -s.toe_tendon_r_ankle, -s.toe_tendon_r_toe],
         &mut tau,
         &mut stiff,
     );

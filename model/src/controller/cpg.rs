@@ -100,7 +100,8 @@ mod tests {
     fn oscillators_lock_half_a_cycle_apart_from_any_start() {
         let p = params();
         // Every start on a grid, including ones a hair from the unstable in-phase equilibrium.
-        let starts = (0..24).map(|k| k as f64 / 24.0 * TAU).chain([1e-3, -1e-3, PI + 1e-6]);
+        // Start 0 (exactly in phase) is the unstable equilibrium, tested below.
+        let starts = (1..24).map(|k| k as f64 / 24.0 * TAU).chain([1e-3, -1e-3, PI + 1e-6]);
         for start in starts {
             let mut ph = [0.3, (0.3 + start).rem_euclid(TAU)];
             for _ in 0..20_000 {
