@@ -1,1 +1,48 @@
-fn main() {}
+//! `ecowalker`: the EcoWalker command-line program. A thin layer over the libraries: parse the
+//! arguments, run the command, map errors to a message and a non-zero exit code.
+
+mod commands;
+mod config_arg;
+mod csv_io;
+mod table;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// EcoWalker: simulate the spring-tendon biped, analyse walks, benchmark the model.
+#[derive(Parser)]
+#[command(name = "ecowalker", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Walk the robot (the paper's protocol by default), print the paper-style table, write the recording.
+    Simulate(commands::simulate::Args),
+    /// Analyse an existing recording (simulated or from the robot) as the paper's Methods say.
+    Analyze(commands::analyze::Args),
+    /// Print steps per second and the real-time factor of the plant and of the closed loop.
+    Bench(commands::bench::Args),
+    /// Print a configuration as JSON (a starting point for your own file).
+    Config(commands::config::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Simulate(a) => commands::simulate::run(a),
+        Command::Analyze(a) => commands::analyze::run(a),
+        Command::Bench(a) => commands::bench::run(a),
+        Command::Config(a) => commands::config::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

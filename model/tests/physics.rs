@@ -96,7 +96,9 @@ fn legs_alone_conserve_energy_without_gravity() {
 
 #[test]
 fn dropped_robot_hits_the_ground_at_free_fall_time() {
-    let c = presets::preset("gas-sol").unwrap();
+    // Toe tendon off: with the ankle at -22 deg it would pull the foot round in flight.
+    let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &["springs.k_toe_tendon_n_per_mm=0".into()])
+        .unwrap();
     let model = Model::from_config(&c);
     let drop = 0.05;
     // Ankles at the springs' rest (-22 deg, max plantarflexion): no spring moves a foot in flight.

@@ -1,0 +1,48 @@
+//! `ecowalker analyze`: the paper's analysis on an existing recording.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use ecowalker_model::recording::channels;
+use ecowalker_model::simulate::Outcome;
+use ecowalker_model::{Model, analysis};
+
+use crate::commands::simulate::write_json;
+use crate::config_arg::ConfigArgs;
+use crate::{csv_io, table};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Recording (CSV with the columns `simulate` writes; at least those the analysis needs).
+    pub recording: PathBuf,
+    #[command(flatten)]
+    pub config: ConfigArgs,
+    /// Start-up transient to skip, s (default: the configuration's, 20 s).
+    #[arg(long)]
+    pub transient: Option<f64>,
+    /// JSON summary to write.
+    #[arg(long)]
+    pub summary_json: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let config = args.config.load()?;
+    let rec = csv_io::read(&args.recording)?;
+    let model = Model::from_config(&config);
+    let transient = args.transient.unwrap_or(config.protocol.transient_s);
+    let a = analysis::analyze(&rec, &model, transient).with_context(|| format!("analysing {}", args.recording.display()))?;
+    // A recording shows a fall as the hip below the fall height.
+    let z = rec.get(channels::TRUNK_Z).ok();
+    let t = rec.get(channels::TIME)?;
+    let fall = z.and_then(|z| z.iter().position(|&v| v < config.protocol.fall_hip_height_m));
+    let outcome = match fall {
+        Some(i) => Outcome::Fell { t: t[i], hip_height: z.map_or(f64::NAN, |z| z[i]) },
+        None => Outcome::Walked,
+    };
+    table::print(&config.name, &a.summary);
+    if let Some(path) = &args.summary_json {
+        let duration = t[t.len() - 1] - t[0];
+        write_json(path, &table::summary_json(&config.name, &outcome, duration, Some(&a.summary), None))?;
+    }
+    Ok(())
+}

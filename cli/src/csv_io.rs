@@ -1,0 +1,60 @@
+//! Recordings as CSV files: a header of column names with units, one row per sample.
+//! Files are written to a temporary name and renamed when complete, so nothing half-written remains.
+
+use std::io::Write;
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use ecowalker_model::Recording;
+
+/// Writes `rec` to `path` atomically.
+pub fn write(rec: &Recording, path: &Path) -> Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let tmp = tempfile::NamedTempFile::new_in(dir).with_context(|| format!("cannot write in {}", dir.display()))?;
+    {
+        let mut w = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file());
+        writeln!(w, "{}", rec.names.join(","))?;
+        let mut buf = ryu::Buffer::new();
+        let mut line = Vec::with_capacity(64 * rec.names.len());
+        for row in 0..rec.len() {
+            line.clear();
+            for (i, col) in rec.columns.iter().enumerate() {
+                if i > 0 {
+                    line.push(b',');
+                }
+                line.extend_from_slice(buf.format(col[row]).as_bytes());
+            }
+            line.push(b'\n');
+            w.write_all(&line)?;
+        }
+        w.flush()?;
+    }
+    tmp.persist(path).with_context(|| format!("cannot create {}", path.display()))?;
+    Ok(())
+}
+
+/// Reads a recording; every field must be a number.
+pub fn read(path: &Path) -> Result<Recording> {
+    let mut r = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .with_context(|| format!("cannot open recording {}", path.display()))?;
+    let names: Vec<String> = r.headers().with_context(|| format!("{}: no header", path.display()))?.iter().map(String::from).collect();
+    if names.is_empty() || names.iter().all(|n| n.is_empty()) {
+        bail!("{}: empty header", path.display());
+    }
+    let mut rec = Recording::with_columns(names);
+    for (row, record) in r.records().enumerate() {
+        let record = record.with_context(|| format!("{}: row {}", path.display(), row + 1))?;
+        for (i, field) in record.iter().enumerate() {
+            let v: f64 = field.parse().with_context(|| {
+                format!("{}: row {}, column `{}`: `{field}` is not a number", path.display(), row + 1, rec.names[i])
+            })?;
+            rec.columns[i].push(v);
+        }
+    }
+    if rec.is_empty() {
+        bail!("{}: no samples", path.display());
+    }
+    Ok(rec)
+}

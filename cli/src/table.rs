@@ -1,0 +1,103 @@
+//! The paper-style table and the machine-readable summary of a walk.
+
+use ecowalker_model::analysis::Summary;
+use ecowalker_model::paper::{self, PaperResults};
+use ecowalker_model::simulate::Outcome;
+use serde::Serialize;
+
+/// The JSON summary written by `simulate` and `analyze`; metrics are null when no gait was found.
+#[derive(Serialize)]
+pub struct SummaryJson<'a> {
+    pub config: &'a str,
+    pub outcome: &'a str,
+    pub fell: bool,
+    pub fall_time_s: Option<f64>,
+    pub duration_s: f64,
+    pub speed_mps: Option<f64>,
+    pub cot_total: Option<f64>,
+    pub cot_net: Option<f64>,
+    pub ankle_power_amplification: Option<f64>,
+    pub mean_power_w: Option<f64>,
+    pub cycles: usize,
+    pub analysis: Option<&'a Summary>,
+    pub analysis_error: Option<String>,
+    pub paper: Option<PaperJson>,
+}
+
+#[derive(Serialize)]
+pub struct PaperJson {
+    pub speed_mps: f64,
+    pub cot_total: f64,
+    pub cot_net: f64,
+    pub ankle_power_amplification: f64,
+    pub total_power_w: f64,
+}
+
+impl From<PaperResults> for PaperJson {
+    fn from(p: PaperResults) -> Self {
+        PaperJson {
+            speed_mps: p.speed_mps,
+            cot_total: p.cot_total,
+            cot_net: p.cot_net,
+            ankle_power_amplification: p.ankle_power_amplification,
+            total_power_w: p.total_power_w,
+        }
+    }
+}
+
+pub fn summary_json<'a>(
+    config: &'a str,
+    outcome: &Outcome,
+    duration_s: f64,
+    summary: Option<&'a Summary>,
+    error: Option<String>,
+) -> SummaryJson<'a> {
+    let fall_time_s = match *outcome {
+        Outcome::Walked => None,
+        Outcome::Fell { t, .. } | Outcome::Diverged { t, .. } => Some(t),
+    };
+    SummaryJson {
+        config,
+        outcome: outcome.name(),
+        fell: outcome.fell(),
+        fall_time_s,
+        duration_s,
+        speed_mps: summary.map(|s| s.speed_mps),
+        cot_total: summary.map(|s| s.cot_total),
+        cot_net: summary.map(|s| s.cot_net),
+        ankle_power_amplification: summary.map(|s| s.ankle_power_amplification),
+        mean_power_w: summary.map(|s| s.mean_power_w),
+        cycles: summary.map_or(0, |s| s.cycles),
+        analysis: summary,
+        analysis_error: error,
+        paper: paper::results(config).map(PaperJson::from),
+    }
+}
+
+/// Prints the analysis beside the paper's Table IV values for `config`.
+pub fn print(config: &str, s: &Summary) {
+    let p = paper::results(config);
+    let paper = |f: fn(&PaperResults) -> f64, digits: usize| {
+        p.as_ref().map_or("-".to_string(), |p| format!("{:.*}", digits, f(p)))
+    };
+    println!("{:<38} {:>10} {:>10}", format!("EcoWalker {config}"), "simulated", "paper");
+    println!("{:-<60}", "");
+    let row = |name: &str, v: f64, digits: usize, pv: String| println!("{name:<38} {v:>10.digits$} {pv:>10}");
+    row("ankle power amplification [-]", s.ankle_power_amplification, 2, paper(|p| p.ankle_power_amplification, 2));
+    row("walking speed [m/s]", s.speed_mps, 3, paper(|p| p.speed_mps, 2));
+    row("total positive-power CoT [-]", s.cot_total, 2, paper(|p| p.cot_total, 2));
+    row("net positive-power CoT [-]", s.cot_net, 2, paper(|p| p.cot_net, 2));
+    row("total power [W]", s.mean_power_w, 1, paper(|p| p.total_power_w, 0));
+    row("motor power [W]", s.mean_motor_power_w, 1, "-".into());
+    row("positive ankle power peak [% cycle]", s.positive_ankle_power_peak_percent, 0, paper(|p| p.positive_peak_percent, 1));
+    row("negative ankle power peak [% cycle]", s.negative_ankle_power_peak_percent, 0, paper(|p| p.negative_peak_percent, 1));
+    row("positive ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into());
+    row("negative ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into());
+    row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into());
+    row("knee flexion at push-off start [deg]", s.knee_at_push_off_start_deg, 1, "-".into());
+    row("stride time [s]", s.stride_time_s, 3, "1.00".into());
+    row("stride length [m]", s.stride_length_m, 3, "-".into());
+    row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into());
+    println!("{:<38} {:>10}", "cycles analysed", s.cycles);
+    println!("{:<38} {:>10}", "window [s]", format!("{:.1}-{:.1}", s.window_s[0], s.window_s[1]));
+}
