@@ -12,12 +12,25 @@ fn main() {
         let c = presets::apply_overrides(&presets::preset(name).unwrap(), &sets).unwrap();
         let run = simulate::run(&c, 30.0, true, &mut |_| {});
         let r = &run.recording;
-        let t = r.get("time_s").unwrap(); let x = r.get("trunk_x_m").unwrap(); let z = r.get("trunk_z_m").unwrap();
+        let t = r.get("time_s").unwrap();
+        let x = r.get("trunk_x_m").unwrap();
+        let z = r.get("trunk_z_m").unwrap();
         let n = r.len();
         let i0 = n.saturating_sub(10000);
-        let mut pm = 0.0; for m in ["left_hip","left_knee","right_hip","right_knee"] { let p = r.get(&format!("{m}_electrical_power_w")).unwrap(); pm += p[i0..].iter().map(|v| v.max(0.0)).sum::<f64>() / (n-i0) as f64; }
+        let mut pm = 0.0;
+        for m in ["left_hip", "left_knee", "right_hip", "right_knee"] {
+            let p = r.get(&format!("{m}_electrical_power_w")).unwrap();
+            pm += p[i0..].iter().map(|v| v.max(0.0)).sum::<f64>() / (n - i0) as f64;
+        }
         let zmin = z[i0..].iter().cloned().fold(f64::MAX, f64::min);
-        let speed = if n > 1 { (x[n-1]-x[i0])/(t[n-1]-t[i0]) } else { f64::NAN };
-        println!("{key}={v:7.3} {:9} speed {speed:6.3} motorP {pm:6.2} W zmin {zmin:.3}", run.outcome.name());
+        let speed = if n > 1 {
+            (x[n - 1] - x[i0]) / (t[n - 1] - t[i0])
+        } else {
+            f64::NAN
+        };
+        println!(
+            "{key}={v:7.3} {:9} speed {speed:6.3} motorP {pm:6.2} W zmin {zmin:.3}",
+            run.outcome.name()
+        );
     }
 }

@@ -53,8 +53,11 @@ pub struct BodyParams {
     pub toe_length_m: f64,
     /// Ankle axis above the sole (derived: foot height 1 unit = 27.5 mm).
     pub ankle_height_m: f64,
-    /// Centre of mass of thigh and shank, as a fraction of the length from the proximal joint (assumed uniform).
-    pub leg_com_fraction: f64,
+    /// Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the
+    /// knee motor of a SOLO-style leg sits near the hip, which moves it up).
+    pub thigh_com_fraction: f64,
+    /// Shank centre of mass as a fraction of its length from the knee (assumed uniform).
+    pub shank_com_fraction: f64,
     /// Radius of gyration about the centre of mass, as a fraction of segment length (assumed uniform rod: 1/sqrt(12)).
     pub gyration_ratio: f64,
     /// Pitch at which the boom locks the trunk, positive leaning forward (assumed; the hip angle is measured
@@ -217,6 +220,10 @@ pub struct ControllerParams {
     pub knee_kp_a_per_rad: f64,
     /// Knee PD derivative gain (paper: 0.2).
     pub knee_kd_as_per_rad: f64,
+    /// Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time
+    /// (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks
+    /// started; from rest, full amplitudes make the robot trip in its first steps.
+    pub startup_ramp_s: f64,
     /// Encoder counts per joint revolution used to quantise measured angles (0 = ideal; SOLO: 20000 x 9).
     pub encoder_counts_per_joint_rev: f64,
 }
@@ -257,10 +264,16 @@ impl Config {
         c.range("body.thigh_length_m", b.thigh_length_m, 0.01, 2.0);
         c.range("body.shank_length_m", b.shank_length_m, 0.01, 2.0);
         c.range("body.heel_behind_ankle_m", b.heel_behind_ankle_m, 0.0, 0.5);
-        c.range("body.ankle_to_toe_joint_m", b.ankle_to_toe_joint_m, 0.001, 0.5);
+        c.range(
+            "body.ankle_to_toe_joint_m",
+            b.ankle_to_toe_joint_m,
+            0.001,
+            0.5,
+        );
         c.range("body.toe_length_m", b.toe_length_m, 0.001, 0.5);
         c.range("body.ankle_height_m", b.ankle_height_m, 0.0, 0.5);
-        c.range("body.leg_com_fraction", b.leg_com_fraction, 0.0, 1.0);
+        c.range("body.thigh_com_fraction", b.thigh_com_fraction, 0.0, 1.0);
+        c.range("body.shank_com_fraction", b.shank_com_fraction, 0.0, 1.0);
         c.range("body.gyration_ratio", b.gyration_ratio, 0.01, 1.0);
         c.range("body.trunk_pitch_deg", b.trunk_pitch_deg, -45.0, 45.0);
         c.non_negative("body.boom_mass_x_kg", b.boom_mass_x_kg);
@@ -275,19 +288,69 @@ impl Config {
         c.range("springs.r_sol_m", s.r_sol_m, 0.0, 0.2);
         c.range("springs.r_gas_ankle_m", s.r_gas_ankle_m, 0.0, 0.2);
         c.range("springs.r_gas_knee_m", s.r_gas_knee_m, 0.0, 0.2);
-        c.range("springs.sol_rest_ankle_deg", s.sol_rest_ankle_deg, -90.0, 90.0);
-        c.range("springs.gas_rest_ankle_deg", s.gas_rest_ankle_deg, -90.0, 90.0);
-        c.range("springs.gas_rest_knee_deg", s.gas_rest_knee_deg, -10.0, 150.0);
+        c.range(
+            "springs.sol_rest_ankle_deg",
+            s.sol_rest_ankle_deg,
+            -90.0,
+            90.0,
+        );
+        c.range(
+            "springs.gas_rest_ankle_deg",
+            s.gas_rest_ankle_deg,
+            -90.0,
+            90.0,
+        );
+        c.range(
+            "springs.gas_rest_knee_deg",
+            s.gas_rest_knee_deg,
+            -10.0,
+            150.0,
+        );
         c.range("springs.k_vas_n_per_mm", s.k_vas_n_per_mm, 0.0, 1000.0);
         c.range("springs.r_vas_m", s.r_vas_m, 0.0, 0.2);
-        c.range("springs.vas_rest_knee_deg", s.vas_rest_knee_deg, -10.0, 150.0);
-        c.range("springs.k_toe_nmm_per_deg", s.k_toe_nmm_per_deg, 0.0, 1000.0);
-        c.range("springs.toe_spring_rest_deg", s.toe_spring_rest_deg, -45.0, 90.0);
-        c.range("springs.k_toe_tendon_n_per_mm", s.k_toe_tendon_n_per_mm, 0.0, 10000.0);
-        c.range("springs.toe_tendon_r_knee_m", s.toe_tendon_r_knee_m, 0.0, 0.2);
+        c.range(
+            "springs.vas_rest_knee_deg",
+            s.vas_rest_knee_deg,
+            -10.0,
+            150.0,
+        );
+        c.range(
+            "springs.k_toe_nmm_per_deg",
+            s.k_toe_nmm_per_deg,
+            0.0,
+            1000.0,
+        );
+        c.range(
+            "springs.toe_spring_rest_deg",
+            s.toe_spring_rest_deg,
+            -45.0,
+            90.0,
+        );
+        c.range(
+            "springs.k_toe_tendon_n_per_mm",
+            s.k_toe_tendon_n_per_mm,
+            0.0,
+            10000.0,
+        );
+        c.range(
+            "springs.toe_tendon_r_knee_m",
+            s.toe_tendon_r_knee_m,
+            0.0,
+            0.2,
+        );
         c.range("springs.toe_tendon_r_toe_m", s.toe_tendon_r_toe_m, 0.0, 0.2);
-        c.range("springs.toe_tendon_r_ankle_m", s.toe_tendon_r_ankle_m, 0.0, 0.2);
-        c.range("springs.toe_tendon_slack_knee_deg", s.toe_tendon_slack_knee_deg, -10.0, 150.0);
+        c.range(
+            "springs.toe_tendon_r_ankle_m",
+            s.toe_tendon_r_ankle_m,
+            0.0,
+            0.2,
+        );
+        c.range(
+            "springs.toe_tendon_slack_knee_deg",
+            s.toe_tendon_slack_knee_deg,
+            -10.0,
+            150.0,
+        );
 
         let st = &self.stops;
         for (name, lo, hi) in [
@@ -299,20 +362,39 @@ impl Config {
             c.range(&format!("{name}_min_deg"), lo, -180.0, 180.0);
             c.range(&format!("{name}_max_deg"), hi, -180.0, 180.0);
             if lo.is_finite() && hi.is_finite() && lo >= hi {
-                c.fail(format!("{name}_min_deg"), format!("{lo} must be below {name}_max_deg = {hi}"));
+                c.fail(
+                    format!("{name}_min_deg"),
+                    format!("{lo} must be below {name}_max_deg = {hi}"),
+                );
             }
         }
         c.non_negative("stops.stiffness_nm_per_rad", st.stiffness_nm_per_rad);
         c.non_negative("stops.damping_nms_per_rad", st.damping_nms_per_rad);
-        c.non_negative("stops.actuated_joint_damping_nms_per_rad", st.actuated_joint_damping_nms_per_rad);
-        c.non_negative("stops.ankle_damping_nms_per_rad", st.ankle_damping_nms_per_rad);
+        c.non_negative(
+            "stops.actuated_joint_damping_nms_per_rad",
+            st.actuated_joint_damping_nms_per_rad,
+        );
+        c.non_negative(
+            "stops.ankle_damping_nms_per_rad",
+            st.ankle_damping_nms_per_rad,
+        );
         c.non_negative("stops.toe_damping_nms_per_rad", st.toe_damping_nms_per_rad);
 
         let ct = &self.contact;
         c.range("contact.stiffness_n_per_m", ct.stiffness_n_per_m, 1.0, 1e8);
         c.non_negative("contact.damping_ns_per_m", ct.damping_ns_per_m);
-        c.range("contact.friction_coefficient", ct.friction_coefficient, 0.0, 10.0);
-        c.range("contact.friction_regularisation_mps", ct.friction_regularisation_mps, 1e-6, 10.0);
+        c.range(
+            "contact.friction_coefficient",
+            ct.friction_coefficient,
+            0.0,
+            10.0,
+        );
+        c.range(
+            "contact.friction_regularisation_mps",
+            ct.friction_regularisation_mps,
+            1e-6,
+            10.0,
+        );
 
         let m = &self.motor;
         c.positive("motor.torque_constant_nm_per_a", m.torque_constant_nm_per_a);
@@ -328,10 +410,25 @@ impl Config {
         c.range("controller.frequency_hz", k.frequency_hz, 0.01, 20.0);
         c.range("controller.hip_duty_factor", k.hip_duty_factor, 0.01, 0.99);
         c.range("controller.knee_duty_factor", k.knee_duty_factor, 0.0, 0.99);
-        c.range("controller.hip_amplitude_deg", k.hip_amplitude_deg, 0.0, 90.0);
-        c.range("controller.knee_amplitude_deg", k.knee_amplitude_deg, 0.0, 150.0);
+        c.range(
+            "controller.hip_amplitude_deg",
+            k.hip_amplitude_deg,
+            0.0,
+            90.0,
+        );
+        c.range(
+            "controller.knee_amplitude_deg",
+            k.knee_amplitude_deg,
+            0.0,
+            150.0,
+        );
         c.range("controller.hip_offset_deg", k.hip_offset_deg, -90.0, 90.0);
-        c.range("controller.knee_offset_deg", k.knee_offset_deg, -30.0, 150.0);
+        c.range(
+            "controller.knee_offset_deg",
+            k.knee_offset_deg,
+            -30.0,
+            150.0,
+        );
         c.range("controller.hip_swing_steady", k.hip_swing_steady, 0.0, 0.98);
         if k.hip_duty_factor.is_finite()
             && k.hip_swing_steady.is_finite()
@@ -346,14 +443,55 @@ impl Config {
             );
         }
         c.range("controller.coupling_per_s", k.coupling_per_s, 0.0, 1000.0);
-        c.range("controller.phase_difference_cycles", k.phase_difference_cycles, -1.0, 1.0);
-        c.range("controller.left_initial_phase_cycles", k.left_initial_phase_cycles, 0.0, 1.0);
-        c.range("controller.right_initial_phase_cycles", k.right_initial_phase_cycles, 0.0, 1.0);
-        c.range("controller.hip_kp_a_per_rad", k.hip_kp_a_per_rad, 0.0, 1000.0);
-        c.range("controller.hip_kd_as_per_rad", k.hip_kd_as_per_rad, 0.0, 100.0);
-        c.range("controller.knee_kp_a_per_rad", k.knee_kp_a_per_rad, 0.0, 1000.0);
-        c.range("controller.knee_kd_as_per_rad", k.knee_kd_as_per_rad, 0.0, 100.0);
-        c.range("controller.encoder_counts_per_joint_rev", k.encoder_counts_per_joint_rev, 0.0, 1e9);
+        c.range(
+            "controller.phase_difference_cycles",
+            k.phase_difference_cycles,
+            -1.0,
+            1.0,
+        );
+        c.range(
+            "controller.left_initial_phase_cycles",
+            k.left_initial_phase_cycles,
+            0.0,
+            1.0,
+        );
+        c.range(
+            "controller.right_initial_phase_cycles",
+            k.right_initial_phase_cycles,
+            0.0,
+            1.0,
+        );
+        c.range(
+            "controller.hip_kp_a_per_rad",
+            k.hip_kp_a_per_rad,
+            0.0,
+            1000.0,
+        );
+        c.range(
+            "controller.hip_kd_as_per_rad",
+            k.hip_kd_as_per_rad,
+            0.0,
+            100.0,
+        );
+        c.range(
+            "controller.knee_kp_a_per_rad",
+            k.knee_kp_a_per_rad,
+            0.0,
+            1000.0,
+        );
+        c.range(
+            "controller.knee_kd_as_per_rad",
+            k.knee_kd_as_per_rad,
+            0.0,
+            100.0,
+        );
+        c.range("controller.startup_ramp_s", k.startup_ramp_s, 0.0, 1e4);
+        c.range(
+            "controller.encoder_counts_per_joint_rev",
+            k.encoder_counts_per_joint_rev,
+            0.0,
+            1e9,
+        );
 
         let p = &self.protocol;
         c.range("protocol.physics_dt_s", p.physics_dt_s, 1e-6, 0.01);
@@ -361,10 +499,29 @@ impl Config {
         c.range("protocol.transient_s", p.transient_s, 0.0, 1e6);
         c.range("protocol.belt_speed_mps", p.belt_speed_mps, -10.0, 10.0);
         c.range("protocol.fall_hip_height_m", p.fall_hip_height_m, 0.0, 2.0);
-        c.range("protocol.initial_ankle_deg", p.initial_ankle_deg, -90.0, 90.0);
-        c.range("protocol.initial_speed_mps", p.initial_speed_mps, -10.0, 10.0);
-        c.range("protocol.initial_clearance_m", p.initial_clearance_m, 0.0, 1.0);
-        if p.physics_dt_s.is_finite() && k.rate_hz.is_finite() && p.physics_dt_s > 0.0 && k.rate_hz > 0.0 {
+        c.range(
+            "protocol.initial_ankle_deg",
+            p.initial_ankle_deg,
+            -90.0,
+            90.0,
+        );
+        c.range(
+            "protocol.initial_speed_mps",
+            p.initial_speed_mps,
+            -10.0,
+            10.0,
+        );
+        c.range(
+            "protocol.initial_clearance_m",
+            p.initial_clearance_m,
+            0.0,
+            1.0,
+        );
+        if p.physics_dt_s.is_finite()
+            && k.rate_hz.is_finite()
+            && p.physics_dt_s > 0.0
+            && k.rate_hz > 0.0
+        {
             let ratio = 1.0 / (k.rate_hz * p.physics_dt_s);
             if (ratio - ratio.round()).abs() > 1e-6 || ratio.round() < 1.0 {
                 c.fail(
@@ -399,7 +556,10 @@ impl Checker {
     }
     fn non_negative(&mut self, key: &str, v: f64) {
         if !v.is_finite() || v < 0.0 {
-            self.fail(key.to_string(), format!("{v} must be zero or positive and finite"));
+            self.fail(
+                key.to_string(),
+                format!("{v} must be zero or positive and finite"),
+            );
         }
     }
     fn fail(&mut self, key: String, why: String) {

@@ -6,16 +6,16 @@
 //! (`-sum_b m_b J_b^T (J_b' q')`) plus passive and contact forces. Motor torques are added by the
 //! integrator because they depend on the inputs, not on the state alone.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{SVector, Vector2};
 
+use crate::block::BlockArrow;
 use crate::contact::{self, ContactForce};
 use crate::conventions::{NQ, SEGMENT_ANGLE_ROWS, Side, X, Z};
-use crate::kinematics::{self, LegKinematics, Site, V2};
+use crate::kinematics::{self, LegKinematics, V2};
 use crate::model::Model;
 use crate::passive::{self, PassiveLeg};
 use crate::state::State;
 
-pub type MatN = SMatrix<f64, NQ, NQ>;
 pub type VecN = SVector<f64, NQ>;
 
 /// Everything that depends on the state alone, evaluated once per step and reused for outputs.
@@ -25,36 +25,27 @@ pub struct Evaluated {
     pub passive: [PassiveLeg; 2],
     /// Per leg: heel, toe joint, toe tip.
     pub contacts: [[ContactForce; 3]; 2],
-    pub mass: MatN,
+    pub mass: BlockArrow,
     pub force: VecN,
-    pub stiffness: MatN,
-    pub damping: MatN,
+    pub stiffness: BlockArrow,
+    pub damping: BlockArrow,
 }
 
+/// Adds `scale * r r^T` for a site Jacobian row `r = (e, jac_row)` over (x, z | leg).
 #[inline]
-fn leg_cols(side: Side) -> [usize; 6] {
-    let o = 2 + 4 * side.index();
-    [X, Z, o, o + 1, o + 2, o + 3]
-}
-
-/// Row `row` of a site's full Jacobian over (x, z, hip, knee, ankle, toe).
-#[inline]
-fn full_row(site: &Site, row: usize) -> [f64; 6] {
-    let j = &site.jac;
-    [if row == 0 { 1.0 } else { 0.0 }, if row == 1 { 1.0 } else { 0.0 }, j[(row, 0)], j[(row, 1)], j[(row, 2)], j[(row, 3)]]
-}
-
-#[inline]
-fn rank_one(mat: &mut MatN, cols: &[usize; 6], r: &[f64; 6], scale: f64) {
-    for a in 0..6 {
-        let sa = scale * r[a];
-        if sa == 0.0 {
-            continue;
-        }
-        for b in 0..6 {
-            mat[(cols[a], cols[b])] += sa * r[b];
-        }
+fn rank_one(
+    mat: &mut BlockArrow,
+    side: usize,
+    e: Vector2<f64>,
+    j: nalgebra::RowVector4<f64>,
+    scale: f64,
+) {
+    if scale == 0.0 {
+        return;
     }
+    mat.c += e * e.transpose() * scale;
+    mat.b[side] += e * j * scale;
+    mat.l[side] += j.transpose() * j * scale;
 }
 
 /// Evaluates kinematics, mass matrix and state-dependent forces.
@@ -63,20 +54,20 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
     let v = &state.v;
     let hip_pos = V2::new(q[X], q[Z]);
     let hip_vel = V2::new(v[X], v[Z]);
-    let mut mass = MatN::zeros();
+    let mut mass = BlockArrow::zeros();
     let mut force = VecN::zeros();
-    let mut stiffness = MatN::zeros();
-    let mut damping = MatN::zeros();
+    let mut stiffness = BlockArrow::zeros();
+    let mut damping = BlockArrow::zeros();
     let g = V2::new(0.0, -model.gravity);
     let seg = &model.seg;
 
-    mass[(X, X)] += model.mass_x;
-    mass[(Z, Z)] += model.mass_z;
+    mass.c[(0, 0)] += model.mass_x;
+    mass.c[(1, 1)] += model.mass_z;
     force[Z] -= model.trunk_mass * model.gravity;
     force[X] -= model.boom_friction[0] * v[X];
     force[Z] -= model.boom_friction[1] * v[Z];
-    damping[(X, X)] -= model.boom_friction[0];
-    damping[(Z, Z)] -= model.boom_friction[1];
+    damping.c[(0, 0)] -= model.boom_friction[0];
+    damping.c[(1, 1)] -= model.boom_friction[1];
 
     let mut legs = [None, None];
     let mut passives = [None, None];
@@ -94,17 +85,11 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
             (&kin.toe_com, seg.toe_mass, seg.toe_inertia),
         ];
         for (b, (site, m, inertia)) in bodies.into_iter().enumerate() {
-            let jt_j = site.jac.transpose() * site.jac;
-            let row = &SEGMENT_ANGLE_ROWS[b];
-            for i in 0..4 {
-                for j in 0..4 {
-                    mass[(o + i, o + j)] += m * jt_j[(i, j)] + inertia * row[i] * row[j];
-                }
-                mass[(X, o + i)] += m * site.jac[(0, i)];
-                mass[(Z, o + i)] += m * site.jac[(1, i)];
-            }
-            mass[(X, X)] += m;
-            mass[(Z, Z)] += m;
+            let row = nalgebra::RowVector4::from(SEGMENT_ANGLE_ROWS[b]);
+            mass.l[s] += site.jac.transpose() * site.jac * m + row.transpose() * row * inertia;
+            mass.b[s] += site.jac * m;
+            mass.c[(0, 0)] += m;
+            mass.c[(1, 1)] += m;
             let fb = (g - site.bias) * m;
             force[X] += fb.x;
             force[Z] += fb.y;
@@ -113,24 +98,17 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
                 force[o + i] += fl[i];
             }
         }
-        for i in 0..4 {
-            mass[(o + i, X)] = mass[(X, o + i)];
-            mass[(o + i, Z)] = mass[(Z, o + i)];
-        }
-        mass[(o, o)] += model.motor.armature;
-        mass[(o + 1, o + 1)] += model.motor.armature;
+        mass.l[s][(0, 0)] += model.motor.armature;
+        mass.l[s][(1, 1)] += model.motor.armature;
 
         let pas = passive::leg(model, ql, vl);
         let tau = pas.total();
         for i in 0..4 {
             force[o + i] += tau[i];
-            for j in 0..4 {
-                stiffness[(o + i, o + j)] += pas.stiffness[(i, j)];
-                damping[(o + i, o + j)] += pas.damping[(i, j)];
-            }
         }
+        stiffness.l[s] += pas.stiffness;
+        damping.l[s] += pas.damping;
 
-        let cols = leg_cols(side);
         for (c, site) in kin.contacts().into_iter().enumerate() {
             let cf = contact::point(model, site, belt_speed);
             if cf.force.y == 0.0 {
@@ -142,24 +120,53 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
             for i in 0..4 {
                 force[o + i] += fl[i];
             }
-            let rt = full_row(site, 0);
-            let rn = full_row(site, 1);
-            rank_one(&mut stiffness, &cols, &rn, cf.dfn_dz);
-            rank_one(&mut damping, &cols, &rn, cf.dfn_dvz);
-            rank_one(&mut damping, &cols, &rt, cf.dft_dvx);
+            let (ex, ez) = (Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0));
+            rank_one(
+                &mut stiffness,
+                s,
+                ez,
+                site.jac.row(1).into_owned(),
+                cf.dfn_dz,
+            );
+            rank_one(
+                &mut damping,
+                s,
+                ez,
+                site.jac.row(1).into_owned(),
+                cf.dfn_dvz,
+            );
+            rank_one(
+                &mut damping,
+                s,
+                ex,
+                site.jac.row(0).into_owned(),
+                cf.dft_dvx,
+            );
             contacts[s][c] = cf;
         }
         legs[s] = Some(kin);
         passives[s] = Some(pas);
     }
-    let [Some(l0), Some(l1)] = legs else { unreachable!("both legs evaluated") };
-    let [Some(p0), Some(p1)] = passives else { unreachable!("both legs evaluated") };
-    Evaluated { legs: [l0, l1], passive: [p0, p1], contacts, mass, force, stiffness, damping }
+    let [Some(l0), Some(l1)] = legs else {
+        unreachable!("both legs evaluated")
+    };
+    let [Some(p0), Some(p1)] = passives else {
+        unreachable!("both legs evaluated")
+    };
+    Evaluated {
+        legs: [l0, l1],
+        passive: [p0, p1],
+        contacts,
+        mass,
+        force,
+        stiffness,
+        damping,
+    }
 }
 
 /// Kinetic energy `1/2 q'^T M q'`, J.
 pub fn kinetic_energy(eval: &Evaluated, v: &VecN) -> f64 {
-    0.5 * v.dot(&(eval.mass * v))
+    0.5 * v.dot(&eval.mass.mul(v))
 }
 
 /// Gravitational potential energy of trunk and segments relative to z = 0, J.

@@ -11,10 +11,12 @@ use crate::state::State;
 
 /// Advances `state` by `h` with generalised motor torques `tau`.
 pub fn step(eval: &Evaluated, tau: &VecN, state: &mut State, h: f64) -> Result<(), StepError> {
-    let a = eval.mass - eval.damping * h - eval.stiffness * (h * h);
-    let rhs = (eval.force + tau + eval.stiffness * state.v * h) * h;
-    let chol = a.cholesky().ok_or(StepError::Singular { t: state.t })?;
-    let dv = chol.solve(&rhs);
+    let a = eval
+        .mass
+        .add_scaled(&eval.damping, -h)
+        .add_scaled(&eval.stiffness, -h * h);
+    let rhs = (eval.force + tau + eval.stiffness.mul(&state.v) * h) * h;
+    let dv = a.solve(&rhs).ok_or(StepError::Singular { t: state.t })?;
     state.v += dv;
     state.q += state.v * h;
     if !state.is_finite() {

@@ -58,7 +58,12 @@ fn perp(v: V2) -> V2 {
 pub fn leg(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4]) -> LegKinematics {
     let seg = &model.seg;
     let a = segment_angles(model.pitch, q);
-    let rates = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
+    let rates = [
+        v[0],
+        v[0] - v[1],
+        v[0] - v[1] + v[2],
+        v[0] - v[1] + v[2] + v[3],
+    ];
     let u_thigh = dir(a[0]);
     let u_shank = dir(a[1]);
     let fwd = dir(a[2]);
@@ -71,18 +76,27 @@ pub fn leg(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4]) ->
     let qv = Vector4::from(v);
     let site = |c: [V2; 4]| {
         let p = [perp(c[0]), perp(c[1]), perp(c[2]), perp(c[3])];
-        let jac = Matrix2x4::from_columns(&[p[0] + p[1] + p[2] + p[3], -(p[1] + p[2] + p[3]), p[2] + p[3], p[3]]);
+        let jac = Matrix2x4::from_columns(&[
+            p[0] + p[1] + p[2] + p[3],
+            -(p[1] + p[2] + p[3]),
+            p[2] + p[3],
+            p[3],
+        ]);
         let bias = -(c[0] * (rates[0] * rates[0])
             + c[1] * (rates[1] * rates[1])
             + c[2] * (rates[2] * rates[2])
             + c[3] * (rates[3] * rates[3]));
-        Site { pos: hip_pos + c[0] + c[1] + c[2] + c[3], vel: hip_vel + jac * qv, jac, bias }
+        Site {
+            pos: hip_pos + c[0] + c[1] + c[2] + c[3],
+            vel: hip_vel + jac * qv,
+            jac,
+            bias,
+        }
     };
     let zero = V2::zeros();
-    let f = seg.com_fraction;
     LegKinematics {
-        thigh_com: site([thigh * f, zero, zero, zero]),
-        shank_com: site([thigh, shank * f, zero, zero]),
+        thigh_com: site([thigh * seg.thigh_com_fraction, zero, zero, zero]),
+        shank_com: site([thigh, shank * seg.shank_com_fraction, zero, zero]),
         foot_com: site([thigh, shank, in_foot(seg.foot_com), zero]),
         toe_com: site([thigh, shank, ball, u_toe * (seg.toe_length / 2.0)]),
         heel: site([thigh, shank, in_foot(seg.heel), zero]),

@@ -9,6 +9,7 @@
 
 pub mod actuation;
 pub mod analysis;
+pub mod block;
 pub mod config;
 pub mod contact;
 pub mod controller;

@@ -17,7 +17,8 @@ pub struct Segments {
     pub thigh_length: f64,
     pub shank_length: f64,
     pub toe_length: f64,
-    pub com_fraction: f64,
+    pub thigh_com_fraction: f64,
+    pub shank_com_fraction: f64,
     /// Points in the foot frame (forward, up) relative to the ankle, m.
     pub heel: [f64; 2],
     pub toe_joint: [f64; 2],
@@ -113,10 +114,14 @@ impl Model {
             thigh_length: b.thigh_length_m,
             shank_length: b.shank_length_m,
             toe_length: b.toe_length_m,
-            com_fraction: b.leg_com_fraction,
+            thigh_com_fraction: b.thigh_com_fraction,
+            shank_com_fraction: b.shank_com_fraction,
             heel: [-b.heel_behind_ankle_m, -b.ankle_height_m],
             toe_joint: [b.ankle_to_toe_joint_m, -b.ankle_height_m],
-            foot_com: [(b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0, -b.ankle_height_m / 2.0],
+            foot_com: [
+                (b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0,
+                -b.ankle_height_m / 2.0,
+            ],
         };
         let s = &c.springs;
         let springs = Springs {
@@ -165,8 +170,20 @@ impl Model {
             pitch: b.trunk_pitch_deg.to_radians(),
             gravity: b.gravity_mps2,
             boom_friction: [b.boom_friction_x_ns_per_m, b.boom_friction_z_ns_per_m],
-            joint_min: [st.hip_min_deg, st.knee_min_deg, st.ankle_min_deg, st.toe_min_deg].map(f64::to_radians),
-            joint_max: [st.hip_max_deg, st.knee_max_deg, st.ankle_max_deg, st.toe_max_deg].map(f64::to_radians),
+            joint_min: [
+                st.hip_min_deg,
+                st.knee_min_deg,
+                st.ankle_min_deg,
+                st.toe_min_deg,
+            ]
+            .map(f64::to_radians),
+            joint_max: [
+                st.hip_max_deg,
+                st.knee_max_deg,
+                st.ankle_max_deg,
+                st.toe_max_deg,
+            ]
+            .map(f64::to_radians),
             stop_stiffness: st.stiffness_nm_per_rad,
             stop_damping: st.damping_nms_per_rad,
             joint_damping: [
@@ -188,6 +205,11 @@ impl Model {
 
     /// Mass of the robot (trunk and both legs, without the boom), kg.
     pub fn total_mass_kg(&self) -> f64 {
-        self.trunk_mass + 2.0 * (self.seg.thigh_mass + self.seg.shank_mass + self.seg.foot_mass + self.seg.toe_mass)
+        self.trunk_mass
+            + 2.0
+                * (self.seg.thigh_mass
+                    + self.seg.shank_mass
+                    + self.seg.foot_mass
+                    + self.seg.toe_mass)
     }
 }

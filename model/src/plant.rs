@@ -62,7 +62,12 @@ pub struct Plant {
 
 impl Plant {
     pub fn new(model: Model, state: State) -> Self {
-        Plant { model, state, inputs: Inputs::default(), scratch: None }
+        Plant {
+            model,
+            state,
+            inputs: Inputs::default(),
+            scratch: None,
+        }
     }
 
     /// The current state.
@@ -88,7 +93,11 @@ impl Plant {
 
     fn evaluated(&mut self) -> &Evaluated {
         if self.scratch.is_none() {
-            self.scratch = Some(dynamics::evaluate(&self.model, &self.state, self.inputs.belt_speed));
+            self.scratch = Some(dynamics::evaluate(
+                &self.model,
+                &self.state,
+                self.inputs.belt_speed,
+            ));
         }
         self.scratch.as_ref().expect("just evaluated")
     }
@@ -106,7 +115,11 @@ impl Plant {
         let mut currents = [0.0; 4];
         for (m, &(side, joint)) in MOTORS.iter().enumerate() {
             let k = q_index(side, joint);
-            let i = actuation::achieved_current(&self.model.motor, self.inputs.currents[m], self.state.v[k]);
+            let i = actuation::achieved_current(
+                &self.model.motor,
+                self.inputs.currents[m],
+                self.state.v[k],
+            );
             currents[m] = i;
             tau[k] = actuation::joint_torque(&self.model.motor, i);
         }
@@ -115,7 +128,9 @@ impl Plant {
 
     /// Advances by `h` seconds in equal physics steps no longer than the model's step.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        if !self.inputs.currents.iter().all(|c| c.is_finite()) || !self.inputs.belt_speed.is_finite() {
+        if !self.inputs.currents.iter().all(|c| c.is_finite())
+            || !self.inputs.belt_speed.is_finite()
+        {
             return Err(StepError::NonFiniteInput { t: self.state.t });
         }
         let n = (h / self.model.dt - 1e-9).ceil().max(1.0) as usize;
@@ -155,7 +170,8 @@ impl Plant {
                 grf[s][0] += c.force.x;
                 grf[s][1] += c.force.y;
             }
-            ankle_power_paper[s] = passive::ankle_power_paper(model, angles[s][1], angles[s][2], rates[s][2]);
+            ankle_power_paper[s] =
+                passive::ankle_power_paper(model, angles[s][1], angles[s][2], rates[s][2]);
             ankle_power_spring[s] = eval.passive[s].ankle_spring_torque * rates[s][2];
         }
         let mut motor_torques = [0.0; 4];
@@ -190,7 +206,8 @@ impl Plant {
     /// Joint and foot points of both legs (hip, knee, ankle, heel, toe joint, toe tip), m.
     pub fn leg_points(&self) -> [[V2; 6]; 2] {
         let hip = V2::new(self.state.q[X], self.state.q[Z]);
-        Side::BOTH.map(|side| kinematics::leg_points(&self.model, hip, joint_angles(&self.state, side)))
+        Side::BOTH
+            .map(|side| kinematics::leg_points(&self.model, hip, joint_angles(&self.state, side)))
     }
 }
 

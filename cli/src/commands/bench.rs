@@ -20,14 +20,22 @@ pub struct Args {
 }
 
 fn best(repeat: usize, mut f: impl FnMut() -> f64) -> f64 {
-    (0..repeat.max(1)).map(|_| f()).fold(f64::INFINITY, f64::min)
+    (0..repeat.max(1))
+        .map(|_| f())
+        .fold(f64::INFINITY, f64::min)
 }
 
 pub fn run(args: Args) -> Result<()> {
     let config = args.config.load()?;
     let d = args.duration;
-    println!("benchmark: {} , {d} s simulated, best of {}, one core", config.name, args.repeat);
-    println!("physics step {} s, controller {} Hz", config.protocol.physics_dt_s, config.controller.rate_hz);
+    println!(
+        "benchmark: {} , {d} s simulated, best of {}, one core",
+        config.name, args.repeat
+    );
+    println!(
+        "physics step {} s, controller {} Hz",
+        config.protocol.physics_dt_s, config.controller.rate_hz
+    );
 
     // The plant alone: held currents, the controller's period per call.
     let plant_wall = best(args.repeat, || {
@@ -56,7 +64,12 @@ pub fn run(args: Args) -> Result<()> {
             std::hint::black_box(&run);
             t.elapsed().as_secs_f64()
         });
-        println!("{name:<25} {:>10.0} steps/s  {:>7.0}x real time  ({:.3} s wall)", steps / wall, d / wall, wall);
+        println!(
+            "{name:<25} {:>10.0} steps/s  {:>7.0}x real time  ({:.3} s wall)",
+            steps / wall,
+            d / wall,
+            wall
+        );
     }
     Ok(())
 }

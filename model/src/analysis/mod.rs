@@ -82,7 +82,11 @@ pub struct Analysis {
 }
 
 /// Analyses a recording with the robot described by `model`, skipping the first `transient_s`.
-pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analysis, AnalysisError> {
+pub fn analyze(
+    rec: &Recording,
+    model: &Model,
+    transient_s: f64,
+) -> Result<Analysis, AnalysisError> {
     check_columns(rec)?;
     let rec = resample::to_uniform(rec, GRID_HZ)?;
     let time = rec.get(channels::TIME)?;
@@ -99,7 +103,10 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let knee = col(&channels::angle(Side::Left, Joint::Knee))?;
     let ankle = col(&channels::angle(Side::Left, Joint::Ankle))?;
     let hip = col(&channels::angle(Side::Left, Joint::Hip))?;
-    let grf = rec.get(&channels::grf_z(Side::Left)).ok().map(|c| &c[first..]);
+    let grf = rec
+        .get(&channels::grf_z(Side::Left))
+        .ok()
+        .map(|c| &c[first..]);
 
     let tds = touch_downs_filtered(knee, ankle);
     if tds.len() < 3 {
@@ -123,7 +130,12 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
 
     let pairs: Vec<(usize, usize)> = tds.windows(2).map(|w| (w[0], w[1])).collect();
     let deg = |x: &[f64]| x.iter().map(|v| v.to_degrees()).collect::<Vec<f64>>();
-    let norm = |s: &[f64]| pairs.iter().map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS)).collect::<Vec<_>>();
+    let norm = |s: &[f64]| {
+        pairs
+            .iter()
+            .map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS))
+            .collect::<Vec<_>>()
+    };
     let curve = |c: &[Vec<f64>]| {
         let (mean, sd) = cycles::mean_sd(c);
         CycleCurve { mean, sd }
@@ -134,7 +146,9 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let threshold = 0.02 * model.total_mass_kg() * model.gravity;
     let toe_off_percent = pairs
         .iter()
-        .map(|&(p, q)| 100.0 * (cycles::toe_off(p, q, knee, ankle, grf, threshold) - p) as f64 / (q - p) as f64)
+        .map(|&(p, q)| {
+            100.0 * (cycles::toe_off(p, q, knee, ankle, grf, threshold) - p) as f64 / (q - p) as f64
+        })
         .sum::<f64>()
         / pairs.len() as f64;
 
@@ -184,7 +198,9 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         window_s: [t[a], t[b]],
     };
     let curves = Curves {
-        percent: (0..CYCLE_POINTS).map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64).collect(),
+        percent: (0..CYCLE_POINTS)
+            .map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64)
+            .collect(),
         hip_deg: curve(&norm(&deg(hip))),
         knee_deg: knee_mean,
         ankle_deg: ankle_mean,
@@ -242,9 +258,15 @@ fn touch_downs_filtered(knee: &[f64], ankle: &[f64]) -> Vec<usize> {
 }
 
 fn argmax(v: &[f64]) -> (usize, f64) {
-    v.iter().cloned().enumerate().fold((0, f64::MIN), |m, (i, x)| if x > m.1 { (i, x) } else { m })
+    v.iter()
+        .cloned()
+        .enumerate()
+        .fold((0, f64::MIN), |m, (i, x)| if x > m.1 { (i, x) } else { m })
 }
 
 fn argmin(v: &[f64]) -> (usize, f64) {
-    v.iter().cloned().enumerate().fold((0, f64::MAX), |m, (i, x)| if x < m.1 { (i, x) } else { m })
+    v.iter()
+        .cloned()
+        .enumerate()
+        .fold((0, f64::MAX), |m, (i, x)| if x < m.1 { (i, x) } else { m })
 }

@@ -19,6 +19,8 @@ pub struct ControllerSettings {
     pub knee: PdGains,
     pub period: f64,
     pub initial_phase: [f64; 2],
+    /// Time over which the hip and knee amplitudes ramp up from zero, s (0 = no ramp).
+    pub startup_ramp: f64,
 }
 
 impl ControllerSettings {
@@ -36,10 +38,20 @@ impl ControllerSettings {
                 coupling: c.coupling_per_s,
                 phase_difference: c.phase_difference_cycles * TAU,
             },
-            hip: PdGains { kp: c.hip_kp_a_per_rad, kd: c.hip_kd_as_per_rad },
-            knee: PdGains { kp: c.knee_kp_a_per_rad, kd: c.knee_kd_as_per_rad },
+            hip: PdGains {
+                kp: c.hip_kp_a_per_rad,
+                kd: c.hip_kd_as_per_rad,
+            },
+            knee: PdGains {
+                kp: c.knee_kp_a_per_rad,
+                kd: c.knee_kd_as_per_rad,
+            },
             period: 1.0 / c.rate_hz,
-            initial_phase: [c.left_initial_phase_cycles * TAU, c.right_initial_phase_cycles * TAU],
+            initial_phase: [
+                c.left_initial_phase_cycles * TAU,
+                c.right_initial_phase_cycles * TAU,
+            ],
+            startup_ramp: c.startup_ramp_s,
         }
     }
 }
@@ -70,14 +82,31 @@ pub struct Controller {
 
 impl Controller {
     pub fn new(settings: ControllerSettings) -> Self {
-        let state = ControllerState { phase: settings.initial_phase, previous_error: None, ticks: 0 };
+        let state = ControllerState {
+            phase: settings.initial_phase,
+            previous_error: None,
+            ticks: 0,
+        };
         Controller { settings, state }
+    }
+
+    /// The CPG parameters in force now: during the start-up ramp both amplitudes are scaled down.
+    pub fn cpg_now(&self) -> cpg::CpgParams {
+        let mut p = self.settings.cpg;
+        if self.settings.startup_ramp > 0.0 {
+            let t = self.state.ticks as f64 * self.settings.period;
+            let s = (t / self.settings.startup_ramp).min(1.0);
+            p.hip_amplitude *= s;
+            p.knee_amplitude *= s;
+        }
+        p
     }
 
     /// Reference angles (motor order) at the current phases.
     pub fn references(&self) -> [f64; 4] {
-        let l = self.settings.cpg.references(self.state.phase[0]);
-        let r = self.settings.cpg.references(self.state.phase[1]);
+        let p = self.cpg_now();
+        let l = p.references(self.state.phase[0]);
+        let r = p.references(self.state.phase[1]);
         [l[0], l[1], r[0], r[1]]
     }
 
@@ -88,12 +117,21 @@ impl Controller {
         let error: [f64; 4] = std::array::from_fn(|i| references[i] - measured[i]);
         let currents = std::array::from_fn(|i| {
             let gains = if i % 2 == 0 { s.hip } else { s.knee };
-            pd::current(gains, error[i], self.state.previous_error.map(|p| p[i]), s.period)
+            pd::current(
+                gains,
+                error[i],
+                self.state.previous_error.map(|p| p[i]),
+                s.period,
+            )
         });
         let phases = self.state.phase;
         self.state.previous_error = Some(error);
         self.state.phase = s.cpg.advance(self.state.phase, s.period);
         self.state.ticks += 1;
-        ControllerOutput { currents, references, phases }
+        ControllerOutput {
+            currents,
+            references,
+            phases,
+        }
     }
 }

@@ -1,0 +1,122 @@
+//! The block-arrow matrices of this robot: the trunk's (x, z) couple to each leg, the legs never to
+//! each other. Mass, stiffness and damping all have this shape, so the step's linear system is solved
+//! with two 4x4 Cholesky factorisations and a 2x2 Schur complement instead of a dense 10x10.
+
+use nalgebra::{Matrix2, Matrix2x4, Matrix4, Matrix4x2, Vector2, Vector4};
+
+use crate::conventions::NQ;
+use crate::dynamics::VecN;
+
+/// `[[c, b0, b1], [b0^T, l0, 0], [b1^T, 0, l1]]` over (x, z | left leg | right leg).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BlockArrow {
+    pub c: Matrix2<f64>,
+    pub b: [Matrix2x4<f64>; 2],
+    pub l: [Matrix4<f64>; 2],
+}
+
+impl BlockArrow {
+    pub fn zeros() -> Self {
+        BlockArrow {
+            c: Matrix2::zeros(),
+            b: [Matrix2x4::zeros(); 2],
+            l: [Matrix4::zeros(); 2],
+        }
+    }
+
+    /// `self + s * other`.
+    pub fn add_scaled(&self, other: &BlockArrow, s: f64) -> BlockArrow {
+        BlockArrow {
+            c: self.c + other.c * s,
+            b: [self.b[0] + other.b[0] * s, self.b[1] + other.b[1] * s],
+            l: [self.l[0] + other.l[0] * s, self.l[1] + other.l[1] * s],
+        }
+    }
+
+    /// Matrix-vector product.
+    pub fn mul(&self, v: &VecN) -> VecN {
+        let v0 = Vector2::new(v[0], v[1]);
+        let legs = [leg(v, 0), leg(v, 1)];
+        let top = self.c * v0 + self.b[0] * legs[0] + self.b[1] * legs[1];
+        let mut out = VecN::zeros();
+        out[0] = top.x;
+        out[1] = top.y;
+        for s in 0..2 {
+            let r = self.b[s].transpose() * v0 + self.l[s] * legs[s];
+            for i in 0..4 {
+                out[2 + 4 * s + i] = r[i];
+            }
+        }
+        out
+    }
+
+    /// Solves `self x = rhs` for a symmetric positive definite matrix; `None` if it is not.
+    pub fn solve(&self, rhs: &VecN) -> Option<VecN> {
+        let r0 = Vector2::new(rhs[0], rhs[1]);
+        let mut schur = self.c;
+        let mut top = r0;
+        let mut y = [Vector4::zeros(); 2];
+        let mut ymat = [Matrix4x2::zeros(); 2];
+        for s in 0..2 {
+            let chol = self.l[s].cholesky()?;
+            y[s] = chol.solve(&leg(rhs, s));
+            ymat[s] = chol.solve(&self.b[s].transpose());
+            schur -= self.b[s] * ymat[s];
+            top -= self.b[s] * y[s];
+        }
+        let x0 = schur.cholesky()?.solve(&top);
+        let mut out = VecN::zeros();
+        out[0] = x0.x;
+        out[1] = x0.y;
+        for s in 0..2 {
+            let xl = y[s] - ymat[s] * x0;
+            for i in 0..4 {
+                out[2 + 4 * s + i] = xl[i];
+            }
+        }
+        Some(out)
+    }
+
+    /// The dense matrix (for tests and diagnostics).
+    pub fn to_dense(&self) -> nalgebra::SMatrix<f64, NQ, NQ> {
+        let mut m = nalgebra::SMatrix::<f64, NQ, NQ>::zeros();
+        m.fixed_view_mut::<2, 2>(0, 0).copy_from(&self.c);
+        for s in 0..2 {
+            let o = 2 + 4 * s;
+            m.fixed_view_mut::<2, 4>(0, o).copy_from(&self.b[s]);
+            m.fixed_view_mut::<4, 2>(o, 0)
+                .copy_from(&self.b[s].transpose());
+            m.fixed_view_mut::<4, 4>(o, o).copy_from(&self.l[s]);
+        }
+        m
+    }
+}
+
+#[inline]
+fn leg(v: &VecN, s: usize) -> Vector4<f64> {
+    let o = 2 + 4 * s;
+    Vector4::new(v[o], v[o + 1], v[o + 2], v[o + 3])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn block_solve_equals_dense_solve() {
+        let mut a = BlockArrow::zeros();
+        a.c = Matrix2::new(5.0, 0.3, 0.3, 4.0);
+        for s in 0..2 {
+            a.b[s] = Matrix2x4::from_fn(|i, j| {
+                0.1 * (i as f64 + 1.0) - 0.05 * j as f64 + 0.02 * s as f64
+            });
+            let r = Matrix4::from_fn(|i, j| ((i * 4 + j + s) as f64 * 0.37).sin());
+            a.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
+        }
+        let rhs = VecN::from_fn(|i, _| (i as f64 * 0.7).cos());
+        let x = a.solve(&rhs).unwrap();
+        let dense = a.to_dense().cholesky().unwrap().solve(&rhs);
+        assert!((x - dense).norm() < 1e-12, "{}", (x - dense).norm());
+        assert!((a.mul(&x) - rhs).norm() < 1e-12);
+    }
+}
