@@ -24,8 +24,7 @@ impl ConfigArgs {
         } else if self.config.ends_with(".json") || Path::new(&self.config).exists() {
             let text = std::fs::read_to_string(&self.config)
                 .with_context(|| format!("cannot read configuration file {}", self.config))?;
-            presets::from_json_str(&text)
-                .with_context(|| format!("in configuration file {}", self.config))?
+            presets::from_json_str(&text).with_context(|| format!("in configuration file {}", self.config))?
         } else {
             return Err(ecowalker_model::ConfigError::UnknownPreset(self.config.clone()).into());
         };

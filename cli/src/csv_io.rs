@@ -9,14 +9,8 @@ use ecowalker_model::Recording;
 
 /// Writes `rec` to `path` atomically.
 pub fn write(rec: &Recording, path: &Path) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot write in {}", dir.display()))?;
-    {
-        let mut w = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file());
+    crate::atomic::write_file(path, |file| {
+        let mut w = std::io::BufWriter::with_capacity(1 << 20, file);
         writeln!(w, "{}", rec.names.join(","))?;
         let mut buf = ryu::Buffer::new();
         let mut line = Vec::with_capacity(64 * rec.names.len());
@@ -32,10 +26,8 @@ pub fn write(rec: &Recording, path: &Path) -> Result<()> {
             w.write_all(&line)?;
         }
         w.flush()?;
-    }
-    tmp.persist(path)
-        .with_context(|| format!("cannot create {}", path.display()))?;
-    Ok(())
+        Ok(())
+    })
 }
 
 /// Reads a recording; every field must be a number.
@@ -44,12 +36,8 @@ pub fn read(path: &Path) -> Result<Recording> {
         .trim(csv::Trim::All)
         .from_path(path)
         .with_context(|| format!("cannot open recording {}", path.display()))?;
-    let names: Vec<String> = r
-        .headers()
-        .with_context(|| format!("{}: no header", path.display()))?
-        .iter()
-        .map(String::from)
-        .collect();
+    let names: Vec<String> =
+        r.headers().with_context(|| format!("{}: no header", path.display()))?.iter().map(String::from).collect();
     if names.is_empty() || names.iter().all(|n| n.is_empty()) {
         bail!("{}: empty header", path.display());
     }
@@ -58,12 +46,7 @@ pub fn read(path: &Path) -> Result<Recording> {
         let record = record.with_context(|| format!("{}: row {}", path.display(), row + 1))?;
         for (i, field) in record.iter().enumerate() {
             let v: f64 = field.parse().with_context(|| {
-                format!(
-                    "{}: row {}, column `{}`: `{field}` is not a number",
-                    path.display(),
-                    row + 1,
-                    rec.names[i]
-                )
+                format!("{}: row {}, column `{}`: `{field}` is not a number", path.display(), row + 1, rec.names[i])
             })?;
             rec.columns[i].push(v);
         }

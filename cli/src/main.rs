@@ -1,6 +1,7 @@
 //! `ecowalker`: the EcoWalker command-line program. A thin layer over the libraries: parse the
 //! arguments, run the command, map errors to a message and a non-zero exit code.
 
+mod atomic;
 mod commands;
 mod config_arg;
 mod csv_io;

@@ -78,49 +78,16 @@ pub fn summary_json<'a>(
 pub fn print(config: &str, s: &Summary) {
     let p = paper::results(config);
     let paper = |f: fn(&PaperResults) -> f64, digits: usize| {
-        p.as_ref()
-            .map_or("-".to_string(), |p| format!("{:.*}", digits, f(p)))
+        p.as_ref().map_or("-".to_string(), |p| format!("{:.*}", digits, f(p)))
     };
-    println!(
-        "{:<38} {:>10} {:>10}",
-        format!("EcoWalker {config}"),
-        "simulated",
-        "paper"
-    );
+    println!("{:<38} {:>10} {:>10}", format!("EcoWalker {config}"), "simulated", "paper");
     println!("{:-<60}", "");
-    let row = |name: &str, v: f64, digits: usize, pv: String| {
-        println!("{name:<38} {v:>10.digits$} {pv:>10}")
-    };
-    row(
-        "ankle power amplification [-]",
-        s.ankle_power_amplification,
-        2,
-        paper(|p| p.ankle_power_amplification, 2),
-    );
-    row(
-        "walking speed [m/s]",
-        s.speed_mps,
-        3,
-        paper(|p| p.speed_mps, 2),
-    );
-    row(
-        "total positive-power CoT [-]",
-        s.cot_total,
-        2,
-        paper(|p| p.cot_total, 2),
-    );
-    row(
-        "net positive-power CoT [-]",
-        s.cot_net,
-        2,
-        paper(|p| p.cot_net, 2),
-    );
-    row(
-        "total power [W]",
-        s.mean_power_w,
-        1,
-        paper(|p| p.total_power_w, 0),
-    );
+    let row = |name: &str, v: f64, digits: usize, pv: String| println!("{name:<38} {v:>10.digits$} {pv:>10}");
+    row("ankle power amplification [-]", s.ankle_power_amplification, 2, paper(|p| p.ankle_power_amplification, 2));
+    row("walking speed [m/s]", s.speed_mps, 3, paper(|p| p.speed_mps, 2));
+    row("total positive-power CoT [-]", s.cot_total, 2, paper(|p| p.cot_total, 2));
+    row("net positive-power CoT [-]", s.cot_net, 2, paper(|p| p.cot_net, 2));
+    row("total power [W]", s.mean_power_w, 1, paper(|p| p.total_power_w, 0));
     row("motor power [W]", s.mean_motor_power_w, 1, "-".into());
     row(
         "positive ankle power peak [% cycle]",
@@ -134,37 +101,13 @@ pub fn print(config: &str, s: &Summary) {
         0,
         paper(|p| p.negative_peak_percent, 1),
     );
-    row(
-        "positive ankle power peak [W]",
-        s.positive_ankle_power_peak_w,
-        2,
-        "-".into(),
-    );
-    row(
-        "negative ankle power peak [W]",
-        s.negative_ankle_power_peak_w,
-        2,
-        "-".into(),
-    );
+    row("positive ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into());
+    row("negative ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into());
     row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into());
-    row(
-        "knee flexion at push-off start [deg]",
-        s.knee_at_push_off_start_deg,
-        1,
-        "-".into(),
-    );
+    row("knee flexion at push-off start [deg]", s.knee_at_push_off_start_deg, 1, "-".into());
     row("stride time [s]", s.stride_time_s, 3, "1.00".into());
     row("stride length [m]", s.stride_length_m, 3, "-".into());
-    row(
-        "cadence [steps/min]",
-        s.cadence_steps_per_min,
-        1,
-        "120.0".into(),
-    );
+    row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into());
     println!("{:<38} {:>10}", "cycles analysed", s.cycles);
-    println!(
-        "{:<38} {:>10}",
-        "window [s]",
-        format!("{:.1}-{:.1}", s.window_s[0], s.window_s[1])
-    );
+    println!("{:<38} {:>10}", "window [s]", format!("{:.1}-{:.1}", s.window_s[0], s.window_s[1]));
 }

@@ -23,10 +23,7 @@ fn main() {
     let p = r.get("total_electrical_power_w").unwrap();
     println!("outcome {:?} wall {:?} rows {}", run.outcome, el, r.len());
     let n = r.len();
-    let step: usize = std::env::var("STEP")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or((n / 40).max(1));
+    let step: usize = std::env::var("STEP").ok().and_then(|v| v.parse().ok()).unwrap_or((n / 40).max(1));
     for i in (0..n).step_by(step) {
         println!(
             "t {:6.2} x {:7.3} z {:6.3} hip {:6.1}/{:6.1} {:5.1}A knee {:6.1}/{:6.1} {:5.1}A ankle {:6.1} toe {:5.1} grf {:6.1} {:6.1} P {:6.1}",
@@ -48,9 +45,6 @@ fn main() {
     }
     if n > 2000 {
         let i0 = n - 1000;
-        println!(
-            "speed last 1s {:.3}",
-            (x[n - 1] - x[i0]) / (t[n - 1] - t[i0])
-        );
+        println!("speed last 1s {:.3}", (x[n - 1] - x[i0]) / (t[n - 1] - t[i0]));
     }
 }

@@ -2,14 +2,9 @@
 use ecowalker_model::{Model, analysis, presets, simulate};
 fn main() {
     let sets: Vec<String> = std::env::args().skip(1).collect();
-    let dur: f64 = std::env::var("DUR")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(60.0);
-    let cases: Vec<(&str, f64)> = ["gas-sol", "sol", "gas"]
-        .iter()
-        .flat_map(|n| [0.001, 0.0005, 0.00025].map(|d| (*n, d)))
-        .collect();
+    let dur: f64 = std::env::var("DUR").ok().and_then(|v| v.parse().ok()).unwrap_or(60.0);
+    let cases: Vec<(&str, f64)> =
+        ["gas-sol", "sol", "gas"].iter().flat_map(|n| [0.001, 0.0005, 0.00025].map(|d| (*n, d))).collect();
     let results: Vec<String> = std::thread::scope(|s| {
         let hs: Vec<_> = cases.chunks(cases.len().div_ceil(2)).map(|chunk| { let sets = sets.clone(); s.spawn(move || chunk.iter().map(|(n, dt)| {
             let mut all = sets.clone(); all.push(format!("protocol.physics_dt_s={dt}"));

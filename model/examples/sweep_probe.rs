@@ -23,14 +23,7 @@ fn main() {
             pm += p[i0..].iter().map(|v| v.max(0.0)).sum::<f64>() / (n - i0) as f64;
         }
         let zmin = z[i0..].iter().cloned().fold(f64::MAX, f64::min);
-        let speed = if n > 1 {
-            (x[n - 1] - x[i0]) / (t[n - 1] - t[i0])
-        } else {
-            f64::NAN
-        };
-        println!(
-            "{key}={v:7.3} {:9} speed {speed:6.3} motorP {pm:6.2} W zmin {zmin:.3}",
-            run.outcome.name()
-        );
+        let speed = if n > 1 { (x[n - 1] - x[i0]) / (t[n - 1] - t[i0]) } else { f64::NAN };
+        println!("{key}={v:7.3} {:9} speed {speed:6.3} motorP {pm:6.2} W zmin {zmin:.3}", run.outcome.name());
     }
 }

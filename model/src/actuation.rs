@@ -11,11 +11,7 @@ use crate::model::Motor;
 #[inline]
 pub fn achieved_current(motor: &Motor, command: f64, joint_rate: f64) -> f64 {
     // A NaN command gives no current (a driver would reject it); the caller reports non-finite inputs.
-    let mut i = if command.is_nan() {
-        0.0
-    } else {
-        command.clamp(-motor.current_limit, motor.current_limit)
-    };
+    let mut i = if command.is_nan() { 0.0 } else { command.clamp(-motor.current_limit, motor.current_limit) };
     if motor.back_emf_limit {
         let emf = motor.back_emf_constant * motor.gear * joint_rate;
         let hi = (motor.voltage_limit - emf) / motor.resistance;

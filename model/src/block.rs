@@ -8,7 +8,7 @@ use crate::conventions::NQ;
 use crate::dynamics::VecN;
 
 /// `[[c, b0, b1], [b0^T, l0, 0], [b1^T, 0, l1]]` over (x, z | left leg | right leg).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct BlockArrow {
     pub c: Matrix2<f64>,
     pub b: [Matrix2x4<f64>; 2],
@@ -17,11 +17,7 @@ pub struct BlockArrow {
 
 impl BlockArrow {
     pub fn zeros() -> Self {
-        BlockArrow {
-            c: Matrix2::zeros(),
-            b: [Matrix2x4::zeros(); 2],
-            l: [Matrix4::zeros(); 2],
-        }
+        BlockArrow { c: Matrix2::zeros(), b: [Matrix2x4::zeros(); 2], l: [Matrix4::zeros(); 2] }
     }
 
     /// `self + s * other`.
@@ -84,8 +80,7 @@ impl BlockArrow {
         for s in 0..2 {
             let o = 2 + 4 * s;
             m.fixed_view_mut::<2, 4>(0, o).copy_from(&self.b[s]);
-            m.fixed_view_mut::<4, 2>(o, 0)
-                .copy_from(&self.b[s].transpose());
+            m.fixed_view_mut::<4, 2>(o, 0).copy_from(&self.b[s].transpose());
             m.fixed_view_mut::<4, 4>(o, o).copy_from(&self.l[s]);
         }
         m
@@ -107,9 +102,7 @@ mod tests {
         let mut a = BlockArrow::zeros();
         a.c = Matrix2::new(5.0, 0.3, 0.3, 4.0);
         for s in 0..2 {
-            a.b[s] = Matrix2x4::from_fn(|i, j| {
-                0.1 * (i as f64 + 1.0) - 0.05 * j as f64 + 0.02 * s as f64
-            });
+            a.b[s] = Matrix2x4::from_fn(|i, j| 0.1 * (i as f64 + 1.0) - 0.05 * j as f64 + 0.02 * s as f64);
             let r = Matrix4::from_fn(|i, j| ((i * 4 + j + s) as f64 * 0.37).sin());
             a.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
         }

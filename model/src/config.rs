@@ -264,12 +264,7 @@ impl Config {
         c.range("body.thigh_length_m", b.thigh_length_m, 0.01, 2.0);
         c.range("body.shank_length_m", b.shank_length_m, 0.01, 2.0);
         c.range("body.heel_behind_ankle_m", b.heel_behind_ankle_m, 0.0, 0.5);
-        c.range(
-            "body.ankle_to_toe_joint_m",
-            b.ankle_to_toe_joint_m,
-            0.001,
-            0.5,
-        );
+        c.range("body.ankle_to_toe_joint_m", b.ankle_to_toe_joint_m, 0.001, 0.5);
         c.range("body.toe_length_m", b.toe_length_m, 0.001, 0.5);
         c.range("body.ankle_height_m", b.ankle_height_m, 0.0, 0.5);
         c.range("body.thigh_com_fraction", b.thigh_com_fraction, 0.0, 1.0);
@@ -288,69 +283,19 @@ impl Config {
         c.range("springs.r_sol_m", s.r_sol_m, 0.0, 0.2);
         c.range("springs.r_gas_ankle_m", s.r_gas_ankle_m, 0.0, 0.2);
         c.range("springs.r_gas_knee_m", s.r_gas_knee_m, 0.0, 0.2);
-        c.range(
-            "springs.sol_rest_ankle_deg",
-            s.sol_rest_ankle_deg,
-            -90.0,
-            90.0,
-        );
-        c.range(
-            "springs.gas_rest_ankle_deg",
-            s.gas_rest_ankle_deg,
-            -90.0,
-            90.0,
-        );
-        c.range(
-            "springs.gas_rest_knee_deg",
-            s.gas_rest_knee_deg,
-            -10.0,
-            150.0,
-        );
+        c.range("springs.sol_rest_ankle_deg", s.sol_rest_ankle_deg, -90.0, 90.0);
+        c.range("springs.gas_rest_ankle_deg", s.gas_rest_ankle_deg, -90.0, 90.0);
+        c.range("springs.gas_rest_knee_deg", s.gas_rest_knee_deg, -10.0, 150.0);
         c.range("springs.k_vas_n_per_mm", s.k_vas_n_per_mm, 0.0, 1000.0);
         c.range("springs.r_vas_m", s.r_vas_m, 0.0, 0.2);
-        c.range(
-            "springs.vas_rest_knee_deg",
-            s.vas_rest_knee_deg,
-            -10.0,
-            150.0,
-        );
-        c.range(
-            "springs.k_toe_nmm_per_deg",
-            s.k_toe_nmm_per_deg,
-            0.0,
-            1000.0,
-        );
-        c.range(
-            "springs.toe_spring_rest_deg",
-            s.toe_spring_rest_deg,
-            -45.0,
-            90.0,
-        );
-        c.range(
-            "springs.k_toe_tendon_n_per_mm",
-            s.k_toe_tendon_n_per_mm,
-            0.0,
-            10000.0,
-        );
-        c.range(
-            "springs.toe_tendon_r_knee_m",
-            s.toe_tendon_r_knee_m,
-            0.0,
-            0.2,
-        );
+        c.range("springs.vas_rest_knee_deg", s.vas_rest_knee_deg, -10.0, 150.0);
+        c.range("springs.k_toe_nmm_per_deg", s.k_toe_nmm_per_deg, 0.0, 1000.0);
+        c.range("springs.toe_spring_rest_deg", s.toe_spring_rest_deg, -45.0, 90.0);
+        c.range("springs.k_toe_tendon_n_per_mm", s.k_toe_tendon_n_per_mm, 0.0, 10000.0);
+        c.range("springs.toe_tendon_r_knee_m", s.toe_tendon_r_knee_m, 0.0, 0.2);
         c.range("springs.toe_tendon_r_toe_m", s.toe_tendon_r_toe_m, 0.0, 0.2);
-        c.range(
-            "springs.toe_tendon_r_ankle_m",
-            s.toe_tendon_r_ankle_m,
-            0.0,
-            0.2,
-        );
-        c.range(
-            "springs.toe_tendon_slack_knee_deg",
-            s.toe_tendon_slack_knee_deg,
-            -10.0,
-            150.0,
-        );
+        c.range("springs.toe_tendon_r_ankle_m", s.toe_tendon_r_ankle_m, 0.0, 0.2);
+        c.range("springs.toe_tendon_slack_knee_deg", s.toe_tendon_slack_knee_deg, -10.0, 150.0);
 
         let st = &self.stops;
         for (name, lo, hi) in [
@@ -362,39 +307,20 @@ impl Config {
             c.range(&format!("{name}_min_deg"), lo, -180.0, 180.0);
             c.range(&format!("{name}_max_deg"), hi, -180.0, 180.0);
             if lo.is_finite() && hi.is_finite() && lo >= hi {
-                c.fail(
-                    format!("{name}_min_deg"),
-                    format!("{lo} must be below {name}_max_deg = {hi}"),
-                );
+                c.fail(format!("{name}_min_deg"), format!("{lo} must be below {name}_max_deg = {hi}"));
             }
         }
         c.non_negative("stops.stiffness_nm_per_rad", st.stiffness_nm_per_rad);
         c.non_negative("stops.damping_nms_per_rad", st.damping_nms_per_rad);
-        c.non_negative(
-            "stops.actuated_joint_damping_nms_per_rad",
-            st.actuated_joint_damping_nms_per_rad,
-        );
-        c.non_negative(
-            "stops.ankle_damping_nms_per_rad",
-            st.ankle_damping_nms_per_rad,
-        );
+        c.non_negative("stops.actuated_joint_damping_nms_per_rad", st.actuated_joint_damping_nms_per_rad);
+        c.non_negative("stops.ankle_damping_nms_per_rad", st.ankle_damping_nms_per_rad);
         c.non_negative("stops.toe_damping_nms_per_rad", st.toe_damping_nms_per_rad);
 
         let ct = &self.contact;
         c.range("contact.stiffness_n_per_m", ct.stiffness_n_per_m, 1.0, 1e8);
         c.non_negative("contact.damping_ns_per_m", ct.damping_ns_per_m);
-        c.range(
-            "contact.friction_coefficient",
-            ct.friction_coefficient,
-            0.0,
-            10.0,
-        );
-        c.range(
-            "contact.friction_regularisation_mps",
-            ct.friction_regularisation_mps,
-            1e-6,
-            10.0,
-        );
+        c.range("contact.friction_coefficient", ct.friction_coefficient, 0.0, 10.0);
+        c.range("contact.friction_regularisation_mps", ct.friction_regularisation_mps, 1e-6, 10.0);
 
         let m = &self.motor;
         c.positive("motor.torque_constant_nm_per_a", m.torque_constant_nm_per_a);
@@ -410,25 +336,10 @@ impl Config {
         c.range("controller.frequency_hz", k.frequency_hz, 0.01, 20.0);
         c.range("controller.hip_duty_factor", k.hip_duty_factor, 0.01, 0.99);
         c.range("controller.knee_duty_factor", k.knee_duty_factor, 0.0, 0.99);
-        c.range(
-            "controller.hip_amplitude_deg",
-            k.hip_amplitude_deg,
-            0.0,
-            90.0,
-        );
-        c.range(
-            "controller.knee_amplitude_deg",
-            k.knee_amplitude_deg,
-            0.0,
-            150.0,
-        );
+        c.range("controller.hip_amplitude_deg", k.hip_amplitude_deg, 0.0, 90.0);
+        c.range("controller.knee_amplitude_deg", k.knee_amplitude_deg, 0.0, 150.0);
         c.range("controller.hip_offset_deg", k.hip_offset_deg, -90.0, 90.0);
-        c.range(
-            "controller.knee_offset_deg",
-            k.knee_offset_deg,
-            -30.0,
-            150.0,
-        );
+        c.range("controller.knee_offset_deg", k.knee_offset_deg, -30.0, 150.0);
         c.range("controller.hip_swing_steady", k.hip_swing_steady, 0.0, 0.98);
         if k.hip_duty_factor.is_finite()
             && k.hip_swing_steady.is_finite()
@@ -443,55 +354,15 @@ impl Config {
             );
         }
         c.range("controller.coupling_per_s", k.coupling_per_s, 0.0, 1000.0);
-        c.range(
-            "controller.phase_difference_cycles",
-            k.phase_difference_cycles,
-            -1.0,
-            1.0,
-        );
-        c.range(
-            "controller.left_initial_phase_cycles",
-            k.left_initial_phase_cycles,
-            0.0,
-            1.0,
-        );
-        c.range(
-            "controller.right_initial_phase_cycles",
-            k.right_initial_phase_cycles,
-            0.0,
-            1.0,
-        );
-        c.range(
-            "controller.hip_kp_a_per_rad",
-            k.hip_kp_a_per_rad,
-            0.0,
-            1000.0,
-        );
-        c.range(
-            "controller.hip_kd_as_per_rad",
-            k.hip_kd_as_per_rad,
-            0.0,
-            100.0,
-        );
-        c.range(
-            "controller.knee_kp_a_per_rad",
-            k.knee_kp_a_per_rad,
-            0.0,
-            1000.0,
-        );
-        c.range(
-            "controller.knee_kd_as_per_rad",
-            k.knee_kd_as_per_rad,
-            0.0,
-            100.0,
-        );
+        c.range("controller.phase_difference_cycles", k.phase_difference_cycles, -1.0, 1.0);
+        c.range("controller.left_initial_phase_cycles", k.left_initial_phase_cycles, 0.0, 1.0);
+        c.range("controller.right_initial_phase_cycles", k.right_initial_phase_cycles, 0.0, 1.0);
+        c.range("controller.hip_kp_a_per_rad", k.hip_kp_a_per_rad, 0.0, 1000.0);
+        c.range("controller.hip_kd_as_per_rad", k.hip_kd_as_per_rad, 0.0, 100.0);
+        c.range("controller.knee_kp_a_per_rad", k.knee_kp_a_per_rad, 0.0, 1000.0);
+        c.range("controller.knee_kd_as_per_rad", k.knee_kd_as_per_rad, 0.0, 100.0);
         c.range("controller.startup_ramp_s", k.startup_ramp_s, 0.0, 1e4);
-        c.range(
-            "controller.encoder_counts_per_joint_rev",
-            k.encoder_counts_per_joint_rev,
-            0.0,
-            1e9,
-        );
+        c.range("controller.encoder_counts_per_joint_rev", k.encoder_counts_per_joint_rev, 0.0, 1e9);
 
         let p = &self.protocol;
         c.range("protocol.physics_dt_s", p.physics_dt_s, 1e-6, 0.01);
@@ -499,29 +370,10 @@ impl Config {
         c.range("protocol.transient_s", p.transient_s, 0.0, 1e6);
         c.range("protocol.belt_speed_mps", p.belt_speed_mps, -10.0, 10.0);
         c.range("protocol.fall_hip_height_m", p.fall_hip_height_m, 0.0, 2.0);
-        c.range(
-            "protocol.initial_ankle_deg",
-            p.initial_ankle_deg,
-            -90.0,
-            90.0,
-        );
-        c.range(
-            "protocol.initial_speed_mps",
-            p.initial_speed_mps,
-            -10.0,
-            10.0,
-        );
-        c.range(
-            "protocol.initial_clearance_m",
-            p.initial_clearance_m,
-            0.0,
-            1.0,
-        );
-        if p.physics_dt_s.is_finite()
-            && k.rate_hz.is_finite()
-            && p.physics_dt_s > 0.0
-            && k.rate_hz > 0.0
-        {
+        c.range("protocol.initial_ankle_deg", p.initial_ankle_deg, -90.0, 90.0);
+        c.range("protocol.initial_speed_mps", p.initial_speed_mps, -10.0, 10.0);
+        c.range("protocol.initial_clearance_m", p.initial_clearance_m, 0.0, 1.0);
+        if p.physics_dt_s.is_finite() && k.rate_hz.is_finite() && p.physics_dt_s > 0.0 && k.rate_hz > 0.0 {
             let ratio = 1.0 / (k.rate_hz * p.physics_dt_s);
             if (ratio - ratio.round()).abs() > 1e-6 || ratio.round() < 1.0 {
                 c.fail(
@@ -556,20 +408,13 @@ impl Checker {
     }
     fn non_negative(&mut self, key: &str, v: f64) {
         if !v.is_finite() || v < 0.0 {
-            self.fail(
-                key.to_string(),
-                format!("{v} must be zero or positive and finite"),
-            );
+            self.fail(key.to_string(), format!("{v} must be zero or positive and finite"));
         }
     }
     fn fail(&mut self, key: String, why: String) {
         self.errors.push((key, why));
     }
     fn finish(self) -> Result<(), ConfigError> {
-        if self.errors.is_empty() {
-            Ok(())
-        } else {
-            Err(ConfigError::OutOfRange(self.errors))
-        }
+        if self.errors.is_empty() { Ok(()) } else { Err(ConfigError::OutOfRange(self.errors)) }
     }
 }

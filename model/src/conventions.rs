@@ -69,20 +69,12 @@ pub const fn q_index(side: Side, joint: Joint) -> usize {
 }
 
 /// The actuated joints in motor order: left hip, left knee, right hip, right knee.
-pub const MOTORS: [(Side, Joint); 4] = [
-    (Side::Left, Joint::Hip),
-    (Side::Left, Joint::Knee),
-    (Side::Right, Joint::Hip),
-    (Side::Right, Joint::Knee),
-];
+pub const MOTORS: [(Side, Joint); 4] =
+    [(Side::Left, Joint::Hip), (Side::Left, Joint::Knee), (Side::Right, Joint::Hip), (Side::Right, Joint::Knee)];
 
 /// How each segment's absolute angle depends on (hip, knee, ankle, toe): rows thigh, shank, foot, toe.
-pub const SEGMENT_ANGLE_ROWS: [[f64; 4]; 4] = [
-    [1.0, 0.0, 0.0, 0.0],
-    [1.0, -1.0, 0.0, 0.0],
-    [1.0, -1.0, 1.0, 0.0],
-    [1.0, -1.0, 1.0, 1.0],
-];
+pub const SEGMENT_ANGLE_ROWS: [[f64; 4]; 4] =
+    [[1.0, 0.0, 0.0, 0.0], [1.0, -1.0, 0.0, 0.0], [1.0, -1.0, 1.0, 0.0], [1.0, -1.0, 1.0, 1.0]];
 
 /// Absolute segment angles (thigh, shank, foot, toe) from the joint angles and the trunk pitch.
 pub fn segment_angles(pitch: f64, joints: [f64; 4]) -> [f64; 4] {

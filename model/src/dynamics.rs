@@ -6,7 +6,7 @@
 //! (`-sum_b m_b J_b^T (J_b' q')`) plus passive and contact forces. Motor torques are added by the
 //! integrator because they depend on the inputs, not on the state alone.
 
-use nalgebra::{SVector, Vector2};
+use nalgebra::SVector;
 
 use crate::block::BlockArrow;
 use crate::contact::{self, ContactForce};
@@ -19,7 +19,7 @@ use crate::state::State;
 pub type VecN = SVector<f64, NQ>;
 
 /// Everything that depends on the state alone, evaluated once per step and reused for outputs.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Evaluated {
     pub legs: [LegKinematics; 2],
     pub passive: [PassiveLeg; 2],
@@ -31,33 +31,39 @@ pub struct Evaluated {
     pub damping: BlockArrow,
 }
 
-/// Adds `scale * r r^T` for a site Jacobian row `r = (e, jac_row)` over (x, z | leg).
+/// Adds `scale * r r^T` for the Jacobian row `r = (e_axis, j)` of a site over (x, z | leg), `axis` 0 = x, 1 = z.
 #[inline]
-fn rank_one(
-    mat: &mut BlockArrow,
-    side: usize,
-    e: Vector2<f64>,
-    j: nalgebra::RowVector4<f64>,
-    scale: f64,
-) {
+fn rank_one(mat: &mut BlockArrow, side: usize, axis: usize, j: &nalgebra::RowVector4<f64>, scale: f64) {
     if scale == 0.0 {
         return;
     }
-    mat.c += e * e.transpose() * scale;
-    mat.b[side] += e * j * scale;
-    mat.l[side] += j.transpose() * j * scale;
+    mat.c[(axis, axis)] += scale;
+    let sj = j * scale;
+    for k in 0..4 {
+        mat.b[side][(axis, k)] += sj[k];
+    }
+    mat.l[side] += j.transpose() * sj;
 }
 
 /// Evaluates kinematics, mass matrix and state-dependent forces.
 pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
+    let mut out = Evaluated::default();
+    evaluate_into(model, state, belt_speed, &mut out);
+    out
+}
+
+/// [`evaluate`] into an existing buffer (the hot path: no copies of the result).
+pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Evaluated) {
+    let Evaluated { legs, passive: passives, contacts, mass, force, stiffness, damping } = out;
     let q = &state.q;
     let v = &state.v;
     let hip_pos = V2::new(q[X], q[Z]);
     let hip_vel = V2::new(v[X], v[Z]);
-    let mut mass = BlockArrow::zeros();
-    let mut force = VecN::zeros();
-    let mut stiffness = BlockArrow::zeros();
-    let mut damping = BlockArrow::zeros();
+    *mass = BlockArrow::zeros();
+    *force = VecN::zeros();
+    *stiffness = BlockArrow::zeros();
+    *damping = BlockArrow::zeros();
+    *contacts = [[ContactForce::default(); 3]; 2];
     let g = V2::new(0.0, -model.gravity);
     let seg = &model.seg;
 
@@ -69,15 +75,13 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
     damping.c[(0, 0)] -= model.boom_friction[0];
     damping.c[(1, 1)] -= model.boom_friction[1];
 
-    let mut legs = [None, None];
-    let mut passives = [None, None];
-    let mut contacts = [[ContactForce::default(); 3]; 2];
     for side in Side::BOTH {
         let s = side.index();
         let o = 2 + 4 * s;
         let ql = [q[o], q[o + 1], q[o + 2], q[o + 3]];
         let vl = [v[o], v[o + 1], v[o + 2], v[o + 3]];
-        let kin = kinematics::leg(model, hip_pos, hip_vel, ql, vl);
+        legs[s] = kinematics::leg(model, hip_pos, hip_vel, ql, vl);
+        let kin = &legs[s];
         let bodies = [
             (&kin.thigh_com, seg.thigh_mass, seg.thigh_inertia),
             (&kin.shank_com, seg.shank_mass, seg.shank_inertia),
@@ -101,7 +105,8 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
         mass.l[s][(0, 0)] += model.motor.armature;
         mass.l[s][(1, 1)] += model.motor.armature;
 
-        let pas = passive::leg(model, ql, vl);
+        passives[s] = passive::leg(model, ql, vl);
+        let pas = &passives[s];
         let tau = pas.total();
         for i in 0..4 {
             force[o + i] += tau[i];
@@ -120,47 +125,12 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
             for i in 0..4 {
                 force[o + i] += fl[i];
             }
-            let (ex, ez) = (Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0));
-            rank_one(
-                &mut stiffness,
-                s,
-                ez,
-                site.jac.row(1).into_owned(),
-                cf.dfn_dz,
-            );
-            rank_one(
-                &mut damping,
-                s,
-                ez,
-                site.jac.row(1).into_owned(),
-                cf.dfn_dvz,
-            );
-            rank_one(
-                &mut damping,
-                s,
-                ex,
-                site.jac.row(0).into_owned(),
-                cf.dft_dvx,
-            );
+            let (jx, jz) = (site.jac.row(0).into_owned(), site.jac.row(1).into_owned());
+            rank_one(stiffness, s, 1, &jz, cf.dfn_dz);
+            rank_one(damping, s, 1, &jz, cf.dfn_dvz);
+            rank_one(damping, s, 0, &jx, cf.dft_dvx);
             contacts[s][c] = cf;
         }
-        legs[s] = Some(kin);
-        passives[s] = Some(pas);
-    }
-    let [Some(l0), Some(l1)] = legs else {
-        unreachable!("both legs evaluated")
-    };
-    let [Some(p0), Some(p1)] = passives else {
-        unreachable!("both legs evaluated")
-    };
-    Evaluated {
-        legs: [l0, l1],
-        passive: [p0, p1],
-        contacts,
-        mass,
-        force,
-        stiffness,
-        damping,
     }
 }
 

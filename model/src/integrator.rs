@@ -11,10 +11,7 @@ use crate::state::State;
 
 /// Advances `state` by `h` with generalised motor torques `tau`.
 pub fn step(eval: &Evaluated, tau: &VecN, state: &mut State, h: f64) -> Result<(), StepError> {
-    let a = eval
-        .mass
-        .add_scaled(&eval.damping, -h)
-        .add_scaled(&eval.stiffness, -h * h);
+    let a = eval.mass.add_scaled(&eval.damping, -h).add_scaled(&eval.stiffness, -h * h);
     let rhs = (eval.force + tau + eval.stiffness.mul(&state.v) * h) * h;
     let dv = a.solve(&rhs).ok_or(StepError::Singular { t: state.t })?;
     state.v += dv;

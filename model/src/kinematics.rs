@@ -14,7 +14,7 @@ pub type V2 = Vector2<f64>;
 
 /// A point of a leg: position, velocity, Jacobian w.r.t. (hip, knee, ankle, toe) — the trunk's x and z
 /// columns are the identity — and the acceleration bias `J' q'`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Site {
     pub pos: V2,
     pub vel: V2,
@@ -23,7 +23,7 @@ pub struct Site {
 }
 
 /// One leg's kinematics at the current state.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct LegKinematics {
     pub thigh_com: Site,
     pub shank_com: Site,
@@ -58,12 +58,7 @@ fn perp(v: V2) -> V2 {
 pub fn leg(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4]) -> LegKinematics {
     let seg = &model.seg;
     let a = segment_angles(model.pitch, q);
-    let rates = [
-        v[0],
-        v[0] - v[1],
-        v[0] - v[1] + v[2],
-        v[0] - v[1] + v[2] + v[3],
-    ];
+    let rates = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
     let u_thigh = dir(a[0]);
     let u_shank = dir(a[1]);
     let fwd = dir(a[2]);
@@ -76,22 +71,12 @@ pub fn leg(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4]) ->
     let qv = Vector4::from(v);
     let site = |c: [V2; 4]| {
         let p = [perp(c[0]), perp(c[1]), perp(c[2]), perp(c[3])];
-        let jac = Matrix2x4::from_columns(&[
-            p[0] + p[1] + p[2] + p[3],
-            -(p[1] + p[2] + p[3]),
-            p[2] + p[3],
-            p[3],
-        ]);
+        let jac = Matrix2x4::from_columns(&[p[0] + p[1] + p[2] + p[3], -(p[1] + p[2] + p[3]), p[2] + p[3], p[3]]);
         let bias = -(c[0] * (rates[0] * rates[0])
             + c[1] * (rates[1] * rates[1])
             + c[2] * (rates[2] * rates[2])
             + c[3] * (rates[3] * rates[3]));
-        Site {
-            pos: hip_pos + c[0] + c[1] + c[2] + c[3],
-            vel: hip_vel + jac * qv,
-            jac,
-            bias,
-        }
+        Site { pos: hip_pos + c[0] + c[1] + c[2] + c[3], vel: hip_vel + jac * qv, jac, bias }
     };
     let zero = V2::zeros();
     LegKinematics {

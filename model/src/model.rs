@@ -118,10 +118,7 @@ impl Model {
             shank_com_fraction: b.shank_com_fraction,
             heel: [-b.heel_behind_ankle_m, -b.ankle_height_m],
             toe_joint: [b.ankle_to_toe_joint_m, -b.ankle_height_m],
-            foot_com: [
-                (b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0,
-                -b.ankle_height_m / 2.0,
-            ],
+            foot_com: [(b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0, -b.ankle_height_m / 2.0],
         };
         let s = &c.springs;
         let springs = Springs {
@@ -170,20 +167,8 @@ impl Model {
             pitch: b.trunk_pitch_deg.to_radians(),
             gravity: b.gravity_mps2,
             boom_friction: [b.boom_friction_x_ns_per_m, b.boom_friction_z_ns_per_m],
-            joint_min: [
-                st.hip_min_deg,
-                st.knee_min_deg,
-                st.ankle_min_deg,
-                st.toe_min_deg,
-            ]
-            .map(f64::to_radians),
-            joint_max: [
-                st.hip_max_deg,
-                st.knee_max_deg,
-                st.ankle_max_deg,
-                st.toe_max_deg,
-            ]
-            .map(f64::to_radians),
+            joint_min: [st.hip_min_deg, st.knee_min_deg, st.ankle_min_deg, st.toe_min_deg].map(f64::to_radians),
+            joint_max: [st.hip_max_deg, st.knee_max_deg, st.ankle_max_deg, st.toe_max_deg].map(f64::to_radians),
             stop_stiffness: st.stiffness_nm_per_rad,
             stop_damping: st.damping_nms_per_rad,
             joint_damping: [
@@ -205,11 +190,6 @@ impl Model {
 
     /// Mass of the robot (trunk and both legs, without the boom), kg.
     pub fn total_mass_kg(&self) -> f64 {
-        self.trunk_mass
-            + 2.0
-                * (self.seg.thigh_mass
-                    + self.seg.shank_mass
-                    + self.seg.foot_mass
-                    + self.seg.toe_mass)
+        self.trunk_mass + 2.0 * (self.seg.thigh_mass + self.seg.shank_mass + self.seg.foot_mass + self.seg.toe_mass)
     }
 }

@@ -20,7 +20,7 @@ pub struct SpringForces {
 }
 
 /// Passive torques of one leg on (hip, knee, ankle, toe), with their derivatives.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct PassiveLeg {
     pub tau_springs: [f64; 4],
     pub tau_stops: [f64; 4],
@@ -44,13 +44,7 @@ impl PassiveLeg {
 
 /// One-sided linear tendon; returns (force, energy) and adds its torques and stiffness.
 #[inline]
-fn tendon(
-    k: f64,
-    stretch: f64,
-    grad: [f64; 4],
-    tau: &mut [f64; 4],
-    stiff: &mut Matrix4<f64>,
-) -> (f64, f64) {
+fn tendon(k: f64, stretch: f64, grad: [f64; 4], tau: &mut [f64; 4], stiff: &mut Matrix4<f64>) -> (f64, f64) {
     if stretch <= 0.0 || k == 0.0 {
         return (0.0, 0.0);
     }
@@ -71,13 +65,8 @@ pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
     let mut tau = [0.0; 4];
     let mut stiff = Matrix4::zeros();
 
-    let (sol, e_sol) = tendon(
-        s.k_sol,
-        s.r_sol * (ankle - s.sol_rest_ankle),
-        [0.0, 0.0, s.r_sol, 0.0],
-        &mut tau,
-        &mut stiff,
-    );
+    let (sol, e_sol) =
+        tendon(s.k_sol, s.r_sol * (ankle - s.sol_rest_ankle), [0.0, 0.0, s.r_sol, 0.0], &mut tau, &mut stiff);
     let (gas, e_gas) = tendon(
         s.k_gas,
         s.r_gas_ankle * (ankle - s.gas_rest_ankle) - s.r_gas_knee * (knee - s.gas_rest_knee),
@@ -86,32 +75,16 @@ pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
         &mut stiff,
     );
     let ankle_spring_torque = tau[2];
-    let (vas, e_vas) = tendon(
-        s.k_vas,
-        s.r_vas * (knee - s.vas_rest_knee),
-        [0.0, s.r_vas, 0.0, 0.0],
-        &mut tau,
-        &mut stiff,
-    );
+    let (vas, e_vas) =
+        tendon(s.k_vas, s.r_vas * (knee - s.vas_rest_knee), [0.0, s.r_vas, 0.0, 0.0], &mut tau, &mut stiff);
     // A rotational spring is a tendon of unit radius on the angle.
-    let (toe_spring_torque, e_toe) = tendon(
-        s.k_toe,
-        toe - s.toe_rest,
-        [0.0, 0.0, 0.0, 1.0],
-        &mut tau,
-        &mut stiff,
-    );
+    let (toe_spring_torque, e_toe) = tendon(s.k_toe, toe - s.toe_rest, [0.0, 0.0, 0.0, 1.0], &mut tau, &mut stiff);
     let (toe_tendon, e_tt) = tendon(
         s.k_toe_tendon,
         s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee)
             - s.toe_tendon_r_ankle * ankle
             - s.toe_tendon_r_toe * toe,
-        [
-            0.0,
-            s.toe_tendon_r_knee,
-            -s.toe_tendon_r_ankle,
-            -s.toe_tendon_r_toe,
-        ],
+        [0.0, s.toe_tendon_r_knee, -s.toe_tendon_r_ankle, -s.toe_tendon_r_toe],
         &mut tau,
         &mut stiff,
     );
@@ -147,13 +120,7 @@ pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
         tau_friction,
         stiffness: stiff,
         damping,
-        forces: SpringForces {
-            sol,
-            gas,
-            vas,
-            toe_spring_torque,
-            toe_tendon,
-        },
+        forces: SpringForces { sol, gas, vas, toe_spring_torque, toe_tendon },
         energy: [e_sol, e_gas, e_vas, e_toe, e_tt],
         ankle_spring_torque,
     }
@@ -171,9 +138,5 @@ pub fn ankle_power_paper(model: &Model, knee: f64, ankle: f64, ankle_rate: f64) 
     let a_k = knee - s.gas_rest_knee;
     let w_pf = -ankle_rate;
     let sol = s.k_sol * s.r_sol * s.r_sol * a_a;
-    if a_ag >= a_k {
-        w_pf * (sol + s.k_gas * s.r_gas_ankle * s.r_gas_ankle * (a_ag - a_k))
-    } else {
-        w_pf * sol
-    }
+    if a_ag >= a_k { w_pf * (sol + s.k_gas * s.r_gas_ankle * s.r_gas_ankle * (a_ag - a_k)) } else { w_pf * sol }
 }

@@ -3,7 +3,7 @@
 //! motor currents at the same point).
 
 use crate::actuation;
-use crate::conventions::{MOTORS, NQ, Side, X, Z, q_index};
+use crate::conventions::{MOTORS, Side, X, Z, q_index};
 use crate::dynamics::{self, Evaluated, VecN};
 use crate::error::StepError;
 use crate::integrator;
@@ -57,17 +57,15 @@ pub struct Plant {
     pub model: Model,
     state: State,
     inputs: Inputs,
-    scratch: Option<Evaluated>,
+    /// Derived values at `state` (valid while `fresh`); never serialised.
+    scratch: Evaluated,
+    fresh: bool,
 }
 
 impl Plant {
     pub fn new(model: Model, state: State) -> Self {
-        Plant {
-            model,
-            state,
-            inputs: Inputs::default(),
-            scratch: None,
-        }
+        let scratch = dynamics::evaluate(&model, &state, 0.0);
+        Plant { model, state, inputs: Inputs::default(), scratch, fresh: true }
     }
 
     /// The current state.
@@ -88,24 +86,21 @@ impl Plant {
     /// Sets the state (an FMU's `setFMUstate`); derived values are recomputed on demand.
     pub fn set_state(&mut self, state: State) {
         self.state = state;
-        self.scratch = None;
+        self.fresh = false;
     }
 
     fn evaluated(&mut self) -> &Evaluated {
-        if self.scratch.is_none() {
-            self.scratch = Some(dynamics::evaluate(
-                &self.model,
-                &self.state,
-                self.inputs.belt_speed,
-            ));
+        if !self.fresh {
+            dynamics::evaluate_into(&self.model, &self.state, self.inputs.belt_speed, &mut self.scratch);
+            self.fresh = true;
         }
-        self.scratch.as_ref().expect("just evaluated")
+        &self.scratch
     }
 
     /// Sets the inputs for the next step; the belt speed changes state-dependent forces, so it drops the cache.
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs.belt_speed != self.inputs.belt_speed {
-            self.scratch = None;
+            self.fresh = false;
         }
         self.inputs = inputs;
     }
@@ -115,11 +110,7 @@ impl Plant {
         let mut currents = [0.0; 4];
         for (m, &(side, joint)) in MOTORS.iter().enumerate() {
             let k = q_index(side, joint);
-            let i = actuation::achieved_current(
-                &self.model.motor,
-                self.inputs.currents[m],
-                self.state.v[k],
-            );
+            let i = actuation::achieved_current(&self.model.motor, self.inputs.currents[m], self.state.v[k]);
             currents[m] = i;
             tau[k] = actuation::joint_torque(&self.model.motor, i);
         }
@@ -128,9 +119,7 @@ impl Plant {
 
     /// Advances by `h` seconds in equal physics steps no longer than the model's step.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        if !self.inputs.currents.iter().all(|c| c.is_finite())
-            || !self.inputs.belt_speed.is_finite()
-        {
+        if !self.inputs.currents.iter().all(|c| c.is_finite()) || !self.inputs.belt_speed.is_finite() {
             return Err(StepError::NonFiniteInput { t: self.state.t });
         }
         let n = (h / self.model.dt - 1e-9).ceil().max(1.0) as usize;
@@ -139,8 +128,8 @@ impl Plant {
         for k in 0..n {
             self.evaluated();
             let (tau, _) = self.motor_torques();
-            let eval = self.scratch.take().expect("evaluated above");
-            integrator::step(&eval, &tau, &mut self.state, dt)?;
+            self.fresh = false;
+            integrator::step(&self.scratch, &tau, &mut self.state, dt)?;
             // Time as t0 + k h, never accumulated.
             self.state.t = t0 + (k + 1) as f64 * dt;
         }
@@ -153,7 +142,7 @@ impl Plant {
         self.evaluated();
         let (_, currents) = self.motor_torques();
         let model = &self.model;
-        let eval = self.scratch.as_ref().expect("evaluated above");
+        let eval = &self.scratch;
         let st = &self.state;
         let mut angles = [[0.0; 4]; 2];
         let mut rates = [[0.0; 4]; 2];
@@ -170,8 +159,7 @@ impl Plant {
                 grf[s][0] += c.force.x;
                 grf[s][1] += c.force.y;
             }
-            ankle_power_paper[s] =
-                passive::ankle_power_paper(model, angles[s][1], angles[s][2], rates[s][2]);
+            ankle_power_paper[s] = passive::ankle_power_paper(model, angles[s][1], angles[s][2], rates[s][2]);
             ankle_power_spring[s] = eval.passive[s].ankle_spring_torque * rates[s][2];
         }
         let mut motor_torques = [0.0; 4];
@@ -181,8 +169,7 @@ impl Plant {
             motor_torques[m] = actuation::joint_torque(&model.motor, currents[m]);
             motor_power[m] = actuation::electrical_power(&model.motor, currents[m], rate);
         }
-        let mechanical_energy =
-            dynamics::kinetic_energy(eval, &st.v) + dynamics::potential_energy(model, eval, st);
+        let mechanical_energy = dynamics::kinetic_energy(eval, &st.v) + dynamics::potential_energy(model, eval, st);
         Outputs {
             t: st.t,
             trunk_pos: [st.q[X], st.q[Z]],
@@ -206,8 +193,7 @@ impl Plant {
     /// Joint and foot points of both legs (hip, knee, ankle, heel, toe joint, toe tip), m.
     pub fn leg_points(&self) -> [[V2; 6]; 2] {
         let hip = V2::new(self.state.q[X], self.state.q[Z]);
-        Side::BOTH
-            .map(|side| kinematics::leg_points(&self.model, hip, joint_angles(&self.state, side)))
+        Side::BOTH.map(|side| kinematics::leg_points(&self.model, hip, joint_angles(&self.state, side)))
     }
 }
 
@@ -222,8 +208,8 @@ pub fn joint_angles(state: &State, side: Side) -> [f64; 4] {
 pub fn standing_state(model: &Model, joints: [[f64; 4]; 2], clearance: f64, speed: f64) -> State {
     let mut state = State::zeros();
     for side in Side::BOTH {
-        for j in 0..4 {
-            state.q[2 + 4 * side.index() + j] = joints[side.index()][j];
+        for (j, &angle) in joints[side.index()].iter().enumerate() {
+            state.q[2 + 4 * side.index() + j] = angle;
         }
     }
     let lowest = Side::BOTH
@@ -235,6 +221,5 @@ pub fn standing_state(model: &Model, joints: [[f64; 4]; 2], clearance: f64, spee
         .fold(f64::INFINITY, f64::min);
     state.q[Z] = clearance - lowest;
     state.v[X] = speed;
-    debug_assert_eq!(state.q.len(), NQ);
     state
 }

@@ -29,19 +29,15 @@ pub fn preset(name: &str) -> Result<Config, ConfigError> {
 
 /// Parses a configuration from JSON text: a whole one, or a partial one with a `"base"` preset.
 pub fn from_json_str(text: &str) -> Result<Config, ConfigError> {
-    let mut value: Value =
-        serde_json::from_str(text).map_err(|e| ConfigError::Json(e.to_string()))?;
+    let mut value: Value = serde_json::from_str(text).map_err(|e| ConfigError::Json(e.to_string()))?;
     if let Some(obj) = value.as_object_mut()
         && let Some(base) = obj.remove("base")
     {
-        let base_name = base.as_str().ok_or_else(|| ConfigError::Field {
-            path: "base".into(),
-            message: "must be a preset name".into(),
-        })?;
-        let base_text = preset_json(base_name)
-            .ok_or_else(|| ConfigError::UnknownPreset(base_name.to_string()))?;
-        let mut merged: Value =
-            serde_json::from_str(base_text).map_err(|e| ConfigError::Json(e.to_string()))?;
+        let base_name = base
+            .as_str()
+            .ok_or_else(|| ConfigError::Field { path: "base".into(), message: "must be a preset name".into() })?;
+        let base_text = preset_json(base_name).ok_or_else(|| ConfigError::UnknownPreset(base_name.to_string()))?;
+        let mut merged: Value = serde_json::from_str(base_text).map_err(|e| ConfigError::Json(e.to_string()))?;
         merge(&mut merged, value, "")?;
         value = merged;
     }
@@ -52,22 +48,17 @@ pub fn from_json_str(text: &str) -> Result<Config, ConfigError> {
 pub fn apply_overrides(config: &Config, sets: &[String]) -> Result<Config, ConfigError> {
     let mut value = serde_json::to_value(config).map_err(|e| ConfigError::Json(e.to_string()))?;
     for set in sets {
-        let (path, raw) = set.split_once('=').ok_or_else(|| ConfigError::Field {
-            path: set.clone(),
-            message: "expected NAME=VALUE".into(),
-        })?;
+        let (path, raw) = set
+            .split_once('=')
+            .ok_or_else(|| ConfigError::Field { path: set.clone(), message: "expected NAME=VALUE".into() })?;
         let path = path.trim();
-        let new: Value = serde_json::from_str(raw.trim())
-            .unwrap_or_else(|_| Value::String(raw.trim().to_string()));
+        let new: Value = serde_json::from_str(raw.trim()).unwrap_or_else(|_| Value::String(raw.trim().to_string()));
         let slot = path
             .split('.')
             .try_fold(&mut value, |v, part| v.get_mut(part))
             .ok_or_else(|| ConfigError::UnknownKey(path.to_string()))?;
         if slot.is_object() {
-            return Err(ConfigError::Field {
-                path: path.into(),
-                message: "names a section, not a value".into(),
-            });
+            return Err(ConfigError::Field { path: path.into(), message: "names a section, not a value".into() });
         }
         *slot = new;
     }
@@ -77,10 +68,7 @@ pub fn apply_overrides(config: &Config, sets: &[String]) -> Result<Config, Confi
 fn from_value(value: Value) -> Result<Config, ConfigError> {
     let config: Config = serde_path_to_error::deserialize(value).map_err(|e| {
         let path = e.path().to_string();
-        ConfigError::Field {
-            path,
-            message: e.into_inner().to_string(),
-        }
+        ConfigError::Field { path, message: e.into_inner().to_string() }
     })?;
     config.validate()?;
     Ok(config)
@@ -91,14 +79,8 @@ fn merge(base: &mut Value, over: Value, prefix: &str) -> Result<(), ConfigError>
     match (base, over) {
         (Value::Object(b), Value::Object(o)) => {
             for (k, v) in o {
-                let path = if prefix.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{prefix}.{k}")
-                };
-                let slot = b
-                    .get_mut(&k)
-                    .ok_or_else(|| ConfigError::UnknownKey(path.clone()))?;
+                let path = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                let slot = b.get_mut(&k).ok_or_else(|| ConfigError::UnknownKey(path.clone()))?;
                 merge(slot, v, &path)?;
             }
             Ok(())
@@ -127,18 +109,9 @@ mod tests {
         let gs = preset("gas-sol").unwrap();
         let sol = preset("sol").unwrap();
         let gas = preset("gas").unwrap();
-        assert_eq!(
-            (gs.springs.k_sol_n_per_mm, gs.springs.k_gas_n_per_mm),
-            (4.5, 1.4)
-        );
-        assert_eq!(
-            (sol.springs.k_sol_n_per_mm, sol.springs.k_gas_n_per_mm),
-            (6.1, 0.0)
-        );
-        assert_eq!(
-            (gas.springs.k_sol_n_per_mm, gas.springs.k_gas_n_per_mm),
-            (0.0, 6.1)
-        );
+        assert_eq!((gs.springs.k_sol_n_per_mm, gs.springs.k_gas_n_per_mm), (4.5, 1.4));
+        assert_eq!((sol.springs.k_sol_n_per_mm, sol.springs.k_gas_n_per_mm), (6.1, 0.0));
+        assert_eq!((gas.springs.k_sol_n_per_mm, gas.springs.k_gas_n_per_mm), (0.0, 6.1));
         assert_eq!(gas.controller.knee_duty_factor, 0.60);
         assert_eq!(gas.controller.hip_amplitude_deg, 27.5);
         assert_eq!(sol.controller.hip_offset_deg, 2.5);
@@ -150,10 +123,7 @@ mod tests {
 
     #[test]
     fn unknown_preset_is_an_error() {
-        assert!(matches!(
-            preset("sol+gas"),
-            Err(ConfigError::UnknownPreset(_))
-        ));
+        assert!(matches!(preset("sol+gas"), Err(ConfigError::UnknownPreset(_))));
     }
 
     #[test]
@@ -179,14 +149,8 @@ mod tests {
         let mut full: Value = serde_json::from_str(preset_json("gas").unwrap()).unwrap();
         full["motor"]["colour"] = Value::from("red");
         let e = from_json_str(&full.to_string()).unwrap_err();
-        assert!(
-            e.to_string().contains("motor") && e.to_string().contains("colour"),
-            "{e}"
-        );
-        assert!(matches!(
-            from_json_str("{ not json"),
-            Err(ConfigError::Json(_))
-        ));
+        assert!(e.to_string().contains("motor") && e.to_string().contains("colour"), "{e}");
+        assert!(matches!(from_json_str("{ not json"), Err(ConfigError::Json(_))));
     }
 
     #[test]

@@ -70,9 +70,7 @@ pub mod channels {
 
     /// Every column of a simulated recording, in order.
     pub fn all() -> Vec<String> {
-        let mut v: Vec<String> = [TIME, TRUNK_X, TRUNK_Z, TRUNK_VX, TRUNK_VZ, BELT]
-            .map(String::from)
-            .into();
+        let mut v: Vec<String> = [TIME, TRUNK_X, TRUNK_Z, TRUNK_VX, TRUNK_VZ, BELT].map(String::from).into();
         for side in Side::BOTH {
             for joint in Joint::ALL {
                 v.push(angle(side, joint));
@@ -149,14 +147,7 @@ impl Recording {
     pub fn push_sample(&mut self, out: &Outputs, ctrl: &ControllerOutput) {
         let mut row = self.columns.iter_mut();
         let mut put = |x: f64| row.next().expect("row matches channels::all").push(x);
-        for x in [
-            out.t,
-            out.trunk_pos[0],
-            out.trunk_pos[1],
-            out.trunk_vel[0],
-            out.trunk_vel[1],
-            out.belt_speed,
-        ] {
+        for x in [out.t, out.trunk_pos[0], out.trunk_pos[1], out.trunk_vel[0], out.trunk_vel[1], out.belt_speed] {
             put(x);
         }
         for s in 0..2 {
@@ -172,15 +163,7 @@ impl Recording {
         put(out.total_power);
         for s in 0..2 {
             let f = &out.springs[s];
-            for x in [
-                out.grf[s][0],
-                out.grf[s][1],
-                f.sol,
-                f.gas,
-                f.vas,
-                f.toe_spring_torque,
-                f.toe_tendon,
-            ] {
+            for x in [out.grf[s][0], out.grf[s][1], f.sol, f.gas, f.vas, f.toe_spring_torque, f.toe_tendon] {
                 put(x);
             }
             put(out.spring_energy[s].iter().sum());

@@ -44,9 +44,7 @@ pub fn start_state(model: &Model, settings: &ControllerSettings) -> State {
     let p = &model.config.protocol;
     let ankle = p.initial_ankle_deg.to_radians();
     let joints = Side::BOTH.map(|side| {
-        let [hip, knee] = settings
-            .cpg
-            .references(settings.initial_phase[side.index()]);
+        let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
         [hip, knee, ankle, 0.0]
     });
     standing_state(model, joints, p.initial_clearance_m, p.initial_speed_mps)
@@ -76,40 +74,22 @@ impl Simulation {
         let settings = ControllerSettings::from_config(&config.controller);
         let state = start_state(&model, &settings);
         let mut plant = Plant::new(model, state);
-        plant.set_inputs(Inputs {
-            currents: [0.0; 4],
-            belt_speed: config.protocol.belt_speed_mps,
-        });
-        Simulation {
-            plant,
-            controller: Controller::new(settings),
-            ticks: 0,
-        }
+        plant.set_inputs(Inputs { currents: [0.0; 4], belt_speed: config.protocol.belt_speed_mps });
+        Simulation { plant, controller: Controller::new(settings), ticks: 0 }
     }
 
     /// The measured hip and knee angles, motor order.
     pub fn measured(&self) -> [f64; 4] {
-        let counts = self
-            .plant
-            .model
-            .config
-            .controller
-            .encoder_counts_per_joint_rev;
+        let counts = self.plant.model.config.controller.encoder_counts_per_joint_rev;
         MOTORS.map(|(side, joint)| quantise(self.plant.state().q[q_index(side, joint)], counts))
     }
 
     /// One controller period; returns the outputs and controller sample at its start.
     /// With `want_outputs` false the outputs are not computed (faster).
-    pub fn tick(
-        &mut self,
-        want_outputs: bool,
-    ) -> Result<Option<(Outputs, ControllerOutput)>, StepError> {
+    pub fn tick(&mut self, want_outputs: bool) -> Result<Option<(Outputs, ControllerOutput)>, StepError> {
         let ctrl = self.controller.step(self.measured());
         let belt = self.plant.inputs().belt_speed;
-        self.plant.set_inputs(Inputs {
-            currents: ctrl.currents,
-            belt_speed: belt,
-        });
+        self.plant.set_inputs(Inputs { currents: ctrl.currents, belt_speed: belt });
         let out = want_outputs.then(|| self.plant.outputs());
         let period = self.controller.settings.period;
         self.ticks += 1;
@@ -130,6 +110,8 @@ impl Simulation {
 pub struct Run {
     pub recording: Recording,
     pub outcome: Outcome,
+    /// Simulated time actually walked (shorter than asked after a fall), s.
+    pub simulated_s: f64,
 }
 
 /// Walks `config` for `duration` seconds, recording every controller sample if `record`.
@@ -138,40 +120,32 @@ pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMu
     let mut sim = Simulation::new(config);
     let period = sim.controller.settings.period;
     let ticks = (duration / period).round() as u64;
-    let mut recording = if record {
-        Recording::simulated()
-    } else {
-        Recording::default()
-    };
+    let mut recording = if record { Recording::simulated() } else { Recording::default() };
     if record {
         recording.reserve(ticks as usize + 1);
     }
     let fall_height = config.protocol.fall_hip_height_m;
     let every = (1.0 / period).round().max(1.0) as u64;
     let mut outcome = Outcome::Walked;
+    let mut done = 0;
     for n in 0..ticks {
+        done = n + 1;
         match sim.tick(record) {
             Ok(Some((out, ctrl))) => recording.push_sample(&out, &ctrl),
             Ok(None) => {}
             Err(error) => {
-                outcome = Outcome::Diverged {
-                    t: sim.plant.state().t,
-                    error,
-                };
+                outcome = Outcome::Diverged { t: sim.plant.state().t, error };
                 break;
             }
         }
         let z = sim.hip_height();
         if z < fall_height {
-            outcome = Outcome::Fell {
-                t: sim.plant.state().t,
-                hip_height: z,
-            };
+            outcome = Outcome::Fell { t: sim.plant.state().t, hip_height: z };
             break;
         }
         if n % every == 0 {
             progress(n as f64 * period);
         }
     }
-    Run { recording, outcome }
+    Run { recording, outcome, simulated_s: done as f64 * period }
 }

@@ -15,11 +15,7 @@ pub struct State {
 
 impl State {
     pub fn zeros() -> Self {
-        State {
-            t: 0.0,
-            q: VecN::zeros(),
-            v: VecN::zeros(),
-        }
+        State { t: 0.0, q: VecN::zeros(), v: VecN::zeros() }
     }
 
     /// True when every number of the state is finite.

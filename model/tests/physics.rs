@@ -65,15 +65,10 @@ fn swing_energy_drift(dt: f64) -> (f64, f64) {
 fn frictionless_undamped_swinging_legs_conserve_energy() {
     let (coarse, scale) = swing_energy_drift(1e-4);
     let (fine, _) = swing_energy_drift(2.5e-5);
-    println!(
-        "energy drift over 10 s: {coarse:.3e} J at dt 0.1 ms, {fine:.3e} J at 0.025 ms (scale {scale:.2} J)"
-    );
+    println!("energy drift over 10 s: {coarse:.3e} J at dt 0.1 ms, {fine:.3e} J at 0.025 ms (scale {scale:.2} J)");
     assert!(coarse / scale < 0.01, "drift {coarse} J");
     // The drift is the integrator's, not the model's: it shrinks with the step.
-    assert!(
-        fine < coarse / 2.0,
-        "drift does not converge: {coarse} -> {fine}"
-    );
+    assert!(fine < coarse / 2.0, "drift does not converge: {coarse} -> {fine}");
 }
 
 #[test]
@@ -102,17 +97,13 @@ fn legs_alone_conserve_energy_without_gravity() {
 #[test]
 fn dropped_robot_hits_the_ground_at_free_fall_time() {
     // Toe tendon off: with the ankle at -22 deg it would pull the foot round in flight.
-    let c = presets::apply_overrides(
-        &presets::preset("gas-sol").unwrap(),
-        &["springs.k_toe_tendon_n_per_mm=0".into()],
-    )
-    .unwrap();
+    let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &["springs.k_toe_tendon_n_per_mm=0".into()])
+        .unwrap();
     let model = Model::from_config(&c);
     let drop = 0.05;
     // Ankles at the springs' rest (-22 deg, max plantarflexion): no spring moves a foot in flight.
     let ankle = c.springs.sol_rest_ankle_deg.to_radians();
-    let state =
-        ecowalker_model::plant::standing_state(&model, [[0.0, 0.0, ankle, 0.0]; 2], drop, 0.0);
+    let state = ecowalker_model::plant::standing_state(&model, [[0.0, 0.0, ankle, 0.0]; 2], drop, 0.0);
     let mut plant = Plant::new(model, state);
     plant.set_inputs(Inputs::default());
     let dt = 1e-4;
@@ -128,8 +119,5 @@ fn dropped_robot_hits_the_ground_at_free_fall_time() {
     let expected = (2.0 * drop / 9.81f64).sqrt();
     let t = t_hit.expect("robot never touched the ground");
     println!("impact at {t:.4} s, free fall {expected:.4} s");
-    assert!(
-        (t - expected).abs() < 2e-3,
-        "impact at {t}, free fall {expected}"
-    );
+    assert!((t - expected).abs() < 2e-3, "impact at {t}, free fall {expected}");
 }

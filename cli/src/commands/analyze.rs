@@ -35,24 +35,15 @@ pub fn run(args: Args) -> Result<()> {
     // A recording shows a fall as the hip below the fall height.
     let z = rec.get(channels::TRUNK_Z).ok();
     let t = rec.get(channels::TIME)?;
-    let fall = z.and_then(|z| {
-        z.iter()
-            .position(|&v| v < config.protocol.fall_hip_height_m)
-    });
+    let fall = z.and_then(|z| z.iter().position(|&v| v < config.protocol.fall_hip_height_m));
     let outcome = match fall {
-        Some(i) => Outcome::Fell {
-            t: t[i],
-            hip_height: z.map_or(f64::NAN, |z| z[i]),
-        },
+        Some(i) => Outcome::Fell { t: t[i], hip_height: z.map_or(f64::NAN, |z| z[i]) },
         None => Outcome::Walked,
     };
     table::print(&config.name, &a.summary);
     if let Some(path) = &args.summary_json {
         let duration = t[t.len() - 1] - t[0];
-        write_json(
-            path,
-            &table::summary_json(&config.name, &outcome, duration, Some(&a.summary), None),
-        )?;
+        write_json(path, &table::summary_json(&config.name, &outcome, duration, Some(&a.summary), None))?;
     }
     Ok(())
 }

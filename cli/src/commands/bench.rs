@@ -3,6 +3,9 @@
 use std::time::Instant;
 
 use anyhow::Result;
+use ecowalker_model::Inputs;
+use ecowalker_model::conventions::MOTORS;
+use ecowalker_model::recording::channels;
 use ecowalker_model::simulate::{self, Simulation};
 
 use crate::config_arg::ConfigArgs;
@@ -20,56 +23,56 @@ pub struct Args {
 }
 
 fn best(repeat: usize, mut f: impl FnMut() -> f64) -> f64 {
-    (0..repeat.max(1))
-        .map(|_| f())
-        .fold(f64::INFINITY, f64::min)
+    (0..repeat.max(1)).map(|_| f()).fold(f64::INFINITY, f64::min)
 }
 
 pub fn run(args: Args) -> Result<()> {
     let config = args.config.load()?;
     let d = args.duration;
-    println!(
-        "benchmark: {} , {d} s simulated, best of {}, one core",
-        config.name, args.repeat
-    );
-    println!(
-        "physics step {} s, controller {} Hz",
-        config.protocol.physics_dt_s, config.controller.rate_hz
-    );
+    println!("benchmark: {} , {d} s simulated, best of {}, one core", config.name, args.repeat);
+    println!("physics step {} s, controller {} Hz", config.protocol.physics_dt_s, config.controller.rate_hz);
 
-    // The plant alone: held currents, the controller's period per call.
-    let plant_wall = best(args.repeat, || {
+    // The closed loop, with and without the recording; also records the currents for the plant alone.
+    let reference = simulate::run(&config, d, true, &mut |_| {});
+    let walked = reference.simulated_s;
+    println!("walk: {} after {walked:.1} s", reference.outcome.name());
+    let dt = config.protocol.physics_dt_s;
+    let report = |name: &str, wall: f64| {
+        println!(
+            "{name:<25} {:>10.0} steps/s  {:>7.0}x real time  ({:.3} s wall)",
+            walked / dt / wall,
+            walked / wall,
+            wall
+        );
+    };
+    for (name, record) in [("closed loop:", false), ("closed loop + recording:", true)] {
+        let wall = best(args.repeat, || {
+            let t = Instant::now();
+            std::hint::black_box(simulate::run(&config, walked, record, &mut |_| {}));
+            t.elapsed().as_secs_f64()
+        });
+        report(name, wall);
+    }
+    // The plant alone, replaying the walk's currents (no controller, no outputs).
+    let currents: Vec<[f64; 4]> = {
+        let r = &reference.recording;
+        let cols: Vec<&[f64]> =
+            MOTORS.iter().map(|&(s, j)| r.get(&channels::current(s, j))).collect::<Result<_, _>>()?;
+        (0..r.len()).map(|i| [cols[0][i], cols[1][i], cols[2][i], cols[3][i]]).collect()
+    };
+    let wall = best(args.repeat, || {
         let mut sim = Simulation::new(&config);
         let period = sim.controller.settings.period;
-        let n = (d / period) as usize;
+        let belt = config.protocol.belt_speed_mps;
         let t = Instant::now();
-        for _ in 0..n {
+        for c in &currents {
+            sim.plant.set_inputs(Inputs { currents: *c, belt_speed: belt });
             if sim.plant.step(period).is_err() {
                 break;
             }
         }
         t.elapsed().as_secs_f64()
     });
-    let steps = d / config.protocol.physics_dt_s;
-    println!(
-        "plant alone:              {:>10.0} steps/s  {:>7.0}x real time  ({:.3} s wall)",
-        steps / plant_wall,
-        d / plant_wall,
-        plant_wall
-    );
-    for (name, record) in [("closed loop:", false), ("closed loop + recording:", true)] {
-        let wall = best(args.repeat, || {
-            let t = Instant::now();
-            let run = simulate::run(&config, d, record, &mut |_| {});
-            std::hint::black_box(&run);
-            t.elapsed().as_secs_f64()
-        });
-        println!(
-            "{name:<25} {:>10.0} steps/s  {:>7.0}x real time  ({:.3} s wall)",
-            steps / wall,
-            d / wall,
-            wall
-        );
-    }
+    report("plant alone:", wall);
     Ok(())
 }

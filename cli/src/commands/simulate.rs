@@ -39,10 +39,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     let duration = config.protocol.duration_s;
     let bar = ProgressBar::new(duration.ceil() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})")
-            .expect("valid template"),
-    );
+    bar.set_style(ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})").expect("valid template"));
     bar.set_message(format!("simulating {}", config.name));
     let started = std::time::Instant::now();
     let walk = simulate::run(&config, duration, true, &mut |t| bar.set_position(t as u64));
@@ -68,13 +65,8 @@ pub fn run(args: Args) -> Result<()> {
     }
 
     if !args.no_recording {
-        csv_io::write(&walk.recording, &args.out)
-            .with_context(|| format!("writing {}", args.out.display()))?;
-        eprintln!(
-            "recording: {} ({} samples)",
-            args.out.display(),
-            walk.recording.len()
-        );
+        csv_io::write(&walk.recording, &args.out).with_context(|| format!("writing {}", args.out.display()))?;
+        eprintln!("recording: {} ({} samples)", args.out.display(), walk.recording.len());
     }
 
     let model = Model::from_config(&config);
@@ -98,14 +90,5 @@ pub fn run(args: Args) -> Result<()> {
 
 /// Writes JSON atomically (temporary file, then rename).
 pub fn write_json(path: &std::path::Path, value: &impl serde::Serialize) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(std::path::Path::new("."));
-    let tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot write in {}", dir.display()))?;
-    serde_json::to_writer_pretty(tmp.as_file(), value)?;
-    tmp.persist(path)
-        .with_context(|| format!("cannot create {}", path.display()))?;
-    Ok(())
+    crate::atomic::write_file(path, |file| Ok(serde_json::to_writer_pretty(file, value)?))
 }

@@ -31,16 +31,30 @@ pub fn touch_downs(knee: &[f64], ankle: &[f64], rise_rad: f64) -> Vec<usize> {
     out
 }
 
+/// The 5th and 95th percentiles of a signal.
+fn percentiles_5_95(x: &[f64]) -> (f64, f64) {
+    let mut sorted: Vec<f64> = x.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let pct = |p: f64| sorted[((sorted.len() - 1) as f64 * p) as usize];
+    (pct(0.05), pct(0.95))
+}
+
+/// The distance between a signal's 5th and 95th percentiles (0 for an empty one).
+pub fn range_5_95(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        return 0.0;
+    }
+    let (lo, hi) = percentiles_5_95(x);
+    hi - lo
+}
+
 /// Indices of the knee's swing peaks: the maximum between each upward and downward crossing of the
 /// level halfway between its 5th and 95th percentiles.
 pub fn knee_swing_peaks(knee: &[f64]) -> Vec<usize> {
     if knee.len() < 3 {
         return Vec::new();
     }
-    let mut sorted: Vec<f64> = knee.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    let pct = |p: f64| sorted[((sorted.len() - 1) as f64 * p) as usize];
-    let (lo, hi) = (pct(0.05), pct(0.95));
+    let (lo, hi) = percentiles_5_95(knee);
     if hi - lo < 0.1 {
         return Vec::new(); // the knee does not swing: no gait
     }
@@ -54,9 +68,7 @@ pub fn knee_swing_peaks(knee: &[f64]) -> Vec<usize> {
             && knee[i] < mid
             && let Some(s) = start.take()
         {
-            let peak = (s..i)
-                .max_by(|&a, &b| knee[a].total_cmp(&knee[b]))
-                .expect("non-empty");
+            let peak = (s..i).max_by(|&a, &b| knee[a].total_cmp(&knee[b])).expect("non-empty");
             peaks.push(peak);
         }
     }
@@ -66,29 +78,16 @@ pub fn knee_swing_peaks(knee: &[f64]) -> Vec<usize> {
 /// Toe-off in the cycle `[td, next_td)`: with a vertical ground force, the last drop below
 /// `threshold` before the next swing peak of the knee; without one, the ankle's deepest
 /// plantarflexion in the cycle's second half.
-pub fn toe_off(
-    td: usize,
-    next_td: usize,
-    knee: &[f64],
-    ankle: &[f64],
-    grf_z: Option<&[f64]>,
-    threshold: f64,
-) -> usize {
+pub fn toe_off(td: usize, next_td: usize, knee: &[f64], ankle: &[f64], grf_z: Option<&[f64]>, threshold: f64) -> usize {
     let len = next_td - td;
-    let knee_peak = (td + len / 4..next_td)
-        .max_by(|&a, &b| knee[a].total_cmp(&knee[b]))
-        .unwrap_or(next_td - 1);
+    let knee_peak = (td + len / 4..next_td).max_by(|&a, &b| knee[a].total_cmp(&knee[b])).unwrap_or(next_td - 1);
     if let Some(f) = grf_z {
-        let drop = (td + 1..=knee_peak)
-            .rev()
-            .find(|&i| f[i - 1] >= threshold && f[i] < threshold);
+        let drop = (td + 1..=knee_peak).rev().find(|&i| f[i - 1] >= threshold && f[i] < threshold);
         if let Some(i) = drop {
             return i;
         }
     }
-    (td + len / 2..next_td)
-        .min_by(|&a, &b| ankle[a].total_cmp(&ankle[b]))
-        .unwrap_or(td + len / 2)
+    (td + len / 2..next_td).min_by(|&a, &b| ankle[a].total_cmp(&ankle[b])).unwrap_or(td + len / 2)
 }
 
 /// One cycle `[a, b]` of `signal` resampled to `n` points from 0 to 100 % (linear interpolation).
@@ -108,9 +107,7 @@ pub fn normalise(signal: &[f64], a: usize, b: usize, n: usize) -> Vec<f64> {
 pub fn mean_sd(cycles: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
     let n = cycles.first().map_or(0, Vec::len);
     let c = cycles.len() as f64;
-    let mean: Vec<f64> = (0..n)
-        .map(|k| cycles.iter().map(|v| v[k]).sum::<f64>() / c)
-        .collect();
+    let mean: Vec<f64> = (0..n).map(|k| cycles.iter().map(|v| v[k]).sum::<f64>() / c).collect();
     let sd = (0..n)
         .map(|k| {
             if cycles.len() < 2 {
@@ -134,17 +131,13 @@ mod tests {
         let knee = (0..n)
             .map(|i| {
                 let p = (i % 1000) as f64 / 1000.0;
-                if p > 0.65 {
-                    1.2 * ((p - 0.65) / 0.35 * TAU / 2.0).sin()
-                } else {
-                    0.03
-                }
+                if p > 0.65 { 1.2 * ((p - 0.65) / 0.35 * TAU / 2.0).sin() } else { 0.03 }
             })
             .collect();
         let ankle = (0..n)
             .map(|i| {
                 let p = (i % 1000) as f64 / 1000.0;
-                if p < 0.05 || p > 0.8 {
+                if !(0.05..=0.8).contains(&p) {
                     -0.38
                 } else if p < 0.5 {
                     -0.38 + 0.6 * (p - 0.05) / 0.45
@@ -164,17 +157,25 @@ mod tests {
     }
 
     #[test]
+    fn a_small_bump_of_the_swinging_ankle_is_not_a_touch_down() {
+        let (knee, mut ankle) = synthetic(5);
+        // A 4 deg bump in late swing, at 95-98 % of each cycle.
+        for (i, a) in ankle.iter_mut().enumerate() {
+            let p = (i % 1000) as f64 / 1000.0;
+            if (0.95..0.98).contains(&p) {
+                *a += 0.07 * ((p - 0.95) / 0.03 * std::f64::consts::PI).sin();
+            }
+        }
+        let rise = 0.25 * range_5_95(&ankle);
+        assert_eq!(touch_downs(&knee, &ankle, rise), vec![1050, 2050, 3050, 4050]);
+        // With a threshold below the bump, the bump would be taken (what the relative threshold avoids).
+        assert_ne!(touch_downs(&knee, &ankle, 0.03), vec![1050, 2050, 3050, 4050]);
+    }
+
+    #[test]
     fn toe_off_from_ground_force_and_from_kinematics() {
         let (knee, ankle) = synthetic(3);
-        let grf: Vec<f64> = (0..3000)
-            .map(|i| {
-                if (i % 1000) >= 50 && (i % 1000) < 620 {
-                    20.0
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let grf: Vec<f64> = (0..3000).map(|i| if (i % 1000) >= 50 && (i % 1000) < 620 { 20.0 } else { 0.0 }).collect();
         assert_eq!(toe_off(1050, 2050, &knee, &ankle, Some(&grf), 1.0), 1620);
         // Kinematic fallback: the ankle's deepest plantarflexion in the second half (first at 80 %).
         assert_eq!(toe_off(1050, 2050, &knee, &ankle, None, 1.0), 1800);
@@ -183,10 +184,7 @@ mod tests {
     #[test]
     fn normalisation_and_statistics() {
         let s: Vec<f64> = (0..=100).map(|i| i as f64).collect();
-        assert_eq!(
-            normalise(&s, 0, 100, 11),
-            (0..=10).map(|k| 10.0 * k as f64).collect::<Vec<_>>()
-        );
+        assert_eq!(normalise(&s, 0, 100, 11), (0..=10).map(|k| 10.0 * k as f64).collect::<Vec<_>>());
         let (m, sd) = mean_sd(&[vec![1.0, 2.0], vec![3.0, 2.0]]);
         assert_eq!(m, vec![2.0, 2.0]);
         assert!((sd[0] - 2f64.sqrt()).abs() < 1e-12 && sd[1] == 0.0);

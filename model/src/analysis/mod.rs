@@ -21,8 +21,9 @@ use crate::recording::{Recording, channels};
 pub const GRID_HZ: f64 = 1000.0;
 /// Points of a normalised cycle (0, 1, ..., 100 %).
 pub const CYCLE_POINTS: usize = 101;
-/// Ankle rise that confirms a touch-down, rad (3 deg).
-const TOUCH_DOWN_RISE_RAD: f64 = 0.0524;
+/// Share of the ankle's range (5th to 95th percentile) that a dorsiflexion must rise to count as the
+/// stance's: small bumps of the unloaded ankle in swing (a few degrees as the knee extends) do not.
+const TOUCH_DOWN_RISE_OF_RANGE: f64 = 0.25;
 /// Cycles shorter or longer than this factor of the median are dropped as mis-detections.
 const CYCLE_TOLERANCE: f64 = 0.5;
 
@@ -82,11 +83,7 @@ pub struct Analysis {
 }
 
 /// Analyses a recording with the robot described by `model`, skipping the first `transient_s`.
-pub fn analyze(
-    rec: &Recording,
-    model: &Model,
-    transient_s: f64,
-) -> Result<Analysis, AnalysisError> {
+pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analysis, AnalysisError> {
     check_columns(rec)?;
     let rec = resample::to_uniform(rec, GRID_HZ)?;
     let time = rec.get(channels::TIME)?;
@@ -103,10 +100,7 @@ pub fn analyze(
     let knee = col(&channels::angle(Side::Left, Joint::Knee))?;
     let ankle = col(&channels::angle(Side::Left, Joint::Ankle))?;
     let hip = col(&channels::angle(Side::Left, Joint::Hip))?;
-    let grf = rec
-        .get(&channels::grf_z(Side::Left))
-        .ok()
-        .map(|c| &c[first..]);
+    let grf = rec.get(&channels::grf_z(Side::Left)).ok().map(|c| &c[first..]);
 
     let tds = touch_downs_filtered(knee, ankle);
     if tds.len() < 3 {
@@ -130,12 +124,7 @@ pub fn analyze(
 
     let pairs: Vec<(usize, usize)> = tds.windows(2).map(|w| (w[0], w[1])).collect();
     let deg = |x: &[f64]| x.iter().map(|v| v.to_degrees()).collect::<Vec<f64>>();
-    let norm = |s: &[f64]| {
-        pairs
-            .iter()
-            .map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS))
-            .collect::<Vec<_>>()
-    };
+    let norm = |s: &[f64]| pairs.iter().map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS)).collect::<Vec<_>>();
     let curve = |c: &[Vec<f64>]| {
         let (mean, sd) = cycles::mean_sd(c);
         CycleCurve { mean, sd }
@@ -146,9 +135,7 @@ pub fn analyze(
     let threshold = 0.02 * model.total_mass_kg() * model.gravity;
     let toe_off_percent = pairs
         .iter()
-        .map(|&(p, q)| {
-            100.0 * (cycles::toe_off(p, q, knee, ankle, grf, threshold) - p) as f64 / (q - p) as f64
-        })
+        .map(|&(p, q)| 100.0 * (cycles::toe_off(p, q, knee, ankle, grf, threshold) - p) as f64 / (q - p) as f64)
         .sum::<f64>()
         / pairs.len() as f64;
 
@@ -178,10 +165,12 @@ pub fn analyze(
     let to = (toe_off_percent.round() as usize).clamp(1, CYCLE_POINTS - 1);
     let (push_i, _) = argmax(&ankle_mean.mean[..to]);
 
+    // Cost of transport is undefined for a robot that does not move forward: NaN (JSON null).
+    let cot = |p: f64| if speed > 0.0 { p / (weight * speed) } else { f64::NAN };
     let summary = Summary {
         speed_mps: speed,
-        cot_total: total_power / (weight * speed),
-        cot_net: motor_power / (weight * speed),
+        cot_total: cot(total_power),
+        cot_net: cot(motor_power),
         ankle_power_amplification: pos / neg.abs(),
         mean_power_w: total_power,
         mean_motor_power_w: motor_power,
@@ -198,9 +187,7 @@ pub fn analyze(
         window_s: [t[a], t[b]],
     };
     let curves = Curves {
-        percent: (0..CYCLE_POINTS)
-            .map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64)
-            .collect(),
+        percent: (0..CYCLE_POINTS).map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64).collect(),
         hip_deg: curve(&norm(&deg(hip))),
         knee_deg: knee_mean,
         ankle_deg: ankle_mean,
@@ -236,7 +223,7 @@ fn check_columns(rec: &Recording) -> Result<(), AnalysisError> {
 
 /// Touch-downs with mis-detected cycles (far from the median length) removed at the edges of gaps.
 fn touch_downs_filtered(knee: &[f64], ankle: &[f64]) -> Vec<usize> {
-    let tds = cycles::touch_downs(knee, ankle, TOUCH_DOWN_RISE_RAD);
+    let tds = cycles::touch_downs(knee, ankle, TOUCH_DOWN_RISE_OF_RANGE * cycles::range_5_95(ankle));
     if tds.len() < 3 {
         return tds;
     }
@@ -258,15 +245,9 @@ fn touch_downs_filtered(knee: &[f64], ankle: &[f64]) -> Vec<usize> {
 }
 
 fn argmax(v: &[f64]) -> (usize, f64) {
-    v.iter()
-        .cloned()
-        .enumerate()
-        .fold((0, f64::MIN), |m, (i, x)| if x > m.1 { (i, x) } else { m })
+    v.iter().cloned().enumerate().fold((0, f64::MIN), |m, (i, x)| if x > m.1 { (i, x) } else { m })
 }
 
 fn argmin(v: &[f64]) -> (usize, f64) {
-    v.iter()
-        .cloned()
-        .enumerate()
-        .fold((0, f64::MAX), |m, (i, x)| if x < m.1 { (i, x) } else { m })
+    v.iter().cloned().enumerate().fold((0, f64::MAX), |m, (i, x)| if x < m.1 { (i, x) } else { m })
 }

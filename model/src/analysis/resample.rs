@@ -16,7 +16,7 @@ pub fn to_uniform(rec: &Recording, rate_hz: f64) -> Result<Recording, AnalysisEr
         return Err(AnalysisError::TooShort(format!("{} samples", time.len())));
     }
     for (i, w) in time.windows(2).enumerate() {
-        if !(w[1] > w[0]) {
+        if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
             return Err(AnalysisError::TimeNotIncreasing(i + 1));
         }
     }
@@ -28,11 +28,7 @@ pub fn to_uniform(rec: &Recording, rate_hz: f64) -> Result<Recording, AnalysisEr
     let grid: Vec<f64> = (0..n).map(|k| t0 + k as f64 / rate_hz).collect();
     let mut out = Recording::with_columns(rec.names.clone());
     for (name, col) in rec.names.iter().zip(&rec.columns) {
-        let dst = &mut out.columns[rec
-            .names
-            .iter()
-            .position(|n| n == name)
-            .expect("same names")];
+        let dst = &mut out.columns[rec.names.iter().position(|n| n == name).expect("same names")];
         if name == channels::TIME {
             *dst = grid.clone();
             continue;
@@ -60,14 +56,9 @@ mod tests {
     #[test]
     fn uneven_samples_are_interpolated_onto_the_grid() {
         // ~600 Hz uneven samples of a line: interpolation must be exact.
-        let t: Vec<f64> = (0..600)
-            .map(|k| k as f64 / 600.0 + if k % 3 == 1 { 3e-4 } else { 0.0 })
-            .collect();
+        let t: Vec<f64> = (0..600).map(|k| k as f64 / 600.0 + if k % 3 == 1 { 3e-4 } else { 0.0 }).collect();
         let y: Vec<f64> = t.iter().map(|t| 2.0 * t + 1.0).collect();
-        let rec = Recording {
-            names: vec!["time_s".into(), "y".into()],
-            columns: vec![t, y],
-        };
+        let rec = Recording { names: vec!["time_s".into(), "y".into()], columns: vec![t, y] };
         let out = to_uniform(&rec, 1000.0).unwrap();
         let tt = out.get("time_s").unwrap();
         let yy = out.get("y").unwrap();
@@ -79,13 +70,7 @@ mod tests {
 
     #[test]
     fn time_must_increase() {
-        let rec = Recording {
-            names: vec!["time_s".into()],
-            columns: vec![vec![0.0, 0.1, 0.1]],
-        };
-        assert_eq!(
-            to_uniform(&rec, 1000.0).unwrap_err(),
-            AnalysisError::TimeNotIncreasing(2)
-        );
+        let rec = Recording { names: vec!["time_s".into()], columns: vec![vec![0.0, 0.1, 0.1]] };
+        assert_eq!(to_uniform(&rec, 1000.0).unwrap_err(), AnalysisError::TimeNotIncreasing(2));
     }
 }

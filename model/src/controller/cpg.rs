@@ -36,19 +36,14 @@ pub fn hip_phase(phase: f64, duty: f64, steady: f64) -> f64 {
 
 /// The knee's phase map `phi(Phi)` for `Phi` in `[0, 2 pi)` (eq. 6).
 pub fn knee_phase(phase: f64, duty: f64) -> f64 {
-    if phase < TAU * duty {
-        0.0
-    } else {
-        (phase - TAU * duty) / (2.0 * (1.0 - duty))
-    }
+    if phase < TAU * duty { 0.0 } else { (phase - TAU * duty) / (2.0 * (1.0 - duty)) }
 }
 
 impl CpgParams {
     /// Hip and knee reference angles of one leg at oscillator phase `phase`, rad.
     pub fn references(&self, phase: f64) -> [f64; 2] {
         let p = phase.rem_euclid(TAU);
-        let hip = self.hip_amplitude * hip_phase(p, self.hip_duty, self.hip_swing_steady).cos()
-            + self.hip_offset;
+        let hip = self.hip_amplitude * hip_phase(p, self.hip_duty, self.hip_swing_steady).cos() + self.hip_offset;
         let knee = self.knee_amplitude * knee_phase(p, self.knee_duty).sin() + self.knee_offset;
         [hip, knee]
     }
@@ -57,10 +52,7 @@ impl CpgParams {
     pub fn phase_rates(&self, phase: [f64; 2]) -> [f64; 2] {
         let w = TAU * self.frequency;
         let d = self.phase_difference;
-        [
-            w + self.coupling * (phase[1] - phase[0] - d).sin(),
-            w + self.coupling * (phase[0] - phase[1] + d).sin(),
-        ]
+        [w + self.coupling * (phase[1] - phase[0] - d).sin(), w + self.coupling * (phase[0] - phase[1] + d).sin()]
     }
 
     /// Advances the phases by `h` with one classical Runge-Kutta step; phases wrapped to `[0, 2 pi)`.
@@ -70,9 +62,7 @@ impl CpgParams {
         let k2 = self.phase_rates(add(phase, k1, h / 2.0));
         let k3 = self.phase_rates(add(phase, k2, h / 2.0));
         let k4 = self.phase_rates(add(phase, k3, h));
-        std::array::from_fn(|i| {
-            (phase[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])).rem_euclid(TAU)
-        })
+        std::array::from_fn(|i| (phase[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])).rem_euclid(TAU))
     }
 }
 
@@ -106,19 +96,14 @@ mod tests {
         let p = params();
         // Every start on a grid, including ones a hair from the unstable in-phase equilibrium.
         // Start 0 (exactly in phase) is the unstable equilibrium, tested below.
-        let starts = (1..24)
-            .map(|k| k as f64 / 24.0 * TAU)
-            .chain([1e-3, -1e-3, PI + 1e-6]);
+        let starts = (1..24).map(|k| k as f64 / 24.0 * TAU).chain([1e-3, -1e-3, PI + 1e-6]);
         for start in starts {
             let mut ph = [0.3, (0.3 + start).rem_euclid(TAU)];
             for _ in 0..20_000 {
                 ph = p.advance(ph, 1e-3);
             }
             let diff = wrap_pi(ph[1] - ph[0]);
-            assert!(
-                (diff.abs() - PI).abs() < 1e-6,
-                "start {start}: locked at {diff}"
-            );
+            assert!((diff.abs() - PI).abs() < 1e-6, "start {start}: locked at {diff}");
         }
     }
 
@@ -170,12 +155,8 @@ mod tests {
     #[test]
     fn trajectories_have_the_papers_extremes() {
         let p = params();
-        let hips: Vec<f64> = (0..10_000)
-            .map(|k| p.references(k as f64 / 10_000.0 * TAU)[0])
-            .collect();
-        let knees: Vec<f64> = (0..10_000)
-            .map(|k| p.references(k as f64 / 10_000.0 * TAU)[1])
-            .collect();
+        let hips: Vec<f64> = (0..10_000).map(|k| p.references(k as f64 / 10_000.0 * TAU)[0]).collect();
+        let knees: Vec<f64> = (0..10_000).map(|k| p.references(k as f64 / 10_000.0 * TAU)[1]).collect();
         let max = |v: &[f64]| v.iter().cloned().fold(f64::MIN, f64::max).to_degrees();
         let min = |v: &[f64]| v.iter().cloned().fold(f64::MAX, f64::min).to_degrees();
         assert!((max(&hips) - 35.0).abs() < 1e-6 && (min(&hips) + 25.0).abs() < 1e-3);

@@ -38,19 +38,10 @@ impl ControllerSettings {
                 coupling: c.coupling_per_s,
                 phase_difference: c.phase_difference_cycles * TAU,
             },
-            hip: PdGains {
-                kp: c.hip_kp_a_per_rad,
-                kd: c.hip_kd_as_per_rad,
-            },
-            knee: PdGains {
-                kp: c.knee_kp_a_per_rad,
-                kd: c.knee_kd_as_per_rad,
-            },
+            hip: PdGains { kp: c.hip_kp_a_per_rad, kd: c.hip_kd_as_per_rad },
+            knee: PdGains { kp: c.knee_kp_a_per_rad, kd: c.knee_kd_as_per_rad },
             period: 1.0 / c.rate_hz,
-            initial_phase: [
-                c.left_initial_phase_cycles * TAU,
-                c.right_initial_phase_cycles * TAU,
-            ],
+            initial_phase: [c.left_initial_phase_cycles * TAU, c.right_initial_phase_cycles * TAU],
             startup_ramp: c.startup_ramp_s,
         }
     }
@@ -82,11 +73,7 @@ pub struct Controller {
 
 impl Controller {
     pub fn new(settings: ControllerSettings) -> Self {
-        let state = ControllerState {
-            phase: settings.initial_phase,
-            previous_error: None,
-            ticks: 0,
-        };
+        let state = ControllerState { phase: settings.initial_phase, previous_error: None, ticks: 0 };
         Controller { settings, state }
     }
 
@@ -117,21 +104,12 @@ impl Controller {
         let error: [f64; 4] = std::array::from_fn(|i| references[i] - measured[i]);
         let currents = std::array::from_fn(|i| {
             let gains = if i % 2 == 0 { s.hip } else { s.knee };
-            pd::current(
-                gains,
-                error[i],
-                self.state.previous_error.map(|p| p[i]),
-                s.period,
-            )
+            pd::current(gains, error[i], self.state.previous_error.map(|p| p[i]), s.period)
         });
         let phases = self.state.phase;
         self.state.previous_error = Some(error);
         self.state.phase = s.cpg.advance(self.state.phase, s.period);
         self.state.ticks += 1;
-        ControllerOutput {
-            currents,
-            references,
-            phases,
-        }
+        ControllerOutput { currents, references, phases }
     }
 }

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Runs every test of the workspace on a fresh machine: installs what the tests need, builds once in
+# the release profile (the one the main job uses), checks format and lints, then runs the suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Debian packages the build needs (none yet beyond the toolchain; later parts add theirs here).
+need_debs=()
+if ((${#need_debs[@]})); then
+  missing=()
+  for p in "${need_debs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+  if ((${#missing[@]})); then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+  fi
+fi
+
+start=$(date +%s)
+cargo fmt --all -- --check
+cargo clippy --release --workspace --all-targets -- -D warnings
+# The end-to-end tests run the `ecowalker` binary: build it before the suite.
+cargo build --release --workspace --bins
+cargo test --release --workspace
+echo "test-all: finished in $(( $(date +%s) - start )) s"

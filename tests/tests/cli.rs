@@ -1,0 +1,131 @@
+//! The `ecowalker` program end to end: outputs, determinism and bad input.
+
+use std::path::Path;
+use std::process::Command;
+
+use assert_cmd::cargo::CommandCargoExt;
+
+fn ecowalker() -> Command {
+    Command::cargo_bin("ecowalker").expect("ecowalker is built")
+}
+
+/// A short walk: 12 s with the first 5 s dropped.
+fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, serde_json::Value) {
+    let csv = dir.join(format!("{name}.csv"));
+    let json = dir.join(format!("{name}.json"));
+    let out = ecowalker()
+        .args([
+            "simulate",
+            "--duration",
+            "12",
+            "--set",
+            "protocol.transient_s=5",
+            "--set",
+            "controller.startup_ramp_s=2",
+        ])
+        .args(extra)
+        .arg("--out")
+        .arg(&csv)
+        .arg("--summary-json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "simulate failed: {}", String::from_utf8_lossy(&out.stderr));
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    (csv, summary)
+}
+
+fn stderr_of(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(!out.status.success(), "expected a failure, got success: {}", String::from_utf8_lossy(&out.stdout));
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn simulate_writes_recording_and_summary_and_analyze_agrees() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, summary) = short_walk(dir.path(), "walk", &[]);
+    for key in ["speed_mps", "cot_total", "cot_net", "ankle_power_amplification", "mean_power_w", "cycles", "fell"] {
+        assert!(summary.get(key).is_some(), "summary lacks {key}: {summary}");
+    }
+    assert_eq!(summary["fell"], false, "{summary}");
+    assert!(summary["cycles"].as_u64().unwrap() >= 4, "{summary}");
+    let header = std::fs::read_to_string(&csv).unwrap().lines().next().unwrap().to_string();
+    for col in ["time_s", "left_knee_angle_rad", "right_ankle_power_paper_w", "left_grf_z_n", "left_sol_force_n"] {
+        assert!(header.split(',').any(|c| c == col), "no column {col}");
+    }
+    // The same analysis from the written file gives the same numbers.
+    let json2 = dir.path().join("again.json");
+    let out =
+        ecowalker().arg("analyze").arg(&csv).args(["--transient", "5", "--summary-json"]).arg(&json2).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let again: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json2).unwrap()).unwrap();
+    for key in ["speed_mps", "cot_total", "ankle_power_amplification", "cycles"] {
+        assert_eq!(summary[key], again[key], "{key}");
+    }
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(table.contains("walking speed") && table.contains("paper"), "{table}");
+}
+
+#[test]
+fn same_configuration_gives_bit_identical_recordings() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, _) = short_walk(dir.path(), "a", &["--config", "sol"]);
+    let (b, _) = short_walk(dir.path(), "b", &["--config", "sol"]);
+    assert_eq!(std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
+}
+
+#[test]
+fn unknown_configuration_is_refused() {
+    let e = stderr_of(ecowalker().args(["simulate", "--config", "soleus", "--no-recording"]));
+    assert!(e.contains("unknown configuration `soleus`"), "{e}");
+}
+
+#[test]
+fn malformed_json_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("bad.json");
+    std::fs::write(&f, "{ \"base\": \"sol\", ").unwrap();
+    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--config"]).arg(&f));
+    assert!(e.contains("malformed configuration JSON"), "{e}");
+    std::fs::write(&f, r#"{"base": "sol", "springs": {"k_sol": 3}}"#).unwrap();
+    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--config"]).arg(&f));
+    assert!(e.contains("springs.k_sol"), "{e}");
+}
+
+#[test]
+fn negative_duration_is_refused() {
+    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--duration", "-3"]));
+    assert!(e.contains("--duration"), "{e}");
+}
+
+#[test]
+fn negative_stiffness_is_refused_with_its_key() {
+    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--set", "springs.k_gas_n_per_mm=-1.4"]));
+    assert!(e.contains("springs.k_gas_n_per_mm"), "{e}");
+    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--set", "springs.k_gass=1"]));
+    assert!(e.contains("unknown configuration key `springs.k_gass`"), "{e}");
+}
+
+#[test]
+fn recording_with_missing_or_bad_columns_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("r.csv");
+    std::fs::write(&f, "time_s,trunk_x_m\n0,0\n0.001,0\n").unwrap();
+    let e = stderr_of(ecowalker().arg("analyze").arg(&f));
+    assert!(e.contains("left_hip_angle_rad"), "{e}");
+    std::fs::write(&f, "time_s,trunk_x_m\n0,zero\n").unwrap();
+    let e = stderr_of(ecowalker().arg("analyze").arg(&f));
+    assert!(e.contains("trunk_x_m") && e.contains("not a number"), "{e}");
+    let e = stderr_of(ecowalker().arg("analyze").arg(dir.path().join("missing.csv")));
+    assert!(e.contains("missing.csv"), "{e}");
+}
+
+#[test]
+fn failed_write_leaves_nothing_behind() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("no-such-dir").join("run.csv");
+    let e = stderr_of(ecowalker().args(["simulate", "--duration", "1", "--out"]).arg(&target));
+    assert!(e.contains("no-such-dir"), "{e}");
+    assert!(!target.exists());
+}
