@@ -240,7 +240,8 @@ pub struct ProtocolParams {
     pub transient_s: f64,
     /// Treadmill belt speed, belt surface moving backwards (0 = overground).
     pub belt_speed_mps: f64,
-    /// The robot has fallen when the hip drops below this height (legs collapsed).
+    /// The robot has fallen when the hip drops below this height: legs collapsed (standing 0.35 m,
+    /// walking above 0.30 m; with its motors off the robot sits down to about 0.21 m).
     pub fall_hip_height_m: f64,
     /// Ankle angle at the start, both legs (assumed start state).
     pub initial_ankle_deg: f64,

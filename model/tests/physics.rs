@@ -4,7 +4,11 @@ use ecowalker_model::conventions::{Joint, Side, X, Z, q_index};
 use ecowalker_model::{Inputs, Model, Plant, State, presets};
 
 fn frictionless_model() -> Model {
-    let sets: Vec<String> = [
+    frictionless_model_with(&[])
+}
+
+fn frictionless_model_with(extra: &[&str]) -> Model {
+    let mut sets: Vec<String> = [
         "springs.k_sol_n_per_mm=0",
         "springs.k_gas_n_per_mm=0",
         "springs.k_vas_n_per_mm=0",
@@ -16,10 +20,13 @@ fn frictionless_model() -> Model {
         "stops.ankle_damping_nms_per_rad=0",
         "stops.toe_damping_nms_per_rad=0",
         "motor.back_emf_limit=false",
+        "body.boom_friction_x_ns_per_m=0",
+        "body.boom_friction_z_ns_per_m=0",
         "protocol.physics_dt_s=0.0001",
     ]
     .map(String::from)
     .into();
+    sets.extend(extra.iter().map(|s| s.to_string()));
     let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &sets).unwrap();
     Model::from_config(&c)
 }
@@ -63,25 +70,18 @@ fn swing_energy_drift(dt: f64) -> (f64, f64) {
 
 #[test]
 fn frictionless_undamped_swinging_legs_conserve_energy() {
+    // Symplectic Euler (no stiff terms act here): the drift is the step's, first order or better.
     let (coarse, scale) = swing_energy_drift(1e-4);
     let (fine, _) = swing_energy_drift(2.5e-5);
     println!("energy drift over 10 s: {coarse:.3e} J at dt 0.1 ms, {fine:.3e} J at 0.025 ms (scale {scale:.2} J)");
-    assert!(coarse / scale < 0.01, "drift {coarse} J");
+    assert!(fine / scale < 0.005, "drift {fine} J at 0.025 ms");
     // The drift is the integrator's, not the model's: it shrinks with the step.
     assert!(fine < coarse / 2.0, "drift does not converge: {coarse} -> {fine}");
 }
 
 #[test]
 fn legs_alone_conserve_energy_without_gravity() {
-    let mut c = presets::preset("gas-sol").unwrap();
-    c.body.gravity_mps2 = 0.0;
-    let m = frictionless_model();
-    let mut model = Model::from_config(&c);
-    model.springs = m.springs.clone();
-    model.stop_stiffness = 0.0;
-    model.stop_damping = 0.0;
-    model.joint_damping = [0.0; 4];
-    model.dt = 1e-4;
+    let model = frictionless_model_with(&["body.gravity_mps2=0"]);
     let mut plant = swinging_plant(model);
     let e0 = plant.outputs().mechanical_energy;
     let mut worst: f64 = 0.0;

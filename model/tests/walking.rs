@@ -1,0 +1,106 @@
+//! The robot walks the paper's protocol and reproduces the paper's Table IV ranking; the step
+//! converges; runs are deterministic. (The speed figure is a benchmark: `ecowalker bench`.)
+
+use ecowalker_model::analysis::{self, Summary};
+use ecowalker_model::simulate::{self, Outcome};
+use ecowalker_model::{Config, Model, paper, presets};
+
+fn walk(config: &Config) -> (Outcome, Summary) {
+    let run = simulate::run(config, config.protocol.duration_s, true, &mut |_| {});
+    let model = Model::from_config(config);
+    let a = analysis::analyze(&run.recording, &model, config.protocol.transient_s)
+        .unwrap_or_else(|e| panic!("{}: {e} ({:?})", config.name, run.outcome));
+    (run.outcome, a.summary)
+}
+
+fn walk_preset(name: &str, sets: &[String]) -> (Outcome, Summary) {
+    walk(&presets::apply_overrides(&presets::preset(name).unwrap(), sets).unwrap())
+}
+
+#[test]
+fn all_three_configurations_walk_120_s_and_rank_as_in_the_paper() {
+    let results: Vec<(&str, Summary)> = presets::PRESET_NAMES
+        .iter()
+        .map(|&name| {
+            let (outcome, s) = walk_preset(name, &[]);
+            println!(
+                "{name}: {} v {:.3} m/s, CoT {:.2} (net {:.2}), amplification {:.2}, {} cycles",
+                outcome.name(),
+                s.speed_mps,
+                s.cot_total,
+                s.cot_net,
+                s.ankle_power_amplification,
+                s.cycles
+            );
+            assert_eq!(outcome, Outcome::Walked, "{name} fell");
+            assert!(s.cycles >= 95, "{name}: only {} cycles", s.cycles);
+            (name, s)
+        })
+        .collect();
+    let get = |n: &str| &results.iter().find(|r| r.0 == n).unwrap().1;
+    let (gs, sol, gas) = (get("gas-sol"), get("sol"), get("gas"));
+    // Table IV's ranking.
+    assert!(sol.speed_mps >= gs.speed_mps && gs.speed_mps > gas.speed_mps, "speed ranking");
+    assert!(gas.cot_total > gs.cot_total && gas.cot_total > sol.cot_total, "GAS has the highest CoT");
+    assert!(gas.ankle_power_amplification < 1.0, "GAS: no amplification");
+    assert!(gs.ankle_power_amplification > 1.0 && sol.ankle_power_amplification > 1.0, "amplification");
+    // Speeds within 25 % of the paper's.
+    for (name, s) in &results {
+        let p = paper::results(name).unwrap();
+        let e = s.speed_mps / p.speed_mps - 1.0;
+        assert!(e.abs() < 0.25, "{name}: speed {:.3} vs paper {:.2} ({:+.0} %)", s.speed_mps, p.speed_mps, 100.0 * e);
+    }
+}
+
+#[test]
+fn halving_the_physics_step_changes_speed_and_cot_by_less_than_1_percent() {
+    for name in presets::PRESET_NAMES {
+        let c = presets::preset(name).unwrap();
+        let half = format!("protocol.physics_dt_s={}", c.protocol.physics_dt_s / 2.0);
+        let (_, a) = walk(&c);
+        let (_, b) = walk_preset(name, &[half]);
+        let dv = (a.speed_mps / b.speed_mps - 1.0).abs();
+        let dc = (a.cot_total / b.cot_total - 1.0).abs();
+        println!(
+            "{name}: halving {} s changes speed {:.2} %, CoT {:.2} %",
+            c.protocol.physics_dt_s,
+            100.0 * dv,
+            100.0 * dc
+        );
+        assert!(dv < 0.01 && dc < 0.01, "{name}: speed {dv}, CoT {dc}");
+    }
+}
+
+#[test]
+fn same_configuration_gives_bit_identical_recordings() {
+    let mut c = presets::preset("gas").unwrap();
+    c.protocol.duration_s = 20.0;
+    let a = simulate::run(&c, 20.0, true, &mut |_| {});
+    let b = simulate::run(&c, 20.0, true, &mut |_| {});
+    assert_eq!(a.recording.len(), 20_000);
+    for (x, y) in a.recording.columns.iter().zip(&b.recording.columns) {
+        assert!(x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits()));
+    }
+}
+
+#[test]
+fn a_fall_is_reported() {
+    // With the motors' gains at zero and no VAS the legs fold: the run must say so.
+    let sets: Vec<String> = [
+        "springs.k_vas_n_per_mm=0",
+        "controller.knee_kp_a_per_rad=0",
+        "controller.knee_kd_as_per_rad=0",
+        "controller.hip_kp_a_per_rad=0",
+        "controller.hip_kd_as_per_rad=0",
+    ]
+    .map(String::from)
+    .into();
+    let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &sets).unwrap();
+    let run = simulate::run(&c, 20.0, false, &mut |_| {});
+    assert!(
+        matches!(run.outcome, Outcome::Fell { hip_height, .. } if hip_height < c.protocol.fall_hip_height_m),
+        "{:?}",
+        run.outcome
+    );
+    assert!(run.simulated_s < 20.0);
+}
