@@ -10,24 +10,40 @@ use ecowalker_model::{Config, presets};
 #[derive(ClapArgs, Debug, Clone)]
 pub struct ConfigArgs {
     /// A paper configuration (gas-sol, sol, gas) or a JSON file (whole, or partial with "base": "sol").
-    #[arg(long, default_value = "gas-sol")]
-    pub config: String,
+    /// Default: gas-sol (for `analyze`: the configuration saved beside the recording, if any).
+    #[arg(long)]
+    pub config: Option<String>,
     /// Override one parameter, e.g. --set springs.k_sol_n_per_mm=5.0 (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub sets: Vec<String>,
 }
 
 impl ConfigArgs {
-    pub fn load(&self) -> Result<Config> {
-        let base = if presets::preset_json(&self.config).is_some() {
-            presets::preset(&self.config)?
-        } else if self.config.ends_with(".json") || Path::new(&self.config).exists() {
-            let text = std::fs::read_to_string(&self.config)
-                .with_context(|| format!("cannot read configuration file {}", self.config))?;
-            presets::from_json_str(&text).with_context(|| format!("in configuration file {}", self.config))?
+    /// The configuration: `--config`, else `fallback` if given, else gas-sol; then the `--set`s.
+    pub fn load_or(&self, fallback: Option<&Path>) -> Result<Config> {
+        let name = match (&self.config, fallback) {
+            (Some(name), _) => name.clone(),
+            (None, Some(path)) => path.display().to_string(),
+            (None, None) => "gas-sol".to_string(),
+        };
+        let base = if presets::preset_json(&name).is_some() {
+            presets::preset(&name)?
+        } else if name.ends_with(".json") || Path::new(&name).exists() {
+            let text =
+                std::fs::read_to_string(&name).with_context(|| format!("cannot read configuration file {name}"))?;
+            presets::from_json_str(&text).with_context(|| format!("in configuration file {name}"))?
         } else {
-            return Err(ecowalker_model::ConfigError::UnknownPreset(self.config.clone()).into());
+            return Err(ecowalker_model::ConfigError::UnknownPreset(name).into());
         };
         Ok(presets::apply_overrides(&base, &self.sets)?)
     }
+
+    pub fn load(&self) -> Result<Config> {
+        self.load_or(None)
+    }
+}
+
+/// Where `simulate` saves the configuration of a recording: `run.csv` -> `run.config.json`.
+pub fn sidecar(recording: &Path) -> std::path::PathBuf {
+    recording.with_extension("config.json")
 }

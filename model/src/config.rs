@@ -122,17 +122,21 @@ pub struct SpringParams {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StopParams {
-    /// Hip range (assumed).
+    /// Hip extension limit (assumed).
     pub hip_min_deg: f64,
+    /// Hip flexion limit (assumed).
     pub hip_max_deg: f64,
-    /// Knee range (assumed).
+    /// Knee limit at full extension (assumed: straight).
     pub knee_min_deg: f64,
+    /// Knee flexion limit (assumed).
     pub knee_max_deg: f64,
-    /// Ankle range (paper: -22 max plantarflexion, +15 max dorsiflexion).
+    /// Maximum plantarflexion (paper: -22).
     pub ankle_min_deg: f64,
+    /// Maximum dorsiflexion (paper: +15).
     pub ankle_max_deg: f64,
-    /// Toe range (paper: up to 45; lower end assumed 0).
+    /// Toe lower limit, in line with the foot (assumed).
     pub toe_min_deg: f64,
+    /// Toe upper limit (paper: 45).
     pub toe_max_deg: f64,
     /// Stop stiffness (assumed).
     pub stiffness_nm_per_rad: f64,

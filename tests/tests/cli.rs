@@ -76,6 +76,20 @@ fn same_configuration_gives_bit_identical_recordings() {
 }
 
 #[test]
+fn analyze_uses_the_configuration_saved_beside_the_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, _) = short_walk(dir.path(), "gas", &["--config", "gas"]);
+    assert!(dir.path().join("gas.config.json").exists());
+    let out = ecowalker().arg("analyze").arg(&csv).args(["--transient", "5"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        String::from_utf8_lossy(&out.stdout).starts_with("EcoWalker gas "),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+}
+
+#[test]
 fn unknown_configuration_is_refused() {
     let e = stderr_of(ecowalker().args(["simulate", "--config", "soleus", "--no-recording"]));
     assert!(e.contains("unknown configuration `soleus`"), "{e}");

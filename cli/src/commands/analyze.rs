@@ -23,10 +23,14 @@ pub struct Args {
     /// JSON summary to write.
     #[arg(long)]
     pub summary_json: Option<PathBuf>,
+    /// JSON of the cycle-averaged curves (mean and SD over 0-100 % of the cycle) to write.
+    #[arg(long)]
+    pub curves_json: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let config = args.config.load()?;
+    let sidecar = crate::config_arg::sidecar(&args.recording);
+    let config = args.config.load_or(sidecar.exists().then_some(sidecar.as_path()))?;
     let rec = csv_io::read(&args.recording)?;
     let model = Model::from_config(&config);
     let transient = args.transient.unwrap_or(config.protocol.transient_s);
@@ -44,6 +48,9 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(path) = &args.summary_json {
         let duration = t[t.len() - 1] - t[0];
         write_json(path, &table::summary_json(&config.name, &outcome, duration, Some(&a.summary), None))?;
+    }
+    if let Some(path) = &args.curves_json {
+        write_json(path, &a.curves)?;
     }
     Ok(())
 }

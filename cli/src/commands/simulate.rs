@@ -26,6 +26,9 @@ pub struct Args {
     /// JSON summary to write.
     #[arg(long)]
     pub summary_json: Option<PathBuf>,
+    /// JSON of the cycle-averaged curves (mean and SD over 0-100 % of the cycle) to write.
+    #[arg(long)]
+    pub curves_json: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -66,7 +69,15 @@ pub fn run(args: Args) -> Result<()> {
 
     if !args.no_recording {
         csv_io::write(&walk.recording, &args.out).with_context(|| format!("writing {}", args.out.display()))?;
-        eprintln!("recording: {} ({} samples)", args.out.display(), walk.recording.len());
+        // The configuration beside the recording, so that `analyze` and `view` use the same robot.
+        let sidecar = crate::config_arg::sidecar(&args.out);
+        write_json(&sidecar, &config)?;
+        eprintln!(
+            "recording: {} ({} samples), configuration: {}",
+            args.out.display(),
+            walk.recording.len(),
+            sidecar.display()
+        );
     }
 
     let model = Model::from_config(&config);
@@ -84,6 +95,9 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(path) = &args.summary_json {
         let json = table::summary_json(&config.name, &walk.outcome, duration, summary, error);
         write_json(path, &json)?;
+    }
+    if let (Some(path), Ok(a)) = (&args.curves_json, &result) {
+        write_json(path, &a.curves)?;
     }
     Ok(())
 }
