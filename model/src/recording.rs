@@ -55,8 +55,10 @@ pub mod channels {
             format!("{s}_toe_tendon_force_n"),
         ]
     }
-    pub fn spring_energy(side: Side) -> String {
-        format!("{}_spring_energy_j", side.name())
+    /// Stored energy columns of one leg: SOL, GAS, VAS, toe spring, toe tendon.
+    pub fn spring_energies(side: Side) -> [String; 5] {
+        let s = side.name();
+        ["sol", "gas", "vas", "toe_spring", "toe_tendon"].map(|e| format!("{s}_{e}_energy_j"))
     }
     pub fn ankle_power_paper(side: Side) -> String {
         format!("{}_ankle_power_paper_w", side.name())
@@ -90,7 +92,7 @@ pub mod channels {
             v.push(grf_x(side));
             v.push(grf_z(side));
             v.extend(springs(side));
-            v.push(spring_energy(side));
+            v.extend(spring_energies(side));
             v.push(ankle_power_paper(side));
             v.push(ankle_power_spring(side));
             v.push(cpg_phase(side));
@@ -166,7 +168,7 @@ impl Recording {
             for x in [out.grf[s][0], out.grf[s][1], f.sol, f.gas, f.vas, f.toe_spring_torque, f.toe_tendon] {
                 put(x);
             }
-            put(out.spring_energy[s].iter().sum());
+            out.spring_energy[s].iter().for_each(|&e| put(e));
             put(out.ankle_power_paper[s]);
             put(out.ankle_power_spring[s]);
             put(ctrl.phases[s]);

@@ -104,3 +104,24 @@ fn a_fall_is_reported() {
     );
     assert!(run.simulated_s < 20.0);
 }
+
+#[test]
+fn on_a_treadmill_the_robot_walks_at_its_overground_speed_and_stays_put() {
+    let ground = walk_preset("sol", &["protocol.duration_s=60".into()]).1;
+    let c = presets::apply_overrides(
+        &presets::preset("sol").unwrap(),
+        &["protocol.duration_s=60".into(), "protocol.belt_speed_mps=0.5".into()],
+    )
+    .unwrap();
+    let run = simulate::run(&c, 60.0, true, &mut |_| {});
+    let belt = analysis::analyze(&run.recording, &Model::from_config(&c), 20.0).unwrap().summary;
+    let x = run.recording.get("trunk_x_m").unwrap();
+    let drift = (x[x.len() - 1] - x[20_000]) / 40.0;
+    println!(
+        "overground {:.3} m/s, on a 0.5 m/s belt {:.3} m/s (trunk drifts {drift:.3} m/s)",
+        ground.speed_mps, belt.speed_mps
+    );
+    // The boom's friction acts against the trunk's motion over the ground, so the two differ a little.
+    assert!((belt.speed_mps / ground.speed_mps - 1.0).abs() < 0.05);
+    assert!((drift - (belt.speed_mps - 0.5)).abs() < 1e-3, "speed = trunk drift + belt");
+}
