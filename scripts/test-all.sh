@@ -14,6 +14,15 @@ if ((${#need_debs[@]})); then
   fi
 fi
 
+# Python tools (pinned) in a project-local virtual environment; the tests find them in .venv/bin.
+if [[ ! -x .venv/bin/python ]]; then
+  python3 -m venv .venv
+fi
+if ! cmp -s tests/requirements.txt .venv/.installed-requirements; then
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/requirements.txt
+  cp tests/requirements.txt .venv/.installed-requirements
+fi
+
 start=$(date +%s)
 cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets -- -D warnings

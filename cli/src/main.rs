@@ -29,6 +29,8 @@ enum Command {
     Bench(commands::bench::Args),
     /// Print a configuration as JSON (a starting point for your own file).
     Config(commands::config::Args),
+    /// Show recordings in Rerun (overlaid, in the paper's colours).
+    View(commands::view::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +40,7 @@ fn main() -> ExitCode {
         Command::Analyze(a) => commands::analyze::run(a),
         Command::Bench(a) => commands::bench::run(a),
         Command::Config(a) => commands::config::run(a),
+        Command::View(a) => commands::view::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

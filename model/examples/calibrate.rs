@@ -39,7 +39,7 @@ fn evaluate(sets: &[String]) -> (f64, Vec<String>) {
                             let Ok(c) = presets::apply_overrides(&presets::preset(name).unwrap(), &all) else {
                                 return (n, None, "bad".into());
                             };
-                            let run = simulate::run(&c, DUR, true, &mut |_| {});
+                            let run = simulate::run(&c, DUR, true, &mut |_, _| {});
                             match (run.outcome.fell(), analysis::analyze(&run.recording, &Model::from_config(&c), 20.0))
                             {
                                 (false, Ok(a)) => {

@@ -4,7 +4,7 @@ fn main() {
     let sets: Vec<String> = std::env::args().skip(2).collect();
     let c = presets::apply_overrides(&presets::preset(&name).unwrap(), &sets).unwrap();
     let t0 = std::time::Instant::now();
-    let run = simulate::run(&c, c.protocol.duration_s, true, &mut |_| {});
+    let run = simulate::run(&c, c.protocol.duration_s, true, &mut |_, _| {});
     let el = t0.elapsed();
     let r = &run.recording;
     let t = r.get("time_s").unwrap();

@@ -9,7 +9,7 @@ fn main() {
         let hs: Vec<_> = cases.chunks(cases.len().div_ceil(2)).map(|chunk| { let sets = sets.clone(); s.spawn(move || chunk.iter().map(|(n, dt)| {
             let mut all = sets.clone(); all.push(format!("protocol.physics_dt_s={dt}"));
             let c = match presets::apply_overrides(&presets::preset(n).unwrap(), &all) { Ok(c) => c, Err(e) => return format!("{e}") };
-            let run = simulate::run(&c, dur, true, &mut |_| {});
+            let run = simulate::run(&c, dur, true, &mut |_, _| {});
             let m = Model::from_config(&c);
             match analysis::analyze(&run.recording, &m, 20.0) {
                 Ok(a) => format!("{n:8} dt {dt:.5} {:8} v {:.3} cot {:.2} amp {:.2} Pm {:.1} pk+ {:.0}% pk- {:.0}% to {:.0}%", run.outcome.name(), a.summary.speed_mps, a.summary.cot_total, a.summary.ankle_power_amplification, a.summary.mean_motor_power_w, a.summary.positive_ankle_power_peak_percent, a.summary.negative_ankle_power_peak_percent, a.summary.toe_off_percent),

@@ -10,7 +10,7 @@ fn main() {
         sets.push(format!("{key}={v}"));
         sets.push("protocol.duration_s=30".into());
         let c = presets::apply_overrides(&presets::preset(name).unwrap(), &sets).unwrap();
-        let run = simulate::run(&c, 30.0, true, &mut |_| {});
+        let run = simulate::run(&c, 30.0, true, &mut |_, _| {});
         let r = &run.recording;
         let t = r.get("time_s").unwrap();
         let x = r.get("trunk_x_m").unwrap();

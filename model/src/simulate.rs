@@ -115,8 +115,9 @@ pub struct Run {
 }
 
 /// Walks `config` for `duration` seconds, recording every controller sample if `record`.
-/// `progress` is called about every simulated second with the simulated time.
-pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMut(f64)) -> Run {
+/// `progress` is called about every simulated second with the recording so far and the simulated time
+/// (so that a live view can send what is new).
+pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMut(&Recording, f64)) -> Run {
     let mut sim = Simulation::new(config);
     let period = sim.controller.settings.period;
     let ticks = (duration / period).round() as u64;
@@ -144,7 +145,7 @@ pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMu
             break;
         }
         if n % every == 0 {
-            progress(n as f64 * period);
+            progress(&recording, n as f64 * period);
         }
     }
     Run { recording, outcome, simulated_s: done as f64 * period }

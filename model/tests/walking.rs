@@ -6,7 +6,7 @@ use ecowalker_model::simulate::{self, Outcome};
 use ecowalker_model::{Config, Model, paper, presets};
 
 fn walk(config: &Config) -> (Outcome, Summary) {
-    let run = simulate::run(config, config.protocol.duration_s, true, &mut |_| {});
+    let run = simulate::run(config, config.protocol.duration_s, true, &mut |_, _| {});
     let model = Model::from_config(config);
     let a = analysis::analyze(&run.recording, &model, config.protocol.transient_s)
         .unwrap_or_else(|e| panic!("{}: {e} ({:?})", config.name, run.outcome));
@@ -75,8 +75,8 @@ fn halving_the_physics_step_changes_speed_and_cot_by_less_than_1_percent() {
 fn same_configuration_gives_bit_identical_recordings() {
     let mut c = presets::preset("gas").unwrap();
     c.protocol.duration_s = 20.0;
-    let a = simulate::run(&c, 20.0, true, &mut |_| {});
-    let b = simulate::run(&c, 20.0, true, &mut |_| {});
+    let a = simulate::run(&c, 20.0, true, &mut |_, _| {});
+    let b = simulate::run(&c, 20.0, true, &mut |_, _| {});
     assert_eq!(a.recording.len(), 20_000);
     for (x, y) in a.recording.columns.iter().zip(&b.recording.columns) {
         assert!(x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits()));
@@ -96,7 +96,7 @@ fn a_fall_is_reported() {
     .map(String::from)
     .into();
     let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &sets).unwrap();
-    let run = simulate::run(&c, 20.0, false, &mut |_| {});
+    let run = simulate::run(&c, 20.0, false, &mut |_, _| {});
     assert!(
         matches!(run.outcome, Outcome::Fell { hip_height, .. } if hip_height < c.protocol.fall_hip_height_m),
         "{:?}",
@@ -113,7 +113,7 @@ fn on_a_treadmill_the_robot_walks_at_its_overground_speed_and_stays_put() {
         &["protocol.duration_s=60".into(), "protocol.belt_speed_mps=0.5".into()],
     )
     .unwrap();
-    let run = simulate::run(&c, 60.0, true, &mut |_| {});
+    let run = simulate::run(&c, 60.0, true, &mut |_, _| {});
     let belt = analysis::analyze(&run.recording, &Model::from_config(&c), 20.0).unwrap().summary;
     let x = run.recording.get("trunk_x_m").unwrap();
     let drift = (x[x.len() - 1] - x[20_000]) / 40.0;

@@ -33,7 +33,7 @@ pub fn run(args: Args) -> Result<()> {
     println!("physics step {} s, controller {} Hz", config.protocol.physics_dt_s, config.controller.rate_hz);
 
     // The closed loop, with and without the recording; also records the currents for the plant alone.
-    let reference = simulate::run(&config, d, true, &mut |_| {});
+    let reference = simulate::run(&config, d, true, &mut |_, _| {});
     let walked = reference.simulated_s;
     println!("walk: {} after {walked:.1} s", reference.outcome.name());
     let dt = config.protocol.physics_dt_s;
@@ -48,7 +48,7 @@ pub fn run(args: Args) -> Result<()> {
     for (name, record) in [("closed loop:", false), ("closed loop + recording:", true)] {
         let wall = best(args.repeat, || {
             let t = Instant::now();
-            std::hint::black_box(simulate::run(&config, walked, record, &mut |_| {}));
+            std::hint::black_box(simulate::run(&config, walked, record, &mut |_, _| {}));
             t.elapsed().as_secs_f64()
         });
         report(name, wall);

@@ -4,3 +4,4 @@ pub mod analyze;
 pub mod bench;
 pub mod config;
 pub mod simulate;
+pub mod view;

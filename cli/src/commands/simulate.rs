@@ -7,8 +7,10 @@ use ecowalker_model::simulate::{self, Outcome};
 use ecowalker_model::{Model, analysis};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::commands::view::{Loaded, show};
 use crate::config_arg::ConfigArgs;
 use crate::{csv_io, table};
+use ecowalker_viewer::{Destination, Output};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -29,6 +31,15 @@ pub struct Args {
     /// JSON of the cycle-averaged curves (mean and SD over 0-100 % of the cycle) to write.
     #[arg(long)]
     pub curves_json: Option<PathBuf>,
+    /// Also write a Rerun recording of the walk (open it with `rerun FILE.rrd`).
+    #[arg(long, value_name = "FILE.rrd")]
+    pub rrd: Option<PathBuf>,
+    /// Rate of the time series sent to Rerun, Hz (see `ecowalker view --help`).
+    #[arg(long, default_value_t = ecowalker_viewer::series::DEFAULT_RATE_HZ)]
+    pub series_rate_hz: f64,
+    /// Stream the walk live to a running Rerun viewer while it simulates.
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = "rerun+http://127.0.0.1:9876/proxy")]
+    pub rerun: Option<String>,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -41,12 +52,40 @@ pub fn run(args: Args) -> Result<()> {
         config.validate()?;
     }
     let duration = config.protocol.duration_s;
+    if !(args.series_rate_hz.is_finite() && args.series_rate_hz > 0.0) {
+        bail!("--series-rate-hz must be a positive number, got {}", args.series_rate_hz);
+    }
     let bar = ProgressBar::new(duration.ceil() as u64);
     bar.set_style(ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})").expect("valid template"));
     bar.set_message(format!("simulating {}", config.name));
+    // A live viewer is checked before the walk starts, and gets the data as it is simulated.
+    let color = ecowalker_viewer::style::run_color(&config.name, 0);
+    let live = match &args.rerun {
+        Some(url) => {
+            let out = Output::open(&Destination::Connect(url.clone()))?;
+            ecowalker_viewer::layout::send(out.stream(), None)?;
+            ecowalker_viewer::figures::log_axes(out.stream())?;
+            Some(out)
+        }
+        None => None,
+    };
+    let mut sent = 0;
+    let stride = ((config.controller.rate_hz / args.series_rate_hz).round() as usize).max(1);
+    let mut live_error = None;
     let started = std::time::Instant::now();
-    let walk = simulate::run(&config, duration, true, &mut |t| bar.set_position(t as u64));
+    let walk = simulate::run(&config, duration, true, &mut |rec, t| {
+        bar.set_position(t as u64);
+        if let (Some(out), None) = (&live, &live_error) {
+            match ecowalker_viewer::series::log(out.stream(), rec, &config.name, color, sent..rec.len(), stride) {
+                Ok(()) => sent = rec.len(),
+                Err(e) => live_error = Some(e),
+            }
+        }
+    });
     bar.finish_and_clear();
+    if let Some(e) = live_error {
+        return Err(e).context("streaming to the viewer");
+    }
     let wall = started.elapsed().as_secs_f64();
     eprintln!(
         "simulated {:.1} s of {} in {:.2} s wall ({:.0}x real time): {}",
@@ -98,6 +137,31 @@ pub fn run(args: Args) -> Result<()> {
     }
     if let (Some(path), Ok(a)) = (&args.curves_json, &result) {
         write_json(path, &a.curves)?;
+    }
+    if live.is_some() || args.rrd.is_some() {
+        let loaded = Loaded {
+            name: ecowalker_viewer::path_safe(&config.name),
+            config: config.clone(),
+            recording: walk.recording,
+            model,
+            analysis: result.map_err(|e| e.to_string()),
+        };
+        if let Some(out) = live {
+            let view = loaded.view(0);
+            let rows = sent..loaded.recording.len();
+            ecowalker_viewer::series::log(out.stream(), &loaded.recording, &view.name, view.color, rows, stride)?;
+            if let Some(a) = view.analysis {
+                ecowalker_viewer::figures::log_run(out.stream(), a, &view.name, view.color)?;
+            }
+            ecowalker_viewer::robot::log(out.stream(), &loaded.recording, &loaded.model, &view.name, view.color, 0)?;
+            ecowalker_viewer::log_summary(out.stream(), &[view])?;
+            out.finish()?;
+        }
+        if let Some(path) = &args.rrd {
+            let options = ecowalker_viewer::Options { series_rate_hz: args.series_rate_hz, first_tab: None };
+            show(std::slice::from_ref(&loaded), &Destination::Save(path.clone()), &options)?;
+            eprintln!("rerun recording: {} (open it with: rerun {})", path.display(), path.display());
+        }
     }
     Ok(())
 }

@@ -1,0 +1,107 @@
+//! The viewer end to end: `simulate --rrd` and `view --save` produce files that Rerun's own
+//! `rerun rrd verify` accepts; bad input fails cleanly and leaves nothing behind.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use assert_cmd::cargo::CommandCargoExt;
+
+fn ecowalker() -> Command {
+    Command::cargo_bin("ecowalker").expect("ecowalker is built")
+}
+
+/// The `rerun` program of the project's virtual environment (scripts/test-all.sh installs it).
+fn rerun_cli() -> PathBuf {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin/rerun");
+    assert!(p.exists(), "{} is missing: run scripts/test-all.sh, which installs tests/requirements.txt", p.display());
+    p
+}
+
+fn run_ok(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(out.status.success(), "failed: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn run_err(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(!out.status.success(), "expected failure: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn simulate_rrd_and_view_overlay_pass_rerun_verify() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    for config in ["gas-sol", "gas"] {
+        run_ok(
+            ecowalker()
+                .args(["simulate", "--config", config, "--duration", "12", "--set", "protocol.transient_s=5"])
+                .arg("--out")
+                .arg(d.join(format!("{config}.csv")))
+                .arg("--rrd")
+                .arg(d.join(format!("{config}.rrd"))),
+        );
+    }
+    run_ok(
+        ecowalker().arg("view").arg(d.join("gas-sol.csv")).arg(d.join("gas.csv")).arg("--save").arg(d.join("both.rrd")),
+    );
+    for f in ["gas-sol.rrd", "both.rrd"] {
+        let out = Command::new(rerun_cli()).args(["rrd", "verify"]).arg(d.join(f)).output().unwrap();
+        assert!(
+            out.status.success(),
+            "rrd verify {f}: {}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    // Nothing but the results in the folder (no partial files).
+    let mut names: Vec<String> =
+        std::fs::read_dir(d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into()).collect();
+    names.sort();
+    assert!(names.iter().all(|n| !n.contains("partial")), "{names:?}");
+}
+
+#[test]
+fn bad_input_to_view_fails_cleanly() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let rrd = d.join("out.rrd");
+    // A missing file.
+    let e = run_err(ecowalker().arg("view").arg(d.join("missing.csv")).arg("--save").arg(&rrd));
+    assert!(e.contains("missing.csv"), "{e}");
+    // Missing and non-numeric columns.
+    std::fs::write(d.join("cols.csv"), "time_s,trunk_x_m\n0,0\n0.001,0\n").unwrap();
+    let e = run_err(ecowalker().arg("view").arg(d.join("cols.csv")).arg("--save").arg(&rrd));
+    assert!(e.contains("left_hip_angle_rad"), "{e}");
+    std::fs::write(d.join("text.csv"), "time_s,trunk_x_m\n0,x\n").unwrap();
+    let e = run_err(ecowalker().arg("view").arg(d.join("text.csv")).arg("--save").arg(&rrd));
+    assert!(e.contains("not a number"), "{e}");
+    // An unreachable viewer (a port nothing listens on).
+    let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+    let csv = d.join("walk.csv");
+    run_ok(ecowalker().args(["simulate", "--duration", "4"]).arg("--out").arg(&csv));
+    let e =
+        run_err(ecowalker().arg("view").arg(&csv).args(["--connect", &format!("rerun+http://127.0.0.1:{port}/proxy")]));
+    assert!(e.contains("cannot reach a Rerun viewer"), "{e}");
+    let e = run_err(ecowalker().args([
+        "simulate",
+        "--duration",
+        "2",
+        "--no-recording",
+        "--rerun",
+        &format!("rerun+http://127.0.0.1:{port}/proxy"),
+    ]));
+    assert!(e.contains("cannot reach a Rerun viewer"), "{e}");
+    // An unknown tab, and a save into a folder that does not exist.
+    let e = run_err(ecowalker().arg("view").arg(&csv).args(["--tab", "Nope", "--save"]).arg(&rrd));
+    assert!(e.contains("no tab `Nope`"), "{e}");
+    let e = run_err(ecowalker().arg("view").arg(&csv).arg("--save").arg(d.join("no/such/dir/x.rrd")));
+    assert!(e.contains("no directory"), "{e}");
+    assert!(!rrd.exists(), "a failed view left {}", rrd.display());
+    let leftovers: Vec<_> = std::fs::read_dir(d)
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().contains("partial"))
+        .collect();
+    assert!(leftovers.is_empty());
+}

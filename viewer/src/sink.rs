@@ -1,0 +1,91 @@
+//! Where a recording goes: an `.rrd` file (written whole or not at all), a running viewer, or a
+//! viewer spawned for it.
+
+use std::net::{TcpStream, ToSocketAddrs};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use rerun::{RecordingStream, RecordingStreamBuilder};
+
+use crate::ViewerError;
+
+/// Application id of every EcoWalker recording.
+pub const APP_ID: &str = "ecowalker";
+
+/// A destination for logged data.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Destination {
+    /// Write an `.rrd` file.
+    Save(PathBuf),
+    /// Stream to a running viewer, e.g. `rerun+http://127.0.0.1:9876/proxy`.
+    Connect(String),
+    /// Start a viewer (`rerun` on the PATH) and stream to it.
+    Spawn,
+}
+
+/// An open destination; call [`Output::finish`] to complete it. Dropped unfinished, a file
+/// destination leaves nothing behind.
+pub struct Output {
+    stream: Option<RecordingStream>,
+    file: Option<(PathBuf, PathBuf)>,
+}
+
+impl Output {
+    pub fn open(dest: &Destination) -> Result<Self, ViewerError> {
+        let builder = RecordingStreamBuilder::new(APP_ID).enabled(true);
+        Ok(match dest {
+            Destination::Save(path) => {
+                let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+                if !dir.is_dir() {
+                    return Err(ViewerError::Io(format!("no directory {} for {}", dir.display(), path.display())));
+                }
+                let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let tmp = dir.join(format!(".{name}.partial-{}", std::process::id()));
+                let stream = builder.save(&tmp)?;
+                Output { stream: Some(stream), file: Some((tmp, path.clone())) }
+            }
+            Destination::Connect(url) => {
+                check_reachable(url)?;
+                Output { stream: Some(builder.connect_grpc_opts(url.as_str())?), file: None }
+            }
+            Destination::Spawn => Output { stream: Some(builder.spawn()?), file: None },
+        })
+    }
+
+    /// The stream to log to.
+    pub fn stream(&self) -> &RecordingStream {
+        self.stream.as_ref().expect("open until finished")
+    }
+
+    /// Flushes everything; a file is renamed to its name only now.
+    pub fn finish(mut self) -> Result<(), ViewerError> {
+        let stream = self.stream.take().expect("finished once");
+        stream.flush_blocking().map_err(|e| ViewerError::Io(format!("flushing the recording: {e}")))?;
+        drop(stream);
+        if let Some((tmp, path)) = self.file.take() {
+            std::fs::rename(&tmp, &path)
+                .map_err(|e| ViewerError::Io(format!("cannot create {}: {e}", path.display())))?;
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Output {
+    fn drop(&mut self) {
+        drop(self.stream.take());
+        if let Some((tmp, _)) = self.file.take() {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+}
+
+/// The gRPC sink connects lazily and never reports a dead address: check it first.
+fn check_reachable(url: &str) -> Result<(), ViewerError> {
+    let unreachable = |why: String| ViewerError::Unreachable { url: url.to_string(), why };
+    let rest = url.split_once("://").map_or(url, |(_, r)| r);
+    let authority = rest.split('/').next().unwrap_or_default();
+    let addrs: Vec<_> = authority.to_socket_addrs().map_err(|e| unreachable(e.to_string()))?.collect();
+    let addr = addrs.first().ok_or_else(|| unreachable("no address".into()))?;
+    TcpStream::connect_timeout(addr, Duration::from_secs(2)).map_err(|e| unreachable(e.to_string()))?;
+    Ok(())
+}
