@@ -105,3 +105,35 @@ fn bad_input_to_view_fails_cleanly() {
         .collect();
     assert!(leftovers.is_empty());
 }
+
+#[test]
+fn simulate_streams_live_to_a_running_viewer() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = dir.path().join("live.rrd");
+    let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+    // A Rerun server that saves what it receives (the stand-in for a viewer on a desk).
+    let mut server = Command::new(rerun_cli())
+        .args(["--port", &port.to_string(), "--save"])
+        .arg(&saved)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
+    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+        assert!(std::time::Instant::now() < deadline, "the rerun server did not start");
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let streamed = ecowalker().args(["simulate", "--duration", "6", "--no-recording", "--rerun", &url]).output().unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    // Ctrl-C makes the server finish its file.
+    Command::new("kill").args(["-INT", &server.id().to_string()]).status().unwrap();
+    let _ = server.wait();
+    assert!(streamed.status.success(), "{}", String::from_utf8_lossy(&streamed.stderr));
+    let print = Command::new(rerun_cli()).args(["rrd", "print"]).arg(&saved).output().unwrap();
+    let text = String::from_utf8_lossy(&print.stdout).into_owned() + &String::from_utf8_lossy(&print.stderr);
+    for entity in ["/left/knee/angle_deg/gas-sol", "/robot/gas-sol/body", "/summary"] {
+        assert!(text.contains(entity), "the viewer did not receive {entity}:\n{}", &text[..text.len().min(2000)]);
+    }
+}
