@@ -125,7 +125,8 @@ fn simulate_streams_live_to_a_running_viewer() {
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
     let url = format!("rerun+http://127.0.0.1:{port}/proxy");
-    let streamed = ecowalker().args(["simulate", "--duration", "6", "--no-recording", "--rerun", &url]).output().unwrap();
+    let streamed =
+        ecowalker().args(["simulate", "--duration", "6", "--no-recording", "--rerun", &url]).output().unwrap();
     std::thread::sleep(std::time::Duration::from_millis(500));
     // Ctrl-C makes the server finish its file.
     Command::new("kill").args(["-INT", &server.id().to_string()]).status().unwrap();

@@ -61,8 +61,8 @@ pub fn blueprint(first: Option<&str>) -> Blueprint {
     let motors = Grid::new(motor_views).with_grid_columns(2).with_name("Motors & forces");
     let ankle = Vertical::new([
         Horizontal::new([
-            series("left ankle power [W] (spring-torque definition faint)", &["/left/ankle".into()]),
-            series("right ankle power [W]", &["/right/ankle".into()]),
+            series("left ankle power [W] (spring-torque definition faint)", &["/left/ankle_power".into()]),
+            series("right ankle power [W]", &["/right/ankle_power".into()]),
         ])
         .into(),
         Horizontal::new([

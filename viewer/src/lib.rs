@@ -79,13 +79,16 @@ pub fn log_runs(rec: &RecordingStream, runs: &[RunView], options: &Options) -> R
         }
     }
     log_summary(rec, runs)?;
+    for run in runs {
+        series::log_styles(rec, run.recording, &run.name, run.color)?;
+    }
     rec.flush_blocking().map_err(|e| ViewerError::Io(format!("flushing the recording: {e}")))?;
     for (i, run) in runs.iter().enumerate() {
         robot::log(rec, run.recording, run.model, &run.name, run.color, i)?;
     }
     for run in runs {
         let stride = series::stride(run.recording, series_rate_hz);
-        series::log(rec, run.recording, &run.name, run.color, 0..run.recording.len(), stride)?;
+        series::log(rec, run.recording, &run.name, 0..run.recording.len(), stride)?;
     }
     Ok(())
 }

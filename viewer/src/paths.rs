@@ -29,8 +29,9 @@ pub fn grf(side: Side, axis: &str, run: &str) -> String {
 pub fn spring(side: Side, spring: &str, run: &str) -> String {
     format!("/{}/springs/{spring}/{run}", side.name())
 }
+/// Ankle power by `definition`: `paper_w` (the paper's formula) or `spring_w` (spring torque x velocity).
 pub fn ankle_power(side: Side, definition: &str, run: &str) -> String {
-    format!("/{}/ankle/{definition}/{run}", side.name())
+    format!("/{}/ankle_power/{definition}/{run}", side.name())
 }
 /// Cycle-averaged curve of `quantity` (`hip_deg`, `knee_deg`, `ankle_deg`, `ankle_power_w`) on `gait_percent`.
 pub fn cycle(quantity: &str, run: &str, part: &str) -> String {

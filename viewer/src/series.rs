@@ -42,10 +42,10 @@ fn catalogue(run: &str) -> Vec<Series> {
         for (name, col) in [("sol_n", sol), ("gas_n", gas), ("vas_n", vas), ("toe_tendon_n", tendon)] {
             v.push(s(paths::spring(side, name, run), col, 1.0));
         }
-        v.push(s(paths::ankle_power(side, "power_w", run), channels::ankle_power_paper(side), 1.0));
+        v.push(s(paths::ankle_power(side, "paper_w", run), channels::ankle_power_paper(side), 1.0));
         v.push(Series {
             alpha: 140,
-            ..s(paths::ankle_power(side, "power_spring_w", run), channels::ankle_power_spring(side), 1.0)
+            ..s(paths::ankle_power(side, "spring_w", run), channels::ankle_power_spring(side), 1.0)
         });
     }
     v
@@ -65,14 +65,24 @@ pub fn stride(recording: &Recording, rate_hz: f64) -> usize {
     (native / rate_hz).round().max(1.0) as usize
 }
 
-/// Sends the rows of `rows` whose index is a multiple of `stride`, for run `run` in `color`; the
-/// series' style goes with the first rows. Columns the recording lacks (a robot recording has no
-/// ground forces) are left out.
+/// The series' styles of run `run` (colour, name, width): static, sent before the data.
+pub fn log_styles(rec: &RecordingStream, recording: &Recording, run: &str, color: [u8; 3]) -> Result<(), ViewerError> {
+    for s in catalogue(run).into_iter().filter(|s| recording.get(&s.column).is_ok()) {
+        let style = rerun::SeriesLines::new()
+            .with_colors([style::rgba(color, s.alpha)])
+            .with_names([run.to_string()])
+            .with_widths([s.width]);
+        rec.log_static(s.path.as_str(), &style)?;
+    }
+    Ok(())
+}
+
+/// Sends the rows of `rows` whose index is a multiple of `stride`, for run `run` (styles: see
+/// [`log_styles`]). Columns the recording lacks (a robot recording has no ground forces) are left out.
 pub fn log(
     rec: &RecordingStream,
     recording: &Recording,
     run: &str,
-    color: [u8; 3],
     rows: std::ops::Range<usize>,
     stride: usize,
 ) -> Result<(), ViewerError> {
@@ -84,13 +94,6 @@ pub fn log(
     let times = rerun::TimeColumn::new_duration_secs(paths::TIME, picked.iter().map(|&i| time[i]));
     for s in catalogue(run) {
         let Ok(col) = recording.get(&s.column) else { continue };
-        if rows.start == 0 {
-            let style = rerun::SeriesLines::new()
-                .with_colors([style::rgba(color, s.alpha)])
-                .with_names([run.to_string()])
-                .with_widths([s.width]);
-            rec.log_static(s.path.as_str(), &style)?;
-        }
         let values = picked.iter().map(|&i| col[i] * s.scale);
         rec.send_columns(s.path.as_str(), [times.clone()], rerun::Scalars::new(values).columns_of_unit_batches()?)?;
     }

@@ -76,7 +76,14 @@ pub fn run(args: Args) -> Result<()> {
     let walk = simulate::run(&config, duration, true, &mut |rec, t| {
         bar.set_position(t as u64);
         if let (Some(out), None) = (&live, &live_error) {
-            match ecowalker_viewer::series::log(out.stream(), rec, &config.name, color, sent..rec.len(), stride) {
+            let styled = if sent == 0 {
+                ecowalker_viewer::series::log_styles(out.stream(), rec, &config.name, color)
+            } else {
+                Ok(())
+            };
+            match styled
+                .and_then(|()| ecowalker_viewer::series::log(out.stream(), rec, &config.name, sent..rec.len(), stride))
+            {
                 Ok(()) => sent = rec.len(),
                 Err(e) => live_error = Some(e),
             }
@@ -148,8 +155,11 @@ pub fn run(args: Args) -> Result<()> {
         };
         if let Some(out) = live {
             let view = loaded.view(0);
+            if sent == 0 {
+                ecowalker_viewer::series::log_styles(out.stream(), &loaded.recording, &view.name, view.color)?;
+            }
             let rows = sent..loaded.recording.len();
-            ecowalker_viewer::series::log(out.stream(), &loaded.recording, &view.name, view.color, rows, stride)?;
+            ecowalker_viewer::series::log(out.stream(), &loaded.recording, &view.name, rows, stride)?;
             if let Some(a) = view.analysis {
                 ecowalker_viewer::figures::log_run(out.stream(), a, &view.name, view.color)?;
             }
