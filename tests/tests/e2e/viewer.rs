@@ -1,33 +1,9 @@
 //! The viewer end to end: `simulate --rrd` and `view --save` produce files that Rerun's own
 //! `rerun rrd verify` accepts; bad input fails cleanly and leaves nothing behind.
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use assert_cmd::cargo::CommandCargoExt;
-
-fn ecowalker() -> Command {
-    Command::cargo_bin("ecowalker").expect("ecowalker is built")
-}
-
-/// The `rerun` program of the project's virtual environment (scripts/test-all.sh installs it).
-fn rerun_cli() -> PathBuf {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin/rerun");
-    assert!(p.exists(), "{} is missing: run scripts/test-all.sh, which installs tests/requirements.txt", p.display());
-    p
-}
-
-fn run_ok(cmd: &mut Command) -> String {
-    let out = cmd.output().unwrap();
-    assert!(out.status.success(), "failed: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn run_err(cmd: &mut Command) -> String {
-    let out = cmd.output().unwrap();
-    assert!(!out.status.success(), "expected failure: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
+use crate::util::{ecowalker, rerun_cli, run_err, run_ok};
 
 #[test]
 fn simulate_rrd_and_view_overlay_pass_rerun_verify() {

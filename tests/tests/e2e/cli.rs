@@ -1,13 +1,8 @@
 //! The `ecowalker` program end to end: outputs, determinism and bad input.
 
 use std::path::Path;
-use std::process::Command;
 
-use assert_cmd::cargo::CommandCargoExt;
-
-fn ecowalker() -> Command {
-    Command::cargo_bin("ecowalker").expect("ecowalker is built")
-}
+use crate::util::{ecowalker, run_err};
 
 /// A short walk: 12 s with the first 5 s dropped.
 fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, serde_json::Value) {
@@ -33,12 +28,6 @@ fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, se
     assert!(out.status.success(), "simulate failed: {}", String::from_utf8_lossy(&out.stderr));
     let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     (csv, summary)
-}
-
-fn stderr_of(cmd: &mut Command) -> String {
-    let out = cmd.output().unwrap();
-    assert!(!out.status.success(), "expected a failure, got success: {}", String::from_utf8_lossy(&out.stdout));
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 #[test]
@@ -91,7 +80,7 @@ fn analyze_uses_the_configuration_saved_beside_the_recording() {
 
 #[test]
 fn unknown_configuration_is_refused() {
-    let e = stderr_of(ecowalker().args(["simulate", "--config", "soleus", "--no-recording"]));
+    let e = run_err(ecowalker().args(["simulate", "--config", "soleus", "--no-recording"]));
     assert!(e.contains("unknown configuration `soleus`"), "{e}");
 }
 
@@ -100,24 +89,24 @@ fn malformed_json_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("bad.json");
     std::fs::write(&f, "{ \"base\": \"sol\", ").unwrap();
-    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--config"]).arg(&f));
+    let e = run_err(ecowalker().args(["simulate", "--no-recording", "--config"]).arg(&f));
     assert!(e.contains("malformed configuration JSON"), "{e}");
     std::fs::write(&f, r#"{"base": "sol", "springs": {"k_sol": 3}}"#).unwrap();
-    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--config"]).arg(&f));
+    let e = run_err(ecowalker().args(["simulate", "--no-recording", "--config"]).arg(&f));
     assert!(e.contains("springs.k_sol"), "{e}");
 }
 
 #[test]
 fn negative_duration_is_refused() {
-    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--duration", "-3"]));
+    let e = run_err(ecowalker().args(["simulate", "--no-recording", "--duration", "-3"]));
     assert!(e.contains("--duration"), "{e}");
 }
 
 #[test]
 fn negative_stiffness_is_refused_with_its_key() {
-    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--set", "springs.k_gas_n_per_mm=-1.4"]));
+    let e = run_err(ecowalker().args(["simulate", "--no-recording", "--set", "springs.k_gas_n_per_mm=-1.4"]));
     assert!(e.contains("springs.k_gas_n_per_mm"), "{e}");
-    let e = stderr_of(ecowalker().args(["simulate", "--no-recording", "--set", "springs.k_gass=1"]));
+    let e = run_err(ecowalker().args(["simulate", "--no-recording", "--set", "springs.k_gass=1"]));
     assert!(e.contains("unknown configuration key `springs.k_gass`"), "{e}");
 }
 
@@ -126,12 +115,12 @@ fn recording_with_missing_or_bad_columns_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("r.csv");
     std::fs::write(&f, "time_s,trunk_x_m\n0,0\n0.001,0\n").unwrap();
-    let e = stderr_of(ecowalker().arg("analyze").arg(&f));
+    let e = run_err(ecowalker().arg("analyze").arg(&f));
     assert!(e.contains("left_hip_angle_rad"), "{e}");
     std::fs::write(&f, "time_s,trunk_x_m\n0,zero\n").unwrap();
-    let e = stderr_of(ecowalker().arg("analyze").arg(&f));
+    let e = run_err(ecowalker().arg("analyze").arg(&f));
     assert!(e.contains("trunk_x_m") && e.contains("not a number"), "{e}");
-    let e = stderr_of(ecowalker().arg("analyze").arg(dir.path().join("missing.csv")));
+    let e = run_err(ecowalker().arg("analyze").arg(dir.path().join("missing.csv")));
     assert!(e.contains("missing.csv"), "{e}");
 }
 
@@ -139,7 +128,7 @@ fn recording_with_missing_or_bad_columns_is_refused() {
 fn failed_write_leaves_nothing_behind() {
     let dir = tempfile::tempdir().unwrap();
     let target = dir.path().join("no-such-dir").join("run.csv");
-    let e = stderr_of(ecowalker().args(["simulate", "--duration", "1", "--out"]).arg(&target));
+    let e = run_err(ecowalker().args(["simulate", "--duration", "1", "--out"]).arg(&target));
     assert!(e.contains("no-such-dir"), "{e}");
     assert!(!target.exists());
 }

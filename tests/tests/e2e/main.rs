@@ -1,0 +1,5 @@
+//! End-to-end tests of the `ecowalker` program: one test binary, shared helpers in `util`.
+
+mod cli;
+mod util;
+mod viewer;
