@@ -2,7 +2,7 @@
 //! each other. Mass, stiffness and damping all have this shape, so the step's linear system is solved
 //! with two 4x4 Cholesky factorisations and a 2x2 Schur complement instead of a dense 10x10.
 
-use nalgebra::{Matrix2, Matrix2x4, Matrix4, Matrix4x2, Vector2, Vector4};
+use nalgebra::{Matrix2, Matrix2x4, Matrix4, Vector2, Vector4};
 
 use crate::conventions::NQ;
 use crate::dynamics::VecN;
@@ -48,26 +48,42 @@ impl BlockArrow {
 
     /// Solves `self x = rhs` for a symmetric positive definite matrix; `None` if it is not.
     pub fn solve(&self, rhs: &VecN) -> Option<VecN> {
-        let r0 = Vector2::new(rhs[0], rhs[1]);
+        // Per leg: L L^T = A_l, and with it A_l^-1 [r_l | b_l^T] (three right-hand sides at once).
         let mut schur = self.c;
-        let mut top = r0;
-        let mut y = [Vector4::zeros(); 2];
-        let mut ymat = [Matrix4x2::zeros(); 2];
+        let mut top = Vector2::new(rhs[0], rhs[1]);
+        let mut sol = [[[0.0; 3]; 4]; 2];
         for s in 0..2 {
-            let chol = self.l[s].cholesky()?;
-            y[s] = chol.solve(&leg(rhs, s));
-            ymat[s] = chol.solve(&self.b[s].transpose());
-            schur -= self.b[s] * ymat[s];
-            top -= self.b[s] * y[s];
+            let mut cols = [[0.0; 3]; 4];
+            for i in 0..4 {
+                cols[i] = [rhs[2 + 4 * s + i], self.b[s][(0, i)], self.b[s][(1, i)]];
+            }
+            sol[s] = cholesky4_solve(&self.l[s], cols)?;
+            for i in 0..4 {
+                let [y, m0, m1] = sol[s][i];
+                for r in 0..2 {
+                    let b = self.b[s][(r, i)];
+                    top[r] -= b * y;
+                    schur[(r, 0)] -= b * m0;
+                    schur[(r, 1)] -= b * m1;
+                }
+            }
         }
-        let x0 = schur.cholesky()?.solve(&top);
+        // The 2x2 Schur complement, symmetric positive definite: Cramer's rule.
+        let det = schur[(0, 0)] * schur[(1, 1)] - schur[(0, 1)] * schur[(1, 0)];
+        if !(schur[(0, 0)] > 0.0 && det > 0.0) {
+            return None;
+        }
+        let x0 = Vector2::new(
+            (schur[(1, 1)] * top[0] - schur[(0, 1)] * top[1]) / det,
+            (schur[(0, 0)] * top[1] - schur[(1, 0)] * top[0]) / det,
+        );
         let mut out = VecN::zeros();
         out[0] = x0.x;
         out[1] = x0.y;
         for s in 0..2 {
-            let xl = y[s] - ymat[s] * x0;
             for i in 0..4 {
-                out[2 + 4 * s + i] = xl[i];
+                let [y, m0, m1] = sol[s][i];
+                out[2 + 4 * s + i] = y - m0 * x0.x - m1 * x0.y;
             }
         }
         Some(out)
@@ -85,6 +101,57 @@ impl BlockArrow {
         }
         m
     }
+}
+
+/// Cholesky factorisation of a 4x4 symmetric positive definite matrix and solve for three
+/// right-hand sides (rows of `rhs` are the unknowns' rows); `None` if not positive definite.
+#[inline]
+fn cholesky4_solve(a: &Matrix4<f64>, mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
+    let mut l = [[0.0; 4]; 4];
+    let mut inv = [0.0; 4];
+    for j in 0..4 {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        if !(d > 0.0) {
+            return None;
+        }
+        let ljj = d.sqrt();
+        inv[j] = 1.0 / ljj;
+        l[j][j] = ljj;
+        for i in j + 1..4 {
+            let mut v = a[(i, j)];
+            for k in 0..j {
+                v -= l[i][k] * l[j][k];
+            }
+            l[i][j] = v * inv[j];
+        }
+    }
+    // Forward: L y = rhs; backward: L^T x = y.
+    for i in 0..4 {
+        for k in 0..i {
+            let f = l[i][k];
+            for c in 0..3 {
+                rhs[i][c] -= f * rhs[k][c];
+            }
+        }
+        for c in 0..3 {
+            rhs[i][c] *= inv[i];
+        }
+    }
+    for i in (0..4).rev() {
+        for k in i + 1..4 {
+            let f = l[k][i];
+            for c in 0..3 {
+                rhs[i][c] -= f * rhs[k][c];
+            }
+        }
+        for c in 0..3 {
+            rhs[i][c] *= inv[i];
+        }
+    }
+    Some(rhs)
 }
 
 #[inline]
