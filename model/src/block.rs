@@ -47,6 +47,8 @@ impl BlockArrow {
     }
 
     /// Solves `self x = rhs` for a symmetric positive definite matrix; `None` if it is not.
+    // Index loops read as the linear algebra they are.
+    #[allow(clippy::needless_range_loop)]
     pub fn solve(&self, rhs: &VecN) -> Option<VecN> {
         // Per leg: L L^T = A_l, and with it A_l^-1 [r_l | b_l^T] (three right-hand sides at once).
         let mut schur = self.c;
@@ -106,6 +108,7 @@ impl BlockArrow {
 /// Cholesky factorisation of a 4x4 symmetric positive definite matrix and solve for three
 /// right-hand sides (rows of `rhs` are the unknowns' rows); `None` if not positive definite.
 #[inline]
+#[allow(clippy::needless_range_loop)]
 fn cholesky4_solve(a: &Matrix4<f64>, mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
     let mut l = [[0.0; 4]; 4];
     let mut inv = [0.0; 4];
@@ -114,7 +117,7 @@ fn cholesky4_solve(a: &Matrix4<f64>, mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]
         for k in 0..j {
             d -= l[j][k] * l[j][k];
         }
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return None;
         }
         let ljj = d.sqrt();
