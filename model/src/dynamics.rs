@@ -80,7 +80,7 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
         let o = 2 + 4 * s;
         let ql = [q[o], q[o + 1], q[o + 2], q[o + 3]];
         let vl = [v[o], v[o + 1], v[o + 2], v[o + 3]];
-        legs[s] = kinematics::leg(model, hip_pos, hip_vel, ql, vl);
+        kinematics::leg_into(model, hip_pos, hip_vel, ql, vl, &mut legs[s]);
         let kin = &legs[s];
         let bodies = [
             (&kin.thigh_com, seg.thigh_mass, seg.thigh_inertia),

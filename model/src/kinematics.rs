@@ -56,6 +56,13 @@ fn perp(v: V2) -> V2 {
 
 /// Kinematics of one leg with hip at `hip_pos` moving at `hip_vel`; `q`, `v` are (hip, knee, ankle, toe).
 pub fn leg(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4]) -> LegKinematics {
+    let mut out = LegKinematics::default();
+    leg_into(model, hip_pos, hip_vel, q, v, &mut out);
+    out
+}
+
+/// [`leg`] into an existing buffer (the physics step's hot path: no copy of the result).
+pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4], out: &mut LegKinematics) {
     let seg = &model.seg;
     let a = segment_angles(model.pitch, q);
     let rates = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
@@ -79,16 +86,14 @@ pub fn leg(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4]) ->
         Site { pos: hip_pos + c[0] + c[1] + c[2] + c[3], vel: hip_vel + jac * qv, jac, bias }
     };
     let zero = V2::zeros();
-    LegKinematics {
-        thigh_com: site([thigh * seg.thigh_com_fraction, zero, zero, zero]),
-        shank_com: site([thigh, shank * seg.shank_com_fraction, zero, zero]),
-        foot_com: site([thigh, shank, in_foot(seg.foot_com), zero]),
-        toe_com: site([thigh, shank, ball, u_toe * (seg.toe_length / 2.0)]),
-        heel: site([thigh, shank, in_foot(seg.heel), zero]),
-        toe_joint: site([thigh, shank, ball, zero]),
-        toe_tip: site([thigh, shank, ball, u_toe * seg.toe_length]),
-        segment_rates: rates,
-    }
+    out.thigh_com = site([thigh * seg.thigh_com_fraction, zero, zero, zero]);
+    out.shank_com = site([thigh, shank * seg.shank_com_fraction, zero, zero]);
+    out.foot_com = site([thigh, shank, in_foot(seg.foot_com), zero]);
+    out.toe_com = site([thigh, shank, ball, u_toe * (seg.toe_length / 2.0)]);
+    out.heel = site([thigh, shank, in_foot(seg.heel), zero]);
+    out.toe_joint = site([thigh, shank, ball, zero]);
+    out.toe_tip = site([thigh, shank, ball, u_toe * seg.toe_length]);
+    out.segment_rates = rates;
 }
 
 /// Positions of the joints and foot points of one leg, for drawing and outputs:
