@@ -104,7 +104,18 @@ pub fn print(config: &str, s: &Summary) {
     row("positive ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into());
     row("negative ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into());
     row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into());
-    row("knee flexion at push-off start [deg]", s.knee_at_push_off_start_deg, 1, "-".into());
+    row(
+        "knee flexion at push-off start [deg]",
+        s.knee_at_push_off_start_deg,
+        1,
+        paper(|p| p.knee_at_push_off_start_deg, 0),
+    );
+    row(
+        "ankle DF as the knee flexes [deg]",
+        s.ankle_at_knee_flexion_start_deg,
+        1,
+        paper(|p| p.ankle_at_knee_flexion_start_deg, 0),
+    );
     row("stride time [s]", s.stride_time_s, 3, "1.00".into());
     row("stride length [m]", s.stride_length_m, 3, "-".into());
     row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into());

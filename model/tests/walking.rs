@@ -44,6 +44,18 @@ fn all_three_configurations_walk_120_s_and_rank_as_in_the_paper() {
     assert!(gas.cot_total > gs.cot_total && gas.cot_total > sol.cot_total, "GAS has the highest CoT");
     assert!(gas.ankle_power_amplification < 1.0, "GAS: no amplification");
     assert!(gs.ankle_power_amplification > 1.0 && sol.ankle_power_amplification > 1.0, "amplification");
+    // Ankle-knee coordination (Results): push-off starts at more knee flexion SOL < GAS+SOL < GAS;
+    // in GAS the knee starts flexing at less ankle dorsiflexion than in the other two.
+    assert!(
+        sol.knee_at_push_off_start_deg < gs.knee_at_push_off_start_deg
+            && gs.knee_at_push_off_start_deg < gas.knee_at_push_off_start_deg,
+        "knee at push-off start"
+    );
+    assert!(
+        gas.ankle_at_knee_flexion_start_deg < gs.ankle_at_knee_flexion_start_deg
+            && gas.ankle_at_knee_flexion_start_deg < sol.ankle_at_knee_flexion_start_deg,
+        "ankle at knee flexion start"
+    );
     // Speeds within 25 % of the paper's.
     for (name, s) in &results {
         let p = paper::results(name).unwrap();

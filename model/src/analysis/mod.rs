@@ -49,6 +49,9 @@ pub struct Summary {
     pub negative_ankle_power_peak_percent: f64,
     /// Knee flexion when the ankle push-off starts (the ankle's peak dorsiflexion in stance), deg.
     pub knee_at_push_off_start_deg: f64,
+    /// Ankle dorsiflexion when the knee starts flexing in late stance (the knee's last stance
+    /// minimum before toe-off), deg.
+    pub ankle_at_knee_flexion_start_deg: f64,
     /// Start and end of the analysed window, s.
     pub window_s: [f64; 2],
 }
@@ -164,6 +167,10 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     // Push-off starts at the ankle's peak dorsiflexion in stance (before toe-off).
     let to = (toe_off_percent.round() as usize).clamp(1, CYCLE_POINTS - 1);
     let (push_i, _) = argmax(&ankle_mean.mean[..to]);
+    // The knee starts flexing in late stance where it leaves its stance minimum for the last time.
+    let knee_stance = &knee_mean.mean[..to];
+    let low = knee_stance.iter().cloned().fold(f64::INFINITY, f64::min);
+    let flex_i = knee_stance.iter().rposition(|&k| k <= low + 0.5).unwrap_or(0);
 
     // Cost of transport is undefined for a robot that does not move forward: NaN (JSON null).
     let cot = |p: f64| if speed > 0.0 { p / (weight * speed) } else { f64::NAN };
@@ -184,6 +191,7 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         negative_ankle_power_peak_w: neg,
         negative_ankle_power_peak_percent: neg_i as f64,
         knee_at_push_off_start_deg: knee_mean.mean[push_i],
+        ankle_at_knee_flexion_start_deg: ankle_mean.mean[flex_i],
         window_s: [t[a], t[b]],
     };
     let curves = Curves {
