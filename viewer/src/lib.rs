@@ -79,8 +79,9 @@ pub fn log_runs(rec: &RecordingStream, runs: &[RunView], options: &Options) -> R
         }
     }
     log_summary(rec, runs)?;
-    for run in runs {
+    for (i, run) in runs.iter().enumerate() {
         series::log_styles(rec, run.recording, &run.name, run.color)?;
+        robot::log_label(rec, &run.name, run.color, i)?;
     }
     rec.flush_blocking().map_err(|e| ViewerError::Io(format!("flushing the recording: {e}")))?;
     for (i, run) in runs.iter().enumerate() {

@@ -29,6 +29,31 @@ fn along(a: V2, b: V2, f: f64, off: f64) -> V2 {
     a + d * f + n * off
 }
 
+/// Sends `frames` frames of equally many strips each, with their colours and one radius; colours and
+/// radii travel with every frame, so that a viewer draws a frame fully as soon as it has it.
+fn send_frames(
+    rec: &RecordingStream,
+    path: String,
+    times: &rerun::TimeColumn,
+    frames: usize,
+    strips: Vec<LineStrip2D>,
+    colors: Vec<rerun::Color>,
+    radius: f32,
+) -> Result<(), ViewerError> {
+    let per_frame = strips.len() / frames.max(1);
+    let radii = vec![radius; strips.len()];
+    rec.send_columns(
+        path,
+        [times.clone()],
+        rerun::LineStrips2D::update_fields()
+            .with_strips(strips)
+            .with_colors(colors)
+            .with_radii(radii)
+            .columns(std::iter::repeat_n(per_frame, frames))?,
+    )?;
+    Ok(())
+}
+
 /// Sends the animation of one run; `index` places it beside the others.
 pub fn log(
     rec: &RecordingStream,
@@ -102,33 +127,16 @@ pub fn log(
     }
     let times = rerun::TimeColumn::new_duration_secs(paths::TIME, frames.iter().map(|&i| time[i]));
     let n = frames.len();
-    rec.log_static(paths::robot(run, "body"), &rerun::LineStrips2D::update_fields().with_radii([0.004]))?;
-    rec.send_columns(
-        paths::robot(run, "body"),
-        [times.clone()],
-        rerun::LineStrips2D::update_fields()
-            .with_strips(body)
-            .with_colors(body_colors)
-            .columns(std::iter::repeat_n(5, n))?,
-    )?;
-    rec.log_static(paths::robot(run, "springs"), &rerun::LineStrips2D::update_fields().with_radii([0.0025]))?;
-    rec.send_columns(
-        paths::robot(run, "springs"),
-        [times.clone()],
-        rerun::LineStrips2D::update_fields()
-            .with_strips(springs)
-            .with_colors(spring_colors)
-            .columns(std::iter::repeat_n(8, n))?,
-    )?;
-    rec.log_static(
-        paths::robot(run, "ground"),
-        &rerun::LineStrips2D::update_fields().with_radii([0.002]).with_colors([rerun::Color::from_rgb(120, 120, 120)]),
-    )?;
-    rec.send_columns(
-        paths::robot(run, "ground"),
-        [times],
-        rerun::LineStrips2D::update_fields().with_strips(ground).columns(std::iter::repeat_n(10, n))?,
-    )?;
+    let ground_colors = vec![rerun::Color::from_rgb(120, 120, 120); ground.len()];
+    send_frames(rec, paths::robot(run, "body"), &times, n, body, body_colors, 0.004)?;
+    send_frames(rec, paths::robot(run, "springs"), &times, n, springs, spring_colors, 0.0025)?;
+    send_frames(rec, paths::robot(run, "ground"), &times, n, ground, ground_colors, 0.002)?;
+    Ok(())
+}
+
+/// The run's name above its robot (static; placed as [`log`] places run number `index`).
+pub fn log_label(rec: &RecordingStream, run: &str, color: [u8; 3], index: usize) -> Result<(), ViewerError> {
+    let dx = index as f64 * RUN_SPACING_M;
     rec.log_static(
         paths::robot(run, "label"),
         &rerun::Points2D::new([[dx as f32, -0.55]])

@@ -164,6 +164,7 @@ pub fn run(args: Args) -> Result<()> {
                 ecowalker_viewer::figures::log_run(out.stream(), a, &view.name, view.color)?;
             }
             ecowalker_viewer::robot::log(out.stream(), &loaded.recording, &loaded.model, &view.name, view.color, 0)?;
+            ecowalker_viewer::robot::log_label(out.stream(), &view.name, view.color, 0)?;
             ecowalker_viewer::log_summary(out.stream(), &[view])?;
             out.finish()?;
         }
