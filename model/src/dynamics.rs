@@ -78,8 +78,7 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
     for side in Side::BOTH {
         let s = side.index();
         let o = 2 + 4 * s;
-        let ql = [q[o], q[o + 1], q[o + 2], q[o + 3]];
-        let vl = [v[o], v[o + 1], v[o + 2], v[o + 3]];
+        let (ql, vl) = (state.leg_angles(side), state.leg_rates(side));
         kinematics::leg_into(model, hip_pos, hip_vel, ql, vl, &mut legs[s]);
         let kin = &legs[s];
         let bodies = [

@@ -54,14 +54,8 @@ fn perp(v: V2) -> V2 {
     V2::new(-v.y, v.x)
 }
 
-/// Kinematics of one leg with hip at `hip_pos` moving at `hip_vel`; `q`, `v` are (hip, knee, ankle, toe).
-pub fn leg(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4]) -> LegKinematics {
-    let mut out = LegKinematics::default();
-    leg_into(model, hip_pos, hip_vel, q, v, &mut out);
-    out
-}
-
-/// [`leg`] into an existing buffer (the physics step's hot path: no copy of the result).
+/// Kinematics of one leg with hip at `hip_pos` moving at `hip_vel`; `q`, `v` are (hip, knee, ankle,
+/// toe), written into `out` (the physics step's hot path: no copy of the result).
 pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4], out: &mut LegKinematics) {
     let seg = &model.seg;
     let a = segment_angles(model.pitch, q);

@@ -151,10 +151,8 @@ impl Plant {
         let mut ankle_power_spring = [0.0; 2];
         for side in Side::BOTH {
             let s = side.index();
-            for j in 0..4 {
-                angles[s][j] = st.q[2 + 4 * s + j];
-                rates[s][j] = st.v[2 + 4 * s + j];
-            }
+            angles[s] = st.leg_angles(side);
+            rates[s] = st.leg_rates(side);
             for c in &eval.contacts[s] {
                 grf[s][0] += c.force.x;
                 grf[s][1] += c.force.y;
@@ -189,18 +187,6 @@ impl Plant {
             mechanical_energy,
         }
     }
-
-    /// Joint and foot points of both legs (hip, knee, ankle, heel, toe joint, toe tip), m.
-    pub fn leg_points(&self) -> [[V2; 6]; 2] {
-        let hip = V2::new(self.state.q[X], self.state.q[Z]);
-        Side::BOTH.map(|side| kinematics::leg_points(&self.model, hip, joint_angles(&self.state, side)))
-    }
-}
-
-/// The four joint angles of one leg from a state.
-pub fn joint_angles(state: &State, side: Side) -> [f64; 4] {
-    let o = 2 + 4 * side.index();
-    [state.q[o], state.q[o + 1], state.q[o + 2], state.q[o + 3]]
 }
 
 /// A resting state with the given joint angles (per leg: hip, knee, ankle, toe), the trunk placed so
@@ -215,7 +201,7 @@ pub fn standing_state(model: &Model, joints: [[f64; 4]; 2], clearance: f64, spee
     let lowest = Side::BOTH
         .iter()
         .flat_map(|&side| {
-            let pts = kinematics::leg_points(model, V2::zeros(), joint_angles(&state, side));
+            let pts = kinematics::leg_points(model, V2::zeros(), state.leg_angles(side));
             [pts[3].y, pts[4].y, pts[5].y]
         })
         .fold(f64::INFINITY, f64::min);

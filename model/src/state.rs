@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::conventions::Side;
 use crate::dynamics::VecN;
 
 /// Time, generalised positions and velocities (see [`crate::conventions`] for their order and signs).
@@ -15,6 +16,18 @@ pub struct State {
 impl State {
     pub fn zeros() -> Self {
         State { t: 0.0, q: VecN::zeros(), v: VecN::zeros() }
+    }
+
+    /// The joint angles (hip, knee, ankle, toe) of one leg, rad.
+    pub fn leg_angles(&self, side: Side) -> [f64; 4] {
+        let o = 2 + 4 * side.index();
+        [self.q[o], self.q[o + 1], self.q[o + 2], self.q[o + 3]]
+    }
+
+    /// The joint rates (hip, knee, ankle, toe) of one leg, rad/s.
+    pub fn leg_rates(&self, side: Side) -> [f64; 4] {
+        let o = 2 + 4 * side.index();
+        [self.v[o], self.v[o + 1], self.v[o + 2], self.v[o + 3]]
     }
 
     /// True when every number of the state is finite.

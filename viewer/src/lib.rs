@@ -8,6 +8,7 @@
 
 pub mod figures;
 pub mod layout;
+pub mod live;
 pub mod paths;
 pub mod robot;
 pub mod series;
@@ -19,6 +20,7 @@ use ecowalker_model::analysis::Analysis;
 use ecowalker_model::{AnalysisError, Model, Recording};
 use rerun::RecordingStream;
 
+pub use live::LiveRun;
 pub use sink::{Destination, Output};
 
 /// Why logging failed.

@@ -61,8 +61,12 @@ pub fn stride(recording: &Recording, rate_hz: f64) -> usize {
     if t.len() < 2 || rate_hz <= 0.0 {
         return 1;
     }
-    let native = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
-    (native / rate_hz).round().max(1.0) as usize
+    stride_for((t.len() - 1) as f64 / (t[t.len() - 1] - t[0]), rate_hz)
+}
+
+/// The stride that brings samples at `native_hz` down to `rate_hz` (at least 1).
+pub fn stride_for(native_hz: f64, rate_hz: f64) -> usize {
+    (native_hz / rate_hz).round().max(1.0) as usize
 }
 
 /// The series' styles of run `run` (colour, name, width): static, sent before the data.

@@ -10,7 +10,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::commands::view::{Loaded, show};
 use crate::config_arg::ConfigArgs;
 use crate::{csv_io, table};
-use ecowalker_viewer::{Destination, Output};
+use ecowalker_viewer::{Destination, LiveRun};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -59,34 +59,23 @@ pub fn run(args: Args) -> Result<()> {
     bar.set_style(ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})").expect("valid template"));
     bar.set_message(format!("simulating {}", config.name));
     // A live viewer is checked before the walk starts, and gets the data as it is simulated.
-    let color = ecowalker_viewer::style::run_color(&config.name, 0);
-    let live = match &args.rerun {
+    let name = ecowalker_viewer::path_safe(&config.name);
+    let mut live = match &args.rerun {
         Some(url) => {
-            let out = Output::open(&Destination::Connect(url.clone()))?;
-            ecowalker_viewer::layout::send(out.stream(), None)?;
-            ecowalker_viewer::figures::log_axes(out.stream())?;
-            Some(out)
+            let color = ecowalker_viewer::style::run_color(&config.name, 0);
+            let stride = ecowalker_viewer::series::stride_for(config.controller.rate_hz, args.series_rate_hz);
+            Some(LiveRun::start(&Destination::Connect(url.clone()), &name, color, stride)?)
         }
         None => None,
     };
-    let mut sent = 0;
-    let stride = ((config.controller.rate_hz / args.series_rate_hz).round() as usize).max(1);
     let mut live_error = None;
     let started = std::time::Instant::now();
     let walk = simulate::run(&config, duration, true, &mut |rec, t| {
         bar.set_position(t as u64);
-        if let (Some(out), None) = (&live, &live_error) {
-            let styled = if sent == 0 {
-                ecowalker_viewer::series::log_styles(out.stream(), rec, &config.name, color)
-            } else {
-                Ok(())
-            };
-            match styled
-                .and_then(|()| ecowalker_viewer::series::log(out.stream(), rec, &config.name, sent..rec.len(), stride))
-            {
-                Ok(()) => sent = rec.len(),
-                Err(e) => live_error = Some(e),
-            }
+        if let (Some(l), None) = (&mut live, &live_error)
+            && let Err(e) = l.push(rec)
+        {
+            live_error = Some(e);
         }
     });
     bar.finish_and_clear();
@@ -147,26 +136,14 @@ pub fn run(args: Args) -> Result<()> {
     }
     if live.is_some() || args.rrd.is_some() {
         let loaded = Loaded {
-            name: ecowalker_viewer::path_safe(&config.name),
+            name,
             config: config.clone(),
             recording: walk.recording,
             model,
             analysis: result.map_err(|e| e.to_string()),
         };
-        if let Some(out) = live {
-            let view = loaded.view(0);
-            if sent == 0 {
-                ecowalker_viewer::series::log_styles(out.stream(), &loaded.recording, &view.name, view.color)?;
-            }
-            let rows = sent..loaded.recording.len();
-            ecowalker_viewer::series::log(out.stream(), &loaded.recording, &view.name, rows, stride)?;
-            if let Some(a) = view.analysis {
-                ecowalker_viewer::figures::log_run(out.stream(), a, &view.name, view.color)?;
-            }
-            ecowalker_viewer::robot::log(out.stream(), &loaded.recording, &loaded.model, &view.name, view.color, 0)?;
-            ecowalker_viewer::robot::log_label(out.stream(), &view.name, view.color, 0)?;
-            ecowalker_viewer::log_summary(out.stream(), &[view])?;
-            out.finish()?;
+        if let Some(l) = live {
+            l.finish(&loaded.view(0))?;
         }
         if let Some(path) = &args.rrd {
             let options = ecowalker_viewer::Options { series_rate_hz: args.series_rate_hz, first_tab: None };

@@ -114,9 +114,7 @@ pub fn run(args: Args) -> Result<()> {
         if runs.iter().any(|r: &Loaded| r.name == name) {
             name = format!("{name}_{}", runs.len() + 1);
         }
-        for column in ecowalker_model::analysis::required_columns() {
-            recording.get(&column).with_context(|| format!("{}", path.display()))?;
-        }
+        ecowalker_model::analysis::check_columns(&recording).with_context(|| format!("{}", path.display()))?;
         let transient = args.transient.unwrap_or(config.protocol.transient_s);
         let loaded = Loaded::new(name, config, recording, transient);
         if let Err(e) = &loaded.analysis {

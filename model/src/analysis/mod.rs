@@ -219,7 +219,8 @@ pub fn required_columns() -> Vec<String> {
     v
 }
 
-fn check_columns(rec: &Recording) -> Result<(), AnalysisError> {
+/// Checks that `rec` has every column the analysis needs, each finite.
+pub fn check_columns(rec: &Recording) -> Result<(), AnalysisError> {
     for name in required_columns() {
         let c = rec.get(&name)?;
         if let Some(row) = c.iter().position(|v| !v.is_finite()) {

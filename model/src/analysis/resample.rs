@@ -1,5 +1,7 @@
 //! Interpolation of a recording onto a uniform grid (the paper: ~600 Hz uneven samples to 1000 Hz).
 
+use std::borrow::Cow;
+
 use crate::error::AnalysisError;
 use crate::recording::{Recording, channels};
 
@@ -9,8 +11,9 @@ fn is_uniform(time: &[f64], rate_hz: f64) -> bool {
     time.windows(2).all(|w| ((w[1] - w[0]) - h).abs() < 1e-9)
 }
 
-/// The recording on a uniform grid `t0 + k / rate_hz` by linear interpolation (unchanged if already uniform).
-pub fn to_uniform(rec: &Recording, rate_hz: f64) -> Result<Recording, AnalysisError> {
+/// The recording on a uniform grid `t0 + k / rate_hz` by linear interpolation; an already uniform
+/// recording is borrowed as it is (no copy of a 100 MB recording).
+pub fn to_uniform(rec: &Recording, rate_hz: f64) -> Result<Cow<'_, Recording>, AnalysisError> {
     let time = rec.get(channels::TIME)?;
     if time.len() < 2 {
         return Err(AnalysisError::TooShort(format!("{} samples", time.len())));
@@ -21,32 +24,33 @@ pub fn to_uniform(rec: &Recording, rate_hz: f64) -> Result<Recording, AnalysisEr
         }
     }
     if is_uniform(time, rate_hz) {
-        return Ok(rec.clone());
+        return Ok(Cow::Borrowed(rec));
     }
     let t0 = time[0];
     let n = ((time[time.len() - 1] - t0) * rate_hz).floor() as usize + 1;
     let grid: Vec<f64> = (0..n).map(|k| t0 + k as f64 / rate_hz).collect();
-    let mut out = Recording::with_columns(rec.names.clone());
-    for (name, col) in rec.names.iter().zip(&rec.columns) {
-        let dst = &mut out.columns[rec.names.iter().position(|n| n == name).expect("same names")];
-        if name == channels::TIME {
-            *dst = grid.clone();
-            continue;
-        }
-        let mut j = 0;
-        *dst = grid
-            .iter()
-            .map(|&t| {
-                while j + 2 < time.len() && time[j + 1] <= t {
-                    j += 1;
-                }
-                let (ta, tb) = (time[j], time[j + 1]);
-                let s = ((t - ta) / (tb - ta)).clamp(0.0, 1.0);
-                col[j] + s * (col[j + 1] - col[j])
-            })
-            .collect();
-    }
-    Ok(out)
+    let columns = rec
+        .names
+        .iter()
+        .zip(&rec.columns)
+        .map(|(name, col)| {
+            if name == channels::TIME {
+                return grid.clone();
+            }
+            let mut j = 0;
+            grid.iter()
+                .map(|&t| {
+                    while j + 2 < time.len() && time[j + 1] <= t {
+                        j += 1;
+                    }
+                    let (ta, tb) = (time[j], time[j + 1]);
+                    let s = ((t - ta) / (tb - ta)).clamp(0.0, 1.0);
+                    col[j] + s * (col[j + 1] - col[j])
+                })
+                .collect()
+        })
+        .collect();
+    Ok(Cow::Owned(Recording { names: rec.names.clone(), columns }))
 }
 
 #[cfg(test)]

@@ -1,0 +1,48 @@
+//! A run streamed while it is simulated: the layout first, the time series as they come, the
+//! figures, animation and summary once the walk (and its analysis) is complete.
+
+use ecowalker_model::Recording;
+
+use crate::{Destination, Output, RunView, ViewerError, figures, layout, log_summary, robot, series};
+
+/// An open live stream of one run.
+pub struct LiveRun {
+    out: Output,
+    name: String,
+    color: [u8; 3],
+    stride: usize,
+    sent: usize,
+}
+
+impl LiveRun {
+    /// Opens `destination` (a viewer is checked for at once) and sends the layout.
+    pub fn start(destination: &Destination, name: &str, color: [u8; 3], stride: usize) -> Result<Self, ViewerError> {
+        let out = Output::open(destination)?;
+        layout::send(out.stream(), None)?;
+        figures::log_axes(out.stream())?;
+        Ok(LiveRun { out, name: name.to_string(), color, stride: stride.max(1), sent: 0 })
+    }
+
+    /// Sends the rows of `recording` not sent yet (the series' styles with the first ones).
+    pub fn push(&mut self, recording: &Recording) -> Result<(), ViewerError> {
+        if self.sent == 0 {
+            series::log_styles(self.out.stream(), recording, &self.name, self.color)?;
+            robot::log_label(self.out.stream(), &self.name, self.color, 0)?;
+        }
+        series::log(self.out.stream(), recording, &self.name, self.sent..recording.len(), self.stride)?;
+        self.sent = recording.len();
+        Ok(())
+    }
+
+    /// Sends the rest of the walk, its figures, animation and summary, and completes the stream.
+    pub fn finish(mut self, run: &RunView) -> Result<(), ViewerError> {
+        self.push(run.recording)?;
+        let rec = self.out.stream();
+        if let Some(a) = run.analysis {
+            figures::log_run(rec, a, &self.name, self.color)?;
+        }
+        robot::log(rec, run.recording, run.model, &self.name, self.color, 0)?;
+        log_summary(rec, std::slice::from_ref(run))?;
+        self.out.finish()
+    }
+}
