@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-/// EcoWalker: simulate the spring-tendon biped, analyse walks, benchmark the model.
+/// EcoWalker: simulate the spring-tendon biped, analyse walks, benchmark the model, package it as FMUs.
 #[derive(Parser)]
 #[command(name = "ecowalker", version, about, long_about = None)]
 struct Cli {
@@ -31,6 +31,8 @@ enum Command {
     Config(commands::config::Args),
     /// Show recordings in Rerun (overlaid, in the paper's colours).
     View(commands::view::Args),
+    /// Package the plant and the controller as FMI 2.0 / 3.0 co-simulation FMUs and an SSP system.
+    Fmu(commands::fmu::Args),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
         Command::Bench(a) => commands::bench::run(a),
         Command::Config(a) => commands::config::run(a),
         Command::View(a) => commands::view::run(a),
+        Command::Fmu(a) => commands::fmu::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -65,7 +65,8 @@ pub fn apply_overrides(config: &Config, sets: &[String]) -> Result<Config, Confi
     from_value(value)
 }
 
-fn from_value(value: Value) -> Result<Config, ConfigError> {
+/// Builds and validates a configuration from a JSON value (a whole configuration).
+pub fn from_value(value: Value) -> Result<Config, ConfigError> {
     let config: Config = serde_path_to_error::deserialize(value).map_err(|e| {
         let path = e.path().to_string();
         ConfigError::Field { path, message: e.into_inner().to_string() }

@@ -5,7 +5,7 @@
 //! at `t_n`. The walk ends early when the robot falls (hip below `fall_hip_height_m`) or diverges.
 
 use crate::config::Config;
-use crate::controller::{Controller, ControllerOutput, ControllerSettings};
+use crate::controller::{Controller, ControllerOutput, ControllerSettings, quantise};
 use crate::conventions::{MOTORS, Side, q_index};
 use crate::error::StepError;
 use crate::model::Model;
@@ -48,15 +48,6 @@ pub fn start_state(model: &Model, settings: &ControllerSettings) -> State {
         [hip, knee, ankle, 0.0]
     });
     standing_state(model, joints, p.initial_clearance_m, p.initial_speed_mps)
-}
-
-/// The angle an encoder with `counts` per revolution reports (0 = ideal).
-fn quantise(angle: f64, counts: f64) -> f64 {
-    if counts <= 0.0 {
-        return angle;
-    }
-    let step = std::f64::consts::TAU / counts;
-    (angle / step).round() * step
 }
 
 /// A running closed-loop simulation.

@@ -3,5 +3,6 @@
 pub mod analyze;
 pub mod bench;
 pub mod config;
+pub mod fmu;
 pub mod simulate;
 pub mod view;

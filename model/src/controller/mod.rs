@@ -97,8 +97,9 @@ impl Controller {
         [l[0], l[1], r[0], r[1]]
     }
 
-    /// One controller sample: measured angles (motor order) in, currents out; then the CPG advances one period.
-    pub fn step(&mut self, measured: [f64; 4]) -> ControllerOutput {
+    /// The sample the controller would take now from `measured` (motor order), without advancing:
+    /// what a co-simulation master reads between setting the inputs and the next `doStep`.
+    pub fn sample(&self, measured: [f64; 4]) -> (ControllerOutput, [f64; 4]) {
         let s = &self.settings;
         let references = self.references();
         let error: [f64; 4] = std::array::from_fn(|i| references[i] - measured[i]);
@@ -106,10 +107,24 @@ impl Controller {
             let gains = if i % 2 == 0 { s.hip } else { s.knee };
             pd::current(gains, error[i], self.state.previous_error.map(|p| p[i]), s.period)
         });
-        let phases = self.state.phase;
-        self.state.previous_error = Some(error);
-        self.state.phase = s.cpg.advance(self.state.phase, s.period);
-        self.state.ticks += 1;
-        ControllerOutput { currents, references, phases }
+        (ControllerOutput { currents, references, phases: self.state.phase }, error)
     }
+
+    /// One controller sample: measured angles (motor order) in, currents out; then the CPG advances one period.
+    pub fn step(&mut self, measured: [f64; 4]) -> ControllerOutput {
+        let (out, error) = self.sample(measured);
+        self.state.previous_error = Some(error);
+        self.state.phase = self.settings.cpg.advance(self.state.phase, self.settings.period);
+        self.state.ticks += 1;
+        out
+    }
+}
+
+/// The angle an encoder with `counts` per joint revolution reports (0 = ideal): what the controller measures.
+pub fn quantise(angle: f64, counts: f64) -> f64 {
+    if counts <= 0.0 {
+        return angle;
+    }
+    let step = TAU / counts;
+    (angle / step).round() * step
 }

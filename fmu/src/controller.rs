@@ -1,0 +1,297 @@
+//! EcoWalkerController: the paper's CPG and PD law as a co-simulation component, sampled at
+//! `controller.rate_hz`. Inputs: the measured hip and knee angles; outputs: the four motor current
+//! commands, the four reference angles and the two oscillator phases.
+//!
+//! Timing (what makes the FMU loop equal the native one): samples fall at `start + k T`. At a sample
+//! instant the current commands follow the inputs directly (set the angles, then read the currents:
+//! the sample the robot's computer takes); `doStep` commits every sample inside the step (with the
+//! inputs held) and between samples the outputs hold the last sample's values.
+
+use std::sync::Arc;
+
+use ecowalker_model::controller::{Controller, ControllerOutput, ControllerSettings, quantise};
+use ecowalker_model::conventions::{MOTORS, Side};
+use ecowalker_model::recording::channels;
+
+use crate::instance::Core;
+use crate::parameters::{self, Param, ParamValues};
+use crate::params_vars::{self, CONFIGURATION_VR};
+use crate::plant::current_command;
+use crate::state_bytes::{Reader, Writer};
+use crate::variables::{Causality, Component, Variable};
+
+pub const MODEL_IDENTIFIER: &str = "EcoWalkerController";
+const KIND: u8 = 2;
+const FIRST_INPUT_VR: u32 = 10;
+const FIRST_OUTPUT_VR: u32 = 100;
+
+/// The controller's variable table.
+pub struct Table {
+    pub component: Component,
+    params: Vec<Param>,
+}
+
+impl Table {
+    pub fn new() -> Self {
+        let params = parameters::table(&["controller"], &[]);
+        let mut variables = params_vars::rows(&params);
+        for (m, &(side, joint)) in MOTORS.iter().enumerate() {
+            variables.push(
+                Variable::real(channels::angle(side, joint), FIRST_INPUT_VR + m as u32, Causality::Input, Some("rad"))
+                    .describe(format!(
+                        "{} {} joint angle as measured (quantised to the encoder's counts)",
+                        side.name(),
+                        joint.name()
+                    ))
+                    .start(0.0),
+            );
+        }
+        let mut vr = FIRST_OUTPUT_VR;
+        let mut out = |variables: &mut Vec<Variable>, v: Variable| {
+            variables.push(Variable { vr, ..v });
+            vr += 1;
+        };
+        for &(side, joint) in &MOTORS {
+            let mut v = Variable::real(current_command(side, joint), 0, Causality::Output, Some("A"))
+                .describe(format!("{} {} motor current command of the PD law", side.name(), joint.name()));
+            v.feedthrough = true;
+            out(&mut variables, v);
+        }
+        for &(side, joint) in &MOTORS {
+            let v = Variable::real(channels::reference(side, joint), 0, Causality::Output, Some("rad"))
+                .describe(format!("{} {} reference angle of the CPG", side.name(), joint.name()));
+            out(&mut variables, v);
+        }
+        for side in Side::BOTH {
+            let v = Variable::real(channels::cpg_phase(side), 0, Causality::Output, Some("rad"))
+                .describe(format!("{} oscillator phase, in [0, 2 pi)", side.name()));
+            out(&mut variables, v);
+        }
+        let component = Component {
+            model_identifier: MODEL_IDENTIFIER,
+            description: "EcoWalker's controller: two coupled phase oscillators (CPG) with the paper's piecewise hip and knee phase maps, and the PD law that turns angle error into motor current, sampled at controller.rate_hz",
+            variables,
+            default_step: 1e-3,
+        };
+        Table { component, params }
+    }
+}
+
+impl Default for Table {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The controller built from its parameters, with the encoder resolution it quantises by.
+#[derive(Clone)]
+struct Built {
+    controller: Controller,
+    params: ParamValues,
+    counts: f64,
+}
+
+/// One controller instance's data.
+#[derive(Clone)]
+pub struct ControllerCore {
+    table: Arc<Table>,
+    params: ParamValues,
+    /// Measured angles, motor order, rad.
+    measured: [f64; 4],
+    built: Option<Built>,
+    start_time: f64,
+    time: f64,
+    /// The last committed sample's output (held between samples).
+    held: Option<ControllerOutput>,
+    /// The sample at the current instant for the current inputs (cache).
+    live: Option<ControllerOutput>,
+}
+
+impl ControllerCore {
+    pub fn new(table: Arc<Table>) -> Self {
+        ControllerCore {
+            table,
+            params: ParamValues::default(),
+            measured: [0.0; 4],
+            built: None,
+            start_time: 0.0,
+            time: 0.0,
+            held: None,
+            live: None,
+        }
+    }
+
+    fn quantised(&self, b: &Built) -> [f64; 4] {
+        self.measured.map(|a| quantise(a, b.counts))
+    }
+
+    fn sample_time(b: &Built, start: f64, k: u64) -> f64 {
+        start + k as f64 * b.controller.settings.period
+    }
+
+    fn output(&mut self) -> Result<ControllerOutput, String> {
+        let b = self.built.as_ref().ok_or("the controller is built on entering initialisation mode")?;
+        let period = b.controller.settings.period;
+        let at_sample =
+            (self.time - Self::sample_time(b, self.start_time, b.controller.state.ticks)).abs() <= 1e-6 * period;
+        if !at_sample && let Some(held) = self.held {
+            return Ok(held);
+        }
+        if self.live.is_none() {
+            self.live = Some(b.controller.sample(self.quantised(b)).0);
+        }
+        Ok(self.live.expect("just computed"))
+    }
+}
+
+impl Core for ControllerCore {
+    fn component(&self) -> &Component {
+        &self.table.component
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        if vr == 0 {
+            return Ok(self.time);
+        }
+        if let Some(p) = params_vars::param(&self.table.params, vr) {
+            return Ok(self.params.get(&p.key));
+        }
+        if let Some(m @ 0..4) = vr.checked_sub(FIRST_INPUT_VR) {
+            return Ok(self.measured[m as usize]);
+        }
+        let out = self.output()?;
+        match vr.checked_sub(FIRST_OUTPUT_VR) {
+            Some(i @ 0..4) => Ok(out.currents[i as usize]),
+            Some(i @ 4..8) => Ok(out.references[i as usize - 4]),
+            Some(i @ 8..10) => Ok(out.phases[i as usize - 8]),
+            _ => Err(format!("unknown value reference {vr}")),
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        if let Some(p) = params_vars::param(&self.table.params, vr) {
+            let p = p.clone();
+            return self.params.set(&p, value);
+        }
+        let Some(m @ 0..4) = vr.checked_sub(FIRST_INPUT_VR) else {
+            return Err(format!("value reference {vr} cannot be set"));
+        };
+        if !value.is_finite() {
+            let name = &self.table.component.variables.iter().find(|v| v.vr == vr).expect("input").name;
+            return Err(format!("input {name} must be finite, got {value}"));
+        }
+        self.measured[m as usize] = value;
+        self.live = None;
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        if vr == CONFIGURATION_VR { Ok(self.params.configuration()) } else { Err(format!("unknown integer {vr}")) }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        if vr == CONFIGURATION_VR { self.params.set_configuration(value) } else { Err(format!("unknown integer {vr}")) }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+        Err(format!("unknown boolean {vr}"))
+    }
+
+    fn set_boolean(&mut self, vr: u32, _: bool) -> Result<(), String> {
+        Err(format!("unknown boolean {vr}"))
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        let same = self.built.as_ref().is_some_and(|b| b.params == self.params) && self.start_time == start_time;
+        if !same {
+            let config = self.params.config().map_err(|e| e.to_string())?;
+            let controller = Controller::new(ControllerSettings::from_config(&config.controller));
+            let counts = config.controller.encoder_counts_per_joint_rev;
+            self.built = Some(Built { controller, params: self.params.clone(), counts });
+            self.start_time = start_time;
+            self.time = start_time;
+            self.held = None;
+            self.live = None;
+        }
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        let end = t + h;
+        let measured = {
+            let b = self.built.as_ref().ok_or("not initialised")?;
+            self.quantised(b)
+        };
+        let start = self.start_time;
+        let b = self.built.as_mut().ok_or("not initialised")?;
+        let period = b.controller.settings.period;
+        while Self::sample_time(b, start, b.controller.state.ticks) < end - 1e-6 * period {
+            self.held = Some(b.controller.step(measured));
+        }
+        self.time = end;
+        self.live = None;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        *self = ControllerCore::new(self.table.clone());
+    }
+
+    fn serialize(&self) -> Vec<u8> {
+        let mut w = Writer::default();
+        w.params(KIND, &self.params).f64(self.start_time).f64(self.time).f64s(&self.measured);
+        match &self.held {
+            Some(o) => w.u8(1).f64s(&o.currents).f64s(&o.references).f64s(&o.phases),
+            None => w.u8(0),
+        };
+        match &self.built {
+            Some(b) => {
+                let s = &b.controller.state;
+                w.u8(1).params(KIND, &b.params).f64s(&s.phase).u64(s.ticks);
+                match s.previous_error {
+                    Some(e) => w.u8(1).f64s(&e),
+                    None => w.u8(0),
+                };
+            }
+            None => {
+                w.u8(0);
+            }
+        }
+        w.0
+    }
+
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let mut r = Reader::new(bytes);
+        let params = r.params(KIND)?;
+        let (start_time, time) = (r.f64()?, r.f64()?);
+        let measured = r.f64s::<4>()?;
+        let held = if r.u8()? == 1 {
+            Some(ControllerOutput { currents: r.f64s::<4>()?, references: r.f64s::<4>()?, phases: r.f64s::<2>()? })
+        } else {
+            None
+        };
+        let built = if r.u8()? == 1 {
+            let bparams = r.params(KIND)?;
+            let config = bparams.config().map_err(|e| e.to_string())?;
+            let mut controller = Controller::new(ControllerSettings::from_config(&config.controller));
+            controller.state.phase = r.f64s::<2>()?;
+            controller.state.ticks = r.u64()?;
+            controller.state.previous_error = if r.u8()? == 1 { Some(r.f64s::<4>()?) } else { None };
+            Some(Built { controller, params: bparams, counts: config.controller.encoder_counts_per_joint_rev })
+        } else {
+            None
+        };
+        r.finish()?;
+        *self =
+            ControllerCore { table: self.table.clone(), params, measured, built, start_time, time, held, live: None };
+        Ok(())
+    }
+
+    fn clone_box(&self) -> Box<dyn Core> {
+        Box::new(self.clone())
+    }
+}

@@ -1,0 +1,929 @@
+//! The FMI 3.0 C ABI: every function of `fmi3Functions.h`, each checked at compile time against the
+//! header's typedef (via `fmi-sys`). Co-simulation is implemented; model exchange, scheduled
+//! execution, event mode, clocks and the other unsupported parts return an error with a message.
+//!
+//! Safety: the importer calls these as the FMI 3.0 standard says (live instances, valid arrays of
+//! the given lengths, NUL-terminated strings); null pointers where the standard forbids them are
+//! refused with an error status.
+
+#![allow(clippy::missing_safety_doc, non_snake_case)] // the standard's names and contract
+
+use std::ffi::c_char;
+
+use fmi_sys::fmi3::*;
+
+use crate::ffi::{self, array, array_mut, text, with_instance};
+use crate::instance::{Instance, Status};
+
+fn status(s: Status) -> fmi3Status {
+    match s {
+        Status::Ok => fmi3Status_fmi3OK,
+        Status::Warning => fmi3Status_fmi3Warning,
+        Status::Discard => fmi3Status_fmi3Discard,
+        Status::Error => fmi3Status_fmi3Error,
+    }
+}
+
+unsafe fn call(c: fmi3Instance, function: &str, f: impl FnOnce(&mut Instance) -> Status) -> fmi3Status {
+    // SAFETY: `c` is null or one of our live instances (FMI contract).
+    status(unsafe { with_instance(c, function, f) })
+}
+
+/// An unsupported function: error status with a message naming it.
+unsafe fn unsupported(c: fmi3Instance, function: &str, why: &str) -> fmi3Status {
+    // SAFETY: FMI contract for `c`.
+    unsafe { call(c, function, |i| i.fail(function, why)) }
+}
+
+const NO_ME: &str = "this FMU supports co-simulation only (no model exchange)";
+const NO_EVENTS: &str = "this FMU has no event mode, clocks or discrete states (hasEventMode = false)";
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    instance: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    _nCategories: usize,
+    _categories: *const fmi3String,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe {
+        call(instance, "fmi3SetDebugLogging", |i| {
+            i.set_debug_logging(loggingOn);
+            Status::Ok
+        })
+    }
+}
+
+/// Logs through the importer's callback, if any, without an instance (refused instantiation).
+fn refuse(callback: fmi3LogMessageCallback, env: fmi3InstanceEnvironment, message: &str) -> fmi3Instance {
+    if let Some(log) = callback {
+        let message = ffi::c_message(message);
+        // SAFETY: the importer's callback with its own environment and NUL-terminated strings.
+        unsafe { log(env, fmi3Status_fmi3Error, c"logStatusError".as_ptr(), message.as_ptr()) };
+    }
+    std::ptr::null_mut()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    _instanceName: fmi3String,
+    _instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    _loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    ffi::fenced(std::ptr::null_mut(), || {
+        refuse(logMessage, instanceEnvironment, &format!("fmi3InstantiateModelExchange: {NO_ME}"))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    _earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    _nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    ffi::fenced(std::ptr::null_mut(), || {
+        let fail = |m: &str| refuse(logMessage, instanceEnvironment, &format!("fmi3InstantiateCoSimulation: {m}"));
+        // SAFETY: null or NUL-terminated strings (FMI contract).
+        let name = unsafe { text(instanceName) }.unwrap_or_default();
+        if name.is_empty() {
+            return fail("instanceName must be a non-empty string");
+        }
+        if eventModeUsed {
+            return fail(NO_EVENTS);
+        }
+        // SAFETY: as above.
+        let Some(token) = (unsafe { text(instantiationToken) }) else {
+            return fail("instantiationToken is null");
+        };
+        let env = instanceEnvironment;
+        let log = Box::new(move |s: Status, category: &str, message: &str| {
+            if let Some(cb) = logMessage {
+                let category = ffi::c_message(category);
+                let message = ffi::c_message(message);
+                // SAFETY: the importer's callback with its own environment and NUL-terminated strings.
+                unsafe { cb(env, status(s), category.as_ptr(), message.as_ptr()) };
+            }
+        });
+        match ffi::core_for_token(&token) {
+            Ok(core) => ffi::into_handle(Instance::new(name, core, loggingOn, log)),
+            Err(e) => fail(&e),
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    _instanceName: fmi3String,
+    _instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    _loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _clockUpdate: fmi3ClockUpdateCallback,
+    _lockPreemption: fmi3LockPreemptionCallback,
+    _unlockPreemption: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
+    ffi::fenced(std::ptr::null_mut(), || {
+        refuse(
+            logMessage,
+            instanceEnvironment,
+            "fmi3InstantiateScheduledExecution: this FMU supports co-simulation only (no scheduled execution)",
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
+    // SAFETY: `instance` is null or ours, and not used after this call.
+    unsafe { ffi::free_handle(instance) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    instance: fmi3Instance,
+    _toleranceDefined: fmi3Boolean,
+    _tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> fmi3Status {
+    let stop = stopTimeDefined.then_some(stopTime);
+    // SAFETY: FMI contract for `instance`.
+    unsafe {
+        call(instance, "fmi3EnterInitializationMode", |i| {
+            match i.setup_experiment("fmi3EnterInitializationMode", startTime, stop) {
+                Status::Ok => i.enter_initialization("fmi3EnterInitializationMode"),
+                s => s,
+            }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { call(instance, "fmi3ExitInitializationMode", |i| i.exit_initialization("fmi3ExitInitializationMode")) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3EnterEventMode", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { call(instance, "fmi3Terminate", |i| i.terminate("fmi3Terminate")) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { call(instance, "fmi3Reset", |i| i.reset()) }
+}
+
+/// Getter of a type this FMU has variables of.
+macro_rules! getter {
+    ($fn:ident, $ty:ty, $inner:ty, $method:ident, $conv:expr) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $fn(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *mut $ty,
+            nValues: usize,
+        ) -> fmi3Status {
+            // SAFETY: FMI contract: the arrays hold the given numbers of elements.
+            unsafe {
+                call(instance, stringify!($fn), |i| {
+                    let (Some(vrs), Some(out)) = (array(valueReferences, nValueReferences), array_mut(values, nValues))
+                    else {
+                        return i.fail(stringify!($fn), "null array with a non-zero length");
+                    };
+                    if nValues != nValueReferences {
+                        return i.fail(
+                            stringify!($fn),
+                            "nValues must equal nValueReferences (this FMU has scalar variables only)",
+                        );
+                    }
+                    let mut tmp: Vec<$inner> = vec![Default::default(); nValues];
+                    let s = i.$method(stringify!($fn), vrs, &mut tmp);
+                    for (o, t) in out.iter_mut().zip(tmp) {
+                        *o = $conv(t);
+                    }
+                    s
+                })
+            }
+        }
+    };
+}
+
+/// Setter of a type this FMU has variables of.
+macro_rules! setter {
+    ($fn:ident, $ty:ty, $method:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $fn(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *const $ty,
+            nValues: usize,
+        ) -> fmi3Status {
+            // SAFETY: FMI contract: the arrays hold the given numbers of elements.
+            unsafe {
+                call(instance, stringify!($fn), |i| {
+                    let (Some(vrs), Some(values)) = (array(valueReferences, nValueReferences), array(values, nValues))
+                    else {
+                        return i.fail(stringify!($fn), "null array with a non-zero length");
+                    };
+                    if nValues != nValueReferences {
+                        return i.fail(
+                            stringify!($fn),
+                            "nValues must equal nValueReferences (this FMU has scalar variables only)",
+                        );
+                    }
+                    i.$method(stringify!($fn), vrs, values)
+                })
+            }
+        }
+    };
+}
+
+/// Getter or setter of a type this FMU has no variables of: fine for zero references, else an error.
+macro_rules! no_variables {
+    ($fn:ident, $ptr:ty) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $fn(
+            instance: fmi3Instance,
+            _valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            _values: $ptr,
+            _nValues: usize,
+        ) -> fmi3Status {
+            // SAFETY: FMI contract for `instance`.
+            unsafe {
+                call(instance, stringify!($fn), |i| {
+                    if nValueReferences == 0 {
+                        Status::Ok
+                    } else {
+                        i.fail(
+                            stringify!($fn),
+                            "this FMU has no variables of this type (only Float64, Int32 and Boolean)",
+                        )
+                    }
+                })
+            }
+        }
+    };
+}
+
+getter!(fmi3GetFloat64, fmi3Float64, f64, get_real, |x| x);
+getter!(fmi3GetInt32, fmi3Int32, i32, get_integer, |x| x);
+getter!(fmi3GetBoolean, fmi3Boolean, bool, get_boolean, |x| x);
+setter!(fmi3SetFloat64, fmi3Float64, set_real);
+setter!(fmi3SetInt32, fmi3Int32, set_integer);
+setter!(fmi3SetBoolean, fmi3Boolean, set_boolean);
+no_variables!(fmi3GetFloat32, *mut fmi3Float32);
+no_variables!(fmi3GetInt8, *mut fmi3Int8);
+no_variables!(fmi3GetUInt8, *mut fmi3UInt8);
+no_variables!(fmi3GetInt16, *mut fmi3Int16);
+no_variables!(fmi3GetUInt16, *mut fmi3UInt16);
+no_variables!(fmi3GetUInt32, *mut fmi3UInt32);
+no_variables!(fmi3GetInt64, *mut fmi3Int64);
+no_variables!(fmi3GetUInt64, *mut fmi3UInt64);
+no_variables!(fmi3GetString, *mut fmi3String);
+no_variables!(fmi3SetFloat32, *const fmi3Float32);
+no_variables!(fmi3SetInt8, *const fmi3Int8);
+no_variables!(fmi3SetUInt8, *const fmi3UInt8);
+no_variables!(fmi3SetInt16, *const fmi3Int16);
+no_variables!(fmi3SetUInt16, *const fmi3UInt16);
+no_variables!(fmi3SetUInt32, *const fmi3UInt32);
+no_variables!(fmi3SetInt64, *const fmi3Int64);
+no_variables!(fmi3SetUInt64, *const fmi3UInt64);
+no_variables!(fmi3SetString, *const fmi3String);
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetBinary(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    _valueSizes: *mut usize,
+    _values: *mut fmi3Binary,
+    _nValues: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe {
+        call(instance, "fmi3GetBinary", |i| {
+            if nValueReferences == 0 { Status::Ok } else { i.fail("fmi3GetBinary", "this FMU has no binary variables") }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetBinary(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    _valueSizes: *const usize,
+    _values: *const fmi3Binary,
+    _nValues: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe {
+        call(instance, "fmi3SetBinary", |i| {
+            if nValueReferences == 0 { Status::Ok } else { i.fail("fmi3SetBinary", "this FMU has no binary variables") }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetClock(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _values: *mut fmi3Clock,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetClock", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetClock(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _values: *const fmi3Clock,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3SetClock", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+    instance: fmi3Instance,
+    _valueReference: fmi3ValueReference,
+    _nDependencies: *mut usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe {
+        unsupported(
+            instance,
+            "fmi3GetNumberOfVariableDependencies",
+            "dependencies are in modelDescription.xml (ModelStructure)",
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    instance: fmi3Instance,
+    _dependent: fmi3ValueReference,
+    _elementIndicesOfDependent: *mut usize,
+    _independents: *mut fmi3ValueReference,
+    _elementIndicesOfIndependents: *mut usize,
+    _dependencyKinds: *mut fmi3DependencyKind,
+    _nDependencies: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe {
+        unsupported(
+            instance,
+            "fmi3GetVariableDependencies",
+            "dependencies are in modelDescription.xml (ModelStructure)",
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+    // SAFETY: FMI contract: `FMUState` points to the importer's state slot.
+    unsafe {
+        call(instance, "fmi3GetFMUState", |i| {
+            if FMUState.is_null() {
+                return i.fail("fmi3GetFMUState", "FMUState pointer is null");
+            }
+            ffi::put_snapshot(FMUState, i.snapshot());
+            Status::Ok
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
+    // SAFETY: FMI contract: `FMUState` is one of this FMU's saved states.
+    unsafe {
+        call(instance, "fmi3SetFMUState", |i| match ffi::snapshot(FMUState) {
+            Some(s) => {
+                i.restore(s);
+                Status::Ok
+            }
+            None => i.fail("fmi3SetFMUState", "FMUState is null"),
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+    // SAFETY: FMI contract: a slot holding null or one of our saved states.
+    unsafe {
+        call(instance, "fmi3FreeFMUState", |_| {
+            ffi::free_snapshot(FMUState);
+            Status::Ok
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract: `FMUState` is ours, `size` writable.
+    unsafe {
+        call(instance, "fmi3SerializedFMUStateSize", |i| match (ffi::snapshot(FMUState), size.as_mut()) {
+            (Some(s), Some(size)) => {
+                *size = Instance::serialize(s).len();
+                Status::Ok
+            }
+            _ => i.fail("fmi3SerializedFMUStateSize", "null FMUState or size pointer"),
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    serializedState: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract: `FMUState` is ours, `serializedState` holds `size` writable bytes.
+    unsafe {
+        call(instance, "fmi3SerializeFMUState", |i| {
+            let Some(s) = ffi::snapshot(FMUState) else {
+                return i.fail("fmi3SerializeFMUState", "FMUState is null");
+            };
+            let data = Instance::serialize(s);
+            match array_mut(serializedState, size) {
+                Some(out) if out.len() >= data.len() => {
+                    out[..data.len()].copy_from_slice(&data);
+                    Status::Ok
+                }
+                _ => i.fail(
+                    "fmi3SerializeFMUState",
+                    &format!("buffer of {size} bytes is null or smaller than {}", data.len()),
+                ),
+            }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    instance: fmi3Instance,
+    serializedState: *const fmi3Byte,
+    size: usize,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    // SAFETY: FMI contract: `serializedState` holds `size` bytes, `FMUState` is a writable slot.
+    unsafe {
+        call(instance, "fmi3DeserializeFMUState", |i| {
+            let Some(data) = array(serializedState, size) else {
+                return i.fail("fmi3DeserializeFMUState", "serialized state is null");
+            };
+            if FMUState.is_null() {
+                return i.fail("fmi3DeserializeFMUState", "FMUState pointer is null");
+            }
+            match i.deserialize(data) {
+                Ok(s) => {
+                    ffi::put_snapshot(FMUState, s);
+                    Status::Ok
+                }
+                Err(e) => i.fail("fmi3DeserializeFMUState", &e),
+            }
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    _unknowns: *const fmi3ValueReference,
+    _nUnknowns: usize,
+    _knowns: *const fmi3ValueReference,
+    _nKnowns: usize,
+    _seed: *const fmi3Float64,
+    _nSeed: usize,
+    _sensitivity: *mut fmi3Float64,
+    _nSensitivity: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetDirectionalDerivative", "directional derivatives are not provided") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    instance: fmi3Instance,
+    _unknowns: *const fmi3ValueReference,
+    _nUnknowns: usize,
+    _knowns: *const fmi3ValueReference,
+    _nKnowns: usize,
+    _seed: *const fmi3Float64,
+    _nSeed: usize,
+    _sensitivity: *mut fmi3Float64,
+    _nSensitivity: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetAdjointDerivative", "adjoint derivatives are not provided") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3EnterConfigurationMode", "this FMU has no structural parameters") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3ExitConfigurationMode", "this FMU has no structural parameters") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _intervals: *mut fmi3Float64,
+    _qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetIntervalDecimal", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetIntervalFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *mut fmi3UInt64,
+    _resolutions: *mut fmi3UInt64,
+    _qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetIntervalFraction", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetShiftDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _shifts: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetShiftDecimal", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetShiftFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *mut fmi3UInt64,
+    _resolutions: *mut fmi3UInt64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetShiftFraction", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _intervals: *const fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3SetIntervalDecimal", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetIntervalFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *const fmi3UInt64,
+    _resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3SetIntervalFraction", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetShiftDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _shifts: *const fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3SetShiftDecimal", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetShiftFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *const fmi3UInt64,
+    _resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3SetShiftFraction", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3EvaluateDiscreteStates", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    _discreteStatesNeedUpdate: *mut fmi3Boolean,
+    _terminateSimulation: *mut fmi3Boolean,
+    _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    _valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    _nextEventTimeDefined: *mut fmi3Boolean,
+    _nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3UpdateDiscreteStates", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3EnterContinuousTimeMode", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    _enterEventMode: *mut fmi3Boolean,
+    _terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3CompletedIntegratorStep", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, _time: fmi3Float64) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3SetTime", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    instance: fmi3Instance,
+    _continuousStates: *const fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3SetContinuousStates", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    instance: fmi3Instance,
+    _derivatives: *mut fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetContinuousStateDerivatives", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    instance: fmi3Instance,
+    _eventIndicators: *mut fmi3Float64,
+    _nEventIndicators: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetEventIndicators", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    instance: fmi3Instance,
+    _continuousStates: *mut fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetContinuousStates", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    instance: fmi3Instance,
+    _nominals: *mut fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetNominalsOfContinuousStates", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    instance: fmi3Instance,
+    _nEventIndicators: *mut usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetNumberOfEventIndicators", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    instance: fmi3Instance,
+    _nContinuousStates: *mut usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetNumberOfContinuousStates", NO_ME) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3EnterStepMode", NO_EVENTS) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _orders: *const fmi3Int32,
+    _values: *mut fmi3Float64,
+    _nValues: usize,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe { unsupported(instance, "fmi3GetOutputDerivatives", "output derivatives are not provided") }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: FMI contract: the four out-pointers are writable.
+    unsafe {
+        call(instance, "fmi3DoStep", |i| {
+            let (Some(event), Some(terminate), Some(early), Some(last)) = (
+                eventHandlingNeeded.as_mut(),
+                terminateSimulation.as_mut(),
+                earlyReturn.as_mut(),
+                lastSuccessfulTime.as_mut(),
+            ) else {
+                return i.fail(
+                    "fmi3DoStep",
+                    "eventHandlingNeeded, terminateSimulation, earlyReturn and lastSuccessfulTime must not be null",
+                );
+            };
+            let s = i.do_step("fmi3DoStep", currentCommunicationPoint, communicationStepSize);
+            *event = false;
+            *terminate = false;
+            *early = false;
+            let mut t = [currentCommunicationPoint];
+            if s == Status::Ok {
+                i.get_real("fmi3DoStep", &[0], &mut t);
+            }
+            *last = t[0];
+            s
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ActivateModelPartition(
+    instance: fmi3Instance,
+    _clockReference: fmi3ValueReference,
+    _activationTime: fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: FMI contract for `instance`.
+    unsafe {
+        unsupported(
+            instance,
+            "fmi3ActivateModelPartition",
+            "this FMU supports co-simulation only (no scheduled execution)",
+        )
+    }
+}
+
+// Every export has exactly the signature of the standard's header.
+const _: () = {
+    let _: fmi3GetVersionTYPE = Some(fmi3GetVersion);
+    let _: fmi3SetDebugLoggingTYPE = Some(fmi3SetDebugLogging);
+    let _: fmi3InstantiateModelExchangeTYPE = Some(fmi3InstantiateModelExchange);
+    let _: fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
+    let _: fmi3InstantiateScheduledExecutionTYPE = Some(fmi3InstantiateScheduledExecution);
+    let _: fmi3FreeInstanceTYPE = Some(fmi3FreeInstance);
+    let _: fmi3EnterInitializationModeTYPE = Some(fmi3EnterInitializationMode);
+    let _: fmi3ExitInitializationModeTYPE = Some(fmi3ExitInitializationMode);
+    let _: fmi3EnterEventModeTYPE = Some(fmi3EnterEventMode);
+    let _: fmi3TerminateTYPE = Some(fmi3Terminate);
+    let _: fmi3ResetTYPE = Some(fmi3Reset);
+    let _: fmi3GetFloat32TYPE = Some(fmi3GetFloat32);
+    let _: fmi3GetFloat64TYPE = Some(fmi3GetFloat64);
+    let _: fmi3GetInt8TYPE = Some(fmi3GetInt8);
+    let _: fmi3GetUInt8TYPE = Some(fmi3GetUInt8);
+    let _: fmi3GetInt16TYPE = Some(fmi3GetInt16);
+    let _: fmi3GetUInt16TYPE = Some(fmi3GetUInt16);
+    let _: fmi3GetInt32TYPE = Some(fmi3GetInt32);
+    let _: fmi3GetUInt32TYPE = Some(fmi3GetUInt32);
+    let _: fmi3GetInt64TYPE = Some(fmi3GetInt64);
+    let _: fmi3GetUInt64TYPE = Some(fmi3GetUInt64);
+    let _: fmi3GetBooleanTYPE = Some(fmi3GetBoolean);
+    let _: fmi3GetStringTYPE = Some(fmi3GetString);
+    let _: fmi3GetBinaryTYPE = Some(fmi3GetBinary);
+    let _: fmi3GetClockTYPE = Some(fmi3GetClock);
+    let _: fmi3SetFloat32TYPE = Some(fmi3SetFloat32);
+    let _: fmi3SetFloat64TYPE = Some(fmi3SetFloat64);
+    let _: fmi3SetInt8TYPE = Some(fmi3SetInt8);
+    let _: fmi3SetUInt8TYPE = Some(fmi3SetUInt8);
+    let _: fmi3SetInt16TYPE = Some(fmi3SetInt16);
+    let _: fmi3SetUInt16TYPE = Some(fmi3SetUInt16);
+    let _: fmi3SetInt32TYPE = Some(fmi3SetInt32);
+    let _: fmi3SetUInt32TYPE = Some(fmi3SetUInt32);
+    let _: fmi3SetInt64TYPE = Some(fmi3SetInt64);
+    let _: fmi3SetUInt64TYPE = Some(fmi3SetUInt64);
+    let _: fmi3SetBooleanTYPE = Some(fmi3SetBoolean);
+    let _: fmi3SetStringTYPE = Some(fmi3SetString);
+    let _: fmi3SetBinaryTYPE = Some(fmi3SetBinary);
+    let _: fmi3SetClockTYPE = Some(fmi3SetClock);
+    let _: fmi3GetNumberOfVariableDependenciesTYPE = Some(fmi3GetNumberOfVariableDependencies);
+    let _: fmi3GetVariableDependenciesTYPE = Some(fmi3GetVariableDependencies);
+    let _: fmi3GetFMUStateTYPE = Some(fmi3GetFMUState);
+    let _: fmi3SetFMUStateTYPE = Some(fmi3SetFMUState);
+    let _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
+    let _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
+    let _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
+    let _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
+    let _: fmi3GetDirectionalDerivativeTYPE = Some(fmi3GetDirectionalDerivative);
+    let _: fmi3GetAdjointDerivativeTYPE = Some(fmi3GetAdjointDerivative);
+    let _: fmi3EnterConfigurationModeTYPE = Some(fmi3EnterConfigurationMode);
+    let _: fmi3ExitConfigurationModeTYPE = Some(fmi3ExitConfigurationMode);
+    let _: fmi3GetIntervalDecimalTYPE = Some(fmi3GetIntervalDecimal);
+    let _: fmi3GetIntervalFractionTYPE = Some(fmi3GetIntervalFraction);
+    let _: fmi3GetShiftDecimalTYPE = Some(fmi3GetShiftDecimal);
+    let _: fmi3GetShiftFractionTYPE = Some(fmi3GetShiftFraction);
+    let _: fmi3SetIntervalDecimalTYPE = Some(fmi3SetIntervalDecimal);
+    let _: fmi3SetIntervalFractionTYPE = Some(fmi3SetIntervalFraction);
+    let _: fmi3SetShiftDecimalTYPE = Some(fmi3SetShiftDecimal);
+    let _: fmi3SetShiftFractionTYPE = Some(fmi3SetShiftFraction);
+    let _: fmi3EvaluateDiscreteStatesTYPE = Some(fmi3EvaluateDiscreteStates);
+    let _: fmi3UpdateDiscreteStatesTYPE = Some(fmi3UpdateDiscreteStates);
+    let _: fmi3EnterContinuousTimeModeTYPE = Some(fmi3EnterContinuousTimeMode);
+    let _: fmi3CompletedIntegratorStepTYPE = Some(fmi3CompletedIntegratorStep);
+    let _: fmi3SetTimeTYPE = Some(fmi3SetTime);
+    let _: fmi3SetContinuousStatesTYPE = Some(fmi3SetContinuousStates);
+    let _: fmi3GetContinuousStateDerivativesTYPE = Some(fmi3GetContinuousStateDerivatives);
+    let _: fmi3GetEventIndicatorsTYPE = Some(fmi3GetEventIndicators);
+    let _: fmi3GetContinuousStatesTYPE = Some(fmi3GetContinuousStates);
+    let _: fmi3GetNominalsOfContinuousStatesTYPE = Some(fmi3GetNominalsOfContinuousStates);
+    let _: fmi3GetNumberOfEventIndicatorsTYPE = Some(fmi3GetNumberOfEventIndicators);
+    let _: fmi3GetNumberOfContinuousStatesTYPE = Some(fmi3GetNumberOfContinuousStates);
+    let _: fmi3EnterStepModeTYPE = Some(fmi3EnterStepMode);
+    let _: fmi3GetOutputDerivativesTYPE = Some(fmi3GetOutputDerivatives);
+    let _: fmi3DoStepTYPE = Some(fmi3DoStep);
+    let _: fmi3ActivateModelPartitionTYPE = Some(fmi3ActivateModelPartition);
+};

@@ -1,0 +1,206 @@
+//! The archives: one `.fmu` per component and standard (modelDescription.xml + the shared library
+//! under the standard's platform folder), and `EcoWalker.ssp`, the SSP 1.0 system that wires the
+//! controller to the plant. Archives are reproducible (fixed timestamps) and written to a temporary
+//! name, then renamed, so a failed build never leaves a partial file.
+
+use std::io::{Cursor, Write};
+use std::path::{Path, PathBuf};
+
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, Event};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+use crate::description::{Standard, model_description};
+use crate::variables::{Causality, Component};
+use crate::{controller, plant};
+
+/// Why packaging failed.
+#[derive(Debug, thiserror::Error)]
+pub enum PackageError {
+    #[error(
+        "cannot read the FMU shared library {path}: {source} (build it with `cargo build --release -p ecowalker-fmu`)"
+    )]
+    Library { path: PathBuf, source: std::io::Error },
+    #[error("cannot write {path}: {source}")]
+    Write { path: PathBuf, source: std::io::Error },
+    #[error("zip: {0}")]
+    Zip(#[from] zip::result::ZipError),
+}
+
+fn options(executable: bool) -> SimpleFileOptions {
+    SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(if executable { 0o755 } else { 0o644 })
+}
+
+/// The bytes of `component`'s `.fmu` for `standard`, carrying `library` (the cdylib's bytes).
+pub fn fmu_bytes(component: &Component, standard: Standard, library: &[u8]) -> Result<Vec<u8>, PackageError> {
+    let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
+    zip.start_file("modelDescription.xml", options(false))?;
+    zip.write_all(model_description(component, standard).as_bytes()).expect("in memory");
+    let lib = format!("binaries/{}/{}.so", standard.platform_dir(), component.model_identifier);
+    zip.start_file(lib, options(true))?;
+    zip.write_all(library).expect("in memory");
+    zip.start_file("documentation/index.html", options(false))?;
+    zip.write_all(documentation(component).as_bytes()).expect("in memory");
+    Ok(zip.finish()?.into_inner())
+}
+
+fn documentation(c: &Component) -> String {
+    let mut rows = String::new();
+    for v in &c.variables {
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            v.name,
+            v.causality.name(),
+            v.unit.unwrap_or(""),
+            v.description.replace('<', "&lt;")
+        ));
+    }
+    format!(
+        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{id}</title></head><body><h1>{id}</h1><p>{d}</p>\n<table><tr><th>name</th><th>causality</th><th>unit</th><th>description</th></tr>\n{rows}</table></body></html>\n",
+        id = c.model_identifier,
+        d = c.description
+    )
+}
+
+/// The SSP archive: both FMI 2.0 FMUs as resources and the connections of the closed loop
+/// (plant angles → controller inputs first, then controller currents → plant inputs, the order
+/// in which a master must pass them for the controller's sample to see the current angles).
+pub fn ssp_bytes(plant_fmu: &[u8], controller_fmu: &[u8]) -> Result<Vec<u8>, PackageError> {
+    let plant_table = plant::Table::new();
+    let controller_table = controller::Table::new();
+    let ssd = system_structure(&plant_table.component, &controller_table.component);
+    let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
+    zip.start_file("SystemStructure.ssd", options(false))?;
+    zip.write_all(ssd.as_bytes()).expect("in memory");
+    zip.start_file("resources/EcoWalkerPlant.fmu", options(false))?;
+    zip.write_all(plant_fmu).expect("in memory");
+    zip.start_file("resources/EcoWalkerController.fmu", options(false))?;
+    zip.write_all(controller_fmu).expect("in memory");
+    Ok(zip.finish()?.into_inner())
+}
+
+/// The connections of the closed loop: (from element, to element, variable name), in transfer order.
+pub fn connections(plant: &Component, controller: &Component) -> Vec<(&'static str, &'static str, String)> {
+    let mut out = Vec::new();
+    for v in controller.variables.iter().filter(|v| v.causality == Causality::Input) {
+        if plant.by_name(&v.name).is_some_and(|p| p.causality == Causality::Output) {
+            out.push(("plant", "controller", v.name.clone()));
+        }
+    }
+    for v in plant.variables.iter().filter(|v| v.causality == Causality::Input) {
+        if controller.by_name(&v.name).is_some_and(|c| c.causality == Causality::Output) {
+            out.push(("controller", "plant", v.name.clone()));
+        }
+    }
+    out
+}
+
+fn system_structure(plant: &Component, controller: &Component) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    let links = connections(plant, controller);
+    let result: std::io::Result<()> = (|| {
+        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+        w.create_element("ssd:SystemStructureDescription")
+            .with_attributes([
+                ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
+                ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
+                ("version", "1.0"),
+                ("name", "EcoWalker"),
+            ])
+            .write_inner_content(|w| {
+                w.create_element("ssd:System").with_attribute(("name", "EcoWalker")).write_inner_content(|w| {
+                    w.create_element("ssd:Elements").write_inner_content(|w| {
+                        for (name, c) in [("controller", controller), ("plant", plant)] {
+                            let source = format!("resources/{}.fmu", c.model_identifier);
+                            w.create_element("ssd:Component")
+                                .with_attributes([
+                                    ("name", name),
+                                    ("type", "application/x-fmu-sharedlibrary"),
+                                    ("source", source.as_str()),
+                                ])
+                                .write_inner_content(|w| {
+                                    w.create_element("ssd:Connectors").write_inner_content(|w| {
+                                        for v in c.variables.iter().filter(|v| v.causality != Causality::Parameter) {
+                                            let kind = v.causality.name();
+                                            w.create_element("ssd:Connector")
+                                                .with_attributes([("name", v.name.as_str()), ("kind", kind)])
+                                                .write_inner_content(|w| {
+                                                    let e = w.create_element("ssc:Real");
+                                                    match v.unit {
+                                                        Some(u) => e.with_attribute(("unit", u)).write_empty()?,
+                                                        None => e.write_empty()?,
+                                                    };
+                                                    Ok(())
+                                                })?;
+                                        }
+                                        Ok(())
+                                    })?;
+                                    Ok(())
+                                })?;
+                        }
+                        Ok(())
+                    })?;
+                    w.create_element("ssd:Connections").write_inner_content(|w| {
+                        for (from, to, name) in &links {
+                            w.create_element("ssd:Connection")
+                                .with_attributes([
+                                    ("startElement", *from),
+                                    ("startConnector", name.as_str()),
+                                    ("endElement", *to),
+                                    ("endConnector", name.as_str()),
+                                ])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    Ok(())
+                })?;
+                w.create_element("ssd:DefaultExperiment")
+                    .with_attributes([("startTime", "0"), ("stopTime", "10")])
+                    .write_empty()?;
+                Ok(())
+            })?;
+        Ok(())
+    })();
+    result.expect("writing XML to memory cannot fail");
+    let mut text = String::from_utf8(w.into_inner()).expect("UTF-8");
+    text.push('\n');
+    text
+}
+
+fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PackageError> {
+    let err = |source| PackageError::Write { path: path.to_path_buf(), source };
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(err)?;
+    }
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, bytes).map_err(err)?;
+    std::fs::rename(&tmp, path).map_err(err)
+}
+
+/// Writes the four FMUs and the SSP under `out_dir`; returns the paths written.
+pub fn build_all(library: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
+    let lib = std::fs::read(library).map_err(|source| PackageError::Library { path: library.to_path_buf(), source })?;
+    let mut written = Vec::new();
+    let mut fmi2 = Vec::new();
+    for component in crate::components() {
+        for standard in Standard::BOTH {
+            let bytes = fmu_bytes(&component, standard, &lib)?;
+            let path = out_dir.join(standard.dir()).join(format!("{}.fmu", component.model_identifier));
+            write_atomic(&path, &bytes)?;
+            written.push(path);
+            if standard == Standard::Fmi2 {
+                fmi2.push(bytes);
+            }
+        }
+    }
+    let ssp = ssp_bytes(&fmi2[0], &fmi2[1])?;
+    let path = out_dir.join("EcoWalker.ssp");
+    write_atomic(&path, &ssp)?;
+    written.push(path);
+    Ok(written)
+}

@@ -1,0 +1,204 @@
+//! The configuration as FMU parameters: every numeric or boolean key of a configuration section
+//! becomes one parameter named by its key (`springs.k_sol_n_per_mm`), with the unit its suffix
+//! names and the meaning and source that `docs/parameters.md` gives (that table is kept equal to the
+//! built-in configurations by a model test). An integer parameter `configuration` selects the paper
+//! configuration the others start from; a parameter set explicitly overrides it, whatever the order.
+
+use std::collections::BTreeMap;
+
+use ecowalker_model::{Config, ConfigError, presets};
+use serde_json::Value;
+
+use crate::units;
+
+/// The documented parameter table, read at compile time.
+const PARAMETERS_DOC: &str = include_str!("../../docs/parameters.md");
+
+/// Whether a parameter is a number or a switch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParamKind {
+    Real,
+    Boolean,
+}
+
+/// One configuration key exposed as a parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Param {
+    pub key: String,
+    pub kind: ParamKind,
+    pub unit: Option<&'static str>,
+    pub description: String,
+}
+
+/// The configuration keys of `sections`, except `excluded`, in the configuration's order.
+pub fn table(sections: &[&str], excluded: &[&str]) -> Vec<Param> {
+    let base = serde_json::to_value(preset(1)).expect("a configuration serialises");
+    let mut out = Vec::new();
+    for &section in sections {
+        let Some(Value::Object(fields)) = base.get(section) else { continue };
+        for (field, value) in fields {
+            let key = format!("{section}.{field}");
+            if excluded.contains(&key.as_str()) {
+                continue;
+            }
+            let kind = if value.is_boolean() { ParamKind::Boolean } else { ParamKind::Real };
+            let unit = if kind == ParamKind::Real { units::of_config_key(field) } else { None };
+            out.push(Param { description: documented(&key), key, kind, unit });
+        }
+    }
+    out
+}
+
+/// "meaning (source: ...)" from docs/parameters.md.
+fn documented(key: &str) -> String {
+    let quoted = format!("`{key}`");
+    PARAMETERS_DOC
+        .lines()
+        .filter(|l| l.starts_with("| `"))
+        .map(|l| l.split('|').map(str::trim).collect::<Vec<_>>())
+        .find(|cells| cells.get(1) == Some(&quoted.as_str()))
+        .map(|cells| format!("{} Source: {}.", cells[6], cells[5].replace('*', "")))
+        .unwrap_or_default()
+}
+
+/// The built-in configuration with FMU index `index` (1 = gas-sol, 2 = sol, 3 = gas).
+fn preset(index: i32) -> Config {
+    let name = presets::PRESET_NAMES[(index.clamp(1, 3) - 1) as usize];
+    presets::preset(name).expect("built-in configurations are valid")
+}
+
+/// The text of the `configuration` parameter's description.
+pub fn configuration_description() -> String {
+    let names: Vec<String> =
+        presets::PRESET_NAMES.iter().enumerate().map(|(i, n)| format!("{} = {n}", i + 1)).collect();
+    format!(
+        "Paper configuration the other parameters start from ({}); a parameter set explicitly keeps its value.",
+        names.join(", ")
+    )
+}
+
+/// The parameter values of one instance: a configuration and the keys set on top of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamValues {
+    configuration: i32,
+    overrides: BTreeMap<String, Value>,
+}
+
+impl Default for ParamValues {
+    fn default() -> Self {
+        ParamValues { configuration: 1, overrides: BTreeMap::new() }
+    }
+}
+
+impl ParamValues {
+    pub fn configuration(&self) -> i32 {
+        self.configuration
+    }
+
+    pub fn set_configuration(&mut self, index: i32) -> Result<(), String> {
+        if !(1..=3).contains(&index) {
+            return Err(format!("configuration must be 1, 2 or 3 ({}), got {index}", configuration_description()));
+        }
+        self.configuration = index;
+        Ok(())
+    }
+
+    /// The effective configuration: the selected preset with the overrides, validated.
+    pub fn config(&self) -> Result<Config, ConfigError> {
+        let mut value = serde_json::to_value(preset(self.configuration)).expect("a configuration serialises");
+        for (key, v) in &self.overrides {
+            let slot = key.split('.').try_fold(&mut value, |node, part| node.get_mut(part));
+            *slot.ok_or_else(|| ConfigError::UnknownKey(key.clone()))? = v.clone();
+        }
+        presets::from_value(value)
+    }
+
+    /// The value of `key` now (an override, or the selected configuration's).
+    pub fn get(&self, key: &str) -> f64 {
+        let v = match self.overrides.get(key) {
+            Some(v) => v.clone(),
+            None => {
+                let value = serde_json::to_value(preset(self.configuration)).expect("a configuration serialises");
+                key.split('.').fold(&value, |node, part| &node[part]).clone()
+            }
+        };
+        v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))).unwrap_or(f64::NAN)
+    }
+
+    /// Sets `key`; refused (and not kept) when the value makes the configuration invalid.
+    pub fn set(&mut self, param: &Param, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("parameter {}: value must be finite, got {value}", param.key));
+        }
+        let new = match param.kind {
+            ParamKind::Real => serde_json::Number::from_f64(value).map(Value::Number).expect("finite"),
+            ParamKind::Boolean => Value::Bool(value != 0.0),
+        };
+        let old = self.overrides.insert(param.key.clone(), new);
+        if let Err(e) = self.config() {
+            match old {
+                Some(v) => self.overrides.insert(param.key.clone(), v),
+                None => self.overrides.remove(&param.key),
+            };
+            return Err(format!("parameter {} = {value} refused: {e}", param.key));
+        }
+        Ok(())
+    }
+
+    /// The overrides, for serialisation: (key, value as f64, is boolean).
+    pub fn overrides(&self) -> impl Iterator<Item = (&str, f64, bool)> {
+        self.overrides.iter().map(|(k, v)| {
+            (
+                k.as_str(),
+                v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))).unwrap_or(0.0),
+                v.is_boolean(),
+            )
+        })
+    }
+
+    /// Restores from serialised parts (validated).
+    pub fn from_parts(configuration: i32, overrides: Vec<(String, f64, bool)>) -> Result<Self, String> {
+        let mut p = ParamValues::default();
+        p.set_configuration(configuration)?;
+        for (key, value, boolean) in overrides {
+            let v = if boolean {
+                Value::Bool(value != 0.0)
+            } else {
+                Value::Number(serde_json::Number::from_f64(value).ok_or("non-finite parameter in saved state")?)
+            };
+            p.overrides.insert(key, v);
+        }
+        p.config().map_err(|e| format!("saved state has an invalid configuration: {e}"))?;
+        Ok(p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_parameter_has_a_description_and_known_unit() {
+        for p in table(&["body", "springs", "stops", "contact", "motor", "controller", "protocol"], &[]) {
+            assert!(!p.description.is_empty(), "{} has no description", p.key);
+            if let Some(u) = p.unit {
+                assert!(units::lookup(u).is_some(), "{}: unit {u} not defined", p.key);
+            }
+        }
+    }
+
+    #[test]
+    fn overrides_win_over_the_configuration_in_any_order() {
+        let params = table(&["springs"], &[]);
+        let k_gas = params.iter().find(|p| p.key == "springs.k_gas_n_per_mm").unwrap();
+        let mut v = ParamValues::default();
+        v.set(k_gas, 2.0).unwrap();
+        v.set_configuration(2).unwrap();
+        assert_eq!(v.get("springs.k_gas_n_per_mm"), 2.0);
+        assert_eq!(v.get("springs.k_sol_n_per_mm"), 6.1);
+        assert_eq!(v.config().unwrap().springs.k_gas_n_per_mm, 2.0);
+        let e = v.set(k_gas, -1.0).unwrap_err();
+        assert!(e.contains("springs.k_gas_n_per_mm"), "{e}");
+        assert_eq!(v.get("springs.k_gas_n_per_mm"), 2.0, "a refused value is not kept");
+    }
+}

@@ -1,0 +1,42 @@
+//! The parameter rows every component shares: `configuration` and one row per configuration key,
+//! and their get/set against [`ParamValues`].
+
+use crate::parameters::{self, Param, ParamKind, ParamValues};
+use crate::variables::{Causality, VarType, Variable};
+
+/// Value reference of the `configuration` selector.
+pub const CONFIGURATION_VR: u32 = 1;
+/// First value reference of the configuration keys.
+pub const FIRST_PARAM_VR: u32 = 1000;
+
+/// The `configuration` row and one row per key of `params`.
+pub fn rows(params: &[Param]) -> Vec<Variable> {
+    let mut out = vec![Variable {
+        name: "configuration".into(),
+        vr: CONFIGURATION_VR,
+        ty: VarType::Integer,
+        causality: Causality::Parameter,
+        unit: None,
+        description: parameters::configuration_description(),
+        start: Some(1.0),
+        min: Some(1.0),
+        max: Some(3.0),
+        feedthrough: false,
+    }];
+    let defaults = ParamValues::default();
+    for (i, p) in params.iter().enumerate() {
+        let mut v = Variable::real(p.key.clone(), FIRST_PARAM_VR + i as u32, Causality::Parameter, p.unit)
+            .describe(p.description.clone())
+            .start(defaults.get(&p.key));
+        if p.kind == ParamKind::Boolean {
+            v.ty = VarType::Boolean;
+        }
+        out.push(v);
+    }
+    out
+}
+
+/// The parameter behind `vr`, if it is one of the configuration keys.
+pub fn param(params: &[Param], vr: u32) -> Option<&Param> {
+    vr.checked_sub(FIRST_PARAM_VR).and_then(|i| params.get(i as usize))
+}

@@ -1,0 +1,400 @@
+//! EcoWalkerPlant: the robot's physics as a co-simulation component. Inputs: the four motor
+//! current commands and the belt speed; outputs: every channel of a simulated recording that the
+//! plant computes (same names as `simulate`'s CSV columns, SI units); parameters: every physical
+//! value of the configuration. Any communication step is taken in equal physics sub-steps no longer
+//! than `protocol.physics_dt_s`.
+
+use std::sync::Arc;
+
+use ecowalker_model::controller::ControllerSettings;
+use ecowalker_model::conventions::{Joint, MOTORS, Side, X, Z, q_index};
+use ecowalker_model::recording::channels;
+use ecowalker_model::simulate::start_state;
+use ecowalker_model::{Inputs, Model, Outputs, Plant, State};
+
+use crate::instance::Core;
+use crate::parameters::{self, Param, ParamValues};
+use crate::params_vars::{self, CONFIGURATION_VR};
+use crate::state_bytes::{Reader, Writer};
+use crate::units;
+use crate::variables::{Causality, Component, Variable};
+
+pub const MODEL_IDENTIFIER: &str = "EcoWalkerPlant";
+const KIND: u8 = 1;
+const FIRST_INPUT_VR: u32 = 10;
+const FIRST_OUTPUT_VR: u32 = 100;
+
+/// Protocol keys that describe a run, not the plant (the belt speed is an input here).
+const NOT_PLANT_KEYS: [&str; 4] =
+    ["protocol.duration_s", "protocol.transient_s", "protocol.belt_speed_mps", "protocol.fall_hip_height_m"];
+
+/// What a plant output reads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Out {
+    TrunkPos(usize),
+    TrunkVel(usize),
+    Angle(Side, Joint),
+    Rate(Side, Joint),
+    Current(usize),
+    Torque(usize),
+    Power(usize),
+    TotalPower,
+    GrfX(Side),
+    GrfZ(Side),
+    Spring(Side, usize),
+    Energy(Side, usize),
+    AnklePowerPaper(Side),
+    AnklePowerSpring(Side),
+    MechanicalEnergy,
+}
+
+impl Out {
+    /// Read from the state alone (no force evaluation needed).
+    fn read_state(self, s: &State) -> Option<f64> {
+        Some(match self {
+            Out::TrunkPos(0) => s.q[X],
+            Out::TrunkPos(_) => s.q[Z],
+            Out::TrunkVel(0) => s.v[X],
+            Out::TrunkVel(_) => s.v[Z],
+            Out::Angle(side, joint) => s.q[q_index(side, joint)],
+            Out::Rate(side, joint) => s.v[q_index(side, joint)],
+            _ => return None,
+        })
+    }
+
+    fn read_outputs(self, o: &Outputs) -> f64 {
+        match self {
+            Out::Current(m) => o.currents[m],
+            Out::Torque(m) => o.motor_torques[m],
+            Out::Power(m) => o.motor_power[m],
+            Out::TotalPower => o.total_power,
+            Out::GrfX(side) => o.grf[side.index()][0],
+            Out::GrfZ(side) => o.grf[side.index()][1],
+            Out::Spring(side, k) => {
+                let f = &o.springs[side.index()];
+                [f.sol, f.gas, f.vas, f.toe_spring_torque, f.toe_tendon][k]
+            }
+            Out::Energy(side, k) => o.spring_energy[side.index()][k],
+            Out::AnklePowerPaper(side) => o.ankle_power_paper[side.index()],
+            Out::AnklePowerSpring(side) => o.ankle_power_spring[side.index()],
+            Out::MechanicalEnergy => o.mechanical_energy,
+            Out::TrunkPos(_) | Out::TrunkVel(_) | Out::Angle(..) | Out::Rate(..) => unreachable!("state outputs"),
+        }
+    }
+}
+
+/// The plant's variable table and what each output reads.
+pub struct Table {
+    pub component: Component,
+    params: Vec<Param>,
+    outputs: Vec<Out>,
+}
+
+/// The input names: the motors' current commands (motor order), then the belt speed.
+pub fn current_command(side: Side, joint: Joint) -> String {
+    format!("{}_{}_current_command_a", side.name(), joint.name())
+}
+
+fn output_rows() -> Vec<(String, Out, String)> {
+    let mut rows = vec![
+        (channels::TRUNK_X.to_string(), Out::TrunkPos(0), "Hip (trunk) position fore-aft, from the start".into()),
+        (channels::TRUNK_Z.to_string(), Out::TrunkPos(1), "Hip (trunk) height above the ground".into()),
+        (channels::TRUNK_VX.to_string(), Out::TrunkVel(0), "Trunk velocity fore-aft".into()),
+        (channels::TRUNK_VZ.to_string(), Out::TrunkVel(1), "Trunk velocity up".into()),
+    ];
+    for side in Side::BOTH {
+        for joint in Joint::ALL {
+            let what = format!("{} {} joint angle (sign conventions of docs/model.md)", side.name(), joint.name());
+            rows.push((channels::angle(side, joint), Out::Angle(side, joint), what));
+        }
+        for joint in Joint::ALL {
+            let what = format!("{} {} joint angular velocity", side.name(), joint.name());
+            rows.push((channels::velocity(side, joint), Out::Rate(side, joint), what));
+        }
+    }
+    for (m, &(side, joint)) in MOTORS.iter().enumerate() {
+        let n = format!("{} {}", side.name(), joint.name());
+        rows.push((
+            channels::current(side, joint),
+            Out::Current(m),
+            format!("{n} motor current achieved (after saturation and the back-EMF limit)"),
+        ));
+        rows.push((channels::torque(side, joint), Out::Torque(m), format!("{n} motor torque at the joint")));
+        rows.push((
+            channels::power(side, joint),
+            Out::Power(m),
+            format!("{n} motor electrical power (negative when regenerating)"),
+        ));
+    }
+    rows.push((
+        channels::TOTAL_POWER.to_string(),
+        Out::TotalPower,
+        "Electrical power of all motors plus the drivers' standby power".into(),
+    ));
+    for side in Side::BOTH {
+        let s = side.name();
+        rows.push((channels::grf_x(side), Out::GrfX(side), format!("{s} foot ground reaction force, fore-aft")));
+        rows.push((channels::grf_z(side), Out::GrfZ(side), format!("{s} foot ground reaction force, vertical")));
+        let springs = ["SOL force", "GAS force", "VAS force", "toe spring torque", "toe tendon force"];
+        for (k, name) in channels::springs(side).into_iter().enumerate() {
+            rows.push((name, Out::Spring(side, k), format!("{s} {} (one-sided)", springs[k])));
+        }
+        let energies = ["SOL", "GAS", "VAS", "toe spring", "toe tendon"];
+        for (k, name) in channels::spring_energies(side).into_iter().enumerate() {
+            rows.push((name, Out::Energy(side, k), format!("{s} {} stored energy", energies[k])));
+        }
+        rows.push((
+            channels::ankle_power_paper(side),
+            Out::AnklePowerPaper(side),
+            format!("{s} ankle power by the paper's formula"),
+        ));
+        rows.push((
+            channels::ankle_power_spring(side),
+            Out::AnklePowerSpring(side),
+            format!("{s} ankle power as SOL+GAS torque times ankle velocity"),
+        ));
+    }
+    rows.push((
+        channels::MECHANICAL_ENERGY.to_string(),
+        Out::MechanicalEnergy,
+        "Kinetic plus gravitational energy".into(),
+    ));
+    rows
+}
+
+impl Table {
+    pub fn new() -> Self {
+        let params = parameters::table(
+            &["body", "springs", "stops", "contact", "motor", "controller", "protocol"],
+            &NOT_PLANT_KEYS,
+        );
+        let mut variables = params_vars::rows(&params);
+        for (m, &(side, joint)) in MOTORS.iter().enumerate() {
+            variables.push(
+                Variable::real(current_command(side, joint), FIRST_INPUT_VR + m as u32, Causality::Input, Some("A"))
+                    .describe(format!(
+                        "{} {} motor current command (saturated by the motor model)",
+                        side.name(),
+                        joint.name()
+                    ))
+                    .start(0.0),
+            );
+        }
+        variables.push(
+            Variable::real(channels::BELT, FIRST_INPUT_VR + 4, Causality::Input, Some("m/s"))
+                .describe("Treadmill belt speed, backwards under the robot (0 = overground)")
+                .start(0.0),
+        );
+        let mut outputs = Vec::new();
+        for (i, (name, out, what)) in output_rows().into_iter().enumerate() {
+            let unit = units::of_channel(&name);
+            let mut v = Variable::real(name, FIRST_OUTPUT_VR + i as u32, Causality::Output, unit).describe(what);
+            // The achieved current (and what follows from it) is the saturated command: direct feedthrough.
+            v.feedthrough = matches!(out, Out::Current(_) | Out::Torque(_) | Out::Power(_) | Out::TotalPower);
+            variables.push(v);
+            outputs.push(out);
+        }
+        let component = Component {
+            model_identifier: MODEL_IDENTIFIER,
+            description: "EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases).",
+            variables,
+            default_step: 1e-3,
+        };
+        Table { component, params, outputs }
+    }
+}
+
+impl Default for Table {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// One plant instance's data.
+#[derive(Clone)]
+pub struct PlantCore {
+    table: Arc<Table>,
+    params: ParamValues,
+    inputs: Inputs,
+    /// The plant and the parameters it was built from (after `initialize`).
+    plant: Option<(Plant, ParamValues)>,
+    start_time: f64,
+    outputs: Option<Outputs>,
+}
+
+impl PlantCore {
+    pub fn new(table: Arc<Table>) -> Self {
+        PlantCore {
+            table,
+            params: ParamValues::default(),
+            inputs: Inputs::default(),
+            plant: None,
+            start_time: 0.0,
+            outputs: None,
+        }
+    }
+
+    fn plant(&mut self) -> Result<&mut Plant, String> {
+        self.plant.as_mut().map(|(p, _)| p).ok_or_else(|| "the plant is built on entering initialisation mode".into())
+    }
+
+    fn build(params: &ParamValues, start_time: f64) -> Result<Plant, String> {
+        let config = params.config().map_err(|e| e.to_string())?;
+        let model = Model::from_config(&config);
+        let settings = ControllerSettings::from_config(&config.controller);
+        let mut state = start_state(&model, &settings);
+        state.t = start_time;
+        Ok(Plant::new(model, state))
+    }
+}
+
+impl Core for PlantCore {
+    fn component(&self) -> &Component {
+        &self.table.component
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        if vr == 0 {
+            return Ok(self.time());
+        }
+        if let Some(p) = params_vars::param(&self.table.params, vr) {
+            return Ok(self.params.get(&p.key));
+        }
+        if (FIRST_INPUT_VR..FIRST_INPUT_VR + 4).contains(&vr) {
+            return Ok(self.inputs.currents[(vr - FIRST_INPUT_VR) as usize]);
+        }
+        if vr == FIRST_INPUT_VR + 4 {
+            return Ok(self.inputs.belt_speed);
+        }
+        let out = *vr
+            .checked_sub(FIRST_OUTPUT_VR)
+            .and_then(|i| self.table.outputs.get(i as usize))
+            .ok_or_else(|| format!("unknown value reference {vr}"))?;
+        let plant = self.plant()?;
+        if let Some(x) = out.read_state(plant.state()) {
+            return Ok(x);
+        }
+        if self.outputs.is_none() {
+            let o = self.plant()?.outputs();
+            self.outputs = Some(o);
+        }
+        Ok(out.read_outputs(self.outputs.as_ref().expect("just computed")))
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        if let Some(p) = params_vars::param(&self.table.params, vr) {
+            let p = p.clone();
+            return self.params.set(&p, value);
+        }
+        let name = self.table.component.by_vr(vr).map_or("?", |v| v.name.as_str()).to_string();
+        if !value.is_finite() {
+            return Err(format!("input {name} must be finite, got {value}"));
+        }
+        match vr.checked_sub(FIRST_INPUT_VR) {
+            Some(m @ 0..4) => self.inputs.currents[m as usize] = value,
+            Some(4) => self.inputs.belt_speed = value,
+            _ => return Err(format!("{name} cannot be set")),
+        }
+        let inputs = self.inputs;
+        if let Some((plant, _)) = self.plant.as_mut() {
+            plant.set_inputs(inputs);
+        }
+        self.outputs = None;
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        if vr == CONFIGURATION_VR { Ok(self.params.configuration()) } else { Err(format!("unknown integer {vr}")) }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        if vr == CONFIGURATION_VR { self.params.set_configuration(value) } else { Err(format!("unknown integer {vr}")) }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+        params_vars::param(&self.table.params, vr)
+            .map(|p| self.params.get(&p.key) != 0.0)
+            .ok_or_else(|| format!("unknown boolean {vr}"))
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+        let p = params_vars::param(&self.table.params, vr).ok_or_else(|| format!("unknown boolean {vr}"))?.clone();
+        self.params.set(&p, f64::from(u8::from(value)))
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        let same = self.plant.as_ref().is_some_and(|(_, built)| *built == self.params) && self.start_time == start_time;
+        if !same {
+            let mut plant = Self::build(&self.params, start_time)?;
+            plant.set_inputs(self.inputs);
+            self.plant = Some((plant, self.params.clone()));
+            self.start_time = start_time;
+            self.outputs = None;
+        }
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.plant.as_ref().map_or(self.start_time, |(p, _)| p.state().t)
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.outputs = None;
+        let plant = self.plant()?;
+        plant.step(h).map_err(|e| e.to_string())?;
+        // The master's clock, not an accumulated one.
+        plant.set_time(t + h);
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        *self = PlantCore::new(self.table.clone());
+    }
+
+    fn serialize(&self) -> Vec<u8> {
+        let mut w = Writer::default();
+        w.params(KIND, &self.params).f64(self.start_time).f64s(&self.inputs.currents).f64(self.inputs.belt_speed);
+        match &self.plant {
+            Some((plant, built)) => {
+                w.u8(1);
+                w.params(KIND, built);
+                let s = plant.state();
+                w.f64(s.t).f64s(s.q.as_slice()).f64s(s.v.as_slice());
+            }
+            None => {
+                w.u8(0);
+            }
+        }
+        w.0
+    }
+
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let mut r = Reader::new(bytes);
+        let params = r.params(KIND)?;
+        let start_time = r.f64()?;
+        let inputs = Inputs { currents: r.f64s::<4>()?, belt_speed: r.f64()? };
+        let plant = if r.u8()? == 1 {
+            let built = r.params(KIND)?;
+            let mut plant = Self::build(&built, start_time)?;
+            let mut state = plant.state().clone();
+            state.t = r.f64()?;
+            state.q.copy_from_slice(&r.f64s::<10>()?);
+            state.v.copy_from_slice(&r.f64s::<10>()?);
+            if !state.is_finite() {
+                return Err("saved state is not finite".into());
+            }
+            plant.set_state(state);
+            plant.set_inputs(inputs);
+            Some((plant, built))
+        } else {
+            None
+        };
+        r.finish()?;
+        *self = PlantCore { table: self.table.clone(), params, inputs, plant, start_time, outputs: None };
+        Ok(())
+    }
+
+    fn clone_box(&self) -> Box<dyn Core> {
+        Box::new(self.clone())
+    }
+}
