@@ -67,12 +67,12 @@ impl Table {
                 .describe(format!("{} oscillator phase, in [0, 2 pi)", side.name()));
             out(&mut variables, v);
         }
-        let component = Component {
-            model_identifier: MODEL_IDENTIFIER,
-            description: "EcoWalker's controller: two coupled phase oscillators (CPG) with the paper's piecewise hip and knee phase maps, and the PD law that turns angle error into motor current, sampled at controller.rate_hz",
+        let component = Component::new(
+            MODEL_IDENTIFIER,
+            "EcoWalker's controller: two coupled phase oscillators (CPG) with the paper's piecewise hip and knee phase maps, and the PD law that turns angle error into motor current, sampled at controller.rate_hz",
             variables,
-            default_step: 1e-3,
-        };
+            1e-3,
+        );
         Table { component, params }
     }
 }

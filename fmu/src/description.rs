@@ -114,6 +114,9 @@ fn write(
                 .write_empty()?,
         };
         write_units(w, c, standard)?;
+        if standard == Standard::Fmi3 {
+            write_types3(w, c)?;
+        }
         w.create_element("LogCategories").write_inner_content(|w| {
             for (name, description) in LOG_CATEGORIES {
                 w.create_element("Category")
@@ -136,10 +139,19 @@ fn write(
 }
 
 fn write_units(w: &mut Writer<Vec<u8>>, c: &Component, standard: Standard) -> std::io::Result<()> {
-    let used: Vec<&units::Unit> =
-        units::UNITS.iter().filter(|u| c.variables.iter().any(|v| v.unit == Some(u.name))).collect();
+    let used: Vec<&units::Unit> = units::UNITS
+        .iter()
+        .filter(|u| (standard == Standard::Fmi3 && u.name == "s") || c.variables.iter().any(|v| v.unit == Some(u.name)))
+        .collect();
     w.create_element("UnitDefinitions").write_inner_content(|w| {
         for u in used {
+            // FMI 3.0: units with an ampere exponent are declared without their BaseUnit, because
+            // the `fmi` crate 0.8 (fmi-schema) reads that attribute as `a`, not the standard's `A`,
+            // and refuses the whole description. BaseUnit is optional; the unit names stay.
+            if standard == Standard::Fmi3 && u.a != 0 {
+                w.create_element("Unit").with_attribute(("name", u.name)).write_empty()?;
+                continue;
+            }
             w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
                 let mut attrs: Vec<(&str, String)> = Vec::new();
                 for (name, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("rad", u.rad)] {
@@ -150,12 +162,25 @@ fn write_units(w: &mut Writer<Vec<u8>>, c: &Component, standard: Standard) -> st
                 if u.factor != 1.0 {
                     attrs.push(("factor", fmt(u.factor)));
                 }
-                let _ = standard;
                 w.create_element("BaseUnit")
                     .with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str())))
                     .write_empty()?;
                 Ok(())
             })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// FMI 3.0: one Float64Type per unit, named by the unit; variables refer to it by `declaredType`
+/// (the `fmi` crate 0.8 reads `declaredType` but refuses a `unit` attribute on a variable).
+fn write_types3(w: &mut Writer<Vec<u8>>, c: &Component) -> std::io::Result<()> {
+    let used: Vec<&units::Unit> =
+        units::UNITS.iter().filter(|u| u.name == "s" || c.variables.iter().any(|v| v.unit == Some(u.name))).collect();
+    w.create_element("TypeDefinitions").write_inner_content(|w| {
+        for u in used {
+            w.create_element("Float64Type").with_attributes([("name", u.name), ("unit", u.name)]).write_empty()?;
         }
         Ok(())
     })?;
@@ -221,7 +246,7 @@ fn write_variables3(w: &mut Writer<Vec<u8>>, c: &Component) -> std::io::Result<(
             ("valueReference", "0"),
             ("causality", "independent"),
             ("variability", "continuous"),
-            ("unit", "s"),
+            ("declaredType", "s"),
             ("description", "Simulation time"),
         ])
         .write_empty()?;
@@ -239,7 +264,7 @@ fn write_variables3(w: &mut Writer<Vec<u8>>, c: &Component) -> std::io::Result<(
             ("variability", variability(v).into()),
         ];
         if let Some(u) = v.unit {
-            attrs.push(("unit", u.to_string()));
+            attrs.push(("declaredType", u.to_string()));
         }
         if let Some(s) = v.start {
             attrs.push(("start", start_text(v.ty, s)));

@@ -78,15 +78,43 @@ pub fn configuration_description() -> String {
 }
 
 /// The parameter values of one instance: a configuration and the keys set on top of it.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct ParamValues {
     configuration: i32,
     overrides: BTreeMap<String, Value>,
+    /// Every key's value now (a cache: importers read all parameters at every step).
+    effective: BTreeMap<String, f64>,
+}
+
+impl PartialEq for ParamValues {
+    fn eq(&self, other: &Self) -> bool {
+        self.configuration == other.configuration && self.overrides == other.overrides
+    }
 }
 
 impl Default for ParamValues {
     fn default() -> Self {
-        ParamValues { configuration: 1, overrides: BTreeMap::new() }
+        let mut p = ParamValues { configuration: 1, overrides: BTreeMap::new(), effective: BTreeMap::new() };
+        p.refresh();
+        p
+    }
+}
+
+fn number(v: &Value) -> f64 {
+    v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))).unwrap_or(f64::NAN)
+}
+
+fn flatten(v: &Value, prefix: &str, out: &mut BTreeMap<String, f64>) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                flatten(x, &key, out);
+            }
+        }
+        _ => {
+            out.insert(prefix.to_string(), number(v));
+        }
     }
 }
 
@@ -100,7 +128,20 @@ impl ParamValues {
             return Err(format!("configuration must be 1, 2 or 3 ({}), got {index}", configuration_description()));
         }
         self.configuration = index;
+        self.refresh();
         Ok(())
+    }
+
+    /// Recomputes the cached values from the configuration and the overrides.
+    fn refresh(&mut self) {
+        let mut value = serde_json::to_value(preset(self.configuration)).expect("a configuration serialises");
+        for (key, v) in &self.overrides {
+            if let Some(slot) = key.split('.').try_fold(&mut value, |node, part| node.get_mut(part)) {
+                *slot = v.clone();
+            }
+        }
+        self.effective.clear();
+        flatten(&value, "", &mut self.effective);
     }
 
     /// The effective configuration: the selected preset with the overrides, validated.
@@ -115,14 +156,7 @@ impl ParamValues {
 
     /// The value of `key` now (an override, or the selected configuration's).
     pub fn get(&self, key: &str) -> f64 {
-        let v = match self.overrides.get(key) {
-            Some(v) => v.clone(),
-            None => {
-                let value = serde_json::to_value(preset(self.configuration)).expect("a configuration serialises");
-                key.split('.').fold(&value, |node, part| &node[part]).clone()
-            }
-        };
-        v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))).unwrap_or(f64::NAN)
+        self.effective.get(key).copied().unwrap_or(f64::NAN)
     }
 
     /// Sets `key`; refused (and not kept) when the value makes the configuration invalid.
@@ -142,6 +176,7 @@ impl ParamValues {
             };
             return Err(format!("parameter {} = {value} refused: {e}", param.key));
         }
+        self.refresh();
         Ok(())
     }
 
@@ -169,6 +204,7 @@ impl ParamValues {
             p.overrides.insert(key, v);
         }
         p.config().map_err(|e| format!("saved state has an invalid configuration: {e}"))?;
+        p.refresh();
         Ok(p)
     }
 }

@@ -194,12 +194,12 @@ impl Table {
             variables.push(v);
             outputs.push(out);
         }
-        let component = Component {
-            model_identifier: MODEL_IDENTIFIER,
-            description: "EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases).",
+        let component = Component::new(
+            MODEL_IDENTIFIER,
+            "EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases).",
             variables,
-            default_step: 1e-3,
-        };
+            1e-3,
+        );
         Table { component, params, outputs }
     }
 }

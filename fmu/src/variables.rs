@@ -83,12 +83,28 @@ pub struct Component {
     pub variables: Vec<Variable>,
     /// Default communication step of the experiment, s.
     pub default_step: f64,
+    /// Position in `variables` by value reference (importers look up every value of every step).
+    index: Vec<Option<usize>>,
 }
 
 impl Component {
+    pub fn new(
+        model_identifier: &'static str,
+        description: &'static str,
+        variables: Vec<Variable>,
+        default_step: f64,
+    ) -> Self {
+        let len = variables.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
+        let mut index = vec![None; len];
+        for (i, v) in variables.iter().enumerate() {
+            index[v.vr as usize] = Some(i);
+        }
+        Component { model_identifier, description, variables, default_step, index }
+    }
+
     /// The variable with value reference `vr`.
     pub fn by_vr(&self, vr: u32) -> Option<&Variable> {
-        self.variables.iter().find(|v| v.vr == vr)
+        self.index.get(vr as usize).copied().flatten().map(|i| &self.variables[i])
     }
 
     /// The variable called `name`.

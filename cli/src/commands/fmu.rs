@@ -7,6 +7,9 @@ use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
 use ecowalker_fmu::description::{Standard, model_description};
 use ecowalker_fmu::package;
+use ecowalker_fmu_host::cosim;
+use ecowalker_model::analysis;
+use ecowalker_model::simulate::Outcome;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -26,6 +29,9 @@ pub enum FmuCommand {
         #[arg(long)]
         lib: Option<PathBuf>,
     },
+    /// Co-simulate a controller FMU and a plant FMU (FMI 2.0 or 3.0) with the Rust `fmi` importer:
+    /// the closed loop of `simulate`, through the FMUs; writes the same recording, table and summary.
+    Cosim(CosimArgs),
     /// Print a component's modelDescription.xml (the root modelDescription.xml is the plant's FMI 2.0 one).
     Description {
         #[arg(long, value_enum, default_value_t = Which::Plant)]
@@ -34,6 +40,34 @@ pub enum FmuCommand {
         #[arg(long, default_value_t = 2)]
         fmi: u8,
     },
+}
+
+#[derive(clap::Args)]
+pub struct CosimArgs {
+    /// The plant FMU.
+    #[arg(long, default_value = "target/fmu/fmi2/EcoWalkerPlant.fmu")]
+    plant: PathBuf,
+    /// The controller FMU.
+    #[arg(long, default_value = "target/fmu/fmi2/EcoWalkerController.fmu")]
+    controller: PathBuf,
+    /// Paper configuration both FMUs are set to.
+    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
+    config: String,
+    /// Walk duration, s.
+    #[arg(long, default_value_t = 120.0)]
+    duration: f64,
+    /// Communication step, s.
+    #[arg(long, default_value_t = 1e-3)]
+    step: f64,
+    /// Recording to write (the columns of `simulate`).
+    #[arg(long, default_value = "cosim.csv")]
+    out: PathBuf,
+    /// Do not write the recording.
+    #[arg(long, conflicts_with = "out")]
+    no_recording: bool,
+    /// JSON summary to write.
+    #[arg(long)]
+    summary_json: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -70,6 +104,7 @@ pub fn run(args: Args) -> Result<()> {
             }
             Ok(())
         }
+        FmuCommand::Cosim(a) => cosim(a),
         FmuCommand::Description { component, fmi } => {
             let standard = match fmi {
                 2 => Standard::Fmi2,
@@ -85,4 +120,65 @@ pub fn run(args: Args) -> Result<()> {
             Ok(())
         }
     }
+}
+
+fn cosim(a: CosimArgs) -> Result<()> {
+    if !(a.duration.is_finite() && a.duration > 0.0) {
+        bail!("--duration must be a positive number of seconds, got {}", a.duration);
+    }
+    if !(a.step.is_finite() && a.step > 0.0 && a.step <= a.duration) {
+        bail!("--step must be positive and at most the duration, got {}", a.step);
+    }
+    let config = ecowalker_model::presets::preset(&a.config)?;
+    let index = ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == a.config).expect("checked") as i32 + 1;
+    let spec = cosim::CosimSpec {
+        configuration: index,
+        duration_s: a.duration,
+        step_s: a.step,
+        fall_height_m: config.protocol.fall_hip_height_m,
+        record: !a.no_recording,
+    };
+    let bar = indicatif::ProgressBar::new(a.duration.ceil() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})").expect("valid template"),
+    );
+    bar.set_message(format!("co-simulating {} through the FMUs", config.name));
+    let run = cosim::run(&a.plant, &a.controller, &spec, &mut |t| bar.set_position(t as u64))?;
+    bar.finish_and_clear();
+    eprintln!(
+        "co-simulated {:.1} s of {} in {:.2} s wall ({:.0}x real time, Rust `fmi` importer){}",
+        run.simulated_s,
+        config.name,
+        run.wall_s,
+        run.simulated_s / run.wall_s,
+        run.fell_at.map_or(String::new(), |t| format!(": FELL at t = {t:.3} s"))
+    );
+    if !a.no_recording {
+        crate::csv_io::write(&run.recording, &a.out).with_context(|| format!("writing {}", a.out.display()))?;
+        crate::commands::simulate::write_json(&crate::config_arg::sidecar(&a.out), &config)?;
+        eprintln!("recording: {}", a.out.display());
+    }
+    let outcome = match run.fell_at {
+        Some(t) => Outcome::Fell { t, hip_height: f64::NAN },
+        None => Outcome::Walked,
+    };
+    let model = ecowalker_model::Model::from_config(&config);
+    if a.no_recording {
+        return Ok(());
+    }
+    let (summary, error) = match analysis::analyze(&run.recording, &model, config.protocol.transient_s) {
+        Ok(an) => {
+            crate::table::print(&config.name, &an.summary);
+            (Some(an.summary), None)
+        }
+        Err(e) => {
+            println!("no gait to analyse: {e}");
+            (None, Some(e.to_string()))
+        }
+    };
+    if let Some(path) = &a.summary_json {
+        let json = crate::table::summary_json(&config.name, &outcome, run.simulated_s, summary.as_ref(), error);
+        crate::commands::simulate::write_json(path, &json)?;
+    }
+    Ok(())
 }
