@@ -4,8 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# Debian packages the build needs (none yet beyond the toolchain; later parts add theirs here).
-need_debs=()
+# Debian packages: libclang-dev for the `fmi` crate's bindgen, libtbb12 for ecospy's engine.
+need_debs=(libclang-dev libtbb12)
 if ((${#need_debs[@]})); then
   missing=()
   for p in "${need_debs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
@@ -26,7 +26,7 @@ fi
 start=$(date +%s)
 cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets -- -D warnings
-# The end-to-end tests run the `ecowalker` binary: build it before the suite.
-cargo build --release --workspace --bins
+# The end-to-end tests run the `ecowalker` binary and package the FMU library: build both first.
+cargo build --release --workspace --bins --lib
 cargo test --release --workspace
 echo "test-all: finished in $(( $(date +%s) - start )) s"

@@ -2,10 +2,13 @@
 //! `controller.rate_hz`. Inputs: the measured hip and knee angles; outputs: the four motor current
 //! commands, the four reference angles and the two oscillator phases.
 //!
-//! Timing (what makes the FMU loop equal the native one): samples fall at `start + k T`. At a sample
-//! instant the current commands follow the inputs directly (set the angles, then read the currents:
-//! the sample the robot's computer takes); `doStep` commits every sample inside the step (with the
-//! inputs held) and between samples the outputs hold the last sample's values.
+//! Timing: samples fall at `start + k T`; a sample is taken when a measurement arrives, as on the
+//! robot's computer. At a sample instant, once the angles have been set, the current commands are
+//! that sample (direct feedthrough: set the angles, then read the currents, and the FMU loop equals
+//! the native one sample for sample). Until new angles are set the commands hold the last sample
+//! (so a Jacobi master, which reads right after the step, gets the last sample taken with the right
+//! angles: one sample of latency, never a sample mixing new references with old angles). `doStep`
+//! commits every sample inside the step with the inputs held.
 
 use std::sync::Arc;
 
@@ -105,6 +108,8 @@ pub struct ControllerCore {
     held: Option<ControllerOutput>,
     /// The sample at the current instant for the current inputs (cache).
     live: Option<ControllerOutput>,
+    /// Inputs set since the last step (a measurement arrived at this instant).
+    measured_now: bool,
 }
 
 impl ControllerCore {
@@ -118,6 +123,7 @@ impl ControllerCore {
             time: 0.0,
             held: None,
             live: None,
+            measured_now: false,
         }
     }
 
@@ -134,7 +140,9 @@ impl ControllerCore {
         let period = b.controller.settings.period;
         let at_sample =
             (self.time - Self::sample_time(b, self.start_time, b.controller.state.ticks)).abs() <= 1e-6 * period;
-        if !at_sample && let Some(held) = self.held {
+        if (!at_sample || !self.measured_now)
+            && let Some(held) = self.held
+        {
             return Ok(held);
         }
         if self.live.is_none() {
@@ -181,6 +189,7 @@ impl Core for ControllerCore {
             return Err(format!("input {name} must be finite, got {value}"));
         }
         self.measured[m as usize] = value;
+        self.measured_now = true;
         self.live = None;
         Ok(())
     }
@@ -212,6 +221,7 @@ impl Core for ControllerCore {
             self.time = start_time;
             self.held = None;
             self.live = None;
+            self.measured_now = false;
         }
         Ok(())
     }
@@ -234,6 +244,7 @@ impl Core for ControllerCore {
         }
         self.time = end;
         self.live = None;
+        self.measured_now = false;
         Ok(())
     }
 
@@ -243,7 +254,11 @@ impl Core for ControllerCore {
 
     fn serialize(&self) -> Vec<u8> {
         let mut w = Writer::default();
-        w.params(KIND, &self.params).f64(self.start_time).f64(self.time).f64s(&self.measured);
+        w.params(KIND, &self.params)
+            .f64(self.start_time)
+            .f64(self.time)
+            .f64s(&self.measured)
+            .u8(u8::from(self.measured_now));
         match &self.held {
             Some(o) => w.u8(1).f64s(&o.currents).f64s(&o.references).f64s(&o.phases),
             None => w.u8(0),
@@ -269,6 +284,7 @@ impl Core for ControllerCore {
         let params = r.params(KIND)?;
         let (start_time, time) = (r.f64()?, r.f64()?);
         let measured = r.f64s::<4>()?;
+        let measured_now = r.u8()? != 0;
         let held = if r.u8()? == 1 {
             Some(ControllerOutput { currents: r.f64s::<4>()?, references: r.f64s::<4>()?, phases: r.f64s::<2>()? })
         } else {
@@ -286,8 +302,17 @@ impl Core for ControllerCore {
             None
         };
         r.finish()?;
-        *self =
-            ControllerCore { table: self.table.clone(), params, measured, built, start_time, time, held, live: None };
+        *self = ControllerCore {
+            table: self.table.clone(),
+            params,
+            measured,
+            built,
+            start_time,
+            time,
+            held,
+            live: None,
+            measured_now,
+        };
         Ok(())
     }
 

@@ -23,6 +23,8 @@ pub const MODEL_IDENTIFIER: &str = "EcoWalkerPlant";
 const KIND: u8 = 1;
 const FIRST_INPUT_VR: u32 = 10;
 const FIRST_OUTPUT_VR: u32 = 100;
+/// A generalised velocity beyond this (m/s or rad/s) means the integration blew up: finite, but not physics.
+const DIVERGED_RATE: f64 = 1e4;
 
 /// Protocol keys that describe a run, not the plant (the belt speed is an input here).
 const NOT_PLANT_KEYS: [&str; 4] =
@@ -344,6 +346,13 @@ impl Core for PlantCore {
         plant.step(h).map_err(|e| e.to_string())?;
         // The master's clock, not an accumulated one.
         plant.set_time(t + h);
+        let s = plant.state();
+        if s.v.iter().any(|v| v.abs() > DIVERGED_RATE) {
+            return Err(format!(
+                "the state diverged at t = {} s (a generalised velocity exceeds {DIVERGED_RATE}; physics step too coarse for the stiffness?)",
+                t + h
+            ));
+        }
         Ok(())
     }
 

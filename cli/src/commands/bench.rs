@@ -20,6 +20,10 @@ pub struct Args {
     /// Repetitions; the fastest is reported.
     #[arg(long, default_value_t = 3)]
     pub repeat: usize,
+    /// Also time the closed loop through the FMI 2.0 and 3.0 FMUs of this directory (made by
+    /// `ecowalker fmu build`), with the Rust `fmi` importer, against the native loop.
+    #[arg(long, value_name = "DIR")]
+    pub fmu_dir: Option<std::path::PathBuf>,
 }
 
 fn best(repeat: usize, mut f: impl FnMut() -> f64) -> f64 {
@@ -45,13 +49,50 @@ pub fn run(args: Args) -> Result<()> {
             wall
         );
     };
-    for (name, record) in [("closed loop:", false), ("closed loop + recording:", true)] {
+    let mut native = [0.0; 2];
+    for (i, (name, record)) in [("closed loop:", false), ("closed loop + recording:", true)].into_iter().enumerate() {
         let wall = best(args.repeat, || {
             let t = Instant::now();
             std::hint::black_box(simulate::run(&config, walked, record, &mut |_, _| {}));
             t.elapsed().as_secs_f64()
         });
+        native[i] = wall;
         report(name, wall);
+    }
+    if let Some(dir) = &args.fmu_dir {
+        let index = ecowalker_model::presets::PRESET_NAMES
+            .iter()
+            .position(|n| *n == config.name)
+            .ok_or_else(|| anyhow::anyhow!("--fmu-dir needs a paper configuration (the FMUs select one by index)"))?;
+        for standard in ["fmi2", "fmi3"] {
+            for (i, record) in [false, true].into_iter().enumerate() {
+                let spec = ecowalker_fmu_host::cosim::CosimSpec {
+                    configuration: index as i32 + 1,
+                    duration_s: walked,
+                    step_s: 1.0 / config.controller.rate_hz,
+                    fall_height_m: config.protocol.fall_hip_height_m,
+                    record,
+                };
+                let plant = dir.join(standard).join("EcoWalkerPlant.fmu");
+                let controller = dir.join(standard).join("EcoWalkerController.fmu");
+                let mut err = None;
+                let wall = best(args.repeat, || {
+                    match ecowalker_fmu_host::cosim::run(&plant, &controller, &spec, &mut |_| {}) {
+                        Ok(r) => r.wall_s,
+                        Err(e) => {
+                            err = Some(e);
+                            f64::NAN
+                        }
+                    }
+                });
+                if let Some(e) = err {
+                    return Err(e.into());
+                }
+                let name = format!("FMUs {standard}{}:", if record { " + rec." } else { "" });
+                report(&name, wall);
+                println!("{:<25} {:>10.2}x the native loop's wall time", "", wall / native[i]);
+            }
+        }
     }
     // The plant alone, replaying the walk's currents (no controller, no outputs).
     let currents: Vec<[f64; 4]> = {

@@ -30,3 +30,15 @@ pub fn rerun_cli() -> PathBuf {
     assert!(p.exists(), "{} is missing: run scripts/test-all.sh, which installs tests/requirements.txt", p.display());
     p
 }
+
+/// A program of the project's virtual environment (scripts/test-all.sh installs fmpy and ecospy into it).
+pub fn venv_bin(name: &str) -> PathBuf {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin").join(name);
+    assert!(p.exists(), "{} is missing: run scripts/test-all.sh, which installs tests/requirements.txt", p.display());
+    p
+}
+
+/// The Python of the project's virtual environment.
+pub fn python() -> PathBuf {
+    venv_bin("python")
+}

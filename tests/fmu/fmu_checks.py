@@ -1,0 +1,259 @@
+"""Checks of EcoWalker's FMUs through fmpy, a real importer (never by calling Rust directly).
+
+usage: fmu_checks.py state|bad-calls|instances FMU_DIR
+  state      save at 5 s, run to 10 s, restore, run to 10 s again: identical outputs; the serialised
+             state continues identically in a new instance (FMI 2.0 and 3.0, plant and controller)
+  bad-calls  every misuse of the bad-call list returns the error status with a logged message
+             and leaves the host running
+  instances  several instances in one process at once do not share state
+Exits non-zero with a message on the first failed check.
+"""
+import math
+import os
+import sys
+from ctypes import POINTER, byref, c_double, c_uint, cast
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
+
+MESSAGES = []
+
+
+def log2(env, name, status, category, message):
+    MESSAGES.append((status, message.decode() if message else ""))
+
+
+def log3(env, status, category, message):
+    MESSAGES.append((status, message.decode() if message else ""))
+
+
+def callbacks2():
+    from fmpy import calloc, free
+    from fmpy.logging import addLoggerProxy
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(log2)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    return cb
+
+
+CALLBACKS2 = None
+
+
+def fail(msg):
+    sys.exit(f"FAILED: {msg}")
+
+
+class Fmu:
+    """One instance, FMI 2.0 or 3.0, with the calls the checks need."""
+
+    def __init__(self, path, name="instance", guid=None):
+        global CALLBACKS2
+        self.md = read_model_description(path, validate=False)
+        self.fmi3 = self.md.fmiVersion.startswith("3")
+        self.dir = extract(path)
+        cls = FMU3Slave if self.fmi3 else FMU2Slave
+        self.f = cls(guid=guid or self.md.guid, unzipDirectory=self.dir,
+                     modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        if self.fmi3:
+            self.f.instantiate(logMessage=log3)
+        else:
+            if CALLBACKS2 is None:
+                CALLBACKS2 = callbacks2()
+            self.f.instantiate(callbacks=CALLBACKS2)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.t = 0.0
+
+    def init(self, stop=None):
+        if self.fmi3:
+            self.f.enterInitializationMode(startTime=0.0, stopTime=stop)
+        else:
+            self.f.setupExperiment(startTime=0.0, stopTime=stop)
+            self.f.enterInitializationMode()
+        self.f.exitInitializationMode()
+
+    def set(self, names, values):
+        vrs = [self.vr[n] for n in names]
+        (self.f.setFloat64 if self.fmi3 else self.f.setReal)(vrs, values)
+
+    def get(self, names):
+        vrs = [self.vr[n] for n in names]
+        return (self.f.getFloat64 if self.fmi3 else self.f.getReal)(vrs)
+
+    def set_int(self, name, v):
+        (self.f.setInt32 if self.fmi3 else self.f.setInteger)([self.vr[name]], [v])
+
+    def step(self, h=1e-3):
+        self.f.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        self.t += h
+
+    def get_state(self):
+        return self.f.getFMUState() if self.fmi3 else self.f.getFMUstate()
+
+    def set_state(self, s):
+        (self.f.setFMUState if self.fmi3 else self.f.setFMUstate)(s)
+
+    def serialize(self, s):
+        return self.f.serializeFMUState(s) if self.fmi3 else self.f.serializeFMUstate(s)
+
+    def deserialize(self, b):
+        return self.f.deserializeFMUState(b) if self.fmi3 else self.f.deSerializeFMUstate(b)
+
+    def free(self):
+        self.f.freeInstance()
+
+
+def expect_error(what, call, needle=None):
+    """`call` must fail with the error status and log a message (containing `needle`)."""
+    before = len(MESSAGES)
+    try:
+        call()
+    except Exception as e:  # fmpy raises on a status above warning
+        if "status 3" not in str(e) and "Failed to instantiate" not in str(e):
+            fail(f"{what}: unexpected exception {e}")
+    else:
+        fail(f"{what}: the call succeeded")
+    new = [m for s, m in MESSAGES[before:]]
+    if not new:
+        fail(f"{what}: no message was logged")
+    if needle and not any(needle in m for m in new):
+        fail(f"{what}: logged {new!r}, expected a message about {needle!r}")
+    print(f"ok  {what}: {new[-1]}")
+
+
+PLANT_OUT = ["left_hip_angle_rad", "right_knee_angle_rad", "left_ankle_angle_rad", "trunk_x_m",
+             "left_sol_force_n", "total_electrical_power_w"]
+CURRENTS = ["left_hip_current_command_a", "left_knee_current_command_a",
+            "right_hip_current_command_a", "right_knee_current_command_a"]
+ANGLES = ["left_hip_angle_rad", "left_knee_angle_rad", "right_hip_angle_rad", "right_knee_angle_rad"]
+
+
+def loop(plant, ctrl, until):
+    """The closed loop of two Fmu objects up to `until` s; returns the plant outputs at every step."""
+    rows = []
+    while plant.t < until - 1e-9:
+        ctrl.set(ANGLES, plant.get(ANGLES))
+        plant.set(CURRENTS, ctrl.get(CURRENTS))
+        rows.append(plant.get(PLANT_OUT) + ctrl.get(CURRENTS))
+        ctrl.step()
+        plant.step()
+    return rows
+
+
+def check_state(d):
+    for v in ("fmi2", "fmi3"):
+        plant = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "plant")
+        ctrl = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "controller")
+        plant.init()
+        ctrl.init()
+        loop(plant, ctrl, 5.0)
+        sp, sc = plant.get_state(), ctrl.get_state()
+        bp, bc = plant.serialize(sp), ctrl.serialize(sc)
+        first = loop(plant, ctrl, 10.0)
+        plant.set_state(sp)
+        ctrl.set_state(sc)
+        plant.t = ctrl.t = 5.0
+        second = loop(plant, ctrl, 10.0)
+        if first != second:
+            fail(f"{v}: restoring the state at 5 s did not repeat the run to 10 s")
+        print(f"ok  {v}: save at 5 s, run to 10 s, restore, run to 10 s: {len(first)} identical samples")
+        # Round trip into new instances.
+        plant2 = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "plant2")
+        ctrl2 = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "controller2")
+        plant2.init()
+        ctrl2.init()
+        plant2.set_state(plant2.deserialize(bp))
+        ctrl2.set_state(ctrl2.deserialize(bc))
+        plant2.t = ctrl2.t = 5.0
+        third = loop(plant2, ctrl2, 10.0)
+        if third != first:
+            fail(f"{v}: the serialised state did not continue identically in a new instance")
+        print(f"ok  {v}: serialised state ({len(bp)} + {len(bc)} bytes) continues identically in new instances")
+        for f in (plant, ctrl, plant2, ctrl2):
+            f.free()
+
+
+def check_instances(d):
+    for v in ("fmi2", "fmi3"):
+        path_p = os.path.join(d, v, "EcoWalkerPlant.fmu")
+        path_c = os.path.join(d, v, "EcoWalkerController.fmu")
+        a, b = Fmu(path_p, "a"), Fmu(path_p, "b")
+        ca, cb = Fmu(path_c, "ca"), Fmu(path_c, "cb")
+        b.set_int("configuration", 2)
+        cb.set_int("configuration", 2)
+        for f in (a, b, ca, cb):
+            f.init()
+        # Interleaved: a and b step alternately; a must equal a lone run.
+        ra, rb = [], []
+        for _ in range(2000):
+            ra += loop(a, ca, a.t + 1e-3)
+            rb += loop(b, cb, b.t + 1e-3)
+        lone, lc = Fmu(path_p, "lone"), Fmu(path_c, "lonec")
+        lone.init()
+        lc.init()
+        rl = loop(lone, lc, 2.0)
+        if ra != rl:
+            fail(f"{v}: an instance run beside another differs from a lone run")
+        if ra == rb:
+            fail(f"{v}: instances with different configurations gave the same outputs")
+        print(f"ok  {v}: 4 instances in one process, interleaved, do not share state")
+        for f in (a, b, ca, cb, lone, lc):
+            f.free()
+
+
+def check_bad_calls(d):
+    for v in ("fmi2", "fmi3"):
+        path = os.path.join(d, v, "EcoWalkerPlant.fmu")
+        cpath = os.path.join(d, v, "EcoWalkerController.fmu")
+        expect_error(f"{v} wrong GUID / instantiation token", lambda: Fmu(path, "x", guid="{00000000-0000-0000-0000-000000000000}"), "neither")
+        p = Fmu(path, "bad")
+        expect_error(f"{v} doStep before initialisation", lambda: p.step(), "not allowed")
+        expect_error(f"{v} configuration out of range", lambda: p.set_int("configuration", 7), "configuration")
+        expect_error(f"{v} parameter out of range", lambda: p.set(["springs.k_sol_n_per_mm"], [-1.0]), "springs.k_sol_n_per_mm")
+        expect_error(f"{v} NaN parameter", lambda: p.set(["contact.stiffness_n_per_m"], [math.nan]), "finite")
+        expect_error(f"{v} exit initialisation before entering", lambda: p.f.exitInitializationMode(), "not allowed")
+        p.init(stop=1.0)
+        expect_error(f"{v} parameter set after initialisation", lambda: p.set(["springs.k_sol_n_per_mm"], [5.0]), "after initialisation")
+        expect_error(f"{v} NaN input", lambda: p.set(["left_hip_current_command_a"], [math.nan]), "finite")
+        expect_error(f"{v} infinite input", lambda: p.set(["belt_speed_mps"], [math.inf]), "finite")
+        expect_error(f"{v} setting an output", lambda: p.set(["trunk_x_m"], [1.0]), "output")
+        expect_error(f"{v} unknown value reference", lambda: (p.f.getFloat64 if p.fmi3 else p.f.getReal)([99999]), "unknown value reference")
+        expect_error(f"{v} negative step", lambda: p.f.doStep(currentCommunicationPoint=0.0, communicationStepSize=-1e-3), "positive")
+        expect_error(f"{v} zero step", lambda: p.f.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.0), "positive")
+        expect_error(f"{v} wrong communication point", lambda: p.f.doStep(currentCommunicationPoint=0.5, communicationStepSize=1e-3), "not the instance's time")
+        expect_error(f"{v} step past the stop time", lambda: p.f.doStep(currentCommunicationPoint=0.0, communicationStepSize=2.0), "stop time")
+        # Null pointers where the standard forbids them.
+        if p.fmi3:
+            expect_error(f"{v} null value array", lambda: p.f.fmi3GetFloat64(p.f.component, None, 1, None, 1), "null")
+            expect_error(f"{v} null FMU state", lambda: p.f.fmi3SetFMUState(p.f.component, None), "null")
+            expect_error(f"{v} null doStep out-pointers", lambda: p.f.fmi3DoStep(p.f.component, 0.0, 1e-3, False, None, None, None, None), "must not be null")
+        else:
+            expect_error(f"{v} null value array", lambda: p.f.fmi2GetReal(p.f.component, None, 1, None), "null")
+            expect_error(f"{v} null FMU state", lambda: p.f.fmi2SetFMUstate(p.f.component, None), "null")
+        expect_error(f"{v} foreign serialised state", lambda: p.deserialize(b"not a state"), "not an EcoWalker FMU state")
+        # The instance still works after refused calls.
+        p.step()
+        print(f"ok  {v} the instance still steps after the refused calls")
+        p.free()
+        # A diverging state: stiff contact without damping at a coarse physics step blows up.
+        q = Fmu(path, "diverge")
+        q.set(["protocol.physics_dt_s", "contact.stiffness_n_per_m", "contact.damping_ns_per_m"], [1e-3, 1e8, 0.0])
+        q.init()
+        def run_until_error():
+            for _ in range(5000):
+                q.step()
+        expect_error(f"{v} diverging state", run_until_error, "diverged")
+        expect_error(f"{v} doStep after the error", lambda: q.step(), "not allowed")
+        q.free()
+
+
+def main():
+    mode, d = sys.argv[1], sys.argv[2]
+    {"state": check_state, "bad-calls": check_bad_calls, "instances": check_instances}[mode](d)
+
+
+if __name__ == "__main__":
+    main()
