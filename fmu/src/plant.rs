@@ -27,8 +27,14 @@ const FIRST_OUTPUT_VR: u32 = 100;
 const DIVERGED_RATE: f64 = 1e4;
 
 /// Protocol keys that describe a run, not the plant (the belt speed is an input here).
-const NOT_PLANT_KEYS: [&str; 4] =
-    ["protocol.duration_s", "protocol.transient_s", "protocol.belt_speed_mps", "protocol.fall_hip_height_m"];
+/// (The command latency is the master's: a Jacobi master imposes it, a Gauss-Seidel one does not.)
+const NOT_PLANT_KEYS: [&str; 5] = [
+    "protocol.duration_s",
+    "protocol.transient_s",
+    "protocol.belt_speed_mps",
+    "protocol.fall_hip_height_m",
+    "protocol.command_latency_samples",
+];
 
 /// What a plant output reads.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -253,6 +253,10 @@ pub struct ProtocolParams {
     pub initial_speed_mps: f64,
     /// Height of the lowest contact point above the ground at the start.
     pub initial_clearance_m: f64,
+    /// Controller samples between a measurement and its command reaching the motors (0 = at once, as
+    /// the model's reference loop; a Jacobi co-simulation master imposes 1). Before the first command
+    /// arrives, the first one is applied.
+    pub command_latency_samples: f64,
 }
 
 impl Config {
@@ -371,6 +375,10 @@ impl Config {
 
         let p = &self.protocol;
         c.range("protocol.physics_dt_s", p.physics_dt_s, 1e-6, 0.01);
+        c.range("protocol.command_latency_samples", p.command_latency_samples, 0.0, 1000.0);
+        if p.command_latency_samples.fract() != 0.0 {
+            c.errors.push(("protocol.command_latency_samples".into(), "must be a whole number of samples".into()));
+        }
         c.range("protocol.duration_s", p.duration_s, 0.0, 1e6);
         c.range("protocol.transient_s", p.transient_s, 0.0, 1e6);
         c.range("protocol.belt_speed_mps", p.belt_speed_mps, -10.0, 10.0);

@@ -56,6 +56,8 @@ pub struct Simulation {
     pub plant: Plant,
     pub controller: Controller,
     ticks: u64,
+    /// Commands on their way to the motors (`protocol.command_latency_samples` of them).
+    in_flight: std::collections::VecDeque<[f64; 4]>,
 }
 
 impl Simulation {
@@ -66,7 +68,7 @@ impl Simulation {
         let state = start_state(&model, &settings);
         let mut plant = Plant::new(model, state);
         plant.set_inputs(Inputs { currents: [0.0; 4], belt_speed: config.protocol.belt_speed_mps });
-        Simulation { plant, controller: Controller::new(settings), ticks: 0 }
+        Simulation { plant, controller: Controller::new(settings), ticks: 0, in_flight: Default::default() }
     }
 
     /// The measured hip and knee angles, motor order.
@@ -80,7 +82,17 @@ impl Simulation {
     pub fn tick(&mut self, want_outputs: bool) -> Result<Option<(Outputs, ControllerOutput)>, StepError> {
         let ctrl = self.controller.step(self.measured());
         let belt = self.plant.inputs().belt_speed;
-        self.plant.set_inputs(Inputs { currents: ctrl.currents, belt_speed: belt });
+        let latency = self.plant.model.config.protocol.command_latency_samples as usize;
+        let currents = if latency == 0 {
+            ctrl.currents
+        } else {
+            if self.in_flight.is_empty() {
+                self.in_flight.extend(std::iter::repeat_n(ctrl.currents, latency));
+            }
+            self.in_flight.push_back(ctrl.currents);
+            self.in_flight.pop_front().expect("latency commands in flight")
+        };
+        self.plant.set_inputs(Inputs { currents, belt_speed: belt });
         let out = want_outputs.then(|| self.plant.outputs());
         let period = self.controller.settings.period;
         self.ticks += 1;

@@ -6,6 +6,7 @@ usage: fmu_checks.py state|bad-calls|instances FMU_DIR
   bad-calls  every misuse of the bad-call list returns the error status with a logged message
              and leaves the host running
   instances  several instances in one process at once do not share state
+  steps      variable communication steps (plant sub-stepping, controller samples inside a step)
 Exits non-zero with a message on the first failed check.
 """
 import math
@@ -204,6 +205,45 @@ def check_instances(d):
             f.free()
 
 
+def check_steps(d):
+    """Variable communication steps: the plant sub-steps any step length; the controller commits every
+    sample inside a long step. Uneven steps (0.4 ms / 1.6 ms) track the 1 ms run."""
+    for v in ("fmi2", "fmi3"):
+        path = os.path.join(d, v, "EcoWalkerPlant.fmu")
+        runs = []
+        for steps in ([1e-3], [4e-4, 1.6e-3]):
+            p = Fmu(path, "steps")
+            p.init()
+            p.set(CURRENTS, [1.0, -0.5, 0.5, 0.2])
+            k = 0
+            while p.t < 0.2 - 1e-9:
+                h = steps[k % len(steps)]
+                p.f.doStep(currentCommunicationPoint=p.t, communicationStepSize=h)
+                p.t += h
+                k += 1
+            runs.append(p.get(PLANT_OUT))
+            p.free()
+        worst = max(abs(a - b) for a, b in zip(runs[0][:4], runs[1][:4]))
+        if not all(math.isfinite(x) for x in runs[1]) or worst > 1e-3:
+            fail(f"{v}: uneven communication steps differ from 1 ms steps by {worst}")
+        print(f"ok  {v}: 0.4/1.6 ms steps track 1 ms steps to {worst:.2e} (angles rad, position m) after 0.2 s")
+        c = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "ctrl")
+        c.init()
+        c.set(ANGLES, [0.0] * 4)
+        c.f.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+        c.t = 0.01
+        # The held output is the last sample committed (at 9 ms); a new measurement at 10 ms samples anew.
+        held = c.get(["left_cpg_phase_rad"])[0]
+        c.set(ANGLES, [0.0] * 4)
+        now = c.get(["left_cpg_phase_rad"])[0]
+        omega = 2 * math.pi * 1.0
+        if abs(held - 9e-3 * omega) > 1e-9 or abs(now - 10e-3 * omega) > 1e-9:
+            fail(f"{v}: after one 10 ms step the phases are {held} (held) and {now} (new sample), "
+                 f"expected {9e-3 * omega} and {10e-3 * omega}")
+        print(f"ok  {v}: a 10 ms step commits 10 controller samples (phase {held:.5f} held, {now:.5f} at the new sample)")
+        c.free()
+
+
 def check_bad_calls(d):
     for v in ("fmi2", "fmi3"):
         path = os.path.join(d, v, "EcoWalkerPlant.fmu")
@@ -252,7 +292,7 @@ def check_bad_calls(d):
 
 def main():
     mode, d = sys.argv[1], sys.argv[2]
-    {"state": check_state, "bad-calls": check_bad_calls, "instances": check_instances}[mode](d)
+    {"state": check_state, "bad-calls": check_bad_calls, "instances": check_instances, "steps": check_steps}[mode](d)
 
 
 if __name__ == "__main__":

@@ -202,12 +202,29 @@ fn rust_fmi_importer_reproduces_native_fmi2_and_fmi3() {
     }
 }
 
+/// The native 120 s walk of gas-sol with one sample of command latency (what a Jacobi master imposes).
+fn native_latency_1() -> &'static (Csv, serde_json::Value) {
+    static NATIVE: OnceLock<(Csv, serde_json::Value)> = OnceLock::new();
+    NATIVE.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap().keep();
+        let (csv, json) = (dir.join("native-latency.csv"), dir.join("native-latency.json"));
+        run_ok(
+            ecowalker()
+                .args(["simulate", "--set", "protocol.command_latency_samples=1", "--out"])
+                .arg(&csv)
+                .arg("--summary-json")
+                .arg(&json),
+        );
+        (Csv::read(&csv), read_json(&json))
+    })
+}
+
 /// ecos is a Jacobi master (it steps every FMU, then reads every output, then passes them on), so
-/// the controller's commands reach the plant one communication step late: it cannot equal the
-/// native zero-latency loop sample for sample. What it must do: load the SSP, close the loop, walk
-/// the whole protocol at the native speed. The cost-of-transport and angle differences are printed.
+/// the controller's commands reach the plant one communication step late: ecospy with the SSP must
+/// reproduce the native loop with that latency (speed and CoT within 0.5 %, angles within 0.1 deg
+/// over 10 s); how far that loop is from the zero-latency one is printed.
 #[test]
-fn ecospy_runs_the_ssp_closed_loop_and_walks() {
+fn ecospy_runs_the_ssp_and_reproduces_the_native_loop_with_its_latency() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("ecos.csv");
     let status = Command::new(python())
@@ -220,15 +237,24 @@ fn ecospy_runs_the_ssp_closed_loop_and_walks() {
         .unwrap();
     assert!(status.success(), "ecospy failed");
     let summary = analyze(&out);
-    let native = &native().1;
     assert_eq!(summary["outcome"], "walked", "{summary}");
-    let (v, v0) = (summary["speed_mps"].as_f64().unwrap(), native["speed_mps"].as_f64().unwrap());
-    assert!((v - v0).abs() / v0 < 0.005, "ecospy speed {v} vs native {v0}");
-    let (c, c0) = (summary["cot_total"].as_f64().unwrap(), native["cot_total"].as_f64().unwrap());
-    eprintln!(
-        "ecospy (Jacobi, one step of latency): speed {v} vs {v0}, CoT {c} vs {c0} ({:+.2} %)",
-        100.0 * (c - c0) / c0
-    );
+    let (reference_csv, reference) = native_latency_1();
+    for key in ["speed_mps", "cot_total", "cot_net"] {
+        let (a, b) = (summary[key].as_f64().unwrap(), reference[key].as_f64().unwrap());
+        let rel = (a - b).abs() / b.abs();
+        assert!(rel < 0.005, "ecospy: {key} {a} vs native with one sample of latency {b} ({:.3} %)", 100.0 * rel);
+        let zero = native().1[key].as_f64().unwrap();
+        eprintln!(
+            "ecospy: {key} {a}, native with latency 1: {b}, native (no latency): {zero} ({:+.2} %)",
+            100.0 * (a - zero) / zero
+        );
+    }
+    let run = Csv::read(&out);
+    for name in reference_csv.names.iter().filter(|n| n.ends_with("_angle_rad")) {
+        let (a, b) = (&run.col(name)[..10_000], &reference_csv.col(name)[..10_000]);
+        let worst = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max).to_degrees();
+        assert!(worst < 0.1, "ecospy: {name} differs by {worst} deg in the first 10 s");
+    }
 }
 
 fn checks(mode: &str) {
@@ -250,6 +276,11 @@ fn saved_and_serialised_states_restore_exactly() {
 #[test]
 fn several_instances_in_one_process_do_not_share_state() {
     checks("instances");
+}
+
+#[test]
+fn variable_communication_steps_are_handled() {
+    checks("steps");
 }
 
 #[test]
