@@ -33,6 +33,12 @@ enum Command {
     View(commands::view::Args),
     /// Package the plant and the controller as FMI 2.0 / 3.0 co-simulation FMUs and an SSP system.
     Fmu(commands::fmu::Args),
+    /// Run the controller FMU on the robot through the ODRI master board (raw Ethernet).
+    Bridge(commands::bridge::BridgeArgs),
+    /// Answer as the robot's master board, over the plant model (to try the bridge without hardware).
+    VirtualRobot(commands::bridge::VirtualArgs),
+    /// Print the default robot description (robot.json) for `bridge --robot`.
+    BridgeRobot(commands::bridge::RobotArgs),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +50,9 @@ fn main() -> ExitCode {
         Command::Config(a) => commands::config::run(a),
         Command::View(a) => commands::view::run(a),
         Command::Fmu(a) => commands::fmu::run(a),
+        Command::Bridge(a) => commands::bridge::run_bridge(a),
+        Command::VirtualRobot(a) => commands::bridge::run_virtual(a),
+        Command::BridgeRobot(a) => commands::bridge::robot_json(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

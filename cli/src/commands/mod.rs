@@ -2,6 +2,7 @@
 
 pub mod analyze;
 pub mod bench;
+pub mod bridge;
 pub mod config;
 pub mod fmu;
 pub mod simulate;

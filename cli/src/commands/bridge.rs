@@ -1,0 +1,181 @@
+//! `ecowalker bridge` and `ecowalker virtual-robot`: the controller FMU on the robot through the ODRI
+//! master board, and the virtual robot that answers in the board's place.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use ecowalker_hw_bridge::bridge::{self, BridgeSpec, Ending};
+use ecowalker_hw_bridge::link::Link;
+use ecowalker_hw_bridge::robot::Robot;
+use ecowalker_hw_bridge::virtual_robot::{self, Faults};
+use ecowalker_model::Config;
+use ecowalker_model::controller::ControllerSettings;
+
+use crate::commands::simulate::write_json;
+
+#[derive(clap::Args)]
+pub struct BridgeArgs {
+    /// The controller FMU (FMI 2.0 or 3.0).
+    #[arg(long)]
+    fmu: PathBuf,
+    /// Network interface of the master board (raw Ethernet; needs root or CAP_NET_RAW).
+    #[arg(long)]
+    iface: String,
+    /// Wiring, calibration and limits (default: EcoWalker's, see `ecowalker bridge-robot`).
+    #[arg(long)]
+    robot: Option<PathBuf>,
+    /// Paper configuration the controller FMU runs (its CPG and PD values).
+    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
+    config: String,
+    /// Control duration, s.
+    #[arg(long, default_value_t = 120.0)]
+    duration: f64,
+    /// Recording to write while running (CSV, simulate's column names for what the bridge
+    /// measures; loop statistics beside it as FILE.stats.json).
+    #[arg(long)]
+    record: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+pub struct VirtualArgs {
+    /// Network interface to answer on.
+    #[arg(long)]
+    iface: String,
+    /// Paper configuration of the simulated robot.
+    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
+    config: String,
+    #[arg(long)]
+    robot: Option<PathBuf>,
+    /// Active-control duration, s.
+    #[arg(long, default_value_t = 120.0)]
+    duration: f64,
+    /// The plant's own recording (ground truth, simulate's columns).
+    #[arg(long)]
+    record: Option<PathBuf>,
+    /// Faults for tests: stop-sending=S, wrong-session=S, wrong-version, driver-error=S,
+    /// joint-past-limit=S, drop=FRACTION (times in s of active control; repeatable).
+    #[arg(long = "fault", value_name = "FAULT")]
+    faults: Vec<String>,
+}
+
+#[derive(clap::Args)]
+pub struct RobotArgs {
+    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
+    config: String,
+}
+
+fn config_and_index(name: &str) -> Result<(Config, i32)> {
+    let config = ecowalker_model::presets::preset(name)?;
+    let index =
+        ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == name).expect("value_parser") as i32 + 1;
+    Ok((config, index))
+}
+
+/// EcoWalker's default robot description, started in the configuration's start pose.
+fn default_robot(config: &Config) -> Robot {
+    let s = ControllerSettings::from_config(&config.controller);
+    let l = s.cpg.references(s.initial_phase[0]);
+    let r = s.cpg.references(s.initial_phase[1]);
+    Robot::default_for([l[0], l[1], r[0], r[1]])
+}
+
+fn load_robot(path: &Option<PathBuf>, config: &Config) -> Result<Robot> {
+    let robot = match path {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            serde_json::from_str(&text).with_context(|| format!("{} is not a robot description", p.display()))?
+        }
+        None => default_robot(config),
+    };
+    robot.validate().map_err(|e| anyhow::anyhow!("robot description: {e}"))?;
+    Ok(robot)
+}
+
+pub fn robot_json(a: RobotArgs) -> Result<()> {
+    let (config, _) = config_and_index(&a.config)?;
+    println!("{}", serde_json::to_string_pretty(&default_robot(&config))?);
+    Ok(())
+}
+
+pub fn run_bridge(a: BridgeArgs) -> Result<()> {
+    if !(a.duration.is_finite() && a.duration > 0.0) {
+        bail!("--duration must be a positive number of seconds, got {}", a.duration);
+    }
+    let (config, index) = config_and_index(&a.config)?;
+    let robot = load_robot(&a.robot, &config)?;
+    let link = Link::open(&a.iface)?;
+    let spec = BridgeSpec {
+        fmu: a.fmu,
+        configuration: index,
+        config,
+        robot,
+        duration_s: a.duration,
+        record: a.record.clone(),
+    };
+    let run = bridge::run(&link, &spec, &mut |m| eprintln!("bridge: {m}"))?;
+    let s = &run.stats;
+    eprintln!(
+        "bridge: {} cycles; period median {:.0} us (jitter p99 {:.0} us, max {:.0} us); own loop median {:.1} us, p99 {:.1} us, max {:.1} us; {} deadline misses; {} sensor packets lost, {} commands lost (board), {} packets with a wrong session",
+        s.cycles,
+        s.period.median_us,
+        s.jitter.p99_us,
+        s.jitter.max_us,
+        s.compute.median_us,
+        s.compute.p99_us,
+        s.compute.max_us,
+        s.deadline_misses,
+        s.sensor_packets_lost,
+        s.commands_lost_reported,
+        s.wrong_session_packets
+    );
+    if let Some(path) = &a.record {
+        let stats = path.with_extension("stats.json");
+        write_json(&stats, &run.stats)?;
+        eprintln!("bridge: recording {}, statistics {}", path.display(), stats.display());
+    }
+    match run.ending {
+        Ending::Completed => Ok(()),
+        Ending::Safety(why) => {
+            eprintln!("bridge: stopped safely: {why}");
+            std::process::exit(3);
+        }
+    }
+}
+
+fn parse_faults(list: &[String]) -> Result<Faults> {
+    let mut f = Faults::default();
+    for item in list {
+        let (key, value) = item.split_once('=').unwrap_or((item.as_str(), ""));
+        let num = || -> Result<f64> { value.parse().with_context(|| format!("--fault {item}: expected a number")) };
+        match key {
+            "stop-sending" => f.stop_sending_at_s = Some(num()?),
+            "wrong-session" => f.wrong_session_at_s = Some(num()?),
+            "wrong-version" => f.wrong_version = true,
+            "driver-error" => f.driver_error_at_s = Some(num()?),
+            "joint-past-limit" => f.joint_past_limit_at_s = Some(num()?),
+            "drop" => f.drop_fraction = num()?,
+            _ => bail!(
+                "unknown --fault {item} (stop-sending=S, wrong-session=S, wrong-version, driver-error=S, joint-past-limit=S, drop=F)"
+            ),
+        }
+    }
+    Ok(f)
+}
+
+pub fn run_virtual(a: VirtualArgs) -> Result<()> {
+    let (config, _) = config_and_index(&a.config)?;
+    let robot = load_robot(&a.robot, &config)?;
+    let faults = parse_faults(&a.faults)?;
+    let link = Link::open(&a.iface)?;
+    eprintln!("virtual robot: {} on {}, waiting for the bridge", config.name, a.iface);
+    let run = virtual_robot::run(&link, &config, &robot, a.duration, &faults)?;
+    for line in &run.log {
+        eprintln!("virtual robot: {line}");
+    }
+    if let Some(path) = &a.record {
+        crate::csv_io::write(&run.recording, path)?;
+        write_json(&crate::config_arg::sidecar(path), &config)?;
+        eprintln!("virtual robot: recording {} ({} samples)", path.display(), run.recording.len());
+    }
+    Ok(())
+}

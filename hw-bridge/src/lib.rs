@@ -1,0 +1,17 @@
+//! The hardware bridge: EcoWalker's controller FMU on the real robot, through the ODRI master board
+//! (protocol v4 over raw Ethernet), and a virtual robot that speaks the same protocol over the plant
+//! model. The bridge sees the controller only as an FMU file.
+//!
+//! Files: [`protocol`] (payload layouts and fixed-point scalings), [`frame`] (Ethernet framing),
+//! [`link`] (the raw socket: the crate's only `unsafe`, with [`signals`]), [`robot`] (robot.json: wiring,
+//! calibration, limits), [`bridge`] (handshake, control loop, latching safety), [`stats`] (loop
+//! statistics), [`virtual_robot`] (the board's state machine over the plant).
+
+pub mod bridge;
+pub mod frame;
+pub mod link;
+pub mod protocol;
+pub mod robot;
+pub mod signals;
+pub mod stats;
+pub mod virtual_robot;

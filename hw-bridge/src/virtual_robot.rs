@@ -1,0 +1,293 @@
+//! A virtual robot: the master board's side of protocol v4 over the plant model, so that the bridge
+//! and the controller FMU can be run before they touch hardware. State machine as the board's
+//! firmware (ODRI-MASTER-BOARD.md): waiting for init → SPI autodetect (50 ms) → sending acks every
+//! millisecond → first valid command → active control at 1 kHz; a command with another session is
+//! dropped; 20 ms without a command in active control (or 1000 ms without the first one) puts the
+//! board in its error state: the drivers get "enable system" only and zero references, so the motors
+//! go limp while the sensors keep streaming.
+//!
+//! Each millisecond: send the sensor packet of the state now, wait (up to 0.9 ms) for the command,
+//! apply it as the drivers do (iq_ref + kp·Δpos + kd·Δvel, saturated at i_sat), step the plant 1 ms.
+//! A bridge that answers within the millisecond therefore closes the same loop as `simulate`.
+//!
+//! Faults for the bridge's tests can be injected: stop sending, a wrong session or version, a driver
+//! error, a joint past its limit, random packet loss (seeded).
+
+use std::time::{Duration, Instant};
+
+use ecowalker_model::controller::{ControllerOutput, ControllerSettings};
+use ecowalker_model::simulate::start_state;
+use ecowalker_model::{Config, Inputs, Model, Plant, Recording};
+
+use crate::link::Link;
+use crate::protocol::{self, Ack, Command, DriverSensor, Payload, Sensor, mode, q, status};
+use crate::robot::Robot;
+
+/// Faults to inject.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Faults {
+    /// Stop sending anything after this time in active control, s.
+    pub stop_sending_at_s: Option<f64>,
+    /// From this time on, sensor packets carry a wrong session id, s.
+    pub wrong_session_at_s: Option<f64>,
+    /// Acknowledge with protocol version 3.
+    pub wrong_version: bool,
+    /// From this time on, driver 0 reports error code 3 (temperature), s.
+    pub driver_error_at_s: Option<f64>,
+    /// From this time on, the left knee reads 200 degrees (past any limit), s.
+    pub joint_past_limit_at_s: Option<f64>,
+    /// Share of packets lost in each direction (seeded, reproducible).
+    pub drop_fraction: f64,
+    pub seed: u64,
+}
+
+/// What the virtual robot did.
+pub struct VirtualRun {
+    /// The plant's own recording (ground truth, the columns of `simulate`; references and phases are
+    /// the controller's business and stay 0).
+    pub recording: Recording,
+    pub log: Vec<String>,
+}
+
+/// The board's states.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Board {
+    WaitingForInit,
+    SendingAck,
+    Active,
+    /// WIFI_ETH_ERROR: limp drivers, sensors streaming.
+    Error,
+}
+
+/// A small reproducible generator for packet loss.
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn sleep_until(t: Instant) {
+    let now = Instant::now();
+    if t > now {
+        std::thread::sleep(t - now);
+    }
+}
+
+/// Runs the virtual robot on `link` for `duration_s` of active control (or until the board has been in
+/// its error state for one second), with `config`'s plant and `robot`'s wiring.
+pub fn run(
+    link: &Link,
+    config: &Config,
+    robot: &Robot,
+    duration_s: f64,
+    faults: &Faults,
+) -> std::io::Result<VirtualRun> {
+    // The board is a microcontroller: give the stand-in its own real-time priority where allowed.
+    let realtime = crate::signals::realtime(70);
+    let model = Model::from_config(config);
+    let settings = ControllerSettings::from_config(&config.controller);
+    let mut plant = Plant::new(model, start_state(&Model::from_config(config), &settings));
+    let belt = config.protocol.belt_speed_mps;
+    // Encoders without a reference: a fixed, arbitrary offset per motor that calibration must remove.
+    let encoder_offset = [0.37, -1.21, 2.05, 0.66];
+    let mut log = Vec::new();
+    if let Some(why) = realtime {
+        log.push(format!("no real-time scheduling ({why})"));
+    }
+    let mut rng = Lcg(faults.seed ^ 0x5eed);
+    let mut buf = vec![0u8; 2048];
+    let mut board = Board::WaitingForInit;
+    let mut session = 0u16;
+    let mut command = Command::default();
+    let mut recording = Recording::simulated();
+    let (mut sensor_index, mut packet_loss, mut enabled_ticks) = (0u16, 0u16, [0u32; 4]);
+    let mut last_command = Instant::now();
+    let mut active_since: Option<Instant> = None;
+    let mut error_since: Option<Instant> = None;
+    let mut next_tick = Instant::now();
+    let mut t_active = 0.0;
+    let started = Instant::now();
+    loop {
+        match board {
+            Board::WaitingForInit => {
+                if started.elapsed() > Duration::from_secs_f64(duration_s) {
+                    log.push(format!("no session within {duration_s} s: giving up"));
+                    break;
+                }
+                let Some(p) = link.recv(Duration::from_millis(100), &mut buf)? else { continue };
+                if let Ok(Payload::Init(init)) = Payload::decode(p) {
+                    let version = if faults.wrong_version { 3 } else { protocol::PROTOCOL_VERSION };
+                    if init.version != protocol::PROTOCOL_VERSION || faults.wrong_version {
+                        link.send(&Ack { version, session: init.session, spi_connected: 0b11 }.encode())?;
+                        log.push(format!("init with version {}: answered with version {version}", init.version));
+                        continue;
+                    }
+                    session = init.session;
+                    log.push(format!("init, session {session}"));
+                    std::thread::sleep(Duration::from_millis(50)); // SPI autodetect
+                    board = Board::SendingAck;
+                    last_command = Instant::now();
+                }
+            }
+            Board::SendingAck => {
+                link.send(&Ack { version: protocol::PROTOCOL_VERSION, session, spi_connected: 0b11 }.encode())?;
+                if let Some(p) = link.recv(Duration::from_millis(1), &mut buf)?
+                    && let Ok(Payload::Command(c)) = Payload::decode(p)
+                    && c.session == session
+                {
+                    command = *c;
+                    board = Board::Active;
+                    active_since = Some(Instant::now());
+                    last_command = Instant::now();
+                    next_tick = Instant::now();
+                    log.push("first command: active control".into());
+                } else if last_command.elapsed() > Duration::from_millis(1000) {
+                    board = Board::Error;
+                    error_since = Some(Instant::now());
+                    log.push("no first command within 1000 ms: error state".into());
+                }
+            }
+            Board::Active | Board::Error => {
+                let tick = next_tick;
+                next_tick += Duration::from_millis(1);
+                let stopped = faults.stop_sending_at_s.is_some_and(|s| t_active >= s);
+                // Late answers to the previous packet are applied now, never queued behind.
+                let mut disabled = false;
+                while !stopped && let Some(p) = link.recv(Duration::ZERO, &mut buf)? {
+                    if let Ok(Payload::Command(c)) = Payload::decode(p)
+                        && c.session == session
+                    {
+                        disabled |= c.drivers.iter().all(|d| d.mode == 0);
+                        command = *c;
+                        last_command = Instant::now();
+                    }
+                }
+                if disabled && board == Board::Active {
+                    log.push(format!("drivers disabled by the PC at t = {t_active:.3} s: session over"));
+                    break;
+                }
+                // The sensor packet of the state now.
+                let out = plant.outputs();
+                let mut sensor = Sensor {
+                    session,
+                    index: sensor_index,
+                    packet_loss,
+                    last_command_index: command.index,
+                    vbus: 24 * 64,
+                    ..Default::default()
+                };
+                if faults.wrong_session_at_s.is_some_and(|s| t_active >= s) {
+                    sensor.session = session.wrapping_add(1).max(1);
+                }
+                let joint_angles = [out.angles[0][0], out.angles[0][1], out.angles[1][0], out.angles[1][1]];
+                let joint_rates = [out.rates[0][0], out.rates[0][1], out.rates[1][0], out.rates[1][1]];
+                let mut currents = [0.0; 4];
+                for (k, j) in robot.joints.iter().enumerate() {
+                    let d = &command.drivers[j.driver];
+                    let m = j.motor;
+                    let system = board == Board::Active && d.mode & mode::ENABLE_SYSTEM != 0;
+                    let motor = system && d.mode & [mode::ENABLE_MOTOR1, mode::ENABLE_MOTOR2][m] != 0;
+                    enabled_ticks[k] = if motor { enabled_ticks[k] + 1 } else { 0 };
+                    let mut angle = joint_angles[k];
+                    if k == 1 && faults.joint_past_limit_at_s.is_some_and(|s| t_active >= s) {
+                        angle = 200f64.to_radians();
+                    }
+                    let turns = j.motor_turns(angle) + encoder_offset[k];
+                    let krpm = j.motor_krpm(joint_rates[k]);
+                    // The driver's current loop: reference plus on-board PD, saturated.
+                    let mut i = 0.0;
+                    if motor {
+                        i = q::current_a(d.iq_ref[m])
+                            + q::kp_a_per_turn(d.kp[m]) * (q::position_turns(d.pos_ref[m]) - turns)
+                            + q::kd_a_per_krpm(d.kd[m]) * (q::velocity_krpm(d.vel_ref[m]) - krpm);
+                        let sat = q::i_sat_a(d.i_sat[m]);
+                        if sat > 0.0 {
+                            i = i.clamp(-sat, sat);
+                        }
+                    }
+                    currents[k] = j.joint_current(i);
+                    let ds: &mut DriverSensor = &mut sensor.drivers[j.driver];
+                    if system {
+                        ds.status |= status::SYSTEM_ENABLED;
+                    }
+                    if motor {
+                        ds.status |= [status::MOTOR1_ENABLED, status::MOTOR2_ENABLED][m];
+                        if enabled_ticks[k] > 5 {
+                            ds.status |= [status::MOTOR1_READY, status::MOTOR2_READY][m];
+                        }
+                    }
+                    if j.driver == 0 && faults.driver_error_at_s.is_some_and(|s| t_active >= s) {
+                        ds.status |= 3;
+                    }
+                    ds.position[m] = q::position(turns);
+                    ds.velocity[m] = q::velocity(krpm);
+                    ds.iq[m] = q::current(i);
+                    ds.timestamp = sensor_index;
+                }
+                if !stopped && rng.next() >= faults.drop_fraction {
+                    link.send(&sensor.encode())?;
+                }
+                sensor_index = sensor_index.wrapping_add(1);
+                if board == Board::Active {
+                    recording.push_sample(&out, &ControllerOutput::default());
+                }
+                // The command for this millisecond.
+                let deadline = tick + Duration::from_micros(900);
+                let mut got = false;
+                while !got && !stopped {
+                    let left = deadline.saturating_duration_since(Instant::now());
+                    if left.is_zero() {
+                        break;
+                    }
+                    match link.recv(left, &mut buf)? {
+                        Some(p) => {
+                            if let Ok(Payload::Command(c)) = Payload::decode(p)
+                                && c.session == session
+                                && rng.next() >= faults.drop_fraction
+                            {
+                                if c.drivers.iter().all(|d| d.mode == 0) && board == Board::Active {
+                                    log.push(format!(
+                                        "drivers disabled by the PC at t = {t_active:.3} s: session over"
+                                    ));
+                                    return Ok(VirtualRun { recording, log });
+                                }
+                                command = *c;
+                                last_command = Instant::now();
+                                got = true;
+                            }
+                        }
+                        None => break,
+                    }
+                }
+                if !got {
+                    packet_loss = packet_loss.wrapping_add(1);
+                }
+                if board == Board::Active && last_command.elapsed() > Duration::from_millis(20) {
+                    board = Board::Error;
+                    error_since = Some(Instant::now());
+                    log.push(format!("no command for 20 ms at t = {t_active:.3} s: error state, motors limp"));
+                }
+                // Limp in the error state: the drivers get zero references.
+                if board == Board::Error {
+                    currents = [0.0; 4];
+                }
+                plant.set_inputs(Inputs { currents, belt_speed: belt });
+                if let Err(e) = plant.step(1e-3) {
+                    log.push(format!("plant diverged: {e}"));
+                    break;
+                }
+                t_active += 1e-3;
+                if active_since.is_some() && t_active >= duration_s - 1e-9 {
+                    break;
+                }
+                if error_since.is_some_and(|e| e.elapsed() > Duration::from_secs(1)) {
+                    break;
+                }
+                sleep_until(next_tick);
+            }
+        }
+    }
+    Ok(VirtualRun { recording, log })
+}

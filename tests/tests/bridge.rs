@@ -1,0 +1,271 @@
+//! The hardware bridge end to end over a real link: two network namespaces joined by a veth pair
+//! (needs root, as CI runs), the bridge with the controller FMU in one, the virtual robot in the
+//! other. The robot must walk as in `simulate`; every fault must end in the safe mode with a clear
+//! message. One test at a time (a shared lock): they are timing tests of a 1 kHz loop.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::sync::{Mutex, OnceLock};
+use std::time::Duration;
+
+use assert_cmd::cargo::CommandCargoExt;
+
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn exe() -> PathBuf {
+    Command::cargo_bin("ecowalker").unwrap().get_program().into()
+}
+
+fn fmu() -> &'static Path {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap().keep();
+        let out =
+            Command::cargo_bin("ecowalker").unwrap().args(["fmu", "build", "--out-dir"]).arg(&dir).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        dir.join("fmi2/EcoWalkerController.fmu")
+    })
+}
+
+/// Two namespaces and a veth pair, removed on drop.
+struct Link {
+    a: String,
+    b: String,
+}
+
+fn ip(args: &[&str]) {
+    let out = Command::new("ip").args(args).output().expect("iproute2's ip");
+    assert!(out.status.success(), "ip {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+}
+
+impl Link {
+    fn new(tag: &str) -> Link {
+        let id = format!("{}{tag}", std::process::id() % 100_000);
+        let (a, b) = (format!("ewa{id}"), format!("ewb{id}"));
+        ip(&["netns", "add", &a]);
+        ip(&["netns", "add", &b]);
+        ip(&["link", "add", "va", "netns", &a, "type", "veth", "peer", "name", "vb", "netns", &b]);
+        ip(&["-n", &a, "link", "set", "va", "up"]);
+        ip(&["-n", &b, "link", "set", "vb", "up"]);
+        Link { a, b }
+    }
+    fn robot(&self, args: &[&str]) -> Child {
+        Command::new("ip")
+            .args(["netns", "exec", &self.b])
+            .arg(exe())
+            .args(["virtual-robot", "--iface", "vb"])
+            .args(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    }
+    fn bridge(&self, args: &[&str]) -> Child {
+        Command::new("ip")
+            .args(["netns", "exec", &self.a])
+            .arg(exe())
+            .args(["bridge", "--fmu"])
+            .arg(fmu())
+            .args(["--iface", "va"])
+            .args(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    }
+}
+
+impl Drop for Link {
+    fn drop(&mut self) {
+        let _ = Command::new("ip").args(["netns", "del", &self.a]).status();
+        let _ = Command::new("ip").args(["netns", "del", &self.b]).status();
+    }
+}
+
+fn text(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let t = std::fs::read_to_string(path).unwrap();
+    let mut lines = t.lines();
+    let names = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
+    (names, rows)
+}
+
+fn speed(recording: &Path) -> f64 {
+    let json = recording.with_extension("json");
+    let out = Command::cargo_bin("ecowalker")
+        .unwrap()
+        .arg("analyze")
+        .arg(recording)
+        .args(["--transient", "5", "--summary-json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "analyze {}: {}", recording.display(), text(&out));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    v["speed_mps"].as_f64().unwrap()
+}
+
+#[test]
+fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let (truth, rec) = (dir.path().join("truth.csv"), dir.path().join("bridge.csv"));
+    let link = Link::new("w");
+    let robot = link.robot(&["--duration", "25", "--record", truth.to_str().unwrap()]);
+    std::thread::sleep(Duration::from_millis(300));
+    let bridge = link.bridge(&["--duration", "20", "--record", rec.to_str().unwrap()]).wait_with_output().unwrap();
+    let robot = robot.wait_with_output().unwrap();
+    assert!(bridge.status.success(), "bridge: {}\nrobot: {}", text(&bridge), text(&robot));
+    assert!(robot.status.success(), "robot: {}", text(&robot));
+    eprintln!("{}", text(&bridge));
+    let native = dir.path().join("native.csv");
+    let out = Command::cargo_bin("ecowalker")
+        .unwrap()
+        .args(["simulate", "--duration", "20", "--out"])
+        .arg(&native)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let (v, v0) = (speed(&truth), speed(&native));
+    eprintln!("walking speed through the bridge {v:.4} m/s, simulate {v0:.4} m/s ({:+.2} %)", 100.0 * (v - v0) / v0);
+    assert!((v - v0).abs() / v0 < 0.05, "speed through the bridge {v} vs simulate {v0}");
+    // The bridge's recording has every cycle and its statistics beside it.
+    let (names, rows) = read_csv(&rec);
+    assert!(rows.len() >= 20_000, "{} rows", rows.len());
+    assert!(names.contains(&"left_knee_angle_rad".to_string()));
+    let stats: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(rec.with_extension("stats.json")).unwrap()).unwrap();
+    assert!(stats["compute"]["max_us"].as_f64().unwrap() < 1000.0, "the bridge's own loop exceeded 1 ms: {stats}");
+}
+
+/// Runs a short session with `fault`; returns the bridge's output, its recording and the robot's log.
+fn faulty(tag: &str, fault: &[&str]) -> (Output, PathBuf, String, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bridge.csv");
+    let link = Link::new(tag);
+    let mut args = vec!["--duration", "6"];
+    for f in fault {
+        args.extend(["--fault", f]);
+    }
+    let robot = link.robot(&args);
+    std::thread::sleep(Duration::from_millis(300));
+    let bridge = link.bridge(&["--duration", "4", "--record", rec.to_str().unwrap()]).wait_with_output().unwrap();
+    let robot = robot.wait_with_output().unwrap();
+    (bridge, rec, text(&robot), dir)
+}
+
+fn assert_safe_stop(what: &str, out: &Output, rec: &Path, needle: &str) {
+    assert_eq!(out.status.code(), Some(3), "{what}: expected the safety exit code 3: {}", text(out));
+    assert!(text(out).contains(needle), "{what}: message should say {needle:?}: {}", text(out));
+    let (names, rows) = read_csv(rec);
+    let safe = names.iter().position(|n| n == "safe_mode").unwrap();
+    assert_eq!(rows.last().unwrap()[safe], 1.0, "{what}: the recording ends in the safe mode");
+}
+
+#[test]
+fn a_silent_robot_latches_the_safety() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let (out, rec, _, _d) = faulty("s", &["stop-sending=1.5"]);
+    assert_safe_stop("robot stops sending", &out, &rec, "no sensor packet for 20 ms");
+}
+
+#[test]
+fn a_wrong_session_latches_the_safety() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let (out, rec, _, _d) = faulty("i", &["wrong-session=1.5"]);
+    assert_safe_stop("wrong session", &out, &rec, "sensor packets carry session");
+}
+
+#[test]
+fn a_wrong_version_is_refused_at_the_handshake() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let (out, _, _, _d) = faulty("v", &["wrong-version"]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out));
+    assert!(text(&out).contains("speaks protocol v3"), "{}", text(&out));
+}
+
+#[test]
+fn a_driver_error_latches_the_safety() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let (out, rec, _, _d) = faulty("d", &["driver-error=1.5"]);
+    assert_safe_stop("driver error", &out, &rec, "driver 0 reports error code 3 (temperature)");
+}
+
+#[test]
+fn a_joint_past_its_limit_latches_the_safety() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let (out, rec, _, _d) = faulty("l", &["joint-past-limit=1.5"]);
+    assert_safe_stop("joint limit", &out, &rec, "outside its limits");
+    assert!(text(&out).contains("left_knee at 20"), "{}", text(&out));
+}
+
+#[test]
+fn random_packet_loss_is_survived_and_counted() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let (out, rec, _, _d) = faulty("p", &["drop=0.05"]);
+    assert!(out.status.success(), "5 % loss must not stop the bridge: {}", text(&out));
+    let stats: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(rec.with_extension("stats.json")).unwrap()).unwrap();
+    let lost = stats["sensor_packets_lost"].as_u64().unwrap();
+    let reported = stats["commands_lost_reported"].as_u64().unwrap();
+    eprintln!("5 % loss: {lost} sensor packets lost, board reports {reported} commands lost");
+    assert!((100..400).contains(&lost), "about 5 % of 4000 sensor packets should be lost, got {lost}");
+    assert!(reported >= 100, "the board should report lost commands, got {reported}");
+}
+
+#[test]
+fn sigint_mid_walk_stops_safely_with_a_complete_recording() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bridge.csv");
+    let link = Link::new("c");
+    let robot = link.robot(&["--duration", "10"]);
+    std::thread::sleep(Duration::from_millis(300));
+    let bridge = link.bridge(&["--duration", "8", "--record", rec.to_str().unwrap()]);
+    std::thread::sleep(Duration::from_secs(3));
+    // `ip netns exec` execs the program: this pid is the bridge.
+    let status = Command::new("kill").args(["-INT", &bridge.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    let out = bridge.wait_with_output().unwrap();
+    let robot = robot.wait_with_output().unwrap();
+    assert_safe_stop("SIGINT", &out, &rec, "stopped by a signal");
+    let (_, rows) = read_csv(&rec);
+    // Complete: one row per millisecond up to the stop, then the safe mode (0.2 s).
+    let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    assert!(t.windows(2).all(|w| (w[1] - w[0] - 1e-3).abs() < 1e-9), "rows must be consecutive milliseconds");
+    assert!(t.len() > 2500, "{} rows after 3 s", t.len());
+    assert!(text(&robot).contains("drivers disabled by the PC"), "the last command must disable: {}", text(&robot));
+}
+
+#[test]
+fn bad_bridge_input_is_refused_with_a_message() {
+    let run = |args: &[&str]| {
+        let out = Command::cargo_bin("ecowalker").unwrap().args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?} should fail: {}", text(&out));
+        text(&out)
+    };
+    let fmu = fmu().to_str().unwrap().to_string();
+    let e = run(&["bridge", "--fmu", &fmu, "--iface", "nosuchif0", "--duration", "1"]);
+    assert!(e.contains("nosuchif0"), "{e}");
+    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--duration=-1"]);
+    assert!(e.contains("--duration"), "{e}");
+    let dir = tempfile::tempdir().unwrap();
+    let robot = dir.path().join("robot.json");
+    let out = Command::cargo_bin("ecowalker").unwrap().arg("bridge-robot").output().unwrap();
+    let mut json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    json["safe_damping_a_per_krpm"] = 5.0.into();
+    std::fs::write(&robot, json.to_string()).unwrap();
+    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--robot", robot.to_str().unwrap()]);
+    assert!(e.contains("safe_damping_a_per_krpm"), "{e}");
+    json["safe_damping_a_per_krpm"] = 0.2.into();
+    json["polarty"] = 1.into();
+    std::fs::write(&robot, json.to_string()).unwrap();
+    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--robot", robot.to_str().unwrap()]);
+    assert!(e.contains("polarty"), "{e}");
+    let e = run(&["virtual-robot", "--iface", "lo", "--fault", "meteor"]);
+    assert!(e.contains("meteor"), "{e}");
+}
