@@ -4,8 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# Debian packages: libclang-dev for the `fmi` crate's bindgen, libtbb12 for ecospy's engine.
-need_debs=(libclang-dev libtbb12)
+# Debian packages: libclang-dev (the `fmi` crate's bindgen), libtbb12 (ecospy's engine), iproute2
+# (network namespaces for the bridge tests, which run as root).
+need_debs=(libclang-dev libtbb12 iproute2)
 if ((${#need_debs[@]})); then
   missing=()
   for p in "${need_debs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

@@ -228,7 +228,7 @@ fn sigint_mid_walk_stops_safely_with_a_complete_recording() {
     let bridge = link.bridge(&["--duration", "8", "--record", rec.to_str().unwrap()]);
     std::thread::sleep(Duration::from_secs(3));
     // `ip netns exec` execs the program: this pid is the bridge.
-    let status = Command::new("kill").args(["-INT", &bridge.id().to_string()]).status().unwrap();
+    let status = Command::new("sh").args(["-c", &format!("kill -INT {}", bridge.id())]).status().unwrap();
     assert!(status.success());
     let out = bridge.wait_with_output().unwrap();
     let robot = robot.wait_with_output().unwrap();
