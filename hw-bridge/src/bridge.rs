@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 use ecowalker_fmu_host::Slave;
 use ecowalker_model::conventions::MOTORS;
 use ecowalker_model::recording::channels;
-use ecowalker_model::{Config, Model, actuation};
+use ecowalker_model::{Config, Model, Recording, actuation};
 
 use crate::link::Link;
 use crate::protocol::{self, Command, Init, Payload, Sensor, mode, q, status};
@@ -61,13 +61,17 @@ pub struct BridgeRun {
     /// The last command sent (the safe one after a latch).
     pub last_command: Command,
     pub cycles: u64,
+    /// Every recorded row (the columns of the CSV).
+    pub recording: Recording,
 }
 
 /// Streams the recording: a CSV with `simulate`'s column names for what the bridge measures,
 /// flushed every 10 rows (a crash or Ctrl-C loses at most 10 ms).
 struct Recorder {
-    file: std::io::BufWriter<std::fs::File>,
+    file: Option<std::io::BufWriter<std::fs::File>>,
     rows: u64,
+    /// The same rows in memory, for the live view.
+    memory: Recording,
 }
 
 fn recording_columns() -> Vec<String> {
@@ -89,23 +93,37 @@ fn recording_columns() -> Vec<String> {
 }
 
 impl Recorder {
-    fn create(path: &Path) -> std::io::Result<Recorder> {
-        let mut file = std::io::BufWriter::new(std::fs::File::create(path)?);
-        writeln!(file, "{}", recording_columns().join(","))?;
-        file.flush()?;
-        Ok(Recorder { file, rows: 0 })
+    fn create(path: Option<&Path>) -> std::io::Result<Recorder> {
+        let file = match path {
+            Some(p) => {
+                let mut f = std::io::BufWriter::new(std::fs::File::create(p)?);
+                writeln!(f, "{}", recording_columns().join(","))?;
+                f.flush()?;
+                Some(f)
+            }
+            None => None,
+        };
+        Ok(Recorder { file, rows: 0, memory: Recording::with_columns(recording_columns()) })
     }
     fn row(&mut self, values: &[f64]) -> std::io::Result<()> {
-        let line: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
-        writeln!(self.file, "{}", line.join(","))?;
+        for (c, &v) in self.memory.columns.iter_mut().zip(values) {
+            c.push(v);
+        }
         self.rows += 1;
-        if self.rows.is_multiple_of(10) {
-            self.file.flush()?;
+        if let Some(f) = self.file.as_mut() {
+            let line: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
+            writeln!(f, "{}", line.join(","))?;
+            if self.rows.is_multiple_of(10) {
+                f.flush()?;
+            }
         }
         Ok(())
     }
-    fn finish(mut self) -> std::io::Result<()> {
-        self.file.flush()
+    fn finish(&mut self) -> std::io::Result<()> {
+        match self.file.as_mut() {
+            Some(f) => f.flush(),
+            None => Ok(()),
+        }
     }
 }
 
@@ -189,8 +207,14 @@ fn ready(robot: &Robot, s: &Sensor) -> bool {
     })
 }
 
-/// Runs the bridge on `link`. `say` gets progress lines for the operator.
-pub fn run(link: &Link, spec: &BridgeSpec, say: &mut dyn FnMut(&str)) -> Result<BridgeRun, BridgeError> {
+/// Runs the bridge on `link`. `say` gets progress lines for the operator; `observe` gets the rows
+/// recorded so far about every 100 ms and at the end (a live view, outside the command's deadline).
+pub fn run(
+    link: &Link,
+    spec: &BridgeSpec,
+    say: &mut dyn FnMut(&str),
+    observe: &mut dyn FnMut(&Recording),
+) -> Result<BridgeRun, BridgeError> {
     spec.robot.validate().map_err(BridgeError::Robot)?;
     signals::install();
     match signals::realtime(80) {
@@ -210,7 +234,11 @@ pub fn run(link: &Link, spec: &BridgeSpec, say: &mut dyn FnMut(&str)) -> Result<
         .collect();
     let out_vrs: Vec<u32> = out_names.iter().map(|n| ctrl.vr(n)).collect::<Result<_, _>>()?;
     ctrl.initialize(0.0, None)?;
-    let mut recorder = spec.record.as_deref().map(Recorder::create).transpose()?;
+    let mut recorder = Recorder::create(spec.record.as_deref())?;
+    // Everything the loop keeps is allocated now: growing a vector mid-walk (page faults in locked
+    // memory) stalls the loop for tens of milliseconds.
+    let capacity = (spec.duration_s * 1000.0).ceil() as usize + (robot.safe_hold_s * 1000.0).ceil() as usize + 16;
+    recorder.memory.reserve(capacity);
 
     // Handshake.
     let session = session_now();
@@ -287,7 +315,7 @@ pub fn run(link: &Link, spec: &BridgeSpec, say: &mut dyn FnMut(&str)) -> Result<
     // The control loop.
     let period = 1e-3;
     let steps = (spec.duration_s / period).round() as u64;
-    let mut collector = Collector::default();
+    let mut collector = Collector::with_capacity(steps as usize);
     let mut last_arrival: Option<Instant> = None;
     let mut last_sensor_index: Option<u16> = None;
     let mut last_packet_time = Instant::now();
@@ -372,7 +400,7 @@ pub fn run(link: &Link, spec: &BridgeSpec, say: &mut dyn FnMut(&str)) -> Result<
         last_arrival = Some(arrival);
         misses_in_row = if compute > 1000.0 { misses_in_row + 1 } else { 0 };
         ctrl.do_step(t, period)?;
-        if let Some(r) = recorder.as_mut() {
+        {
             let mut row = vec![t];
             let mut total = model.motor.standby_power;
             for k in 0..4 {
@@ -382,7 +410,10 @@ pub fn run(link: &Link, spec: &BridgeSpec, say: &mut dyn FnMut(&str)) -> Result<
                 row.extend([angles[k], rates[k], outs[4 + k], i, currents[k], p]);
             }
             row.extend([total, outs[8], outs[9], 0.0]);
-            r.row(&row)?;
+            recorder.row(&row)?;
+        }
+        if cycles % 100 == 99 {
+            observe(&recorder.memory);
         }
         t += period;
         cycles += 1;
@@ -402,14 +433,12 @@ pub fn run(link: &Link, spec: &BridgeSpec, say: &mut dyn FnMut(&str)) -> Result<
             index = index.wrapping_add(1);
             last_command = safe_command(robot, session, index);
             link.send(&last_command.encode())?;
-            if let Some(r) = recorder.as_mut() {
-                let mut row = vec![t];
-                for k in 0..4 {
-                    row.extend([angles[k], 0.0, outs[4 + k], 0.0, 0.0, 0.0]);
-                }
-                row.extend([model.motor.standby_power, outs[8], outs[9], 1.0]);
-                r.row(&row)?;
+            let mut row = vec![t];
+            for k in 0..4 {
+                row.extend([angles[k], 0.0, outs[4 + k], 0.0, 0.0, 0.0]);
             }
+            row.extend([model.motor.standby_power, outs[8], outs[9], 1.0]);
+            recorder.row(&row)?;
             t += period;
             let _ = link.recv(Duration::from_millis(1), &mut buf)?;
         }
@@ -420,9 +449,8 @@ pub fn run(link: &Link, spec: &BridgeSpec, say: &mut dyn FnMut(&str)) -> Result<
         last_command = current_command(robot, session, index, [0.0; 4], false);
         link.send(&last_command.encode())?;
     }
-    if let Some(r) = recorder {
-        r.finish()?;
-    }
+    recorder.finish()?;
+    observe(&recorder.memory);
     let _ = ctrl.terminate();
-    Ok(BridgeRun { ending, stats: collector.finish(), last_command, cycles })
+    Ok(BridgeRun { ending, stats: collector.finish(), last_command, cycles, recording: recorder.memory })
 }

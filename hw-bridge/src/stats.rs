@@ -48,6 +48,15 @@ pub struct Collector {
 }
 
 impl Collector {
+    /// A collector with room for `cycles` samples (no allocation in the loop).
+    pub fn with_capacity(cycles: usize) -> Self {
+        Collector {
+            periods: Vec::with_capacity(cycles),
+            computes: Vec::with_capacity(cycles),
+            stats: LoopStats::default(),
+        }
+    }
+
     pub fn cycle(&mut self, period_us: Option<f64>, compute_us: f64) {
         self.stats.cycles += 1;
         if let Some(p) = period_us {

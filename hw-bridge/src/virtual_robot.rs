@@ -102,6 +102,8 @@ pub fn run(
     let mut session = 0u16;
     let mut command = Command::default();
     let mut recording = Recording::simulated();
+    // Allocated now: growing it mid-walk (page faults in locked memory) would stall the 1 kHz loop.
+    recording.reserve((duration_s * 1000.0).ceil() as usize + 16);
     let (mut sensor_index, mut packet_loss, mut enabled_ticks) = (0u16, 0u16, [0u32; 4]);
     let mut last_command = Instant::now();
     let mut active_since: Option<Instant> = None;

@@ -45,4 +45,10 @@ impl LiveRun {
         log_summary(rec, std::slice::from_ref(run))?;
         self.out.finish()
     }
+
+    /// Completes the stream after the last [`push`](Self::push), without figures or animation: for a
+    /// robot's recording, which has the time series but not the columns the gait analysis needs.
+    pub fn finish_series(self) -> Result<(), ViewerError> {
+        self.out.finish()
+    }
 }

@@ -10,6 +10,7 @@ use ecowalker_hw_bridge::robot::Robot;
 use ecowalker_hw_bridge::virtual_robot::{self, Faults};
 use ecowalker_model::Config;
 use ecowalker_model::controller::ControllerSettings;
+use ecowalker_viewer::{Destination, LiveRun};
 
 use crate::commands::simulate::write_json;
 
@@ -34,6 +35,12 @@ pub struct BridgeArgs {
     /// measures; loop statistics beside it as FILE.stats.json).
     #[arg(long)]
     record: Option<PathBuf>,
+    /// Also write a Rerun recording of the run's time series (open it with `rerun FILE.rrd`).
+    #[arg(long, value_name = "FILE.rrd", conflicts_with = "rerun")]
+    rrd: Option<PathBuf>,
+    /// Stream the run's time series live to a running Rerun viewer.
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = "rerun+http://127.0.0.1:9876/proxy")]
+    rerun: Option<String>,
 }
 
 #[derive(clap::Args)]
@@ -104,6 +111,38 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
     let (config, index) = config_and_index(&a.config)?;
     let robot = load_robot(&a.robot, &config)?;
     let link = Link::open(&a.iface)?;
+    let destination = match (&a.rrd, &a.rerun) {
+        (Some(path), _) => Some(Destination::Save(path.clone())),
+        (None, Some(url)) => Some(Destination::Connect(url.clone())),
+        (None, None) => None,
+    };
+    let name = ecowalker_viewer::path_safe(&format!("{}-robot", config.name));
+    // A live viewer gets the rows on its own thread (normal priority): the 1 kHz loop only hands over
+    // copies of the new rows every 100 ms. An .rrd file is written after the run, so that it cannot
+    // disturb the loop at all (the Rerun SDK's allocations contend with the locked real-time loop).
+    let (tx, rx) = std::sync::mpsc::channel::<(Vec<String>, Vec<Vec<f64>>)>();
+    let viewer = match &destination {
+        Some(d @ Destination::Connect(_)) => {
+            let color = ecowalker_viewer::style::run_color(&config.name, 0);
+            let stride = ecowalker_viewer::series::stride_for(1000.0, ecowalker_viewer::series::DEFAULT_RATE_HZ);
+            let mut live = LiveRun::start(d, &name, color, stride)?;
+            Some(std::thread::spawn(move || -> Result<()> {
+                let mut all = ecowalker_model::Recording::default();
+                for (names, columns) in rx {
+                    if all.names.is_empty() {
+                        all = ecowalker_model::Recording::with_columns(names);
+                    }
+                    for (c, new) in all.columns.iter_mut().zip(columns) {
+                        c.extend(new);
+                    }
+                    live.push(&all)?;
+                }
+                live.finish_series()?;
+                Ok(())
+            }))
+        }
+        _ => None,
+    };
     let spec = BridgeSpec {
         fmu: a.fmu,
         configuration: index,
@@ -112,7 +151,32 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
         duration_s: a.duration,
         record: a.record.clone(),
     };
-    let run = bridge::run(&link, &spec, &mut |m| eprintln!("bridge: {m}"))?;
+    let mut handed = 0;
+    let run = bridge::run(&link, &spec, &mut |m| eprintln!("bridge: {m}"), &mut |rec| {
+        if viewer.is_some() && rec.len() > handed {
+            let chunk = rec.columns.iter().map(|c| c[handed..].to_vec()).collect();
+            // A viewer that went away never stops the robot's loop (its error is reported below).
+            let _ = tx.send((rec.names.clone(), chunk));
+            handed = rec.len();
+        }
+    });
+    drop(tx);
+    if let Some(v) = viewer {
+        match v.join() {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => eprintln!("bridge: the viewer stopped taking data: {e:#}"),
+            Err(_) => eprintln!("bridge: the viewer thread failed"),
+        }
+    }
+    let run = run?;
+    if let Some(path) = &a.rrd {
+        let color = ecowalker_viewer::style::run_color(&spec.config.name, 0);
+        let stride = ecowalker_viewer::series::stride_for(1000.0, ecowalker_viewer::series::DEFAULT_RATE_HZ);
+        let mut live = LiveRun::start(&Destination::Save(path.clone()), &name, color, stride)?;
+        live.push(&run.recording)?;
+        live.finish_series()?;
+        eprintln!("bridge: rerun recording {}", path.display());
+    }
     let s = &run.stats;
     eprintln!(
         "bridge: {} cycles; period median {:.0} us (jitter p99 {:.0} us, max {:.0} us); own loop median {:.1} us, p99 {:.1} us, max {:.1} us; {} deadline misses; {} sensor packets lost, {} commands lost (board), {} packets with a wrong session",
