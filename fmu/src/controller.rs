@@ -18,7 +18,7 @@ use ecowalker_model::recording::channels;
 
 use crate::instance::Core;
 use crate::parameters::{self, Param, ParamValues};
-use crate::params_vars::{self, CONFIGURATION_VR};
+use crate::params_vars;
 use crate::plant::current_command;
 use crate::state_bytes::{Reader, Writer};
 use crate::variables::{Causality, Component, Variable};
@@ -195,19 +195,19 @@ impl Core for ControllerCore {
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
-        if vr == CONFIGURATION_VR { Ok(self.params.configuration()) } else { Err(format!("unknown integer {vr}")) }
+        params_vars::get_integer(&self.params, vr)
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        if vr == CONFIGURATION_VR { self.params.set_configuration(value) } else { Err(format!("unknown integer {vr}")) }
+        params_vars::set_integer(&mut self.params, vr, value)
     }
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
-        Err(format!("unknown boolean {vr}"))
+        params_vars::get_boolean(&self.table.params, &self.params, vr)
     }
 
-    fn set_boolean(&mut self, vr: u32, _: bool) -> Result<(), String> {
-        Err(format!("unknown boolean {vr}"))
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+        params_vars::set_boolean(&self.table.params, &mut self.params, vr, value)
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {

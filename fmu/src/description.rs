@@ -207,18 +207,7 @@ fn write_variables2(w: &mut Writer<Vec<u8>>, c: &Component) -> std::io::Result<(
         ]);
         sv.write_inner_content(|w| {
             let mut attrs: Vec<(&str, String)> = Vec::new();
-            if let Some(u) = v.unit {
-                attrs.push(("unit", u.to_string()));
-            }
-            if let Some(s) = v.start {
-                attrs.push(("start", start_text(v.ty, s)));
-            }
-            if let Some(m) = v.min {
-                attrs.push(("min", fmt(m)));
-            }
-            if let Some(m) = v.max {
-                attrs.push(("max", fmt(m)));
-            }
+            value_attributes(v, "unit", &mut attrs);
             let tag = match v.ty {
                 VarType::Real => "Real",
                 VarType::Integer => "Integer",
@@ -229,6 +218,22 @@ fn write_variables2(w: &mut Writer<Vec<u8>>, c: &Component) -> std::io::Result<(
         })?;
     }
     Ok(())
+}
+
+/// The unit (under `unit_key`: FMI 2.0 `unit`, FMI 3.0 `declaredType`), start, min and max.
+fn value_attributes(v: &Variable, unit_key: &'static str, attrs: &mut Vec<(&'static str, String)>) {
+    if let Some(u) = v.unit {
+        attrs.push((unit_key, u.to_string()));
+    }
+    if let Some(s) = v.start {
+        attrs.push(("start", start_text(v.ty, s)));
+    }
+    if let Some(m) = v.min {
+        attrs.push(("min", fmt(m)));
+    }
+    if let Some(m) = v.max {
+        attrs.push(("max", fmt(m)));
+    }
 }
 
 fn start_text(ty: VarType, s: f64) -> String {
@@ -263,18 +268,7 @@ fn write_variables3(w: &mut Writer<Vec<u8>>, c: &Component) -> std::io::Result<(
             ("causality", v.causality.name().into()),
             ("variability", variability(v).into()),
         ];
-        if let Some(u) = v.unit {
-            attrs.push(("declaredType", u.to_string()));
-        }
-        if let Some(s) = v.start {
-            attrs.push(("start", start_text(v.ty, s)));
-        }
-        if let Some(m) = v.min {
-            attrs.push(("min", fmt(m)));
-        }
-        if let Some(m) = v.max {
-            attrs.push(("max", fmt(m)));
-        }
+        value_attributes(v, "declaredType", &mut attrs);
         w.create_element(tag).with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str()))).write_empty()?;
     }
     Ok(())

@@ -228,88 +228,72 @@ impl Instance {
         Ok(())
     }
 
-    pub fn get_real(&mut self, function: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+    /// Reads `vrs` of type `ty` into `out` with `read` (the component's getter of that type).
+    fn get_values<T>(
+        &mut self,
+        function: &str,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        read: fn(&mut dyn Core, u32) -> Result<T, String>,
+    ) -> Status {
         if let Err(s) = self.check_get(function) {
             return s;
         }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.check_vr(function, vr, VarType::Real) {
+            if let Err(s) = self.check_vr(function, vr, ty) {
                 return s;
             }
-            match self.core.get_real(vr) {
+            match read(self.core.as_mut(), vr) {
                 Ok(v) => *slot = v,
                 Err(e) => return self.fail(function, &e),
             }
         }
         Status::Ok
+    }
+
+    /// Writes `values` to `vrs` of type `ty` with `write` (the component's setter of that type).
+    fn set_values<T: Copy>(
+        &mut self,
+        function: &str,
+        ty: VarType,
+        vrs: &[u32],
+        values: &[T],
+        write: fn(&mut dyn Core, u32, T) -> Result<(), String>,
+    ) -> Status {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            if let Err(s) = self.check_set(function, vr, ty) {
+                return s;
+            }
+            if let Err(e) = write(self.core.as_mut(), vr, value) {
+                return self.fail(function, &e);
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_real(&mut self, function: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get_values(function, VarType::Real, vrs, out, |c, vr| c.get_real(vr))
     }
 
     pub fn set_real(&mut self, function: &str, vrs: &[u32], values: &[f64]) -> Status {
-        for (&vr, &value) in vrs.iter().zip(values) {
-            if let Err(s) = self.check_set(function, vr, VarType::Real) {
-                return s;
-            }
-            if let Err(e) = self.core.set_real(vr, value) {
-                return self.fail(function, &e);
-            }
-        }
-        Status::Ok
+        self.set_values(function, VarType::Real, vrs, values, |c, vr, v| c.set_real(vr, v))
     }
 
     pub fn get_integer(&mut self, function: &str, vrs: &[u32], out: &mut [i32]) -> Status {
-        if let Err(s) = self.check_get(function) {
-            return s;
-        }
-        for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.check_vr(function, vr, VarType::Integer) {
-                return s;
-            }
-            match self.core.get_integer(vr) {
-                Ok(v) => *slot = v,
-                Err(e) => return self.fail(function, &e),
-            }
-        }
-        Status::Ok
+        self.get_values(function, VarType::Integer, vrs, out, |c, vr| c.get_integer(vr))
     }
 
     pub fn set_integer(&mut self, function: &str, vrs: &[u32], values: &[i32]) -> Status {
-        for (&vr, &value) in vrs.iter().zip(values) {
-            if let Err(s) = self.check_set(function, vr, VarType::Integer) {
-                return s;
-            }
-            if let Err(e) = self.core.set_integer(vr, value) {
-                return self.fail(function, &e);
-            }
-        }
-        Status::Ok
+        self.set_values(function, VarType::Integer, vrs, values, |c, vr, v| c.set_integer(vr, v))
     }
 
     pub fn get_boolean(&mut self, function: &str, vrs: &[u32], out: &mut [bool]) -> Status {
-        if let Err(s) = self.check_get(function) {
-            return s;
-        }
-        for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.check_vr(function, vr, VarType::Boolean) {
-                return s;
-            }
-            match self.core.get_boolean(vr) {
-                Ok(v) => *slot = v,
-                Err(e) => return self.fail(function, &e),
-            }
-        }
-        Status::Ok
+        self.get_values(function, VarType::Boolean, vrs, out, |c, vr| c.get_boolean(vr))
     }
 
     pub fn set_boolean(&mut self, function: &str, vrs: &[u32], values: &[bool]) -> Status {
-        for (&vr, &value) in vrs.iter().zip(values) {
-            if let Err(s) = self.check_set(function, vr, VarType::Boolean) {
-                return s;
-            }
-            if let Err(e) = self.core.set_boolean(vr, value) {
-                return self.fail(function, &e);
-            }
-        }
-        Status::Ok
+        self.set_values(function, VarType::Boolean, vrs, values, |c, vr, v| c.set_boolean(vr, v))
     }
 
     /// `getFMUstate`.

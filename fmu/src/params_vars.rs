@@ -40,3 +40,24 @@ pub fn rows(params: &[Param]) -> Vec<Variable> {
 pub fn param(params: &[Param], vr: u32) -> Option<&Param> {
     vr.checked_sub(FIRST_PARAM_VR).and_then(|i| params.get(i as usize))
 }
+
+/// `getInteger`: the only integer is `configuration`.
+pub fn get_integer(values: &ParamValues, vr: u32) -> Result<i32, String> {
+    if vr == CONFIGURATION_VR { Ok(values.configuration()) } else { Err(format!("unknown integer {vr}")) }
+}
+
+/// `setInteger`: the only integer is `configuration`.
+pub fn set_integer(values: &mut ParamValues, vr: u32, value: i32) -> Result<(), String> {
+    if vr == CONFIGURATION_VR { values.set_configuration(value) } else { Err(format!("unknown integer {vr}")) }
+}
+
+/// `getBoolean` of a switch among the configuration keys.
+pub fn get_boolean(params: &[Param], values: &ParamValues, vr: u32) -> Result<bool, String> {
+    param(params, vr).map(|p| values.get(&p.key) != 0.0).ok_or_else(|| format!("unknown boolean {vr}"))
+}
+
+/// `setBoolean` of a switch among the configuration keys.
+pub fn set_boolean(params: &[Param], values: &mut ParamValues, vr: u32, value: bool) -> Result<(), String> {
+    let p = param(params, vr).ok_or_else(|| format!("unknown boolean {vr}"))?;
+    values.set(p, f64::from(u8::from(value)))
+}

@@ -14,7 +14,7 @@ use ecowalker_model::{Inputs, Model, Outputs, Plant, State};
 
 use crate::instance::Core;
 use crate::parameters::{self, Param, ParamValues};
-use crate::params_vars::{self, CONFIGURATION_VR};
+use crate::params_vars;
 use crate::state_bytes::{Reader, Writer};
 use crate::units;
 use crate::variables::{Causality, Component, Variable};
@@ -312,22 +312,19 @@ impl Core for PlantCore {
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
-        if vr == CONFIGURATION_VR { Ok(self.params.configuration()) } else { Err(format!("unknown integer {vr}")) }
+        params_vars::get_integer(&self.params, vr)
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        if vr == CONFIGURATION_VR { self.params.set_configuration(value) } else { Err(format!("unknown integer {vr}")) }
+        params_vars::set_integer(&mut self.params, vr, value)
     }
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
-        params_vars::param(&self.table.params, vr)
-            .map(|p| self.params.get(&p.key) != 0.0)
-            .ok_or_else(|| format!("unknown boolean {vr}"))
+        params_vars::get_boolean(&self.table.params, &self.params, vr)
     }
 
     fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
-        let p = params_vars::param(&self.table.params, vr).ok_or_else(|| format!("unknown boolean {vr}"))?.clone();
-        self.params.set(&p, f64::from(u8::from(value)))
+        params_vars::set_boolean(&self.table.params, &mut self.params, vr, value)
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
