@@ -5,6 +5,7 @@ mod atomic;
 mod commands;
 mod config_arg;
 mod csv_io;
+mod report;
 mod table;
 
 use std::process::ExitCode;

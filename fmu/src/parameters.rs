@@ -67,6 +67,11 @@ fn preset(index: i32) -> Config {
     presets::preset(name).expect("built-in configurations are valid")
 }
 
+/// The `configuration` index of a paper configuration (1 = gas-sol, 2 = sol, 3 = gas).
+pub fn configuration_index(name: &str) -> Option<i32> {
+    presets::PRESET_NAMES.iter().position(|n| *n == name).map(|i| i as i32 + 1)
+}
+
 /// The text of the `configuration` parameter's description.
 pub fn configuration_description() -> String {
     let names: Vec<String> =
@@ -95,7 +100,7 @@ impl PartialEq for ParamValues {
 impl Default for ParamValues {
     fn default() -> Self {
         let mut p = ParamValues { configuration: 1, overrides: BTreeMap::new(), effective: BTreeMap::new() };
-        p.refresh();
+        p.validate_and_refresh().expect("the built-in configuration is valid");
         p
     }
 }
@@ -128,30 +133,36 @@ impl ParamValues {
             return Err(format!("configuration must be 1, 2 or 3 ({}), got {index}", configuration_description()));
         }
         self.configuration = index;
-        self.refresh();
+        // Not validated here: the overrides were valid keys, and the whole is checked at initialisation.
+        let value = self.value().map_err(|e| e.to_string())?;
+        self.effective.clear();
+        flatten(&value, "", &mut self.effective);
         Ok(())
     }
 
-    /// Recomputes the cached values from the configuration and the overrides.
-    fn refresh(&mut self) {
-        let mut value = serde_json::to_value(preset(self.configuration)).expect("a configuration serialises");
-        for (key, v) in &self.overrides {
-            if let Some(slot) = key.split('.').try_fold(&mut value, |node, part| node.get_mut(part)) {
-                *slot = v.clone();
-            }
-        }
-        self.effective.clear();
-        flatten(&value, "", &mut self.effective);
-    }
-
-    /// The effective configuration: the selected preset with the overrides, validated.
-    pub fn config(&self) -> Result<Config, ConfigError> {
+    /// The selected preset with the overrides written in, as JSON; an override naming no key is an error.
+    fn value(&self) -> Result<Value, ConfigError> {
         let mut value = serde_json::to_value(preset(self.configuration)).expect("a configuration serialises");
         for (key, v) in &self.overrides {
             let slot = key.split('.').try_fold(&mut value, |node, part| node.get_mut(part));
             *slot.ok_or_else(|| ConfigError::UnknownKey(key.clone()))? = v.clone();
         }
-        presets::from_value(value)
+        Ok(value)
+    }
+
+    /// Validates the configuration now and, when it is valid, refreshes the cached values from the
+    /// same JSON (one round trip for both).
+    fn validate_and_refresh(&mut self) -> Result<(), ConfigError> {
+        let value = self.value()?;
+        presets::from_value(value.clone())?;
+        self.effective.clear();
+        flatten(&value, "", &mut self.effective);
+        Ok(())
+    }
+
+    /// The effective configuration: the selected preset with the overrides, validated.
+    pub fn config(&self) -> Result<Config, ConfigError> {
+        presets::from_value(self.value()?)
     }
 
     /// The value of `key` now (an override, or the selected configuration's).
@@ -169,14 +180,13 @@ impl ParamValues {
             ParamKind::Boolean => Value::Bool(value != 0.0),
         };
         let old = self.overrides.insert(param.key.clone(), new);
-        if let Err(e) = self.config() {
+        if let Err(e) = self.validate_and_refresh() {
             match old {
                 Some(v) => self.overrides.insert(param.key.clone(), v),
                 None => self.overrides.remove(&param.key),
             };
             return Err(format!("parameter {} = {value} refused: {e}", param.key));
         }
-        self.refresh();
         Ok(())
     }
 
@@ -203,8 +213,7 @@ impl ParamValues {
             };
             p.overrides.insert(key, v);
         }
-        p.config().map_err(|e| format!("saved state has an invalid configuration: {e}"))?;
-        p.refresh();
+        p.validate_and_refresh().map_err(|e| format!("saved state has an invalid configuration: {e}"))?;
         Ok(p)
     }
 }

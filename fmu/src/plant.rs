@@ -6,11 +6,10 @@
 
 use std::sync::Arc;
 
-use ecowalker_model::controller::ControllerSettings;
 use ecowalker_model::conventions::{Joint, MOTORS, Side, X, Z, q_index};
 use ecowalker_model::recording::channels;
-use ecowalker_model::simulate::start_state;
-use ecowalker_model::{Inputs, Model, Outputs, Plant, State};
+use ecowalker_model::simulate::start_plant;
+use ecowalker_model::{Inputs, Outputs, Plant, State};
 
 use crate::instance::Core;
 use crate::parameters::{self, Param, ParamValues};
@@ -23,8 +22,6 @@ pub const MODEL_IDENTIFIER: &str = "EcoWalkerPlant";
 const KIND: u8 = 1;
 const FIRST_INPUT_VR: u32 = 10;
 const FIRST_OUTPUT_VR: u32 = 100;
-/// A generalised velocity beyond this (m/s or rad/s) means the integration blew up: finite, but not physics.
-const DIVERGED_RATE: f64 = 1e4;
 
 /// Protocol keys that describe a run, not the plant (the belt speed is an input here).
 /// (The command latency is the master's: a Jacobi master imposes it, a Gauss-Seidel one does not.)
@@ -247,12 +244,9 @@ impl PlantCore {
     }
 
     fn build(params: &ParamValues, start_time: f64) -> Result<Plant, String> {
-        let config = params.config().map_err(|e| e.to_string())?;
-        let model = Model::from_config(&config);
-        let settings = ControllerSettings::from_config(&config.controller);
-        let mut state = start_state(&model, &settings);
-        state.t = start_time;
-        Ok(Plant::new(model, state))
+        let mut plant = start_plant(&params.config().map_err(|e| e.to_string())?);
+        plant.set_time(start_time);
+        Ok(plant)
     }
 }
 
@@ -349,13 +343,6 @@ impl Core for PlantCore {
         plant.step(h).map_err(|e| e.to_string())?;
         // The master's clock, not an accumulated one.
         plant.set_time(t + h);
-        let s = plant.state();
-        if s.v.iter().any(|v| v.abs() > DIVERGED_RATE) {
-            return Err(format!(
-                "the state diverged at t = {} s (a generalised velocity exceeds {DIVERGED_RATE}; physics step too coarse for the stiffness?)",
-                t + h
-            ));
-        }
         Ok(())
     }
 

@@ -58,9 +58,6 @@ pub struct BridgeSpec {
 pub struct BridgeRun {
     pub ending: Ending,
     pub stats: LoopStats,
-    /// The last command sent (the safe one after a latch).
-    pub last_command: Command,
-    pub cycles: u64,
     /// Every recorded row (the columns of the CSV).
     pub recording: Recording,
 }
@@ -320,7 +317,6 @@ pub fn run(
     let mut last_sensor_index: Option<u16> = None;
     let mut last_packet_time = Instant::now();
     let mut misses_in_row = 0u32;
-    let mut last_command = Command::default();
     let mut wrong_session_seen = None;
     let mut ending = Ending::Completed;
     let mut t = 0.0;
@@ -393,8 +389,7 @@ pub fn run(
             break;
         }
         index = index.wrapping_add(1);
-        last_command = current_command(robot, session, index, currents, true);
-        link.send(&last_command.encode())?;
+        link.send(&current_command(robot, session, index, currents, true).encode())?;
         let compute = arrival.elapsed().as_secs_f64() * 1e6;
         collector.cycle(last_arrival.map(|a| (arrival - a).as_secs_f64() * 1e6), compute);
         last_arrival = Some(arrival);
@@ -431,8 +426,7 @@ pub fn run(
         let until = Instant::now() + Duration::from_secs_f64(robot.safe_hold_s);
         while Instant::now() < until {
             index = index.wrapping_add(1);
-            last_command = safe_command(robot, session, index);
-            link.send(&last_command.encode())?;
+            link.send(&safe_command(robot, session, index).encode())?;
             let mut row = vec![t];
             for k in 0..4 {
                 row.extend([angles[k], 0.0, outs[4 + k], 0.0, 0.0, 0.0]);
@@ -446,11 +440,10 @@ pub fn run(
     // Disable: mode 0, no current.
     for _ in 0..3 {
         index = index.wrapping_add(1);
-        last_command = current_command(robot, session, index, [0.0; 4], false);
-        link.send(&last_command.encode())?;
+        link.send(&current_command(robot, session, index, [0.0; 4], false).encode())?;
     }
     recorder.finish()?;
     observe(&recorder.memory);
     let _ = ctrl.terminate();
-    Ok(BridgeRun { ending, stats: collector.finish(), last_command, cycles, recording: recorder.memory })
+    Ok(BridgeRun { ending, stats: collector.finish(), recording: recorder.memory })
 }

@@ -26,8 +26,3 @@ pub fn payload(frame: &[u8]) -> Option<&[u8]> {
     let len = u16::from_le_bytes([frame[14], frame[15]]) as usize;
     frame.get(HEADER..HEADER + len)
 }
-
-/// The source MAC of a frame.
-pub fn source(frame: &[u8]) -> Option<[u8; 6]> {
-    frame.get(6..12).map(|s| s.try_into().expect("6 bytes"))
-}

@@ -15,9 +15,9 @@
 
 use std::time::{Duration, Instant};
 
-use ecowalker_model::controller::{ControllerOutput, ControllerSettings};
-use ecowalker_model::simulate::start_state;
-use ecowalker_model::{Config, Inputs, Model, Plant, Recording};
+use ecowalker_model::controller::ControllerOutput;
+use ecowalker_model::simulate::start_plant;
+use ecowalker_model::{Config, Inputs, Recording};
 
 use crate::link::Link;
 use crate::protocol::{self, Ack, Command, DriverSensor, Payload, Sensor, mode, q, status};
@@ -68,6 +68,33 @@ impl Lcg {
     }
 }
 
+/// The commands of `session` that arrive until `deadline` (lost ones dropped by `drop`): the newest,
+/// or with `first_only` the first (the answer to this millisecond's packet); and whether the PC
+/// disabled every driver (the session is over).
+fn receive(
+    link: &Link,
+    buf: &mut [u8],
+    session: u16,
+    deadline: Instant,
+    first_only: bool,
+    drop: &mut dyn FnMut() -> bool,
+) -> std::io::Result<(Option<Command>, bool)> {
+    let (mut newest, mut disabled) = (None, false);
+    while let Some(p) = link.recv(deadline.saturating_duration_since(Instant::now()), buf)? {
+        if let Ok(Payload::Command(c)) = Payload::decode(p)
+            && c.session == session
+            && !drop()
+        {
+            disabled |= c.drivers.iter().all(|d| d.mode == 0);
+            newest = Some(*c);
+            if first_only {
+                break;
+            }
+        }
+    }
+    Ok((newest, disabled))
+}
+
 fn sleep_until(t: Instant) {
     let now = Instant::now();
     if t > now {
@@ -86,9 +113,7 @@ pub fn run(
 ) -> std::io::Result<VirtualRun> {
     // The board is a microcontroller: give the stand-in its own real-time priority where allowed.
     let realtime = crate::signals::realtime(70);
-    let model = Model::from_config(config);
-    let settings = ControllerSettings::from_config(&config.controller);
-    let mut plant = Plant::new(model, start_state(&Model::from_config(config), &settings));
+    let mut plant = start_plant(config);
     let belt = config.protocol.belt_speed_mps;
     // Encoders without a reference: a fixed, arbitrary offset per motor that calibration must remove.
     let encoder_offset = [0.37, -1.21, 2.05, 0.66];
@@ -97,6 +122,8 @@ pub fn run(
         log.push(format!("no real-time scheduling ({why})"));
     }
     let mut rng = Lcg(faults.seed ^ 0x5eed);
+    let drop_fraction = faults.drop_fraction;
+    let mut drop = move || rng.next() < drop_fraction;
     let mut buf = vec![0u8; 2048];
     let mut board = Board::WaitingForInit;
     let mut session = 0u16;
@@ -156,19 +183,16 @@ pub fn run(
                 next_tick += Duration::from_millis(1);
                 let stopped = faults.stop_sending_at_s.is_some_and(|s| t_active >= s);
                 // Late answers to the previous packet are applied now, never queued behind.
-                let mut disabled = false;
-                while !stopped && let Some(p) = link.recv(Duration::ZERO, &mut buf)? {
-                    if let Ok(Payload::Command(c)) = Payload::decode(p)
-                        && c.session == session
-                    {
-                        disabled |= c.drivers.iter().all(|d| d.mode == 0);
-                        command = *c;
+                if !stopped {
+                    let (newest, disabled) = receive(link, &mut buf, session, Instant::now(), false, &mut drop)?;
+                    if disabled && board == Board::Active {
+                        log.push(format!("drivers disabled by the PC at t = {t_active:.3} s: session over"));
+                        break;
+                    }
+                    if let Some(c) = newest {
+                        command = c;
                         last_command = Instant::now();
                     }
-                }
-                if disabled && board == Board::Active {
-                    log.push(format!("drivers disabled by the PC at t = {t_active:.3} s: session over"));
-                    break;
                 }
                 // The sensor packet of the state now.
                 let out = plant.outputs();
@@ -228,7 +252,7 @@ pub fn run(
                     ds.iq[m] = q::current(i);
                     ds.timestamp = sensor_index;
                 }
-                if !stopped && rng.next() >= faults.drop_fraction {
+                if !stopped && !drop() {
                     link.send(&sensor.encode())?;
                 }
                 sensor_index = sensor_index.wrapping_add(1);
@@ -238,29 +262,16 @@ pub fn run(
                 // The command for this millisecond.
                 let deadline = tick + Duration::from_micros(900);
                 let mut got = false;
-                while !got && !stopped {
-                    let left = deadline.saturating_duration_since(Instant::now());
-                    if left.is_zero() {
+                if !stopped {
+                    let (answer, disabled) = receive(link, &mut buf, session, deadline, true, &mut drop)?;
+                    if disabled && board == Board::Active {
+                        log.push(format!("drivers disabled by the PC at t = {t_active:.3} s: session over"));
                         break;
                     }
-                    match link.recv(left, &mut buf)? {
-                        Some(p) => {
-                            if let Ok(Payload::Command(c)) = Payload::decode(p)
-                                && c.session == session
-                                && rng.next() >= faults.drop_fraction
-                            {
-                                if c.drivers.iter().all(|d| d.mode == 0) && board == Board::Active {
-                                    log.push(format!(
-                                        "drivers disabled by the PC at t = {t_active:.3} s: session over"
-                                    ));
-                                    return Ok(VirtualRun { recording, log });
-                                }
-                                command = *c;
-                                last_command = Instant::now();
-                                got = true;
-                            }
-                        }
-                        None => break,
+                    if let Some(c) = answer {
+                        command = c;
+                        last_command = Instant::now();
+                        got = true;
                     }
                 }
                 if !got {

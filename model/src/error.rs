@@ -46,4 +46,9 @@ pub enum StepError {
     NonFinite { t: f64 },
     #[error("non-finite input at t = {t} s")]
     NonFiniteInput { t: f64 },
+    #[error(
+        "the state diverged at t = {t} s (a generalised velocity of {rate:.3e} exceeds {} m/s or rad/s: physics step too coarse for the stiffness?)",
+        crate::plant::DIVERGED_RATE
+    )]
+    Diverged { t: f64, rate: f64 },
 }

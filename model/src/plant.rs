@@ -12,6 +12,10 @@ use crate::model::Model;
 use crate::passive::{self, SpringForces};
 use crate::state::State;
 
+/// A generalised velocity beyond this (m/s or rad/s) means the integration blew up: finite, but not
+/// physics (the fastest joint of a walk turns at tens of rad/s).
+pub const DIVERGED_RATE: f64 = 1e4;
+
 /// What the plant is driven by.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Inputs {
@@ -134,6 +138,10 @@ impl Plant {
             self.state.t = t0 + (k + 1) as f64 * dt;
         }
         self.state.t = t0 + h;
+        // Once per call (a controller period), not per physics step.
+        if let Some(&rate) = self.state.v.iter().find(|v| v.abs() > DIVERGED_RATE) {
+            return Err(StepError::Diverged { t: self.state.t, rate });
+        }
         Ok(())
     }
 

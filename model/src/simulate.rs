@@ -56,19 +56,32 @@ pub struct Simulation {
     pub plant: Plant,
     pub controller: Controller,
     ticks: u64,
-    /// Commands on their way to the motors (`protocol.command_latency_samples` of them).
+    /// `protocol.command_latency_samples`, and the commands on their way to the motors.
+    latency: usize,
     in_flight: std::collections::VecDeque<[f64; 4]>,
+}
+
+/// The plant of `config` in its documented start state, the belt at the protocol's speed (the
+/// plant of `simulate`, of the plant FMU and of the virtual robot).
+pub fn start_plant(config: &Config) -> Plant {
+    let model = Model::from_config(config);
+    let settings = ControllerSettings::from_config(&config.controller);
+    let state = start_state(&model, &settings);
+    let mut plant = Plant::new(model, state);
+    plant.set_inputs(Inputs { currents: [0.0; 4], belt_speed: config.protocol.belt_speed_mps });
+    plant
 }
 
 impl Simulation {
     /// A simulation of `config` from its start state (the config must be validated).
     pub fn new(config: &Config) -> Self {
-        let model = Model::from_config(config);
-        let settings = ControllerSettings::from_config(&config.controller);
-        let state = start_state(&model, &settings);
-        let mut plant = Plant::new(model, state);
-        plant.set_inputs(Inputs { currents: [0.0; 4], belt_speed: config.protocol.belt_speed_mps });
-        Simulation { plant, controller: Controller::new(settings), ticks: 0, in_flight: Default::default() }
+        Simulation {
+            plant: start_plant(config),
+            controller: Controller::new(ControllerSettings::from_config(&config.controller)),
+            ticks: 0,
+            latency: config.protocol.command_latency_samples as usize,
+            in_flight: Default::default(),
+        }
     }
 
     /// The measured hip and knee angles, motor order.
@@ -82,12 +95,11 @@ impl Simulation {
     pub fn tick(&mut self, want_outputs: bool) -> Result<Option<(Outputs, ControllerOutput)>, StepError> {
         let ctrl = self.controller.step(self.measured());
         let belt = self.plant.inputs().belt_speed;
-        let latency = self.plant.model.config.protocol.command_latency_samples as usize;
-        let currents = if latency == 0 {
+        let currents = if self.latency == 0 {
             ctrl.currents
         } else {
             if self.in_flight.is_empty() {
-                self.in_flight.extend(std::iter::repeat_n(ctrl.currents, latency));
+                self.in_flight.extend(std::iter::repeat_n(ctrl.currents, self.latency));
             }
             self.in_flight.push_back(ctrl.currents);
             self.in_flight.pop_front().expect("latency commands in flight")

@@ -8,21 +8,23 @@ use std::process::{Child, Command, Output, Stdio};
 use std::sync::{Mutex, OnceLock};
 use std::time::Duration;
 
-use assert_cmd::cargo::CommandCargoExt;
+// The end-to-end helpers, shared with the e2e binary (the bridge's timing tests run in their own).
+#[allow(dead_code)]
+#[path = "e2e/util.rs"]
+mod util;
+use util::{analyze_summary, ecowalker, read_json, run_ok, venv_bin};
 
 static SERIAL: Mutex<()> = Mutex::new(());
 
 fn exe() -> PathBuf {
-    Command::cargo_bin("ecowalker").unwrap().get_program().into()
+    ecowalker().get_program().into()
 }
 
 fn fmu() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
         let dir = tempfile::tempdir().unwrap().keep();
-        let out =
-            Command::cargo_bin("ecowalker").unwrap().args(["fmu", "build", "--out-dir"]).arg(&dir).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        run_ok(ecowalker().args(["fmu", "build", "--out-dir"]).arg(&dir));
         dir.join("fmi2/EcoWalkerController.fmu")
     })
 }
@@ -95,18 +97,7 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
 }
 
 fn speed(recording: &Path) -> f64 {
-    let json = recording.with_extension("json");
-    let out = Command::cargo_bin("ecowalker")
-        .unwrap()
-        .arg("analyze")
-        .arg(recording)
-        .args(["--transient", "5", "--summary-json"])
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "analyze {}: {}", recording.display(), text(&out));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    v["speed_mps"].as_f64().unwrap()
+    analyze_summary(recording, &["--transient", "5"])["speed_mps"].as_f64().unwrap()
 }
 
 /// This machine is a virtual machine: its vCPUs are sometimes descheduled for tens of milliseconds.
@@ -146,13 +137,7 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     assert!(robot.status.success(), "robot: {}", text(&robot));
     eprintln!("{}", text(&bridge));
     let native = dir.path().join("native.csv");
-    let out = Command::cargo_bin("ecowalker")
-        .unwrap()
-        .args(["simulate", "--duration", "20", "--out"])
-        .arg(&native)
-        .output()
-        .unwrap();
-    assert!(out.status.success());
+    run_ok(ecowalker().args(["simulate", "--duration", "20", "--out"]).arg(&native));
     let (v, v0) = (speed(&truth), speed(&native));
     eprintln!("walking speed through the bridge {v:.4} m/s, simulate {v0:.4} m/s ({:+.2} %)", 100.0 * (v - v0) / v0);
     assert!((v - v0).abs() / v0 < 0.05, "speed through the bridge {v} vs simulate {v0}");
@@ -160,8 +145,7 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     let (names, rows) = read_csv(&rec);
     assert!(rows.len() >= 20_000, "{} rows", rows.len());
     assert!(names.contains(&"left_knee_angle_rad".to_string()));
-    let stats: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(rec.with_extension("stats.json")).unwrap()).unwrap();
+    let stats = read_json(&rec.with_extension("stats.json"));
     // The loop's own time per cycle: median well below 1 ms and 99 % of cycles inside it (the
     // maximum is printed: hypervisor stalls can exceed 1 ms on this virtual machine).
     let compute = &stats["compute"];
@@ -169,8 +153,7 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     assert!(compute["p99_us"].as_f64().unwrap() < 1000.0, "{stats}");
     eprintln!("bridge loop: {compute}, deadline misses {}", stats["deadline_misses"]);
     // The Rerun recording of the run is a valid .rrd.
-    let rerun = Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin/rerun");
-    let out = Command::new(rerun).args(["rrd", "verify"]).arg(&rrd).output().unwrap();
+    let out = Command::new(venv_bin("rerun")).args(["rrd", "verify"]).arg(&rrd).output().unwrap();
     assert!(out.status.success(), "rerun rrd verify: {}", text(&out));
 }
 
@@ -247,8 +230,7 @@ fn random_packet_loss_is_survived_and_counted() {
         (out, rec, log, _d) = faulty(&format!("p{attempt}"), &["drop=0.05"]);
     }
     assert!(out.status.success(), "5 % loss must not stop the bridge: {}", text(&out));
-    let stats: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(rec.with_extension("stats.json")).unwrap()).unwrap();
+    let stats = read_json(&rec.with_extension("stats.json"));
     let lost = stats["sensor_packets_lost"].as_u64().unwrap();
     let reported = stats["commands_lost_reported"].as_u64().unwrap();
     eprintln!("5 % loss: {lost} sensor packets lost, board reports {reported} commands lost");
@@ -283,7 +265,7 @@ fn sigint_mid_walk_stops_safely_with_a_complete_recording() {
 #[test]
 fn bad_bridge_input_is_refused_with_a_message() {
     let run = |args: &[&str]| {
-        let out = Command::cargo_bin("ecowalker").unwrap().args(args).output().unwrap();
+        let out = ecowalker().args(args).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{args:?} should fail: {}", text(&out));
         text(&out)
     };
@@ -294,7 +276,7 @@ fn bad_bridge_input_is_refused_with_a_message() {
     assert!(e.contains("--duration"), "{e}");
     let dir = tempfile::tempdir().unwrap();
     let robot = dir.path().join("robot.json");
-    let out = Command::cargo_bin("ecowalker").unwrap().arg("bridge-robot").output().unwrap();
+    let out = ecowalker().arg("bridge-robot").output().unwrap();
     let mut json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     json["safe_damping_a_per_krpm"] = 5.0.into();
     std::fs::write(&robot, json.to_string()).unwrap();

@@ -60,14 +60,14 @@ pub fn run(args: Args) -> Result<()> {
         report(name, wall);
     }
     if let Some(dir) = &args.fmu_dir {
-        let index = ecowalker_model::presets::PRESET_NAMES
-            .iter()
-            .position(|n| *n == config.name)
-            .ok_or_else(|| anyhow::anyhow!("--fmu-dir needs a paper configuration (the FMUs select one by index)"))?;
+        // The FMUs are set to a paper configuration by index: other values would be a silent mismatch.
+        let index = ecowalker_fmu::parameters::configuration_index(&config.name)
+            .filter(|_| ecowalker_model::presets::preset(&config.name).is_ok_and(|p| p == config))
+            .ok_or_else(|| anyhow::anyhow!("--fmu-dir needs an unmodified paper configuration (gas-sol, sol, gas)"))?;
         for standard in ["fmi2", "fmi3"] {
             for (i, record) in [false, true].into_iter().enumerate() {
                 let spec = ecowalker_fmu_host::cosim::CosimSpec {
-                    configuration: index as i32 + 1,
+                    configuration: index,
                     duration_s: walked,
                     step_s: 1.0 / config.controller.rate_hz,
                     fall_height_m: config.protocol.fall_hip_height_m,

@@ -73,8 +73,7 @@ pub struct RobotArgs {
 
 fn config_and_index(name: &str) -> Result<(Config, i32)> {
     let config = ecowalker_model::presets::preset(name)?;
-    let index =
-        ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == name).expect("value_parser") as i32 + 1;
+    let index = ecowalker_fmu::parameters::configuration_index(name).expect("clap checked the name");
     Ok((config, index))
 }
 
@@ -237,9 +236,7 @@ pub fn run_virtual(a: VirtualArgs) -> Result<()> {
         eprintln!("virtual robot: {line}");
     }
     if let Some(path) = &a.record {
-        crate::csv_io::write(&run.recording, path)?;
-        write_json(&crate::config_arg::sidecar(path), &config)?;
-        eprintln!("virtual robot: recording {} ({} samples)", path.display(), run.recording.len());
+        crate::report::write_recording(&run.recording, &config, path)?;
     }
     Ok(())
 }

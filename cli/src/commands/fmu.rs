@@ -7,8 +7,8 @@ use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
 use ecowalker_fmu::description::{Standard, model_description};
 use ecowalker_fmu::package;
+use ecowalker_fmu::parameters::configuration_index;
 use ecowalker_fmu_host::cosim;
-use ecowalker_model::analysis;
 use ecowalker_model::simulate::Outcome;
 
 #[derive(clap::Args)]
@@ -130,7 +130,7 @@ fn cosim(a: CosimArgs) -> Result<()> {
         bail!("--step must be positive and at most the duration, got {}", a.step);
     }
     let config = ecowalker_model::presets::preset(&a.config)?;
-    let index = ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == a.config).expect("checked") as i32 + 1;
+    let index = configuration_index(&a.config).expect("clap checked the name");
     let spec = cosim::CosimSpec {
         configuration: index,
         duration_s: a.duration,
@@ -138,11 +138,7 @@ fn cosim(a: CosimArgs) -> Result<()> {
         fall_height_m: config.protocol.fall_hip_height_m,
         record: !a.no_recording,
     };
-    let bar = indicatif::ProgressBar::new(a.duration.ceil() as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})").expect("valid template"),
-    );
-    bar.set_message(format!("co-simulating {} through the FMUs", config.name));
+    let bar = crate::report::seconds_bar(a.duration, format!("co-simulating {} through the FMUs", config.name));
     let run = cosim::run(&a.plant, &a.controller, &spec, &mut |t| bar.set_position(t as u64))?;
     bar.finish_and_clear();
     eprintln!(
@@ -153,32 +149,15 @@ fn cosim(a: CosimArgs) -> Result<()> {
         run.simulated_s / run.wall_s,
         run.fell_at.map_or(String::new(), |t| format!(": FELL at t = {t:.3} s"))
     );
-    if !a.no_recording {
-        crate::csv_io::write(&run.recording, &a.out).with_context(|| format!("writing {}", a.out.display()))?;
-        crate::commands::simulate::write_json(&crate::config_arg::sidecar(&a.out), &config)?;
-        eprintln!("recording: {}", a.out.display());
+    if a.no_recording {
+        return Ok(());
     }
+    crate::report::write_recording(&run.recording, &config, &a.out)?;
     let outcome = match run.fell_at {
         Some(t) => Outcome::Fell { t, hip_height: f64::NAN },
         None => Outcome::Walked,
     };
-    let model = ecowalker_model::Model::from_config(&config);
-    if a.no_recording {
-        return Ok(());
-    }
-    let (summary, error) = match analysis::analyze(&run.recording, &model, config.protocol.transient_s) {
-        Ok(an) => {
-            crate::table::print(&config.name, &an.summary);
-            (Some(an.summary), None)
-        }
-        Err(e) => {
-            println!("no gait to analyse: {e}");
-            (None, Some(e.to_string()))
-        }
-    };
-    if let Some(path) = &a.summary_json {
-        let json = crate::table::summary_json(&config.name, &outcome, run.simulated_s, summary.as_ref(), error);
-        crate::commands::simulate::write_json(path, &json)?;
-    }
+    // No gait is a result, reported in the table and the JSON, not an error.
+    let _gait = crate::report::analyse(&config, &run.recording, &outcome, run.simulated_s, a.summary_json.as_deref())?;
     Ok(())
 }

@@ -3,13 +3,12 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
+use ecowalker_model::Model;
 use ecowalker_model::simulate::{self, Outcome};
-use ecowalker_model::{Model, analysis};
-use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::commands::view::{Loaded, show};
 use crate::config_arg::ConfigArgs;
-use crate::{csv_io, table};
+use crate::report;
 use ecowalker_viewer::{Destination, LiveRun};
 
 #[derive(clap::Args)]
@@ -55,9 +54,7 @@ pub fn run(args: Args) -> Result<()> {
     if !(args.series_rate_hz.is_finite() && args.series_rate_hz > 0.0) {
         bail!("--series-rate-hz must be a positive number, got {}", args.series_rate_hz);
     }
-    let bar = ProgressBar::new(duration.ceil() as u64);
-    bar.set_style(ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})").expect("valid template"));
-    bar.set_message(format!("simulating {}", config.name));
+    let bar = report::seconds_bar(duration, format!("simulating {}", config.name));
     // A live viewer is checked before the walk starts, and gets the data as it is simulated.
     let name = ecowalker_viewer::path_safe(&config.name);
     let mut live = match &args.rerun {
@@ -103,34 +100,10 @@ pub fn run(args: Args) -> Result<()> {
     }
 
     if !args.no_recording {
-        csv_io::write(&walk.recording, &args.out).with_context(|| format!("writing {}", args.out.display()))?;
-        // The configuration beside the recording, so that `analyze` and `view` use the same robot.
-        let sidecar = crate::config_arg::sidecar(&args.out);
-        write_json(&sidecar, &config)?;
-        eprintln!(
-            "recording: {} ({} samples), configuration: {}",
-            args.out.display(),
-            walk.recording.len(),
-            sidecar.display()
-        );
+        report::write_recording(&walk.recording, &config, &args.out)?;
     }
-
+    let result = report::analyse(&config, &walk.recording, &walk.outcome, duration, args.summary_json.as_deref())?;
     let model = Model::from_config(&config);
-    let result = analysis::analyze(&walk.recording, &model, config.protocol.transient_s);
-    let (summary, error) = match &result {
-        Ok(a) => {
-            table::print(&config.name, &a.summary);
-            (Some(&a.summary), None)
-        }
-        Err(e) => {
-            println!("no gait to analyse: {e}");
-            (None, Some(e.to_string()))
-        }
-    };
-    if let Some(path) = &args.summary_json {
-        let json = table::summary_json(&config.name, &walk.outcome, duration, summary, error);
-        write_json(path, &json)?;
-    }
     if let (Some(path), Ok(a)) = (&args.curves_json, &result) {
         write_json(path, &a.curves)?;
     }

@@ -93,14 +93,6 @@ impl Slave {
         Ok(Slave { label: label.to_string(), inner, vars, order })
     }
 
-    /// FMI major version (2 or 3).
-    pub fn fmi_version(&self) -> u8 {
-        match self.inner {
-            Inner::V2 { .. } => 2,
-            Inner::V3 { .. } => 3,
-        }
-    }
-
     /// The variable called `name`.
     pub fn var(&self, name: &str) -> Result<&Var, HostError> {
         self.vars.get(name).ok_or_else(|| HostError::UnknownVariable { fmu: self.label.clone(), name: name.into() })

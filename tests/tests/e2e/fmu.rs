@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use crate::util::{ecowalker, python, run_ok, venv_bin};
+use crate::util::{analyze_summary, ecowalker, python, read_json, run_ok, venv_bin};
 
 /// The FMUs and the SSP, built once for all tests.
 fn fmu_dir() -> &'static Path {
@@ -28,10 +28,6 @@ fn native() -> &'static (Csv, serde_json::Value) {
         run_ok(ecowalker().args(["simulate", "--out"]).arg(&csv).arg("--summary-json").arg(&json));
         (Csv::read(&csv), read_json(&json))
     })
-}
-
-fn read_json(path: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
 fn script(name: &str) -> PathBuf {
@@ -65,9 +61,7 @@ impl Csv {
 
 /// Analyses a co-simulated recording with the same analysis as `simulate` (gas-sol).
 fn analyze(csv: &Path) -> serde_json::Value {
-    let json = csv.with_extension("json");
-    run_ok(ecowalker().arg("analyze").arg(csv).args(["--config", "gas-sol", "--summary-json"]).arg(&json));
-    read_json(&json)
+    analyze_summary(csv, &["--config", "gas-sol"])
 }
 
 /// The acceptance: speed and cost of transport within 0.5 % of native, joint angles within

@@ -42,3 +42,15 @@ pub fn venv_bin(name: &str) -> PathBuf {
 pub fn python() -> PathBuf {
     venv_bin("python")
 }
+
+/// A JSON file's value.
+pub fn read_json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap()
+}
+
+/// `ecowalker analyze CSV ARGS... --summary-json`: the summary, written beside the recording.
+pub fn analyze_summary(csv: &Path, args: &[&str]) -> serde_json::Value {
+    let json = csv.with_extension("json");
+    run_ok(ecowalker().arg("analyze").arg(csv).args(args).arg("--summary-json").arg(&json));
+    read_json(&json)
+}
