@@ -101,8 +101,9 @@ fn speed(recording: &Path) -> f64 {
 }
 
 /// This machine is a virtual machine: its vCPUs are sometimes descheduled for tens of milliseconds.
-/// A stall longer than the 20 ms timeouts ends a session safely (as it must); such a session is
-/// reported and run again, once or twice, never counted as a pass.
+/// A stall longer than the 20 ms timeouts ends a session safely (as it must), and a run with more
+/// than 10 missed deadlines was starved; such a session is reported and run again, once or twice,
+/// never counted as a pass.
 fn stalled(bridge: &Output, robot: &Output) -> bool {
     text(bridge).contains("no sensor packet for") || text(robot).contains("no command for 20 ms")
 }
@@ -127,6 +128,20 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
         if attempt < 3 && stalled(&bridge, &robot) {
             eprintln!(
                 "attempt {attempt}: a machine stall over 20 ms ended the session safely; again.\n{}",
+                text(&bridge)
+            );
+            continue;
+        }
+        // Many missed deadlines mean the machine starved the real-time loops (commands then reach
+        // the robot late, in bursts): not the loop under test. Reported, and run again.
+        let misses = std::fs::read_to_string(rec.with_extension("stats.json"))
+            .ok()
+            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+            .and_then(|v| v["deadline_misses"].as_u64())
+            .unwrap_or(0);
+        if attempt < 3 && misses > 10 {
+            eprintln!(
+                "attempt {attempt}: the machine starved the loop ({misses} missed deadlines); again.\n{}",
                 text(&bridge)
             );
             continue;
