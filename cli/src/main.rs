@@ -40,6 +40,8 @@ enum Command {
     VirtualRobot(commands::bridge::VirtualArgs),
     /// Print the default robot description (robot.json) for `bridge --robot`.
     BridgeRobot(commands::bridge::RobotArgs),
+    /// Run a parameter sweep (grid, Sobol, Latin hypercube) on all cores, a shard of it, or on Slurm.
+    Sweep(commands::sweep::Args),
 }
 
 fn main() -> ExitCode {
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
         Command::Bridge(a) => commands::bridge::run_bridge(a),
         Command::VirtualRobot(a) => commands::bridge::run_virtual(a),
         Command::BridgeRobot(a) => commands::bridge::robot_json(a),
+        Command::Sweep(a) => commands::sweep::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -46,21 +46,31 @@ pub fn from_json_str(text: &str) -> Result<Config, ConfigError> {
 
 /// Applies `section.key=value` overrides; the value is JSON (a number, `true`, a quoted string) or a bare string.
 pub fn apply_overrides(config: &Config, sets: &[String]) -> Result<Config, ConfigError> {
+    let values = sets
+        .iter()
+        .map(|set| {
+            let (path, raw) = set
+                .split_once('=')
+                .ok_or_else(|| ConfigError::Field { path: set.clone(), message: "expected NAME=VALUE".into() })?;
+            let new: Value = serde_json::from_str(raw.trim()).unwrap_or_else(|_| Value::String(raw.trim().to_string()));
+            Ok((path.trim().to_string(), new))
+        })
+        .collect::<Result<Vec<_>, ConfigError>>()?;
+    apply_values(config, &values)
+}
+
+/// Sets `section.key` paths to JSON values, then validates; an unknown path is an error that names it.
+pub fn apply_values(config: &Config, values: &[(String, Value)]) -> Result<Config, ConfigError> {
     let mut value = serde_json::to_value(config).map_err(|e| ConfigError::Json(e.to_string()))?;
-    for set in sets {
-        let (path, raw) = set
-            .split_once('=')
-            .ok_or_else(|| ConfigError::Field { path: set.clone(), message: "expected NAME=VALUE".into() })?;
-        let path = path.trim();
-        let new: Value = serde_json::from_str(raw.trim()).unwrap_or_else(|_| Value::String(raw.trim().to_string()));
+    for (path, new) in values {
         let slot = path
             .split('.')
             .try_fold(&mut value, |v, part| v.get_mut(part))
             .ok_or_else(|| ConfigError::UnknownKey(path.to_string()))?;
         if slot.is_object() {
-            return Err(ConfigError::Field { path: path.into(), message: "names a section, not a value".into() });
+            return Err(ConfigError::Field { path: path.clone(), message: "names a section, not a value".into() });
         }
-        *slot = new;
+        *slot = new.clone();
     }
     from_value(value)
 }

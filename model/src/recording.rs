@@ -70,6 +70,20 @@ pub mod channels {
         format!("{}_cpg_phase_rad", side.name())
     }
 
+    /// The columns the analysis reads, in the order of [`Recording::push_analysis_sample`] (a sweep
+    /// records only these: a seventh of the memory and time of every column).
+    pub fn analysis() -> Vec<String> {
+        let mut v: Vec<String> = [TIME, TRUNK_X, BELT].map(String::from).into();
+        for side in Side::BOTH {
+            for joint in [Joint::Hip, Joint::Knee, Joint::Ankle] {
+                v.push(angle(side, joint));
+            }
+        }
+        v.push(grf_z(Side::Left));
+        v.extend(MOTORS.iter().map(|&(s, j)| power(s, j)));
+        v
+    }
+
     /// Every column of a simulated recording, in order.
     pub fn all() -> Vec<String> {
         let mut v: Vec<String> = [TIME, TRUNK_X, TRUNK_Z, TRUNK_VX, TRUNK_VZ, BELT].map(String::from).into();
@@ -143,6 +157,25 @@ impl Recording {
             .position(|n| n == name)
             .map(|i| self.columns[i].as_slice())
             .ok_or_else(|| AnalysisError::MissingColumn(name.to_string()))
+    }
+
+    /// An empty recording with the columns the analysis reads.
+    pub fn for_analysis() -> Self {
+        Self::with_columns(channels::analysis())
+    }
+
+    /// Appends one row of a recording made by [`Recording::for_analysis`].
+    pub fn push_analysis_sample(&mut self, out: &Outputs) {
+        let mut row = self.columns.iter_mut();
+        let mut put = |x: f64| row.next().expect("row matches channels::analysis").push(x);
+        for x in [out.t, out.trunk_pos[0], out.belt_speed] {
+            put(x);
+        }
+        for s in 0..2 {
+            out.angles[s][..3].iter().for_each(|&x| put(x));
+        }
+        put(out.grf[0][1]);
+        out.motor_power.iter().for_each(|&x| put(x));
     }
 
     /// Appends one row of a simulated recording (columns as [`channels::all`]).

@@ -129,24 +129,42 @@ pub struct Run {
     pub simulated_s: f64,
 }
 
+/// What a walk records at every controller sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Record {
+    Nothing,
+    /// Every channel ([`crate::recording::channels::all`]).
+    All,
+    /// What the analysis reads ([`crate::recording::channels::analysis`]).
+    Analysis,
+}
+
 /// Walks `config` for `duration` seconds, recording every controller sample if `record`.
 /// `progress` is called about every simulated second with the recording so far and the simulated time
 /// (so that a live view can send what is new).
 pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMut(&Recording, f64)) -> Run {
+    run_recording(config, duration, if record { Record::All } else { Record::Nothing }, progress)
+}
+
+/// [`run`], recording `record`.
+pub fn run_recording(config: &Config, duration: f64, record: Record, progress: &mut dyn FnMut(&Recording, f64)) -> Run {
     let mut sim = Simulation::new(config);
     let period = sim.controller.settings.period;
     let ticks = (duration / period).round() as u64;
-    let mut recording = if record { Recording::simulated() } else { Recording::default() };
-    if record {
-        recording.reserve(ticks as usize + 1);
-    }
+    let mut recording = match record {
+        Record::Nothing => Recording::default(),
+        Record::All => Recording::simulated(),
+        Record::Analysis => Recording::for_analysis(),
+    };
+    recording.reserve(ticks as usize + 1);
     let fall_height = config.protocol.fall_hip_height_m;
     let every = (1.0 / period).round().max(1.0) as u64;
     let mut outcome = Outcome::Walked;
     let mut done = 0;
     for n in 0..ticks {
         done = n + 1;
-        match sim.tick(record) {
+        match sim.tick(record != Record::Nothing) {
+            Ok(Some((out, _))) if record == Record::Analysis => recording.push_analysis_sample(&out),
             Ok(Some((out, ctrl))) => recording.push_sample(&out, &ctrl),
             Ok(None) => {}
             Err(error) => {

@@ -96,6 +96,23 @@ fn same_configuration_gives_bit_identical_recordings() {
 }
 
 #[test]
+fn the_analysis_columns_alone_give_the_same_analysis() {
+    let mut c = presets::preset("sol").unwrap();
+    c.protocol.duration_s = 20.0;
+    let model = Model::from_config(&c);
+    let full = simulate::run(&c, 20.0, true, &mut |_, _| {});
+    let lean = simulate::run_recording(&c, 20.0, simulate::Record::Analysis, &mut |_, _| {});
+    assert_eq!(lean.recording.names.len(), analysis::required_columns().len() + 2, "+ belt speed and GRF");
+    for (name, column) in lean.recording.names.iter().zip(&lean.recording.columns) {
+        let reference = full.recording.get(name).unwrap();
+        assert!(column.iter().zip(reference).all(|(p, q)| p.to_bits() == q.to_bits()), "{name}");
+    }
+    let a = analysis::analyze(&full.recording, &model, 5.0).unwrap();
+    let b = analysis::analyze(&lean.recording, &model, 5.0).unwrap();
+    assert_eq!(a, b);
+}
+
+#[test]
 fn a_fall_is_reported() {
     // With the motors' gains at zero and no VAS the legs fold: the run must say so.
     let sets: Vec<String> = [

@@ -15,6 +15,7 @@ pub mod series;
 pub mod sink;
 pub mod style;
 pub mod summary;
+pub mod sweep_map;
 
 use ecowalker_model::analysis::Analysis;
 use ecowalker_model::{AnalysisError, Model, Recording};

@@ -6,4 +6,5 @@ pub mod bridge;
 pub mod config;
 pub mod fmu;
 pub mod simulate;
+pub mod sweep;
 pub mod view;

@@ -1,0 +1,306 @@
+//! `ecowalker sweep`: run a sweep spec on all cores (or one shard of it), say what a folder holds,
+//! write a Slurm job-array script, draw the map of two swept parameters.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use ecowalker_sweep::runner::{self, Progress, RunOptions};
+use ecowalker_sweep::{Shard, Spec, Sweep, slurm, store};
+use indicatif::{ProgressBar, ProgressStyle};
+
+#[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct Args {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+#[derive(clap::Subcommand)]
+enum Command {
+    /// Say which points of a spec a folder holds and which are missing.
+    Status(StatusArgs),
+    /// Write an `sbatch --array` script whose tasks each run one shard.
+    SlurmScript(SlurmArgs),
+    /// Draw a metric over two swept parameters: a heatmap PNG, and optionally a Rerun recording.
+    Map(MapArgs),
+}
+
+#[derive(clap::Args)]
+struct RunArgs {
+    /// The sweep spec (JSON; see docs/sweeps.md).
+    #[arg(long, required = true)]
+    spec: Option<PathBuf>,
+    /// Run only shard I of N (0 <= I < N): the points whose id % N == I.
+    #[arg(long, value_name = "I/N", value_parser = Shard::parse)]
+    shard: Option<Shard>,
+    /// Folder of the results (one Parquet file per shard).
+    #[arg(long, default_value = "sweep-out")]
+    out: PathBuf,
+    /// Worker threads (default: $SLURM_CPUS_PER_TASK, else every core).
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+#[derive(clap::Args)]
+struct StatusArgs {
+    #[arg(long)]
+    spec: PathBuf,
+    #[arg(long, default_value = "sweep-out")]
+    out: PathBuf,
+    /// Also say what is missing per shard of N.
+    #[arg(long)]
+    shards: Option<u64>,
+    /// Print the status as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(clap::Args)]
+struct SlurmArgs {
+    #[arg(long)]
+    spec: PathBuf,
+    /// Array tasks (shards).
+    #[arg(long)]
+    shards: u64,
+    #[arg(long, default_value = "sweep-out")]
+    out: PathBuf,
+    /// CPUs per task.
+    #[arg(long, default_value_t = 2)]
+    cpus_per_task: u32,
+    /// Time limit per task (Slurm's format).
+    #[arg(long, default_value = "01:00:00")]
+    time: String,
+    /// Partition (default: the cluster's default).
+    #[arg(long)]
+    partition: Option<String>,
+    /// Folder of the tasks' logs.
+    #[arg(long, default_value = "sweep-logs")]
+    logs: PathBuf,
+    /// Script to write (default: stdout).
+    #[arg(long)]
+    script: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct MapArgs {
+    #[arg(long)]
+    spec: PathBuf,
+    #[arg(long, default_value = "sweep-out")]
+    out: PathBuf,
+    /// Metrics to draw, one panel each.
+    #[arg(long, value_delimiter = ',', default_value = "speed_mps,cot_total,ankle_power_amplification")]
+    metrics: Vec<String>,
+    /// The PNG to write.
+    #[arg(long, default_value = "stiffness-map.png")]
+    png: PathBuf,
+    /// Also write the map as a Rerun recording.
+    #[arg(long, value_name = "FILE.rrd")]
+    rrd: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    match args.command {
+        Some(Command::Status(a)) => status(a),
+        Some(Command::SlurmScript(a)) => slurm_script(a),
+        Some(Command::Map(a)) => map(a),
+        None => sweep(args.run),
+    }
+}
+
+/// The program and version written into every file.
+pub fn program() -> String {
+    format!("ecowalker {}", env!("CARGO_PKG_VERSION"))
+}
+
+pub fn load(spec: &Path) -> Result<Sweep> {
+    let (s, dir) = Spec::read(spec)?;
+    s.resolve(&dir).with_context(|| format!("in sweep spec {}", spec.display()))
+}
+
+fn threads(asked: Option<usize>) -> Result<usize> {
+    if let Some(n) = asked {
+        if n == 0 {
+            bail!("--threads must be at least 1");
+        }
+        return Ok(n);
+    }
+    match std::env::var("SLURM_CPUS_PER_TASK") {
+        Ok(v) => v.trim().parse().with_context(|| format!("SLURM_CPUS_PER_TASK={v} is not a whole number")),
+        Err(_) => Ok(0),
+    }
+}
+
+fn sweep(a: RunArgs) -> Result<()> {
+    let spec = a.spec.expect("clap requires --spec");
+    let sweep = load(&spec)?;
+    let shard = a.shard.unwrap_or(Shard::ALL);
+    let options = RunOptions::new(threads(a.threads)?, &program());
+    eprintln!(
+        "sweep {}: {} points over {}, shard {}/{}, results in {}",
+        sweep.name,
+        sweep.len(),
+        sweep.parameters.join(" x "),
+        shard.index,
+        shard.count,
+        a.out.display()
+    );
+    let terminal = std::io::stderr().is_terminal();
+    let bar = terminal.then(|| {
+        let bar = ProgressBar::new(0);
+        bar.set_style(
+            ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} points ({eta})").expect("valid template"),
+        );
+        bar
+    });
+    // In a batch log: one line per tenth of the shard.
+    let mut next_line = 0;
+    let report = runner::run_shard(&sweep, &a.out, shard, &options, &mut |p: &Progress| {
+        let done = p.already_done + p.computed;
+        if let Some(bar) = &bar {
+            bar.set_length(p.total);
+            bar.set_position(done);
+            bar.set_message(format!("walked {} fell {}", p.walked, p.fell));
+        } else if done >= next_line || done == p.total {
+            eprintln!("{done}/{} points (computed {}, walked {}, fell {})", p.total, p.computed, p.walked, p.fell);
+            next_line = done + (p.total / 10).max(1);
+        }
+    })?;
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    let p = &report.progress;
+    eprintln!(
+        "computed {} points in {:.1} s ({} already done): walked {}, fell {}, other {}",
+        p.computed, report.wall_s, p.already_done, p.walked, p.fell, p.other
+    );
+    match &report.file {
+        Some(f) => println!("{}", f.display()),
+        None => println!("nothing was missing in shard {}/{}", shard.index, shard.count),
+    }
+    Ok(())
+}
+
+#[derive(serde::Serialize)]
+struct StatusJson {
+    sweep: String,
+    spec_hash: String,
+    points: u64,
+    done: u64,
+    missing: u64,
+    missing_ids: Vec<u64>,
+    files: Vec<String>,
+    shards: Vec<ShardStatus>,
+}
+
+#[derive(serde::Serialize)]
+struct ShardStatus {
+    shard: String,
+    points: u64,
+    done: u64,
+    missing: u64,
+}
+
+fn status(a: StatusArgs) -> Result<()> {
+    let sweep = load(&a.spec)?;
+    let contents = store::scan(&a.out, &sweep)?;
+    let missing: Vec<u64> = (0..sweep.len()).filter(|id| !contents.done.contains(id)).collect();
+    let shards = match a.shards {
+        Some(0) => bail!("--shards must be at least 1"),
+        Some(n) => (0..n)
+            .map(|index| {
+                let s = Shard { index, count: n };
+                let points = s.ids(sweep.len()).count() as u64;
+                let miss = missing.iter().filter(|&&id| s.contains(id)).count() as u64;
+                ShardStatus { shard: format!("{index}/{n}"), points, done: points - miss, missing: miss }
+            })
+            .collect(),
+        None => Vec::new(),
+    };
+    let report = StatusJson {
+        sweep: sweep.name.clone(),
+        spec_hash: sweep.hash.clone(),
+        points: sweep.len(),
+        done: contents.done.len() as u64,
+        missing: missing.len() as u64,
+        missing_ids: missing.clone(),
+        files: contents.files.iter().map(|(p, _)| p.display().to_string()).collect(),
+        shards,
+    };
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    println!("sweep {} ({} points, spec {})", report.sweep, report.points, &report.spec_hash[..12]);
+    println!("done {} / {}, missing {}", report.done, report.points, report.missing);
+    if !missing.is_empty() {
+        println!("missing ids: {}", ranges(&missing));
+    }
+    for s in &report.shards {
+        println!("  shard {:>7}: {:>6} points, {:>6} done, {:>6} missing", s.shard, s.points, s.done, s.missing);
+    }
+    Ok(())
+}
+
+/// `0-3, 7, 9-12`.
+fn ranges(ids: &[u64]) -> String {
+    let mut parts = Vec::new();
+    let mut i = 0;
+    while i < ids.len() {
+        let mut j = i;
+        while j + 1 < ids.len() && ids[j + 1] == ids[j] + 1 {
+            j += 1;
+        }
+        parts.push(if i == j { ids[i].to_string() } else { format!("{}-{}", ids[i], ids[j]) });
+        i = j + 1;
+    }
+    parts.join(", ")
+}
+
+fn slurm_script(a: SlurmArgs) -> Result<()> {
+    let _ = load(&a.spec)?; // a bad spec fails here, not in every array task
+    if a.shards == 0 {
+        bail!("--shards must be at least 1");
+    }
+    let exe = std::env::current_exe().context("cannot find this program's path")?;
+    let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    let script = slurm::script(&slurm::ScriptOptions {
+        program: abs(&exe),
+        spec: abs(&a.spec),
+        out: abs(&a.out),
+        logs: abs(&a.logs),
+        shards: a.shards,
+        cpus_per_task: a.cpus_per_task,
+        time: a.time,
+        partition: a.partition,
+        job_name: "ecowalker-sweep".into(),
+    })?;
+    match &a.script {
+        Some(path) => {
+            crate::atomic::write_file(path, |mut f| {
+                use std::io::Write;
+                Ok(f.write_all(script.as_bytes())?)
+            })?;
+            eprintln!("wrote {} (submit it with: sbatch {})", path.display(), path.display());
+        }
+        None => print!("{script}"),
+    }
+    Ok(())
+}
+
+fn map(a: MapArgs) -> Result<()> {
+    let sweep = load(&a.spec)?;
+    let table = store::read_all(&a.out, &sweep)?;
+    let maps = ecowalker_sweep::heatmap::maps(&sweep, &table, &a.metrics)?;
+    ecowalker_sweep::heatmap::draw_png(&maps, &sweep.name, &a.png)
+        .with_context(|| format!("drawing {}", a.png.display()))?;
+    eprintln!("wrote {}", a.png.display());
+    if let Some(rrd) = &a.rrd {
+        let png = std::fs::read(&a.png).with_context(|| format!("reading {}", a.png.display()))?;
+        ecowalker_viewer::sweep_map::save(&maps, &png, &sweep.name, rrd)?;
+        eprintln!("wrote {} (open it with: rerun {})", rrd.display(), rrd.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,94 @@
+//! One point of a sweep or one tuning evaluation: walk the configuration's protocol, analyse it, and
+//! say how it ended.
+
+use std::time::Instant;
+
+use ecowalker_model::analysis::{self, Summary};
+use ecowalker_model::simulate::{self, Outcome, Record};
+use ecowalker_model::{Config, Model};
+
+/// How a point ended. A fall or divergence is a result, never an error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PointOutcome {
+    Walked,
+    Fell,
+    Diverged,
+    /// Walked the whole protocol without falling, but the analysis found no gait (e.g. it stood still).
+    NoGait,
+}
+
+impl PointOutcome {
+    pub fn name(self) -> &'static str {
+        match self {
+            PointOutcome::Walked => "walked",
+            PointOutcome::Fell => "fell",
+            PointOutcome::Diverged => "diverged",
+            PointOutcome::NoGait => "no_gait",
+        }
+    }
+}
+
+/// The result of one walk.
+#[derive(Debug, Clone)]
+pub struct Evaluation {
+    pub outcome: PointOutcome,
+    /// Time of the fall or divergence, s.
+    pub fall_time_s: Option<f64>,
+    /// Simulated time walked, s.
+    pub simulated_s: f64,
+    /// The analysis of a walk that did not fall.
+    pub summary: Option<Summary>,
+    pub analysis_error: Option<String>,
+    pub wall_time_s: f64,
+}
+
+/// Reads one metric of a summary.
+pub type Metric = fn(&Summary) -> f64;
+
+/// Summary metrics recorded per point, by name (units in the names).
+pub const METRICS: [(&str, Metric); 16] = [
+    ("speed_mps", |s| s.speed_mps),
+    ("cot_total", |s| s.cot_total),
+    ("cot_net", |s| s.cot_net),
+    ("ankle_power_amplification", |s| s.ankle_power_amplification),
+    ("mean_power_w", |s| s.mean_power_w),
+    ("mean_motor_power_w", |s| s.mean_motor_power_w),
+    ("stride_time_s", |s| s.stride_time_s),
+    ("stride_length_m", |s| s.stride_length_m),
+    ("cadence_steps_per_min", |s| s.cadence_steps_per_min),
+    ("toe_off_percent", |s| s.toe_off_percent),
+    ("positive_ankle_power_peak_w", |s| s.positive_ankle_power_peak_w),
+    ("positive_ankle_power_peak_percent", |s| s.positive_ankle_power_peak_percent),
+    ("negative_ankle_power_peak_w", |s| s.negative_ankle_power_peak_w),
+    ("negative_ankle_power_peak_percent", |s| s.negative_ankle_power_peak_percent),
+    ("knee_at_push_off_start_deg", |s| s.knee_at_push_off_start_deg),
+    ("ankle_at_knee_flexion_start_deg", |s| s.ankle_at_knee_flexion_start_deg),
+];
+
+/// Walks `config` for its protocol's duration and analyses the steady part.
+pub fn evaluate(config: &Config) -> Evaluation {
+    let started = Instant::now();
+    let walk = simulate::run_recording(config, config.protocol.duration_s, Record::Analysis, &mut |_, _| {});
+    let (outcome, fall_time_s) = match walk.outcome {
+        Outcome::Walked => (PointOutcome::Walked, None),
+        Outcome::Fell { t, .. } => (PointOutcome::Fell, Some(t)),
+        Outcome::Diverged { t, .. } => (PointOutcome::Diverged, Some(t)),
+    };
+    let (outcome, summary, analysis_error) = if outcome == PointOutcome::Walked {
+        let model = Model::from_config(config);
+        match analysis::analyze(&walk.recording, &model, config.protocol.transient_s) {
+            Ok(a) => (outcome, Some(a.summary), None),
+            Err(e) => (PointOutcome::NoGait, None, Some(e.to_string())),
+        }
+    } else {
+        (outcome, None, None)
+    };
+    Evaluation {
+        outcome,
+        fall_time_s,
+        simulated_s: walk.simulated_s,
+        summary,
+        analysis_error,
+        wall_time_s: started.elapsed().as_secs_f64(),
+    }
+}

@@ -1,0 +1,23 @@
+//! Parameter sweeps and controller tuning over the EcoWalker model.
+//!
+//! A sweep is a spec ([`spec`]) resolved into points ([`design`]), each walked and analysed
+//! ([`evaluate`]) on all cores ([`runner`]) and stored as Parquet ([`table`], [`store`]), one file per
+//! shard, resumable. [`slurm`] writes job-array scripts for clusters, [`tune`] optimises the CPG with
+//! CMA-ES ([`cmaes`]), and [`heatmap`] draws a two-parameter map as a PNG.
+
+pub mod cmaes;
+pub mod derived;
+pub mod design;
+pub mod error;
+pub mod evaluate;
+pub mod heatmap;
+pub mod runner;
+pub mod slurm;
+pub mod spec;
+pub mod store;
+pub mod table;
+pub mod tune;
+
+pub use error::{Error, SpecError, StoreError};
+pub use spec::{Spec, Sweep};
+pub use store::Shard;
