@@ -42,6 +42,8 @@ enum Command {
     BridgeRobot(commands::bridge::RobotArgs),
     /// Run a parameter sweep (grid, Sobol, Latin hypercube) on all cores, a shard of it, or on Slurm.
     Sweep(commands::sweep::Args),
+    /// Tune the CPG parameters for speed or cost of transport (CMA-ES with restarts).
+    Tune(commands::tune::Args),
 }
 
 fn main() -> ExitCode {
@@ -57,6 +59,7 @@ fn main() -> ExitCode {
         Command::VirtualRobot(a) => commands::bridge::run_virtual(a),
         Command::BridgeRobot(a) => commands::bridge::robot_json(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Tune(a) => commands::tune::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

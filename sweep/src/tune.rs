@@ -1,1 +1,475 @@
-//! Tuning (placeholder)
+//! Black-box tuning of the CPG: CMA-ES with restarts (each restart doubles the population and
+//! starts from the best point so far) over the eight Table III parameters, scaled to [0, 1] within
+//! their bounds ([`BOUNDS`]). Each candidate walks from several start states (the documented one and
+//! seeded perturbations of it, the same for every candidate); a fall scores a finite penalty graded by
+//! how early it came. The best candidates are walked again with the full protocol, beside the
+//! configuration's own (the paper's) parameters on the same starts.
+
+use std::time::Instant;
+
+use ecowalker_model::{Config, presets};
+use nalgebra::DVector;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::Serialize;
+use serde_json::Value;
+
+use crate::cmaes::{Cmaes, Stop};
+use crate::error::Error;
+use crate::evaluate::{Evaluation, PointOutcome, evaluate};
+use crate::table::{Cell, Kind, Table};
+
+/// A tuned parameter and its bounds.
+#[derive(Debug, Clone, Copy)]
+pub struct Bound {
+    pub key: &'static str,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// The CPG parameters tuned (Table III) and their bounds: the paper's values of all three
+/// configurations lie well inside, and so does a walk-like gait (0.6-1.6 strides per second).
+pub const BOUNDS: [Bound; 8] = [
+    Bound { key: "controller.frequency_hz", lo: 0.6, hi: 1.6 },
+    Bound { key: "controller.hip_duty_factor", lo: 0.5, hi: 0.8 },
+    Bound { key: "controller.knee_duty_factor", lo: 0.45, hi: 0.8 },
+    Bound { key: "controller.hip_amplitude_deg", lo: 15.0, hi: 40.0 },
+    Bound { key: "controller.knee_amplitude_deg", lo: 40.0, hi: 90.0 },
+    Bound { key: "controller.hip_offset_deg", lo: -5.0, hi: 12.0 },
+    Bound { key: "controller.knee_offset_deg", lo: 0.0, hi: 10.0 },
+    Bound { key: "controller.hip_swing_steady", lo: 0.0, hi: 0.15 },
+];
+
+/// What to optimise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Objective {
+    /// Walking speed, maximised.
+    Speed,
+    /// Total cost of transport, minimised.
+    Cot,
+}
+
+impl Objective {
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::Speed => "speed",
+            Objective::Cot => "cot",
+        }
+    }
+
+    /// The metric, as reported (speed m/s, CoT -).
+    pub fn metric(self, e: &Evaluation) -> Option<f64> {
+        let s = e.summary.as_ref()?;
+        Some(match self {
+            Objective::Speed => s.speed_mps,
+            Objective::Cot => s.cot_total,
+        })
+    }
+
+    /// The score, minimised: the objective of a walk; of a fall, a penalty above any walk's score,
+    /// graded from `fall` (fell at once) down to `base` (fell at the very end).
+    pub fn score(self, e: &Evaluation, duration_s: f64) -> f64 {
+        let (base, fall) = match self {
+            Objective::Speed => (1.0, 2.0),
+            Objective::Cot => (10.0, 20.0),
+        };
+        match (e.outcome, self.metric(e)) {
+            (PointOutcome::Walked, Some(m)) if m.is_finite() => match self {
+                Objective::Speed => -m,
+                Objective::Cot => m.min(base),
+            },
+            (PointOutcome::Fell | PointOutcome::Diverged, _) => {
+                let walked = e.fall_time_s.unwrap_or(0.0).clamp(0.0, duration_s) / duration_s;
+                base + (fall - base) * (1.0 - walked)
+            }
+            _ => base,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct TuneOptions {
+    pub objective: Objective,
+    /// Budget of walks (candidates x starts).
+    pub evals: usize,
+    pub seed: u64,
+    /// Start states per candidate (the documented one first).
+    pub starts: usize,
+    /// Walk and transient of each candidate's walks (the full protocol is used for the final check).
+    pub duration_s: f64,
+    pub transient_s: f64,
+    /// Initial step in the scaled space.
+    pub sigma0: f64,
+    pub threads: usize,
+    pub program: String,
+}
+
+/// One walk of a generation: candidate, start, the candidate's values, and the walk (or why its
+/// configuration is invalid).
+type Walk = (usize, usize, Vec<(String, f64)>, Result<Evaluation, String>);
+
+/// The best candidates re-walked with the full protocol.
+const FINALISTS: usize = 3;
+
+/// One configuration walked from every start with the full protocol.
+#[derive(Debug, Clone, Serialize)]
+pub struct Check {
+    pub parameters: Vec<(String, f64)>,
+    /// Objective per start (None: fell or no gait).
+    pub per_start: Vec<Option<f64>>,
+    pub outcomes: Vec<String>,
+    pub falls: usize,
+    /// Mean objective over the starts (None if any start fell).
+    pub mean: Option<f64>,
+}
+
+/// Progress after each generation.
+#[derive(Debug, Clone)]
+pub struct Generation {
+    pub restart: usize,
+    pub generation: usize,
+    pub evals_used: usize,
+    pub best_fitness: f64,
+    pub best_objective: Option<f64>,
+}
+
+/// What a tuning run found.
+#[derive(Debug, Clone)]
+pub struct Tuning {
+    pub config: Config,
+    pub paper: Check,
+    pub tuned: Check,
+    /// Whether the tuned parameters beat the paper's on the full protocol without a fall.
+    pub improved: bool,
+    pub log: Table,
+    pub evals_used: usize,
+    pub restarts: usize,
+    pub wall_s: f64,
+}
+
+/// The start states: the documented one, then seeded perturbations of phase, speed and ankle.
+pub fn starts(base: &Config, count: usize, seed: u64) -> Vec<Vec<(String, Value)>> {
+    (0..count)
+        .map(|k| {
+            if k == 0 {
+                return Vec::new();
+            }
+            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (0x9e37_79b9_7f4a_7c15u64.wrapping_mul(k as u64)));
+            let c = &base.controller;
+            let p = &base.protocol;
+            let left = (c.left_initial_phase_cycles + rng.random_range(-0.05..0.05)).rem_euclid(1.0);
+            let split = c.right_initial_phase_cycles - c.left_initial_phase_cycles + rng.random_range(-0.03..0.03);
+            let right = (left + split).rem_euclid(1.0);
+            vec![
+                ("controller.left_initial_phase_cycles".into(), number(left)),
+                ("controller.right_initial_phase_cycles".into(), number(right)),
+                ("protocol.initial_speed_mps".into(), number(p.initial_speed_mps + rng.random_range(0.0..0.1))),
+                ("protocol.initial_ankle_deg".into(), number(p.initial_ankle_deg + rng.random_range(-3.0..3.0))),
+            ]
+        })
+        .collect()
+}
+
+fn number(v: f64) -> Value {
+    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
+}
+
+/// The configuration's tuned values, scaled to [0, 1].
+pub fn scaled(config: &Config) -> Result<Vec<f64>, Error> {
+    let value = serde_json::to_value(config).map_err(|e| Error::Other(e.to_string()))?;
+    BOUNDS
+        .iter()
+        .map(|b| {
+            let v = b
+                .key
+                .split('.')
+                .try_fold(&value, |v, k| v.get(k))
+                .and_then(Value::as_f64)
+                .ok_or_else(|| Error::Other(format!("no {} in the configuration", b.key)))?;
+            Ok(((v - b.lo) / (b.hi - b.lo)).clamp(0.0, 1.0))
+        })
+        .collect()
+}
+
+/// Physical values of a scaled point (clamped into the bounds).
+pub fn unscaled(x: &[f64]) -> Vec<(String, f64)> {
+    BOUNDS.iter().zip(x).map(|(b, &u)| (b.key.to_string(), b.lo + (b.hi - b.lo) * u.clamp(0.0, 1.0))).collect()
+}
+
+fn with_values(base: &Config, values: &[(String, f64)], extra: &[(String, Value)]) -> Result<Config, Error> {
+    let mut sets: Vec<(String, Value)> = values.iter().map(|(k, v)| (k.clone(), number(*v))).collect();
+    sets.extend(extra.iter().cloned());
+    presets::apply_values(base, &sets).map_err(|e| Error::Other(e.to_string()))
+}
+
+fn log_columns() -> Vec<(String, Kind)> {
+    let mut c: Vec<(String, Kind)> =
+        ["eval_id", "restart", "generation", "candidate", "start"].iter().map(|n| (n.to_string(), Kind::Int)).collect();
+    c.extend(BOUNDS.iter().map(|b| (b.key.to_string(), Kind::Float)));
+    c.push(("outcome".into(), Kind::Text));
+    c.push(("fall_time_s".into(), Kind::OptFloat));
+    for m in ["speed_mps", "cot_total", "cot_net", "ankle_power_amplification"] {
+        c.push((m.into(), Kind::OptFloat));
+    }
+    c.push(("score".into(), Kind::Float));
+    c.push(("candidate_fitness".into(), Kind::Float));
+    c.push(("wall_time_s".into(), Kind::Float));
+    c
+}
+
+/// Runs the tuning of `base` (its CPG values are the first mean).
+pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Generation)) -> Result<Tuning, Error> {
+    if o.starts == 0 || o.evals < o.starts {
+        return Err(Error::Other(format!(
+            "--evals ({}) must allow at least one candidate of {} starts",
+            o.evals, o.starts
+        )));
+    }
+    let started = Instant::now();
+    let mut short = base.clone();
+    short.protocol.duration_s = o.duration_s;
+    short.protocol.transient_s = o.transient_s;
+    short.validate().map_err(|e| Error::Other(format!("the tuning protocol: {e}")))?;
+    let start_sets = starts(base, o.starts, o.seed);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(o.threads)
+        .build()
+        .map_err(|e| Error::Other(format!("cannot start the worker threads: {e}")))?;
+    let metadata = vec![
+        ("ecowalker.program".to_string(), o.program.clone()),
+        ("ecowalker.base_config".into(), serde_json::to_string(base).unwrap_or_default()),
+        ("ecowalker.objective".into(), o.objective.name().into()),
+        ("ecowalker.seed".into(), o.seed.to_string()),
+        ("ecowalker.starts".into(), o.starts.to_string()),
+    ];
+    let mut log = Table::new(log_columns(), metadata);
+    let first = DVector::from_vec(scaled(base)?);
+    let mut best: Vec<(f64, Vec<f64>)> = Vec::new(); // (fitness, scaled x), all candidates
+    let mut evals_used = 0;
+    let mut restart = 0;
+    let mut lambda = 0;
+    'restarts: loop {
+        let mean =
+            best.iter().min_by(|a, b| a.0.total_cmp(&b.0)).map_or(first.clone(), |b| DVector::from_vec(b.1.clone()));
+        let mut es = Cmaes::new(mean, o.sigma0, lambda, o.seed.wrapping_add(restart as u64));
+        es.tol_sigma = 1e-3;
+        lambda = es.lambda;
+        loop {
+            if evals_used + es.lambda * o.starts > o.evals {
+                break 'restarts;
+            }
+            let xs = es.ask();
+            let jobs: Vec<(usize, usize)> = (0..xs.len()).flat_map(|c| (0..o.starts).map(move |s| (c, s))).collect();
+            let results: Vec<Walk> = pool.install(|| {
+                jobs.par_iter()
+                    .map(|&(c, s)| {
+                        let values = unscaled(xs[c].as_slice());
+                        let walk = with_values(&short, &values, &start_sets[s]).map(|cfg| evaluate(&cfg));
+                        (c, s, values, walk.map_err(|e| e.to_string()))
+                    })
+                    .collect()
+            });
+            let mut fitness = vec![0.0; xs.len()];
+            for (c, x) in xs.iter().enumerate() {
+                let outside: f64 = x.iter().map(|u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
+                fitness[c] = 10.0 * outside;
+            }
+            let worst = o.objective.score(
+                &Evaluation {
+                    outcome: PointOutcome::Fell,
+                    fall_time_s: Some(0.0),
+                    simulated_s: 0.0,
+                    summary: None,
+                    analysis_error: None,
+                    wall_time_s: 0.0,
+                },
+                o.duration_s,
+            );
+            let scores: Vec<f64> = results
+                .iter()
+                .map(|(_, _, _, r)| r.as_ref().map_or(worst, |e| o.objective.score(e, o.duration_s)))
+                .collect();
+            for ((c, _, _, _), score) in results.iter().zip(&scores) {
+                fitness[*c] += score / o.starts as f64;
+            }
+            for ((c, s, values, r), score) in results.iter().zip(&scores) {
+                let mut row = vec![
+                    Cell::Int((evals_used + c * o.starts + s) as i64),
+                    Cell::Int(restart as i64),
+                    Cell::Int(es.generation as i64),
+                    Cell::Int(*c as i64),
+                    Cell::Int(*s as i64),
+                ];
+                row.extend(values.iter().map(|(_, v)| Cell::Float(*v)));
+                let (outcome, fall, summary, wall) = match r {
+                    Ok(e) => (e.outcome.name().to_string(), e.fall_time_s, e.summary.clone(), e.wall_time_s),
+                    Err(_) => ("invalid".to_string(), None, None, 0.0),
+                };
+                row.push(Cell::Text(outcome));
+                row.push(Cell::OptFloat(fall));
+                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.speed_mps)));
+                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.cot_total)));
+                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.cot_net)));
+                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.ankle_power_amplification)));
+                row.push(Cell::Float(*score));
+                row.push(Cell::Float(fitness[*c]));
+                row.push(Cell::Float(wall));
+                log.rows.push(row);
+            }
+            evals_used += jobs.len();
+            for (x, f) in xs.iter().zip(&fitness) {
+                best.push((*f, x.iter().map(|u| u.clamp(0.0, 1.0)).collect()));
+            }
+            let stop = es.tell(&fitness);
+            let (bf, _) = best.iter().min_by(|a, b| a.0.total_cmp(&b.0)).expect("one candidate at least");
+            let best_objective = match o.objective {
+                Objective::Speed if *bf < 0.0 => Some(-bf),
+                Objective::Cot if *bf < 10.0 => Some(*bf),
+                _ => None,
+            };
+            on_generation(&Generation {
+                restart,
+                generation: es.generation,
+                evals_used,
+                best_fitness: *bf,
+                best_objective,
+            });
+            if let Some(Stop::Converged | Stop::Stagnated | Stop::Conditioning) = stop {
+                break;
+            }
+        }
+        restart += 1;
+        lambda *= 2;
+    }
+    if best.is_empty() {
+        return Err(Error::Other(format!("--evals {} is too small for one generation", o.evals)));
+    }
+
+    // The finalists (best distinct candidates) and the paper's values, full protocol, same starts.
+    best.sort_by(|a, b| a.0.total_cmp(&b.0));
+    best.dedup_by(|a, b| a.1 == b.1);
+    let check = |values: &[(String, f64)]| -> Result<Check, Error> {
+        let walks: Vec<Result<Evaluation, Error>> = pool.install(|| {
+            start_sets.par_iter().map(|extra| with_values(base, values, extra).map(|c| evaluate(&c))).collect()
+        });
+        let walks = walks.into_iter().collect::<Result<Vec<_>, _>>()?;
+        let per_start: Vec<Option<f64>> = walks
+            .iter()
+            .map(|e| if e.outcome == PointOutcome::Walked { o.objective.metric(e) } else { None })
+            .collect();
+        let falls = walks.iter().filter(|e| matches!(e.outcome, PointOutcome::Fell | PointOutcome::Diverged)).count();
+        let mean =
+            per_start.iter().copied().collect::<Option<Vec<f64>>>().map(|v| v.iter().sum::<f64>() / v.len() as f64);
+        Ok(Check {
+            parameters: values.to_vec(),
+            per_start,
+            outcomes: walks.iter().map(|e| e.outcome.name().to_string()).collect(),
+            falls,
+            mean,
+        })
+    };
+    let paper_values = unscaled(&scaled(base)?);
+    let paper = check(&paper_values)?;
+    let better = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) => match o.objective {
+            Objective::Speed => a > b,
+            Objective::Cot => a < b,
+        },
+        (Some(_), None) => true,
+        _ => false,
+    };
+    let mut tuned: Option<Check> = None;
+    for (_, x) in best.iter().take(FINALISTS) {
+        let c = check(&unscaled(x))?;
+        if tuned.as_ref().is_none_or(|t| better(c.mean, t.mean)) {
+            tuned = Some(c);
+        }
+    }
+    let tuned = tuned.expect("one finalist at least");
+    let improved = tuned.falls == 0 && better(tuned.mean, paper.mean);
+    let mut config = with_values(base, &tuned.parameters, &[])?;
+    config.name = format!("{}-tuned-{}", base.name, o.objective.name());
+    Ok(Tuning {
+        config,
+        paper,
+        tuned,
+        improved,
+        log,
+        evals_used,
+        restarts: restart,
+        wall_s: started.elapsed().as_secs_f64(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_paper_values_lie_inside_the_bounds() {
+        for name in presets::PRESET_NAMES {
+            let c = presets::preset(name).unwrap();
+            let x = scaled(&c).unwrap();
+            assert!(x.iter().all(|u| *u > 0.0 && *u < 1.0), "{name}: {x:?}");
+            let back = with_values(&c, &unscaled(&x), &[]).unwrap();
+            assert!((back.controller.frequency_hz - c.controller.frequency_hz).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn falls_score_worse_than_walks_and_earlier_falls_worse() {
+        let walk = |speed| Evaluation {
+            outcome: PointOutcome::Walked,
+            fall_time_s: None,
+            simulated_s: 60.0,
+            summary: Some(ecowalker_model::analysis::Summary { speed_mps: speed, cot_total: 3.0, ..dummy() }),
+            analysis_error: None,
+            wall_time_s: 0.0,
+        };
+        let fall = |t| Evaluation { outcome: PointOutcome::Fell, fall_time_s: Some(t), summary: None, ..walk(0.0) };
+        for o in [Objective::Speed, Objective::Cot] {
+            let w = o.score(&walk(0.5), 60.0);
+            let late = o.score(&fall(50.0), 60.0);
+            let early = o.score(&fall(5.0), 60.0);
+            assert!(w < late && late < early && early.is_finite(), "{o:?}: {w} {late} {early}");
+        }
+        assert!(Objective::Speed.score(&walk(0.6), 60.0) < Objective::Speed.score(&walk(0.5), 60.0));
+    }
+
+    fn dummy() -> ecowalker_model::analysis::Summary {
+        ecowalker_model::analysis::Summary {
+            speed_mps: 0.0,
+            cot_total: 0.0,
+            cot_net: 0.0,
+            ankle_power_amplification: 0.0,
+            mean_power_w: 0.0,
+            mean_motor_power_w: 0.0,
+            cycles: 0,
+            stride_time_s: 0.0,
+            stride_length_m: 0.0,
+            cadence_steps_per_min: 0.0,
+            toe_off_percent: 0.0,
+            positive_ankle_power_peak_w: 0.0,
+            positive_ankle_power_peak_percent: 0.0,
+            negative_ankle_power_peak_w: 0.0,
+            negative_ankle_power_peak_percent: 0.0,
+            knee_at_push_off_start_deg: 0.0,
+            ankle_at_knee_flexion_start_deg: 0.0,
+            window_s: [0.0, 0.0],
+        }
+    }
+
+    #[test]
+    fn starts_are_seeded_and_the_first_is_the_documented_one() {
+        let c = presets::preset("sol").unwrap();
+        let a = starts(&c, 3, 5);
+        assert!(a[0].is_empty());
+        assert_eq!(a, starts(&c, 3, 5));
+        assert_ne!(a[1], starts(&c, 3, 6)[1]);
+        for s in &a[1..] {
+            with_values(&c, &[], s).unwrap();
+        }
+    }
+}

@@ -7,4 +7,5 @@ pub mod config;
 pub mod fmu;
 pub mod simulate;
 pub mod sweep;
+pub mod tune;
 pub mod view;

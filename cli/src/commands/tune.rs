@@ -1,0 +1,166 @@
+//! `ecowalker tune`: CMA-ES over the CPG parameters of a configuration, for speed or cost of
+//! transport; writes the tuned configuration, the log of every walk (Parquet) and a JSON summary.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use ecowalker_sweep::tune::{self, Generation, Objective, TuneOptions};
+
+use crate::config_arg::ConfigArgs;
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// What to optimise: speed (maximised) or cot (total cost of transport, minimised).
+    #[arg(long, value_enum)]
+    objective: ObjectiveArg,
+    /// Budget of walks (candidates x start states).
+    #[arg(long, default_value_t = 2000)]
+    evals: usize,
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Start states each candidate walks from (the documented one, then seeded perturbations).
+    #[arg(long, default_value_t = 3)]
+    starts: usize,
+    /// Walk of each candidate, s (the final check uses the configuration's full protocol).
+    #[arg(long, default_value_t = 40.0)]
+    duration: f64,
+    /// Transient removed from each candidate's walk, s.
+    #[arg(long, default_value_t = 10.0)]
+    transient: f64,
+    /// Worker threads (default: every core).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// The tuned configuration (JSON that `simulate --config` accepts).
+    #[arg(long)]
+    out: PathBuf,
+    /// Log of every walk (default: beside --out, `.log.parquet`).
+    #[arg(long)]
+    log: Option<PathBuf>,
+    /// JSON summary (default: beside --out, `.summary.json`).
+    #[arg(long)]
+    summary_json: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ObjectiveArg {
+    Speed,
+    Cot,
+}
+
+#[derive(serde::Serialize)]
+struct SummaryJson<'a> {
+    config: &'a str,
+    objective: &'a str,
+    evals_used: usize,
+    restarts: usize,
+    wall_s: f64,
+    improved: bool,
+    paper: &'a tune::Check,
+    tuned: &'a tune::Check,
+    tuned_config: String,
+    log: String,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let base = a.config.load()?;
+    if !(a.duration.is_finite() && a.duration > 0.0 && a.transient >= 0.0 && a.transient < a.duration) {
+        bail!("--duration must be positive and --transient within [0, duration)");
+    }
+    let objective = match a.objective {
+        ObjectiveArg::Speed => Objective::Speed,
+        ObjectiveArg::Cot => Objective::Cot,
+    };
+    let options = TuneOptions {
+        objective,
+        evals: a.evals,
+        seed: a.seed,
+        starts: a.starts,
+        duration_s: a.duration,
+        transient_s: a.transient,
+        sigma0: 0.15,
+        threads: a.threads,
+        program: crate::commands::sweep::program(),
+    };
+    let log_path = a.log.clone().unwrap_or_else(|| a.out.with_extension("log.parquet"));
+    let summary_path = a.summary_json.clone().unwrap_or_else(|| a.out.with_extension("summary.json"));
+    eprintln!(
+        "tuning {} for {} with CMA-ES: {} walks of {} s from {} start states",
+        base.name,
+        objective.name(),
+        a.evals,
+        a.duration,
+        a.starts
+    );
+    let terminal = std::io::stderr().is_terminal();
+    let bar = terminal.then(|| {
+        let bar = indicatif::ProgressBar::new(a.evals as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} walks ({eta})").expect("template"),
+        );
+        bar
+    });
+    let mut last_line = 0;
+    let result = tune::tune(&base, &options, &mut |g: &Generation| {
+        let best = g.best_objective.map_or("no walk yet".to_string(), |v| format!("best {v:.4}"));
+        if let Some(bar) = &bar {
+            bar.set_position(g.evals_used as u64);
+            bar.set_message(format!("restart {} gen {} {best}", g.restart, g.generation));
+        } else if g.evals_used >= last_line {
+            eprintln!("{}/{} walks, restart {}, generation {}: {best}", g.evals_used, a.evals, g.restart, g.generation);
+            last_line = g.evals_used + a.evals / 10;
+        }
+    })?;
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    result.log.write(&log_path).with_context(|| format!("writing {}", log_path.display()))?;
+    crate::commands::simulate::write_json(&a.out, &result.config)?;
+    let summary = SummaryJson {
+        config: &base.name,
+        objective: objective.name(),
+        evals_used: result.evals_used,
+        restarts: result.restarts,
+        wall_s: result.wall_s,
+        improved: result.improved,
+        paper: &result.paper,
+        tuned: &result.tuned,
+        tuned_config: a.out.display().to_string(),
+        log: log_path.display().to_string(),
+    };
+    crate::commands::simulate::write_json(&summary_path, &summary)?;
+
+    println!("{:<34} {:>10} {:>10}", format!("{} ({})", base.name, objective.name()), "paper", "tuned");
+    println!("{:-<56}", "");
+    for ((key, p), (_, t)) in result.paper.parameters.iter().zip(&result.tuned.parameters) {
+        println!("{:<34} {p:>10.4} {t:>10.4}", key.trim_start_matches("controller."));
+    }
+    let show = |v: Option<f64>| v.map_or("fell".to_string(), |v| format!("{v:.4}"));
+    for (k, (p, t)) in result.paper.per_start.iter().zip(&result.tuned.per_start).enumerate() {
+        println!("{:<34} {:>10} {:>10}", format!("{} start {k}", objective.name()), show(*p), show(*t));
+    }
+    println!(
+        "{:<34} {:>10} {:>10}",
+        format!("mean {}", objective.name()),
+        show(result.paper.mean),
+        show(result.tuned.mean)
+    );
+    println!("{:<34} {:>10} {:>10}", "falls", result.paper.falls, result.tuned.falls);
+    eprintln!(
+        "{} walks in {:.0} s ({} restarts); {}; wrote {}, {}, {}",
+        result.evals_used,
+        result.wall_s,
+        result.restarts,
+        if result.improved {
+            "improved on the paper's parameters"
+        } else {
+            "did NOT improve on the paper's parameters"
+        },
+        a.out.display(),
+        log_path.display(),
+        summary_path.display()
+    );
+    Ok(())
+}
