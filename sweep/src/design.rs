@@ -16,8 +16,11 @@ pub fn linspace(from: f64, to: f64, steps: usize) -> Vec<f64> {
     if steps == 1 {
         return vec![from];
     }
-    // from + i * (to - from) / (steps - 1), with the last value exactly `to`.
-    (0..steps).map(|i| if i + 1 == steps { to } else { from + (to - from) * i as f64 / (steps - 1) as f64 }).collect()
+    // Rounded to 15 significant digits, so that decimal steps come out as written (0.6, not
+    // 0.6000000000000001, for 0.2..1.0 in 3); both ends exact.
+    let n = (steps - 1) as f64;
+    let round = |v: f64| format!("{v:.14e}").parse().unwrap_or(v);
+    (0..steps).map(|i| if i + 1 == steps { to } else { round(from + (to - from) * i as f64 / n) }).collect()
 }
 
 /// Every point of the design, in id order.
@@ -91,7 +94,8 @@ mod tests {
         let v = linspace(0.1, 0.7, 7);
         assert_eq!(v[0], 0.1);
         assert_eq!(v[6], 0.7);
-        assert!((v[3] - 0.4).abs() < 1e-15);
+        assert_eq!(v[3], 0.4);
+        assert_eq!(linspace(0.2, 1.0, 3)[1], 0.6);
     }
 
     #[test]

@@ -123,7 +123,12 @@ pub fn scan(dir: &Path, sweep: &Sweep) -> Result<Contents, StoreError> {
             .collect();
         paths.sort();
         for path in paths {
-            let table = Table::read(&path)?;
+            let table = match Table::read(&path) {
+                Ok(t) => t,
+                // Another shard running in the same folder folded its progress file away meanwhile.
+                Err(_) if !path.exists() => continue,
+                Err(e) => return Err(e),
+            };
             let hash = table.meta("ecowalker.spec_hash").unwrap_or("none");
             if hash != sweep.hash {
                 return Err(StoreError::format(
@@ -193,7 +198,7 @@ pub fn finish_shard(dir: &Path, sweep: &Sweep, shard: Shard, program: &str) -> R
     for chunk in chunks {
         std::fs::remove_file(chunk).map_err(|e| StoreError::io(chunk, e))?;
     }
-    let _ = std::fs::remove_dir(&progress); // only if empty
+    // `.progress/` stays: other shards may be writing into it.
     Ok(Some(final_path))
 }
 
@@ -212,5 +217,7 @@ pub fn read_all(dir: &Path, sweep: &Sweep) -> Result<Table, StoreError> {
         table.rows.extend(t.rows);
     }
     table.rows.sort_by_key(|r| if let Cell::Int(id) = r[0] { id } else { i64::MAX });
+    // A crash between folding progress into a shard file and removing it leaves a point twice.
+    table.rows.dedup_by_key(|r| if let Cell::Int(id) = r[0] { id } else { i64::MAX });
     Ok(table)
 }
