@@ -71,6 +71,7 @@ def main():
     p.add_argument("--shards", type=int, required=True)
     p.add_argument("--scheduler", help="address of a running Dask scheduler (default: start a LocalCluster)")
     p.add_argument("--workers", type=int, default=None, help="LocalCluster workers (default: one per core)")
+    p.add_argument("--wait-workers", type=int, default=0, help="with --scheduler: wait for this many workers first")
     p.add_argument("--threads", type=int, default=1, help="threads per shard")
     p.add_argument("--retries", type=int, default=2, help="retries of a failed shard")
     p.add_argument("--ecowalker", default=shutil.which("ecowalker") or "ecowalker", help="the ecowalker program")
@@ -82,6 +83,8 @@ def main():
     if a.scheduler:
         client = Client(a.scheduler)
         cluster = None
+        if a.wait_workers:
+            client.wait_for_workers(a.wait_workers, timeout=120)
     else:
         cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)

@@ -5,8 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Debian packages: libclang-dev (the `fmi` crate's bindgen), libtbb12 (ecospy's engine), iproute2
-# (network namespaces for the bridge tests, which run as root).
-need_debs=(libclang-dev libtbb12 iproute2)
+# (network namespaces for the bridge tests, which run as root), slurm-wlm and munge (the one-node
+# Slurm of the sweep tests, brought up by scripts/slurm-up.sh).
+need_debs=(libclang-dev libtbb12 iproute2 slurm-wlm munge)
 if ((${#need_debs[@]})); then
   missing=()
   for p in "${need_debs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
@@ -29,5 +30,8 @@ cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets -- -D warnings
 # The end-to-end tests run the `ecowalker` binary and package the FMU library: build both first.
 cargo build --release --workspace --bins --lib
+# The one-node Slurm cluster the sweep tests submit to (munge, slurmctld, slurmd; idempotent).
+SLURM_CONF=$(scripts/slurm-up.sh)
+export SLURM_CONF
 cargo test --release --workspace
 echo "test-all: finished in $(( $(date +%s) - start )) s"

@@ -125,7 +125,7 @@ fn draw(maps: &[Map], title: &str, path: &Path) -> DrawResult<()> {
 }
 
 fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>, map: &Map) -> DrawResult<()> {
-    let (plot, bar) = area.split_horizontally(area.dim_in_pixel().0 - 90);
+    let (plot, bar) = area.split_horizontally(area.dim_in_pixel().0 - 110);
     let (xe, ye) = (edges(&map.x), edges(&map.y));
     let range = value_range(map);
     let mut chart = ChartBuilder::on(&plot)
@@ -165,8 +165,9 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>, map
         let mut cb = ChartBuilder::on(&bar)
             .margin_top(36)
             .margin_bottom(52)
+            .margin_left(8)
             .margin_right(8)
-            .y_label_area_size(56)
+            .right_y_label_area_size(60)
             .build_cartesian_2d(0.0..1.0, lo..if hi > lo { hi } else { lo + 1.0 })?;
         cb.configure_mesh().disable_mesh().disable_x_axis().label_style(("sans-serif", 12)).draw()?;
         let steps = 64;

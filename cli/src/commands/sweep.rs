@@ -42,6 +42,9 @@ struct RunArgs {
     /// Worker threads (default: $SLURM_CPUS_PER_TASK, else every core).
     #[arg(long)]
     threads: Option<usize>,
+    /// Save finished points after this many (or every 10 s): what an interruption can lose at most.
+    #[arg(long, default_value_t = 64)]
+    save_every: usize,
 }
 
 #[derive(clap::Args)]
@@ -137,7 +140,10 @@ fn sweep(a: RunArgs) -> Result<()> {
     let spec = a.spec.expect("clap requires --spec");
     let sweep = load(&spec)?;
     let shard = a.shard.unwrap_or(Shard::ALL);
-    let options = RunOptions::new(threads(a.threads)?, &program());
+    if a.save_every == 0 {
+        bail!("--save-every must be at least 1");
+    }
+    let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(threads(a.threads)?, &program()) };
     eprintln!(
         "sweep {}: {} points over {}, shard {}/{}, results in {}",
         sweep.name,
@@ -277,6 +283,8 @@ fn slurm_script(a: SlurmArgs) -> Result<()> {
         partition: a.partition,
         job_name: "ecowalker-sweep".into(),
     })?;
+    // Slurm does not create the folder of the tasks' logs.
+    std::fs::create_dir_all(&a.logs).with_context(|| format!("creating {}", a.logs.display()))?;
     match &a.script {
         Some(path) => {
             crate::atomic::write_file(path, |mut f| {

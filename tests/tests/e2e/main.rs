@@ -2,5 +2,6 @@
 
 mod cli;
 mod fmu;
+mod sweep;
 mod util;
 mod viewer;
