@@ -143,6 +143,11 @@ impl Recording {
         self.len() == 0
     }
 
+    /// Removes every row, keeping the columns and their memory.
+    pub fn clear(&mut self) {
+        self.columns.iter_mut().for_each(Vec::clear);
+    }
+
     /// Reserves room for `rows` more rows.
     pub fn reserve(&mut self, rows: usize) {
         for c in &mut self.columns {

@@ -148,14 +148,35 @@ pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMu
 
 /// [`run`], recording `record`.
 pub fn run_recording(config: &Config, duration: f64, record: Record, progress: &mut dyn FnMut(&Recording, f64)) -> Run {
-    let mut sim = Simulation::new(config);
-    let period = sim.controller.settings.period;
-    let ticks = (duration / period).round() as u64;
-    let mut recording = match record {
+    let recording = match record {
         Record::Nothing => Recording::default(),
         Record::All => Recording::simulated(),
         Record::Analysis => Recording::for_analysis(),
     };
+    run_reusing(config, duration, record, recording, progress)
+}
+
+/// [`run_recording`] into the columns of `recording` (emptied first, their memory kept): many walks
+/// in a row (a sweep) then allocate, and fault in, their recording once instead of every walk.
+pub fn run_reusing(
+    config: &Config,
+    duration: f64,
+    record: Record,
+    mut recording: Recording,
+    progress: &mut dyn FnMut(&Recording, f64),
+) -> Run {
+    let mut sim = Simulation::new(config);
+    let period = sim.controller.settings.period;
+    let ticks = (duration / period).round() as u64;
+    let names = match record {
+        Record::Nothing => Vec::new(),
+        Record::All => crate::recording::channels::all(),
+        Record::Analysis => crate::recording::channels::analysis(),
+    };
+    if recording.names != names {
+        recording = Recording::with_columns(names);
+    }
+    recording.clear();
     recording.reserve(ticks as usize + 1);
     let fall_height = config.protocol.fall_hip_height_m;
     let every = (1.0 / period).round().max(1.0) as u64;

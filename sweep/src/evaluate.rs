@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use ecowalker_model::analysis::{self, Summary};
 use ecowalker_model::simulate::{self, Outcome, Record};
-use ecowalker_model::{Config, Model};
+use ecowalker_model::{Config, Model, Recording};
 
 /// How a point ended. A fall or divergence is a result, never an error.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,7 +68,13 @@ pub const METRICS: [(&str, Metric); 16] = [
 /// Walks `config` for its protocol's duration and analyses the steady part.
 pub fn evaluate(config: &Config) -> Evaluation {
     let started = Instant::now();
-    let walk = simulate::run_recording(config, config.protocol.duration_s, Record::Analysis, &mut |_, _| {});
+    // One recording per worker thread, reused walk after walk (allocating and faulting in ~12 MB per
+    // walk cost a sweep a tenth of its time, most of it in the kernel).
+    thread_local! {
+        static BUFFER: std::cell::RefCell<Recording> = std::cell::RefCell::new(Recording::for_analysis());
+    }
+    let buffer = BUFFER.with(|b| b.take());
+    let walk = simulate::run_reusing(config, config.protocol.duration_s, Record::Analysis, buffer, &mut |_, _| {});
     let (outcome, fall_time_s) = match walk.outcome {
         Outcome::Walked => (PointOutcome::Walked, None),
         Outcome::Fell { t, .. } => (PointOutcome::Fell, Some(t)),
@@ -83,6 +89,7 @@ pub fn evaluate(config: &Config) -> Evaluation {
     } else {
         (outcome, None, None)
     };
+    BUFFER.with(|b| *b.borrow_mut() = walk.recording);
     Evaluation {
         outcome,
         fall_time_s,
