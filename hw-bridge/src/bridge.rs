@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use ecowalker_fmu_host::Slave;
-use ecowalker_model::conventions::MOTORS;
+use ecowalker_model::conventions::{Joint, MOTORS, Side};
 use ecowalker_model::recording::channels;
 use ecowalker_model::{Config, Model, Recording, actuation};
 
@@ -71,8 +71,19 @@ struct Recorder {
     memory: Recording,
 }
 
-fn recording_columns() -> Vec<String> {
+/// The recorded column of each wired sensor, in `robot.sensors` order.
+fn sensor_column(name: &str) -> String {
+    match name {
+        "boom_x" => channels::TRUNK_X.to_string(),
+        "left_ankle" => channels::angle(Side::Left, Joint::Ankle),
+        "right_ankle" => channels::angle(Side::Right, Joint::Ankle),
+        other => format!("{other}_value"),
+    }
+}
+
+fn recording_columns(robot: &Robot) -> Vec<String> {
     let mut v = vec![channels::TIME.to_string()];
+    v.extend(robot.sensors.iter().map(|s| sensor_column(&s.name)));
     for &(side, joint) in &MOTORS {
         v.push(channels::angle(side, joint));
         v.push(channels::velocity(side, joint));
@@ -90,17 +101,17 @@ fn recording_columns() -> Vec<String> {
 }
 
 impl Recorder {
-    fn create(path: Option<&Path>) -> std::io::Result<Recorder> {
+    fn create(path: Option<&Path>, robot: &Robot) -> std::io::Result<Recorder> {
         let file = match path {
             Some(p) => {
                 let mut f = std::io::BufWriter::new(std::fs::File::create(p)?);
-                writeln!(f, "{}", recording_columns().join(","))?;
+                writeln!(f, "{}", recording_columns(robot).join(","))?;
                 f.flush()?;
                 Some(f)
             }
             None => None,
         };
-        Ok(Recorder { file, rows: 0, memory: Recording::with_columns(recording_columns()) })
+        Ok(Recorder { file, rows: 0, memory: Recording::with_columns(recording_columns(robot)) })
     }
     fn row(&mut self, values: &[f64]) -> std::io::Result<()> {
         for (c, &v) in self.memory.columns.iter_mut().zip(values) {
@@ -231,7 +242,7 @@ pub fn run(
         .collect();
     let out_vrs: Vec<u32> = out_names.iter().map(|n| ctrl.vr(n)).collect::<Result<_, _>>()?;
     ctrl.initialize(0.0, None)?;
-    let mut recorder = Recorder::create(spec.record.as_deref())?;
+    let mut recorder = Recorder::create(spec.record.as_deref(), robot)?;
     // Everything the loop keeps is allocated now: growing a vector mid-walk (page faults in locked
     // memory) stalls the loop for tens of milliseconds.
     let capacity = (spec.duration_s * 1000.0).ceil() as usize + (robot.safe_hold_s * 1000.0).ceil() as usize + 16;
@@ -264,7 +275,7 @@ pub fn run(
                         protocol::PROTOCOL_VERSION
                     )));
                 }
-                let needed: u8 = robot.joints.iter().map(|j| 1u8 << j.driver).fold(0, |a, b| a | b);
+                let needed = robot.drivers_mask();
                 if ack.spi_connected & needed != needed {
                     return Err(BridgeError::Handshake(format!(
                         "drivers not connected: board reports SPI mask {:#08b}, robot.json needs {needed:#08b}",
@@ -305,6 +316,11 @@ pub fn run(
             j.offset_rad = 0.0;
             j.offset_rad = j.start_rad - j.joint_angle(turns[k]);
         }
+        for sensor in robot.sensors.iter_mut() {
+            let turns = q::position_turns(first.drivers[sensor.driver].position[sensor.motor]);
+            sensor.offset = 0.0;
+            sensor.offset = sensor.start - sensor.value(turns);
+        }
         say("motors ready; calibrated in the start pose (zero-pose mode)");
     }
     let robot = &robot;
@@ -315,12 +331,15 @@ pub fn run(
     let mut collector = Collector::with_capacity(steps as usize);
     let mut last_arrival: Option<Instant> = None;
     let mut last_sensor_index: Option<u16> = None;
+    // Milliseconds of the board since the first sensor packet of the loop (its unwrapped index).
+    let mut board_ms: u64 = 0;
     let mut last_packet_time = Instant::now();
     let mut misses_in_row = 0u32;
     let mut wrong_session_seen = None;
     let mut ending = Ending::Completed;
     let mut t = 0.0;
     let (mut angles, mut outs) = ([0.0; 4], vec![0.0; out_vrs.len()]);
+    let mut sensed = vec![0.0; robot.sensors.len()];
     let mut cycles = 0u64;
     while cycles < steps {
         if signals::stop_requested() {
@@ -349,6 +368,8 @@ pub fn run(
         last_packet_time = arrival;
         if let Some(prev) = last_sensor_index {
             collector.stats.sensor_packets_lost += u64::from(s.index.wrapping_sub(prev).saturating_sub(1));
+            // The board counts its milliseconds: the recording's time base, whatever was lost or late.
+            board_ms += u64::from(s.index.wrapping_sub(prev));
         }
         last_sensor_index = Some(s.index);
         collector.stats.commands_lost_reported = u64::from(s.packet_loss);
@@ -381,6 +402,9 @@ pub fn run(
             ending = Ending::Safety(why);
             break;
         }
+        for (k, sensor) in robot.sensors.iter().enumerate() {
+            sensed[k] = sensor.value(q::position_turns(s.drivers[sensor.driver].position[sensor.motor]));
+        }
         ctrl.set_reals(&angle_vrs, &angles)?;
         ctrl.get_reals(&out_vrs, &mut outs)?;
         let currents = [outs[0], outs[1], outs[2], outs[3]];
@@ -396,7 +420,8 @@ pub fn run(
         misses_in_row = if compute > 1000.0 { misses_in_row + 1 } else { 0 };
         ctrl.do_step(t, period)?;
         {
-            let mut row = vec![t];
+            let mut row = vec![board_ms as f64 * 1e-3];
+            row.extend_from_slice(&sensed);
             let mut total = model.motor.standby_power;
             for k in 0..4 {
                 let i = robot.joints[k].joint_current(iq[k]);
@@ -427,13 +452,14 @@ pub fn run(
         while Instant::now() < until {
             index = index.wrapping_add(1);
             link.send(&safe_command(robot, session, index).encode())?;
-            let mut row = vec![t];
+            board_ms += 1;
+            let mut row = vec![board_ms as f64 * 1e-3];
+            row.extend_from_slice(&sensed);
             for k in 0..4 {
                 row.extend([angles[k], 0.0, outs[4 + k], 0.0, 0.0, 0.0]);
             }
             row.extend([model.motor.standby_power, outs[8], outs[9], 1.0]);
             recorder.row(&row)?;
-            t += period;
             let _ = link.recv(Duration::from_millis(1), &mut buf)?;
         }
     }

@@ -49,6 +49,49 @@ impl JointMap {
     }
 }
 
+/// An encoder channel that is read but not driven (a spare motor channel of a driver board): the
+/// ankles' angle encoders and the boom's fore-aft encoder, without which a real run has no ankle
+/// power and no walking speed to analyse.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorMap {
+    /// `left_ankle`, `right_ankle` (joint angle, rad, ROBOT.md's signs) or `boom_x` (trunk fore-aft, m).
+    pub name: String,
+    pub driver: usize,
+    pub motor: usize,
+    /// +1 or -1: the encoder turns positive when the value grows.
+    pub polarity: f64,
+    /// Value per encoder turn: rad per turn for an ankle (2 pi for an encoder on the axis), metres per
+    /// turn for the boom (2 pi times its arm for an encoder at the pivot). The board's position field
+    /// holds +-128 turns.
+    pub units_per_turn: f64,
+    /// Value at encoder position 0 (replaced in the zero-pose mode).
+    pub offset: f64,
+    /// Value in the start pose (the zero-pose mode calibrates the offset to it).
+    pub start: f64,
+}
+
+/// Arm of the boom from its pivot to the trunk in the default robot.json (assumed), m.
+pub const BOOM_ARM_M: f64 = 1.5;
+
+/// The encoder channels a robot.json may name.
+pub const SENSORS: [&str; 3] = ["left_ankle", "right_ankle", "boom_x"];
+
+impl SensorMap {
+    pub fn value(&self, turns: f64) -> f64 {
+        self.polarity * turns * self.units_per_turn + self.offset
+    }
+    pub fn turns(&self, value: f64) -> f64 {
+        self.polarity * (value - self.offset) / self.units_per_turn
+    }
+    pub fn rate(&self, krpm: f64) -> f64 {
+        self.polarity * krpm * 1000.0 / 60.0 * self.units_per_turn
+    }
+    pub fn krpm(&self, rate: f64) -> f64 {
+        self.polarity * rate / self.units_per_turn * 60.0 / 1000.0
+    }
+}
+
 /// How joint offsets are found at start.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -65,6 +108,9 @@ pub enum Calibration {
 pub struct Robot {
     pub joints: Vec<JointMap>,
     pub calibration: Calibration,
+    /// Encoder channels read but not driven (ankles, boom); none = only the actuated joints are recorded.
+    #[serde(default)]
+    pub sensors: Vec<SensorMap>,
     /// Currents are clamped to this before encoding, and the drivers saturate at it too, A.
     pub current_limit_a: f64,
     /// Joint speed beyond which the safety latches, rad/s.
@@ -88,8 +134,11 @@ pub const JOINTS: [&str; 4] = ["left_hip", "left_knee", "right_hip", "right_knee
 
 impl Robot {
     /// EcoWalker's default wiring: hips on driver 0, knees on driver 1, no reversed motors, limits of
-    /// the model's joint stops, started in the CPG's start pose of gas-sol.
-    pub fn default_for(start: [f64; 4]) -> Robot {
+    /// the model's joint stops, started in the CPG's start pose of gas-sol with the ankles at
+    /// `ankle_start_rad`; ankle encoders on driver 2 (on the axes) and the boom's encoder at its pivot
+    /// on driver 3 (a 1.5 m arm: 9.42 m of walk per turn, so that the board's +-128-turn position field
+    /// holds 1.2 km), an assumed wiring: edit it to the robot's.
+    pub fn default_for(start: [f64; 4], ankle_start_rad: f64) -> Robot {
         let limits = [(-45f64, 60f64), (0.0, 110.0)];
         let joints = JOINTS
             .iter()
@@ -109,9 +158,24 @@ impl Robot {
                 }
             })
             .collect();
+        let sensor = |name: &str, driver, motor, units_per_turn, start| SensorMap {
+            name: name.into(),
+            driver,
+            motor,
+            polarity: 1.0,
+            units_per_turn,
+            offset: 0.0,
+            start,
+        };
+        let sensors = vec![
+            sensor("left_ankle", 2, 0, TAU, ankle_start_rad),
+            sensor("right_ankle", 2, 1, TAU, ankle_start_rad),
+            sensor("boom_x", 3, 0, TAU * BOOM_ARM_M, 0.0),
+        ];
         Robot {
             joints,
             calibration: Calibration::ZeroPose,
+            sensors,
             current_limit_a: 8.0,
             velocity_limit_radps: 80.0,
             safe_damping_a_per_krpm: 0.3,
@@ -145,6 +209,29 @@ impl Robot {
                 return Err(format!("joints.{name}: gear_ratio must be positive and min_rad < max_rad"));
             }
         }
+        let mut channels: Vec<(usize, usize)> = self.joints.iter().map(|j| (j.driver, j.motor)).collect();
+        for (i, sensor) in self.sensors.iter().enumerate() {
+            let name = &sensor.name;
+            if !SENSORS.contains(&name.as_str()) {
+                return Err(format!("sensors[{i}].name: `{name}` is not one of {}", SENSORS.join(", ")));
+            }
+            if self.sensors[..i].iter().any(|o| &o.name == name) {
+                return Err(format!("sensors.{name}: named twice"));
+            }
+            if sensor.driver >= crate::protocol::DRIVERS || sensor.motor > 1 {
+                return Err(format!("sensors.{name}: driver must be 0..5 and motor 0 or 1"));
+            }
+            if channels.contains(&(sensor.driver, sensor.motor)) {
+                return Err(format!("sensors.{name}: driver {} motor {} is already used", sensor.driver, sensor.motor));
+            }
+            channels.push((sensor.driver, sensor.motor));
+            if sensor.polarity.abs() != 1.0 {
+                return Err(format!("sensors.{name}.polarity must be 1 or -1"));
+            }
+            if !(sensor.units_per_turn.is_finite() && sensor.units_per_turn != 0.0) {
+                return Err(format!("sensors.{name}.units_per_turn must be a non-zero number"));
+            }
+        }
         for (k, v) in [
             ("current_limit_a", self.current_limit_a),
             ("velocity_limit_radps", self.velocity_limit_radps),
@@ -165,5 +252,61 @@ impl Robot {
             return Err("current_limit_a above what the i_sat field can hold (15.9 A)".into());
         }
         Ok(())
+    }
+
+    /// The SPI mask of the drivers this robot uses (joints and sensors).
+    pub fn drivers_mask(&self) -> u8 {
+        let drivers = self.joints.iter().map(|j| j.driver).chain(self.sensors.iter().map(|s| s.driver));
+        drivers.map(|d| 1u8 << d).fold(0, |a, b| a | b)
+    }
+
+    /// The sensor called `name`, if wired.
+    pub fn sensor(&self, name: &str) -> Option<&SensorMap> {
+        self.sensors.iter().find(|s| s.name == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn robot() -> Robot {
+        Robot::default_for([0.1, 0.2, -0.1, 0.3], 0.0)
+    }
+
+    #[test]
+    fn the_default_robot_is_valid_and_wires_ankles_and_boom() {
+        let r = robot();
+        r.validate().unwrap();
+        assert_eq!(r.sensors.iter().map(|s| s.name.as_str()).collect::<Vec<_>>(), SENSORS);
+        assert_eq!(r.drivers_mask(), 0b1111);
+        let boom = r.sensor("boom_x").unwrap();
+        assert!((boom.value(boom.turns(12.5)) - 12.5).abs() < 1e-12);
+        assert!(boom.turns(1000.0) < 128.0, "a kilometre of walk fits the position field");
+        let ankle = r.sensor("left_ankle").unwrap();
+        assert!((ankle.rate(ankle.krpm(3.0)) - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn bad_sensors_are_refused_by_name() {
+        let mut r = robot();
+        r.sensors[2].name = "boom_y".into();
+        assert!(r.validate().unwrap_err().contains("boom_y"));
+        let mut r = robot();
+        r.sensors[1].name = "left_ankle".into();
+        assert!(r.validate().unwrap_err().contains("named twice"));
+        let mut r = robot();
+        r.sensors[0].driver = 0; // the left hip's motor
+        r.sensors[0].motor = 0;
+        assert!(r.validate().unwrap_err().contains("already used"));
+        let mut r = robot();
+        r.sensors[0].units_per_turn = 0.0;
+        assert!(r.validate().unwrap_err().contains("units_per_turn"));
+        let mut r = robot();
+        r.sensors.clear();
+        r.validate().unwrap();
+        let old: Robot =
+            serde_json::from_str(&serde_json::to_string(&r).unwrap().replace(r#","sensors":[]"#, "")).unwrap();
+        assert!(old.sensors.is_empty(), "a robot.json without sensors still reads");
     }
 }

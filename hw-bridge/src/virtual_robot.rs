@@ -117,6 +117,8 @@ pub fn run(
     let belt = config.protocol.belt_speed_mps;
     // Encoders without a reference: a fixed, arbitrary offset per motor that calibration must remove.
     let encoder_offset = [0.37, -1.21, 2.05, 0.66];
+    let sensor_offset = [0.21, -0.43, 1.7];
+    let spi_connected = robot.drivers_mask();
     let mut log = Vec::new();
     if let Some(why) = realtime {
         log.push(format!("no real-time scheduling ({why})"));
@@ -149,7 +151,7 @@ pub fn run(
                 if let Ok(Payload::Init(init)) = Payload::decode(p) {
                     let version = if faults.wrong_version { 3 } else { protocol::PROTOCOL_VERSION };
                     if init.version != protocol::PROTOCOL_VERSION || faults.wrong_version {
-                        link.send(&Ack { version, session: init.session, spi_connected: 0b11 }.encode())?;
+                        link.send(&Ack { version, session: init.session, spi_connected }.encode())?;
                         log.push(format!("init with version {}: answered with version {version}", init.version));
                         continue;
                     }
@@ -161,7 +163,7 @@ pub fn run(
                 }
             }
             Board::SendingAck => {
-                link.send(&Ack { version: protocol::PROTOCOL_VERSION, session, spi_connected: 0b11 }.encode())?;
+                link.send(&Ack { version: protocol::PROTOCOL_VERSION, session, spi_connected }.encode())?;
                 if let Some(p) = link.recv(Duration::from_millis(1), &mut buf)?
                     && let Ok(Payload::Command(c)) = Payload::decode(p)
                     && c.session == session
@@ -251,6 +253,17 @@ pub fn run(
                     ds.velocity[m] = q::velocity(krpm);
                     ds.iq[m] = q::current(i);
                     ds.timestamp = sensor_index;
+                }
+                // The encoder-only channels (ankles, boom): read whether or not a motor is enabled.
+                for (k, sm) in robot.sensors.iter().enumerate() {
+                    let (value, rate) = match sm.name.as_str() {
+                        "left_ankle" => (out.angles[0][2], out.rates[0][2]),
+                        "right_ankle" => (out.angles[1][2], out.rates[1][2]),
+                        _ => (out.trunk_pos[0], out.trunk_vel[0]),
+                    };
+                    let ds = &mut sensor.drivers[sm.driver];
+                    ds.position[sm.motor] = q::position(sm.turns(value) + sensor_offset[k % sensor_offset.len()]);
+                    ds.velocity[sm.motor] = q::velocity(sm.krpm(rate));
                 }
                 if !stopped && !drop() {
                     link.send(&sensor.encode())?;

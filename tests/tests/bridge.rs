@@ -156,6 +156,15 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     let (v, v0) = (speed(&truth), speed(&native));
     eprintln!("walking speed through the bridge {v:.4} m/s, simulate {v0:.4} m/s ({:+.2} %)", 100.0 * (v - v0) / v0);
     assert!((v - v0).abs() / v0 < 0.05, "speed through the bridge {v} vs simulate {v0}");
+    // What the bridge itself recorded (the joints' motors, the ankle and boom encoders) is analysed
+    // as a simulated walk is, and says what the robot's ground truth says.
+    let own = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "5"]);
+    let truth_summary = analyze_summary(&truth, &["--transient", "5"]);
+    for (key, tolerance) in [("speed_mps", 0.01), ("cot_total", 0.03), ("ankle_power_amplification", 0.05)] {
+        let (a, b) = (own[key].as_f64().unwrap(), truth_summary[key].as_f64().unwrap());
+        eprintln!("{key}: bridge recording {a:.4}, robot's truth {b:.4} ({:+.2} %)", 100.0 * (a - b) / b);
+        assert!((a - b).abs() / b.abs() < tolerance, "{key}: bridge {a} vs truth {b}");
+    }
     // The bridge's recording has every cycle and its statistics beside it.
     let (names, rows) = read_csv(&rec);
     assert!(rows.len() >= 20_000, "{} rows", rows.len());

@@ -46,9 +46,13 @@ impl LiveRun {
         self.out.finish()
     }
 
-    /// Completes the stream after the last [`push`](Self::push), without figures or animation: for a
-    /// robot's recording, which has the time series but not the columns the gait analysis needs.
-    pub fn finish_series(self) -> Result<(), ViewerError> {
+    /// Completes the stream after the last [`push`](Self::push) with the gait figures of `analysis`
+    /// (when the recording had what the analysis needs) but no animation: for a robot's recording,
+    /// which has no trunk height, toe angles or forces to draw the robot from.
+    pub fn finish_series(self, analysis: Option<&ecowalker_model::analysis::Analysis>) -> Result<(), ViewerError> {
+        if let Some(a) = analysis {
+            figures::log_run(self.out.stream(), a, &self.name, self.color)?;
+        }
         self.out.finish()
     }
 }

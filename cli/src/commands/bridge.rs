@@ -82,7 +82,7 @@ fn default_robot(config: &Config) -> Robot {
     let s = ControllerSettings::from_config(&config.controller);
     let l = s.cpg.references(s.initial_phase[0]);
     let r = s.cpg.references(s.initial_phase[1]);
-    Robot::default_for([l[0], l[1], r[0], r[1]])
+    Robot::default_for([l[0], l[1], r[0], r[1]], config.protocol.initial_ankle_deg.to_radians())
 }
 
 fn load_robot(path: &Option<PathBuf>, config: &Config) -> Result<Robot> {
@@ -136,7 +136,7 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
                     }
                     live.push(&all)?;
                 }
-                live.finish_series()?;
+                live.finish_series(None)?;
                 Ok(())
             }))
         }
@@ -173,7 +173,15 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
         let stride = ecowalker_viewer::series::stride_for(1000.0, ecowalker_viewer::series::DEFAULT_RATE_HZ);
         let mut live = LiveRun::start(&Destination::Save(path.clone()), &name, color, stride)?;
         live.push(&run.recording)?;
-        live.finish_series()?;
+        // With the ankle and boom sensors the recording has a gait to draw; without, only series.
+        let model = ecowalker_model::Model::from_config(&spec.config);
+        // The protocol's transient, but at most a quarter of a short run.
+        let transient = spec.config.protocol.transient_s.min(0.25e-3 * run.recording.len() as f64);
+        let analysis = ecowalker_model::analysis::analyze(&run.recording, &model, transient);
+        if let Err(e) = &analysis {
+            eprintln!("bridge: no gait figures in {}: {e}", path.display());
+        }
+        live.finish_series(analysis.as_ref().ok())?;
         eprintln!("bridge: rerun recording {}", path.display());
     }
     let s = &run.stats;
