@@ -95,7 +95,9 @@ pub fn run_shard(
     std::thread::scope(|scope| -> Result<(), Error> {
         scope.spawn(|| {
             pool.install(|| {
-                todo.par_iter().for_each_with(tx, |tx, &id| {
+                // One point per task: walks last 0.03 s (a fall) to 0.5 s, and rayon's default
+                // splitting left one core idle for a fifth of a 441-point sweep.
+                todo.par_iter().with_max_len(1).for_each_with(tx, |tx, &id| {
                     let result = sweep.config(id).map_err(Error::from).map(|config| {
                         let e = evaluate(&config);
                         store::row(sweep, id, &e)
