@@ -331,7 +331,7 @@ pub fn run(
     let mut collector = Collector::with_capacity(steps as usize);
     let mut last_arrival: Option<Instant> = None;
     let mut last_sensor_index: Option<u16> = None;
-    // Milliseconds of the board since the first sensor packet of the loop (its unwrapped index).
+    // The board's milliseconds since its session became active: its sensor index, unwrapped.
     let mut board_ms: u64 = 0;
     let mut last_packet_time = Instant::now();
     let mut misses_in_row = 0u32;
@@ -366,10 +366,14 @@ pub fn run(
             continue;
         }
         last_packet_time = arrival;
-        if let Some(prev) = last_sensor_index {
-            collector.stats.sensor_packets_lost += u64::from(s.index.wrapping_sub(prev).saturating_sub(1));
-            // The board counts its milliseconds: the recording's time base, whatever was lost or late.
-            board_ms += u64::from(s.index.wrapping_sub(prev));
+        match last_sensor_index {
+            Some(prev) => {
+                collector.stats.sensor_packets_lost += u64::from(s.index.wrapping_sub(prev).saturating_sub(1));
+                // The board counts its milliseconds: the recording's time base, whatever was lost or late.
+                board_ms += u64::from(s.index.wrapping_sub(prev));
+            }
+            // The board's count since its session became active (unwrapped from here on).
+            None => board_ms = u64::from(s.index),
         }
         last_sensor_index = Some(s.index);
         collector.stats.commands_lost_reported = u64::from(s.packet_loss);

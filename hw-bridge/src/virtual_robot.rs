@@ -139,6 +139,7 @@ pub fn run(
     let mut error_since: Option<Instant> = None;
     let mut next_tick = Instant::now();
     let mut t_active = 0.0;
+    let mut released = false;
     let started = Instant::now();
     loop {
         match board {
@@ -299,11 +300,21 @@ pub fn run(
                 if board == Board::Error {
                     currents = [0.0; 4];
                 }
-                plant.set_inputs(Inputs { currents, belt_speed: belt });
-                if let Err(e) = plant.step(1e-3) {
-                    log.push(format!("plant diverged: {e}"));
-                    break;
+                // Held in the start pose (as an operator holds the robot for the zero-pose calibration)
+                // until every motor reports ready; released, the plant runs from its start state.
+                if !released && enabled_ticks.iter().all(|&n| n > 5) {
+                    released = true;
+                    log.push(format!("motors ready at t = {t_active:.3} s: robot released from its start pose"));
                 }
+                if released {
+                    plant.set_inputs(Inputs { currents, belt_speed: belt });
+                    if let Err(e) = plant.step(1e-3) {
+                        log.push(format!("plant diverged: {e}"));
+                        break;
+                    }
+                }
+                // The plant's clock is the board's, held time included.
+                plant.set_time(t_active + 1e-3);
                 t_active += 1e-3;
                 if active_since.is_some() && t_active >= duration_s - 1e-9 {
                     break;

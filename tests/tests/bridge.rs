@@ -160,7 +160,8 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     // as a simulated walk is, and says what the robot's ground truth says.
     let own = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "5"]);
     let truth_summary = analyze_summary(&truth, &["--transient", "5"]);
-    for (key, tolerance) in [("speed_mps", 0.01), ("cot_total", 0.03), ("ankle_power_amplification", 0.05)] {
+    // (CoT: the bridge's power comes from the measured current and rate, quantised by the packets.)
+    for (key, tolerance) in [("speed_mps", 0.002), ("cot_total", 0.005), ("ankle_power_amplification", 0.005)] {
         let (a, b) = (own[key].as_f64().unwrap(), truth_summary[key].as_f64().unwrap());
         eprintln!("{key}: bridge recording {a:.4}, robot's truth {b:.4} ({:+.2} %)", 100.0 * (a - b) / b);
         assert!((a - b).abs() / b.abs() < tolerance, "{key}: bridge {a} vs truth {b}");
