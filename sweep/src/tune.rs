@@ -462,6 +462,30 @@ mod tests {
     }
 
     #[test]
+    fn a_converged_strategy_restarts_with_twice_the_population() {
+        // sigma0 below the stop tolerance: every run converges after one generation and restarts.
+        let base = presets::preset("sol").unwrap();
+        let o = TuneOptions {
+            objective: Objective::Speed,
+            evals: 69,
+            seed: 1,
+            starts: 1,
+            duration_s: 8.0,
+            transient_s: 4.0,
+            sigma0: 1e-4,
+            threads: 2,
+            program: "test".into(),
+        };
+        let t = tune(&base, &o, &mut |_| {}).unwrap();
+        assert_eq!(t.restarts, 2, "10 + 20 walks, then 40 do not fit in 69");
+        assert_eq!(t.evals_used, 30);
+        let (restart, candidate) = (t.log.column("restart").unwrap(), t.log.column("candidate").unwrap());
+        let per_restart = |r: i64| t.log.rows.iter().filter(|row| row[restart] == Cell::Int(r)).count();
+        assert_eq!((per_restart(0), per_restart(1)), (10, 20));
+        assert!(t.log.rows.iter().any(|row| row[candidate] == Cell::Int(19)));
+    }
+
+    #[test]
     fn starts_are_seeded_and_the_first_is_the_documented_one() {
         let c = presets::preset("sol").unwrap();
         let a = starts(&c, 3, 5);

@@ -3,10 +3,14 @@ FMI master): 1 ms communication steps; at each step the plant's angles go to the
 controller's current commands (read after its inputs are set: its sample) go to the plant, then
 both step. Writes a CSV with the columns of `ecowalker simulate` (so `ecowalker analyze` reads it).
 
-usage: fmpy_loop.py PLANT.fmu CONTROLLER.fmu DURATION_S OUT.csv [--configuration N]
+usage: fmpy_loop.py PLANT.fmu CONTROLLER.fmu DURATION_S OUT.csv [--configuration N] [--config-json F]
+
+--config-json: a whole configuration file (as `ecowalker tune` writes): every key that is a parameter
+of an FMU (`section.key`) is set on it before initialisation, as any importer would.
 """
 import argparse
 import csv
+import json
 import sys
 
 from fmpy import extract, read_model_description
@@ -38,6 +42,27 @@ class Slave:
         else:
             self.fmu.setInteger([self.vr[name]], [value])
 
+    def set_parameters(self, config):
+        """Sets every parameter of this FMU that `config` (nested sections) names; returns how many."""
+        n = 0
+        for section, values in config.items():
+            if not isinstance(values, dict):
+                continue
+            for key, value in values.items():
+                v = self.var.get(f"{section}.{key}")
+                if v is None or v.causality != "parameter":
+                    continue
+                if v.type in ("Real", "Float64"):
+                    self.set([v.valueReference], [float(value)])
+                elif v.type in ("Integer", "Int32"):
+                    self.set_int(v.name, int(value))
+                elif v.type == "Boolean":
+                    self.fmu.setBoolean([v.valueReference], [bool(value)])
+                else:
+                    sys.exit(f"{v.name}: parameter of type {v.type} not handled")
+                n += 1
+        return n
+
     def get(self, vrs):
         return self.fmu.getFloat64(vrs) if self.fmi3 else self.fmu.getReal(vrs)
 
@@ -63,12 +88,19 @@ def main():
     ap.add_argument("duration", type=float)
     ap.add_argument("out")
     ap.add_argument("--configuration", type=int, default=1)
+    ap.add_argument("--config-json", help="a whole configuration file whose keys set the FMUs' parameters")
     ap.add_argument("--columns", help="comma-separated recording columns (default: every plant and controller output)")
     a = ap.parse_args()
     plant = Slave(a.plant, "plant")
     ctrl = Slave(a.controller, "controller")
     for s in (plant, ctrl):
         s.set_int("configuration", a.configuration)
+    if a.config_json:
+        with open(a.config_json) as f:
+            config = json.load(f)
+        counts = [s.set_parameters(config) for s in (plant, ctrl)]
+        print(f"parameters set from {a.config_json}: plant {counts[0]}, controller {counts[1]}", file=sys.stderr)
+        assert counts[1] > 0, "no controller parameter in the file"
     # Connect by name, checking units.
     c_in = ctrl.inputs()
     p_in = plant.inputs()

@@ -147,21 +147,24 @@ fn fmpy_simulates_each_fmu_alone_from_an_input_file() {
     }
 }
 
-fn fmpy_loop(standard: &str) -> PathBuf {
-    let dir = tempfile::tempdir().unwrap().keep();
-    let out = dir.join("loop.csv");
+/// tests/fmu/fmpy_loop.py on the FMUs of `standard` for `duration` s into `out`, with `args`.
+fn run_fmpy_loop(standard: &str, duration: &str, out: &Path, args: &[&std::ffi::OsStr]) {
     let d = fmu_dir().join(standard);
     let status = Command::new(python())
         .arg(script("fmpy_loop.py"))
         .arg(d.join("EcoWalkerPlant.fmu"))
         .arg(d.join("EcoWalkerController.fmu"))
-        .arg("120")
-        .arg(&out)
-        .arg("--columns")
-        .arg(columns_of_native())
+        .arg(duration)
+        .arg(out)
+        .args(args)
         .status()
         .unwrap();
-    assert!(status.success(), "fmpy loop ({standard}) failed");
+    assert!(status.success(), "fmpy loop ({standard}, {args:?}) failed");
+}
+
+fn fmpy_loop(standard: &str) -> PathBuf {
+    let out = tempfile::tempdir().unwrap().keep().join("loop.csv");
+    run_fmpy_loop(standard, "120", &out, &["--columns".as_ref(), columns_of_native().as_ref()]);
     out
 }
 
@@ -175,6 +178,29 @@ fn fmpy_master_reproduces_native_fmi2_and_fmi3_agree() {
     for name in &a.names {
         assert_eq!(a.col(name), b.col(name), "FMI 2.0 and FMI 3.0 disagree on {name}");
     }
+}
+
+#[test]
+fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
+    // The committed result of `ecowalker tune --config sol --objective speed`.
+    let tuned = Path::new(env!("CARGO_MANIFEST_DIR")).join("../sweeps/tuned/tuned-sol-speed.json");
+    let dir = tempfile::tempdir().unwrap();
+    let native = dir.path().join("native.csv");
+    run_ok(ecowalker().args(["simulate", "--duration", "20", "--config"]).arg(&tuned).arg("--out").arg(&native));
+    let native_csv = Csv::read(&native);
+    for standard in ["fmi2", "fmi3"] {
+        let out = dir.path().join(format!("{standard}.csv"));
+        let columns = native_csv.names.join(",");
+        let args = ["--config-json".as_ref(), tuned.as_os_str(), "--columns".as_ref(), columns.as_ref()];
+        run_fmpy_loop(standard, "20", &out, &args);
+        let run = Csv::read(&out);
+        for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
+            assert_eq!(run.col(name), native_csv.col(name), "{standard}: {name} differs from simulate");
+        }
+    }
+    // And it is not the preset's walk: the tuned CPG is much faster.
+    let x = native_csv.col("trunk_x_m");
+    assert!(x[x.len() - 1] > 15.0, "the tuned walk covers {} m in 20 s", x[x.len() - 1]);
 }
 
 #[test]

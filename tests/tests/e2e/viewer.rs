@@ -87,8 +87,14 @@ fn simulate_streams_live_to_a_running_viewer() {
     let dir = tempfile::tempdir().unwrap();
     let saved = dir.path().join("live.rrd");
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
-    // A Rerun server that saves what it receives (the stand-in for a viewer on a desk).
-    let mut server = Command::new(rerun_cli())
+    // A Rerun server that saves what it receives (the stand-in for a viewer on a desk). Started
+    // through Python so that SIGINT is reset to its default first: a test run from a background job
+    // inherits SIGINT ignored, and the server would never finish its file.
+    let reset_sigint =
+        "import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], sys.argv[1:])";
+    let mut server = Command::new(crate::util::python())
+        .args(["-c", reset_sigint])
+        .arg(rerun_cli())
         .args(["--port", &port.to_string(), "--save"])
         .arg(&saved)
         .stdout(std::process::Stdio::null())
@@ -106,7 +112,14 @@ fn simulate_streams_live_to_a_running_viewer() {
     std::thread::sleep(std::time::Duration::from_millis(500));
     // Ctrl-C makes the server finish its file.
     Command::new("kill").args(["-INT", &server.id().to_string()]).status().unwrap();
-    let _ = server.wait();
+    let stop = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    while server.try_wait().unwrap().is_none() {
+        if std::time::Instant::now() > stop {
+            let _ = server.kill();
+            panic!("the rerun server did not stop within 30 s of SIGINT");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
     assert!(streamed.status.success(), "{}", String::from_utf8_lossy(&streamed.stderr));
     let print = Command::new(rerun_cli()).args(["rrd", "print"]).arg(&saved).output().unwrap();
     let text = String::from_utf8_lossy(&print.stdout).into_owned() + &String::from_utf8_lossy(&print.stderr);
