@@ -20,13 +20,15 @@ fn exe() -> PathBuf {
     ecowalker().get_program().into()
 }
 
-fn fmu() -> &'static Path {
-    static FMU: OnceLock<PathBuf> = OnceLock::new();
-    FMU.get_or_init(|| {
+/// The controller FMU of `standard` (`fmi2`, `fmi3`), built once.
+fn controller_fmu(standard: &str) -> PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    let dir = DIR.get_or_init(|| {
         let dir = tempfile::tempdir().unwrap().keep();
         run_ok(ecowalker().args(["fmu", "build", "--out-dir"]).arg(&dir));
-        dir.join("fmi2/EcoWalkerController.fmu")
-    })
+        dir
+    });
+    dir.join(standard).join("EcoWalkerController.fmu")
 }
 
 /// Two namespaces and a veth pair, removed on drop.
@@ -63,11 +65,14 @@ impl Link {
             .unwrap()
     }
     fn bridge(&self, args: &[&str]) -> Child {
+        self.bridge_with(&controller_fmu("fmi2"), args)
+    }
+    fn bridge_with(&self, fmu: &Path, args: &[&str]) -> Child {
         Command::new("ip")
             .args(["netns", "exec", &self.a])
             .arg(exe())
             .args(["bridge", "--fmu"])
-            .arg(fmu())
+            .arg(fmu)
             .args(["--iface", "va"])
             .args(args)
             .stdout(Stdio::null())
@@ -236,6 +241,43 @@ fn a_driver_error_latches_the_safety() {
 }
 
 #[test]
+fn the_fmi3_controller_fmu_drives_the_robot_too() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bridge3.csv");
+    let mut attempt = 0;
+    let bridge = loop {
+        attempt += 1;
+        let link = Link::new(&format!("f{attempt}"));
+        let robot = link.robot(&["--duration", "12"]);
+        std::thread::sleep(Duration::from_millis(300));
+        let bridge = link
+            .bridge_with(&controller_fmu("fmi3"), &["--duration", "8", "--record", rec.to_str().unwrap()])
+            .wait_with_output()
+            .unwrap();
+        let robot = robot.wait_with_output().unwrap();
+        if attempt < 3 && stalled(&bridge, &robot) {
+            eprintln!("attempt {attempt}: a machine stall over 20 ms ended the session safely; again.");
+            continue;
+        }
+        break bridge;
+    };
+    assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}", text(&bridge));
+    let (names, rows) = read_csv(&rec);
+    assert!(rows.len() >= 8000, "{} rows", rows.len());
+    let x = names.iter().position(|n| n == "trunk_x_m").unwrap();
+    let travelled = rows[rows.len() - 1][x] - rows[0][x];
+    // The same 8 s in `simulate` (the start-up ramp takes 4.8 s of them).
+    let native = dir.path().join("native8.csv");
+    run_ok(ecowalker().args(["simulate", "--duration", "8", "--out"]).arg(&native));
+    let (n_names, n_rows) = read_csv(&native);
+    let nx = n_names.iter().position(|n| n == "trunk_x_m").unwrap();
+    let expected = n_rows[n_rows.len() - 1][nx] - n_rows[0][nx];
+    eprintln!("FMI 3.0 controller through the bridge: {travelled:.3} m in 8 s, simulate {expected:.3} m");
+    assert!((travelled - expected).abs() / expected < 0.05, "walked {travelled} m, simulate {expected} m");
+}
+
+#[test]
 fn a_joint_past_its_limit_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let (out, rec, _, _d) = faulty("l", &["joint-past-limit=1.5"]);
@@ -294,7 +336,7 @@ fn bad_bridge_input_is_refused_with_a_message() {
         assert_eq!(out.status.code(), Some(2), "{args:?} should fail: {}", text(&out));
         text(&out)
     };
-    let fmu = fmu().to_str().unwrap().to_string();
+    let fmu = controller_fmu("fmi2").to_str().unwrap().to_string();
     let e = run(&["bridge", "--fmu", &fmu, "--iface", "nosuchif0", "--duration", "1"]);
     assert!(e.contains("nosuchif0"), "{e}");
     let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--duration=-1"]);
