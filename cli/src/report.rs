@@ -14,12 +14,54 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::commands::simulate::write_json;
 use crate::{config_arg, csv_io, table};
 
-/// A progress bar over `seconds` of simulated time.
-pub fn seconds_bar(seconds: f64, message: String) -> ProgressBar {
-    let bar = ProgressBar::new(seconds.ceil() as u64);
-    bar.set_style(ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} s ({eta})").expect("valid template"));
+/// A progress bar over `len` units (`s`, `points`, `walks`); hidden when stderr is not a terminal.
+fn bar(len: u64, unit: &str, message: String) -> ProgressBar {
+    let bar = ProgressBar::new(len);
+    let template = format!("{{msg}} [{{bar:40}}] {{pos}}/{{len}} {unit} ({{eta}})");
+    bar.set_style(ProgressStyle::with_template(&template).expect("valid template"));
     bar.set_message(message);
     bar
+}
+
+/// A progress bar over `seconds` of simulated time.
+pub fn seconds_bar(seconds: f64, message: String) -> ProgressBar {
+    bar(seconds.ceil() as u64, "s", message)
+}
+
+/// Progress of a long batch (a sweep, a tuning run): a bar on a terminal; in a batch log, where a
+/// bar would be noise, one line per tenth of the work.
+pub struct BatchProgress {
+    bar: Option<ProgressBar>,
+    next_line: u64,
+}
+
+impl BatchProgress {
+    pub fn new(unit: &str) -> Self {
+        let terminal = std::io::IsTerminal::is_terminal(&std::io::stderr());
+        BatchProgress { bar: terminal.then(|| bar(0, unit, String::new())), next_line: 0 }
+    }
+
+    /// `done` of `total`; `status` is the bar's message, or the log line.
+    pub fn update(&mut self, done: u64, total: u64, status: impl FnOnce() -> String) {
+        match &self.bar {
+            Some(bar) => {
+                bar.set_length(total);
+                bar.set_position(done);
+                bar.set_message(status());
+            }
+            None if done >= self.next_line || done == total => {
+                eprintln!("{done}/{total} {}", status());
+                self.next_line = done + (total / 10).max(1);
+            }
+            None => {}
+        }
+    }
+
+    pub fn finish(self) {
+        if let Some(bar) = self.bar {
+            bar.finish_and_clear();
+        }
+    }
 }
 
 /// Writes `recording` to `out` and the configuration beside it (so that `analyze` and `view` use

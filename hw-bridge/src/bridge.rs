@@ -11,13 +11,13 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use ecowalker_fmu_host::Slave;
-use ecowalker_model::conventions::{Joint, MOTORS, Side};
+use ecowalker_model::conventions::MOTORS;
 use ecowalker_model::recording::channels;
 use ecowalker_model::{Config, Model, Recording, actuation};
 
 use crate::link::Link;
 use crate::protocol::{self, Command, Init, Payload, Sensor, mode, q, status};
-use crate::robot::{Calibration, Robot};
+use crate::robot::{Calibration, Robot, SensorMap};
 use crate::signals;
 use crate::stats::{Collector, LoopStats};
 
@@ -71,19 +71,9 @@ struct Recorder {
     memory: Recording,
 }
 
-/// The recorded column of each wired sensor, in `robot.sensors` order.
-fn sensor_column(name: &str) -> String {
-    match name {
-        "boom_x" => channels::TRUNK_X.to_string(),
-        "left_ankle" => channels::angle(Side::Left, Joint::Ankle),
-        "right_ankle" => channels::angle(Side::Right, Joint::Ankle),
-        other => format!("{other}_value"),
-    }
-}
-
 fn recording_columns(robot: &Robot) -> Vec<String> {
     let mut v = vec![channels::TIME.to_string()];
-    v.extend(robot.sensors.iter().map(|s| sensor_column(&s.name)));
+    v.extend(robot.sensors.iter().map(|s| s.name.column()));
     for &(side, joint) in &MOTORS {
         v.push(channels::angle(side, joint));
         v.push(channels::velocity(side, joint));
@@ -119,8 +109,14 @@ impl Recorder {
         }
         self.rows += 1;
         if let Some(f) = self.file.as_mut() {
-            let line: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
-            writeln!(f, "{}", line.join(","))?;
+            // Straight into the buffered file: no strings built per value in the 1 kHz loop.
+            for (k, v) in values.iter().enumerate() {
+                if k > 0 {
+                    f.write_all(b",")?;
+                }
+                write!(f, "{v}")?;
+            }
+            f.write_all(b"\n")?;
             if self.rows.is_multiple_of(10) {
                 f.flush()?;
             }
@@ -204,6 +200,11 @@ fn read_motors(robot: &Robot, s: &Sensor) -> MotorReadings {
         }
     }
     MotorReadings { turns, krpm, iq, error }
+}
+
+/// The position of an encoder-only channel, turns.
+fn sensor_turns(sensor: &SensorMap, s: &Sensor) -> f64 {
+    q::position_turns(s.drivers[sensor.driver].position[sensor.motor])
 }
 
 fn ready(robot: &Robot, s: &Sensor) -> bool {
@@ -312,14 +313,11 @@ pub fn run(
     let mut robot = robot.clone();
     if robot.calibration == Calibration::ZeroPose {
         let turns = read_motors(&robot, &first).turns;
-        for (k, j) in robot.joints.iter_mut().enumerate() {
-            j.offset_rad = 0.0;
-            j.offset_rad = j.start_rad - j.joint_angle(turns[k]);
+        for (j, &t) in robot.joints.iter_mut().zip(&turns) {
+            j.calibrate(t);
         }
         for sensor in robot.sensors.iter_mut() {
-            let turns = q::position_turns(first.drivers[sensor.driver].position[sensor.motor]);
-            sensor.offset = 0.0;
-            sensor.offset = sensor.start - sensor.value(turns);
+            sensor.calibrate(sensor_turns(sensor, &first));
         }
         say("motors ready; calibrated in the start pose (zero-pose mode)");
     }
@@ -340,6 +338,8 @@ pub fn run(
     let mut t = 0.0;
     let (mut angles, mut outs) = ([0.0; 4], vec![0.0; out_vrs.len()]);
     let mut sensed = vec![0.0; robot.sensors.len()];
+    // One recorded row, reused every cycle.
+    let mut row: Vec<f64> = Vec::with_capacity(recording_columns(robot).len());
     let mut cycles = 0u64;
     while cycles < steps {
         if signals::stop_requested() {
@@ -407,7 +407,7 @@ pub fn run(
             break;
         }
         for (k, sensor) in robot.sensors.iter().enumerate() {
-            sensed[k] = sensor.value(q::position_turns(s.drivers[sensor.driver].position[sensor.motor]));
+            sensed[k] = sensor.value(sensor_turns(sensor, &s));
         }
         ctrl.set_reals(&angle_vrs, &angles)?;
         ctrl.get_reals(&out_vrs, &mut outs)?;
@@ -424,7 +424,8 @@ pub fn run(
         misses_in_row = if compute > 1000.0 { misses_in_row + 1 } else { 0 };
         ctrl.do_step(t, period)?;
         {
-            let mut row = vec![board_ms as f64 * 1e-3];
+            row.clear();
+            row.push(board_ms as f64 * 1e-3);
             row.extend_from_slice(&sensed);
             let mut total = model.motor.standby_power;
             for k in 0..4 {
@@ -457,7 +458,8 @@ pub fn run(
             index = index.wrapping_add(1);
             link.send(&safe_command(robot, session, index).encode())?;
             board_ms += 1;
-            let mut row = vec![board_ms as f64 * 1e-3];
+            row.clear();
+            row.push(board_ms as f64 * 1e-3);
             row.extend_from_slice(&sensed);
             for k in 0..4 {
                 row.extend([angles[k], 0.0, outs[4 + k], 0.0, 0.0, 0.0]);

@@ -4,6 +4,8 @@
 
 use std::f64::consts::TAU;
 
+use ecowalker_model::conventions::{Joint, Side};
+use ecowalker_model::recording::channels;
 use serde::{Deserialize, Serialize};
 
 /// One joint on one motor.
@@ -28,6 +30,11 @@ pub struct JointMap {
 }
 
 impl JointMap {
+    /// Sets the offset so that `motor_turns` reads as the start angle (the zero-pose calibration).
+    pub fn calibrate(&mut self, motor_turns: f64) {
+        self.offset_rad = 0.0;
+        self.offset_rad = self.start_rad - self.joint_angle(motor_turns);
+    }
     pub fn joint_angle(&self, motor_turns: f64) -> f64 {
         self.polarity * motor_turns * TAU / self.gear_ratio + self.offset_rad
     }
@@ -55,8 +62,7 @@ impl JointMap {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SensorMap {
-    /// `left_ankle`, `right_ankle` (joint angle, rad, ROBOT.md's signs) or `boom_x` (trunk fore-aft, m).
-    pub name: String,
+    pub name: SensorKind,
     pub driver: usize,
     pub motor: usize,
     /// +1 or -1: the encoder turns positive when the value grows.
@@ -74,10 +80,45 @@ pub struct SensorMap {
 /// Arm of the boom from its pivot to the trunk in the default robot.json (assumed), m.
 pub const BOOM_ARM_M: f64 = 1.5;
 
-/// The encoder channels a robot.json may name.
-pub const SENSORS: [&str; 3] = ["left_ankle", "right_ankle", "boom_x"];
+/// What an encoder-only channel measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SensorKind {
+    /// Ankle angle, rad, ROBOT.md's signs (dorsiflexion positive).
+    LeftAnkle,
+    RightAnkle,
+    /// Trunk fore-aft position, m.
+    BoomX,
+}
+
+impl SensorKind {
+    pub const ALL: [SensorKind; 3] = [SensorKind::LeftAnkle, SensorKind::RightAnkle, SensorKind::BoomX];
+
+    /// The recording column (`simulate`'s name) of what it measures.
+    pub fn column(self) -> String {
+        match self {
+            SensorKind::LeftAnkle => channels::angle(Side::Left, Joint::Ankle),
+            SensorKind::RightAnkle => channels::angle(Side::Right, Joint::Ankle),
+            SensorKind::BoomX => channels::TRUNK_X.to_string(),
+        }
+    }
+
+    /// Its name in robot.json.
+    pub fn name(self) -> &'static str {
+        match self {
+            SensorKind::LeftAnkle => "left_ankle",
+            SensorKind::RightAnkle => "right_ankle",
+            SensorKind::BoomX => "boom_x",
+        }
+    }
+}
 
 impl SensorMap {
+    /// Sets the offset so that `turns` reads as the start value (the zero-pose calibration).
+    pub fn calibrate(&mut self, turns: f64) {
+        self.offset = 0.0;
+        self.offset = self.start - self.value(turns);
+    }
     pub fn value(&self, turns: f64) -> f64 {
         self.polarity * turns * self.units_per_turn + self.offset
     }
@@ -158,8 +199,8 @@ impl Robot {
                 }
             })
             .collect();
-        let sensor = |name: &str, driver, motor, units_per_turn, start| SensorMap {
-            name: name.into(),
+        let sensor = |name, driver, motor, units_per_turn, start| SensorMap {
+            name,
             driver,
             motor,
             polarity: 1.0,
@@ -168,9 +209,9 @@ impl Robot {
             start,
         };
         let sensors = vec![
-            sensor("left_ankle", 2, 0, TAU, ankle_start_rad),
-            sensor("right_ankle", 2, 1, TAU, ankle_start_rad),
-            sensor("boom_x", 3, 0, TAU * BOOM_ARM_M, 0.0),
+            sensor(SensorKind::LeftAnkle, 2, 0, TAU, ankle_start_rad),
+            sensor(SensorKind::RightAnkle, 2, 1, TAU, ankle_start_rad),
+            sensor(SensorKind::BoomX, 3, 0, TAU * BOOM_ARM_M, 0.0),
         ];
         Robot {
             joints,
@@ -211,11 +252,8 @@ impl Robot {
         }
         let mut channels: Vec<(usize, usize)> = self.joints.iter().map(|j| (j.driver, j.motor)).collect();
         for (i, sensor) in self.sensors.iter().enumerate() {
-            let name = &sensor.name;
-            if !SENSORS.contains(&name.as_str()) {
-                return Err(format!("sensors[{i}].name: `{name}` is not one of {}", SENSORS.join(", ")));
-            }
-            if self.sensors[..i].iter().any(|o| &o.name == name) {
+            let name = sensor.name.name();
+            if self.sensors[..i].iter().any(|o| o.name == sensor.name) {
                 return Err(format!("sensors.{name}: named twice"));
             }
             if sensor.driver >= crate::protocol::DRIVERS || sensor.motor > 1 {
@@ -260,9 +298,9 @@ impl Robot {
         drivers.map(|d| 1u8 << d).fold(0, |a, b| a | b)
     }
 
-    /// The sensor called `name`, if wired.
-    pub fn sensor(&self, name: &str) -> Option<&SensorMap> {
-        self.sensors.iter().find(|s| s.name == name)
+    /// The channel of `sensor`, if wired.
+    pub fn sensor(&self, sensor: SensorKind) -> Option<&SensorMap> {
+        self.sensors.iter().find(|s| s.name == sensor)
     }
 }
 
@@ -278,22 +316,21 @@ mod tests {
     fn the_default_robot_is_valid_and_wires_ankles_and_boom() {
         let r = robot();
         r.validate().unwrap();
-        assert_eq!(r.sensors.iter().map(|s| s.name.as_str()).collect::<Vec<_>>(), SENSORS);
+        assert_eq!(r.sensors.iter().map(|s| s.name).collect::<Vec<_>>(), SensorKind::ALL);
         assert_eq!(r.drivers_mask(), 0b1111);
-        let boom = r.sensor("boom_x").unwrap();
+        let boom = r.sensor(SensorKind::BoomX).unwrap();
         assert!((boom.value(boom.turns(12.5)) - 12.5).abs() < 1e-12);
         assert!(boom.turns(1000.0) < 128.0, "a kilometre of walk fits the position field");
-        let ankle = r.sensor("left_ankle").unwrap();
+        let ankle = r.sensor(SensorKind::LeftAnkle).unwrap();
         assert!((ankle.rate(ankle.krpm(3.0)) - 3.0).abs() < 1e-12);
     }
 
     #[test]
     fn bad_sensors_are_refused_by_name() {
+        let json = serde_json::to_string(&robot()).unwrap().replace("boom_x", "boom_y");
+        assert!(serde_json::from_str::<Robot>(&json).unwrap_err().to_string().contains("boom_y"));
         let mut r = robot();
-        r.sensors[2].name = "boom_y".into();
-        assert!(r.validate().unwrap_err().contains("boom_y"));
-        let mut r = robot();
-        r.sensors[1].name = "left_ankle".into();
+        r.sensors[1].name = SensorKind::LeftAnkle;
         assert!(r.validate().unwrap_err().contains("named twice"));
         let mut r = robot();
         r.sensors[0].driver = 0; // the left hip's motor

@@ -21,7 +21,7 @@ use ecowalker_model::{Config, Inputs, Recording};
 
 use crate::link::Link;
 use crate::protocol::{self, Ack, Command, DriverSensor, Payload, Sensor, mode, q, status};
-use crate::robot::Robot;
+use crate::robot::{Robot, SensorKind};
 
 /// Faults to inject.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -257,10 +257,10 @@ pub fn run(
                 }
                 // The encoder-only channels (ankles, boom): read whether or not a motor is enabled.
                 for (k, sm) in robot.sensors.iter().enumerate() {
-                    let (value, rate) = match sm.name.as_str() {
-                        "left_ankle" => (out.angles[0][2], out.rates[0][2]),
-                        "right_ankle" => (out.angles[1][2], out.rates[1][2]),
-                        _ => (out.trunk_pos[0], out.trunk_vel[0]),
+                    let (value, rate) = match sm.name {
+                        SensorKind::LeftAnkle => (out.angles[0][2], out.rates[0][2]),
+                        SensorKind::RightAnkle => (out.angles[1][2], out.rates[1][2]),
+                        SensorKind::BoomX => (out.trunk_pos[0], out.trunk_vel[0]),
                     };
                     let ds = &mut sensor.drivers[sm.driver];
                     ds.position[sm.motor] = q::position(sm.turns(value) + sensor_offset[k % sensor_offset.len()]);

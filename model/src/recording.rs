@@ -70,20 +70,6 @@ pub mod channels {
         format!("{}_cpg_phase_rad", side.name())
     }
 
-    /// The columns the analysis reads, in the order of [`Recording::push_analysis_sample`] (a sweep
-    /// records only these: a seventh of the memory and time of every column).
-    pub fn analysis() -> Vec<String> {
-        let mut v: Vec<String> = [TIME, TRUNK_X, BELT].map(String::from).into();
-        for side in Side::BOTH {
-            for joint in [Joint::Hip, Joint::Knee, Joint::Ankle] {
-                v.push(angle(side, joint));
-            }
-        }
-        v.push(grf_z(Side::Left));
-        v.extend(MOTORS.iter().map(|&(s, j)| power(s, j)));
-        v
-    }
-
     /// Every column of a simulated recording, in order.
     pub fn all() -> Vec<String> {
         let mut v: Vec<String> = [TIME, TRUNK_X, TRUNK_Z, TRUNK_VX, TRUNK_VZ, BELT].map(String::from).into();
@@ -164,53 +150,57 @@ impl Recording {
             .ok_or_else(|| AnalysisError::MissingColumn(name.to_string()))
     }
 
-    /// An empty recording with the columns the analysis reads.
-    pub fn for_analysis() -> Self {
-        Self::with_columns(channels::analysis())
-    }
-
-    /// Appends one row of a recording made by [`Recording::for_analysis`].
-    pub fn push_analysis_sample(&mut self, out: &Outputs) {
-        let mut row = self.columns.iter_mut();
-        let mut put = |x: f64| row.next().expect("row matches channels::analysis").push(x);
-        for x in [out.t, out.trunk_pos[0], out.belt_speed] {
-            put(x);
-        }
-        for s in 0..2 {
-            out.angles[s][..3].iter().for_each(|&x| put(x));
-        }
-        put(out.grf[0][1]);
-        out.motor_power.iter().for_each(|&x| put(x));
-    }
-
     /// Appends one row of a simulated recording (columns as [`channels::all`]).
     pub fn push_sample(&mut self, out: &Outputs, ctrl: &ControllerOutput) {
         let mut row = self.columns.iter_mut();
-        let mut put = |x: f64| row.next().expect("row matches channels::all").push(x);
-        for x in [out.t, out.trunk_pos[0], out.trunk_pos[1], out.trunk_vel[0], out.trunk_vel[1], out.belt_speed] {
+        sample_values(out, ctrl, |x| row.next().expect("row matches channels::all").push(x));
+    }
+
+    /// For each channel of [`channels::all`], the column of this recording that records it (a
+    /// recording of some of the simulated channels, in any order).
+    pub fn slots(&self) -> Vec<Option<usize>> {
+        channels::all().iter().map(|c| self.names.iter().position(|n| n == c)).collect()
+    }
+
+    /// Appends one row to a recording of some of the simulated channels (`slots` from [`Recording::slots`]).
+    pub fn push_selected(&mut self, slots: &[Option<usize>], out: &Outputs, ctrl: &ControllerOutput) {
+        let mut k = 0;
+        let columns = &mut self.columns;
+        sample_values(out, ctrl, |x| {
+            if let Some(c) = slots[k] {
+                columns[c].push(x);
+            }
+            k += 1;
+        });
+    }
+}
+
+/// Every channel's value of one sample, in [`channels::all`]'s order: the one place that order is
+/// written.
+fn sample_values(out: &Outputs, ctrl: &ControllerOutput, mut put: impl FnMut(f64)) {
+    for x in [out.t, out.trunk_pos[0], out.trunk_pos[1], out.trunk_vel[0], out.trunk_vel[1], out.belt_speed] {
+        put(x);
+    }
+    for s in 0..2 {
+        out.angles[s].iter().for_each(|&x| put(x));
+        out.rates[s].iter().for_each(|&x| put(x));
+    }
+    for m in 0..4 {
+        put(ctrl.references[m]);
+        put(out.currents[m]);
+        put(out.motor_torques[m]);
+        put(out.motor_power[m]);
+    }
+    put(out.total_power);
+    for s in 0..2 {
+        let f = &out.springs[s];
+        for x in [out.grf[s][0], out.grf[s][1], f.sol, f.gas, f.vas, f.toe_spring_torque, f.toe_tendon] {
             put(x);
         }
-        for s in 0..2 {
-            out.angles[s].iter().for_each(|&x| put(x));
-            out.rates[s].iter().for_each(|&x| put(x));
-        }
-        for m in 0..4 {
-            put(ctrl.references[m]);
-            put(out.currents[m]);
-            put(out.motor_torques[m]);
-            put(out.motor_power[m]);
-        }
-        put(out.total_power);
-        for s in 0..2 {
-            let f = &out.springs[s];
-            for x in [out.grf[s][0], out.grf[s][1], f.sol, f.gas, f.vas, f.toe_spring_torque, f.toe_tendon] {
-                put(x);
-            }
-            out.spring_energy[s].iter().for_each(|&e| put(e));
-            put(out.ankle_power_paper[s]);
-            put(out.ankle_power_spring[s]);
-            put(ctrl.phases[s]);
-        }
-        put(out.mechanical_energy);
+        out.spring_energy[s].iter().for_each(|&e| put(e));
+        put(out.ankle_power_paper[s]);
+        put(out.ankle_power_spring[s]);
+        put(ctrl.phases[s]);
     }
+    put(out.mechanical_energy);
 }

@@ -129,53 +129,30 @@ pub struct Run {
     pub simulated_s: f64,
 }
 
-/// What a walk records at every controller sample.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Record {
-    Nothing,
-    /// Every channel ([`crate::recording::channels::all`]).
-    All,
-    /// What the analysis reads ([`crate::recording::channels::analysis`]).
-    Analysis,
-}
-
 /// Walks `config` for `duration` seconds, recording every controller sample if `record`.
 /// `progress` is called about every simulated second with the recording so far and the simulated time
 /// (so that a live view can send what is new).
 pub fn run(config: &Config, duration: f64, record: bool, progress: &mut dyn FnMut(&Recording, f64)) -> Run {
-    run_recording(config, duration, if record { Record::All } else { Record::Nothing }, progress)
+    let recording = if record { Recording::simulated() } else { Recording::default() };
+    run_into(config, duration, recording, progress)
 }
 
-/// [`run`], recording `record`.
-pub fn run_recording(config: &Config, duration: f64, record: Record, progress: &mut dyn FnMut(&Recording, f64)) -> Run {
-    let recording = match record {
-        Record::Nothing => Recording::default(),
-        Record::All => Recording::simulated(),
-        Record::Analysis => Recording::for_analysis(),
-    };
-    run_reusing(config, duration, record, recording, progress)
-}
-
-/// [`run_recording`] into the columns of `recording` (emptied first, their memory kept): many walks
-/// in a row (a sweep) then allocate, and fault in, their recording once instead of every walk.
-pub fn run_reusing(
+/// [`run`], recording the columns `recording` has (any of [`crate::recording::channels::all`]; none = nothing), in its
+/// memory: emptied first, its capacity kept, so that many walks in a row (a sweep) allocate and fault
+/// in their recording once.
+pub fn run_into(
     config: &Config,
     duration: f64,
-    record: Record,
     mut recording: Recording,
     progress: &mut dyn FnMut(&Recording, f64),
 ) -> Run {
     let mut sim = Simulation::new(config);
     let period = sim.controller.settings.period;
     let ticks = (duration / period).round() as u64;
-    let names = match record {
-        Record::Nothing => Vec::new(),
-        Record::All => crate::recording::channels::all(),
-        Record::Analysis => crate::recording::channels::analysis(),
-    };
-    if recording.names != names {
-        recording = Recording::with_columns(names);
-    }
+    let slots = recording.slots();
+    let filled = slots.iter().flatten().count();
+    assert_eq!(filled, recording.names.len(), "every column of the recording must be a simulated channel");
+    let every_channel = filled == slots.len() && slots.iter().enumerate().all(|(k, c)| *c == Some(k));
     recording.clear();
     recording.reserve(ticks as usize + 1);
     let fall_height = config.protocol.fall_hip_height_m;
@@ -184,9 +161,9 @@ pub fn run_reusing(
     let mut done = 0;
     for n in 0..ticks {
         done = n + 1;
-        match sim.tick(record != Record::Nothing) {
-            Ok(Some((out, _))) if record == Record::Analysis => recording.push_analysis_sample(&out),
-            Ok(Some((out, ctrl))) => recording.push_sample(&out, &ctrl),
+        match sim.tick(filled > 0) {
+            Ok(Some((out, ctrl))) if every_channel => recording.push_sample(&out, &ctrl),
+            Ok(Some((out, ctrl))) => recording.push_selected(&slots, &out, &ctrl),
             Ok(None) => {}
             Err(error) => {
                 outcome = Outcome::Diverged { t: sim.plant.state().t, error };

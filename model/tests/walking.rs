@@ -3,7 +3,7 @@
 
 use ecowalker_model::analysis::{self, Summary};
 use ecowalker_model::simulate::{self, Outcome};
-use ecowalker_model::{Config, Model, paper, presets};
+use ecowalker_model::{Config, Model, Recording, paper, presets};
 
 fn walk(config: &Config) -> (Outcome, Summary) {
     let run = simulate::run(config, config.protocol.duration_s, true, &mut |_, _| {});
@@ -101,7 +101,7 @@ fn the_analysis_columns_alone_give_the_same_analysis() {
     c.protocol.duration_s = 20.0;
     let model = Model::from_config(&c);
     let full = simulate::run(&c, 20.0, true, &mut |_, _| {});
-    let lean = simulate::run_recording(&c, 20.0, simulate::Record::Analysis, &mut |_, _| {});
+    let lean = simulate::run_into(&c, 20.0, Recording::with_columns(analysis::read_columns()), &mut |_, _| {});
     assert_eq!(lean.recording.names.len(), analysis::required_columns().len() + 2, "+ belt speed and GRF");
     for (name, column) in lean.recording.names.iter().zip(&lean.recording.columns) {
         let reference = full.recording.get(name).unwrap();

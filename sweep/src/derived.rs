@@ -23,7 +23,7 @@ fn is_derived(p: &str) -> bool {
 }
 
 /// A derived parameter excludes setting or sweeping the two stiffnesses it determines.
-pub fn check<'a>(parameters: &[String], fixed: impl Iterator<Item = &'a str>, _base: &Config) -> Result<(), SpecError> {
+pub fn check<'a>(parameters: &[String], fixed: impl Iterator<Item = &'a str>) -> Result<(), SpecError> {
     let Some(derived) = parameters.iter().find(|p| is_derived(p)) else {
         return Ok(());
     };

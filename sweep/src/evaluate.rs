@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use ecowalker_model::analysis::{self, Summary};
-use ecowalker_model::simulate::{self, Outcome, Record};
+use ecowalker_model::simulate::{self, Outcome};
 use ecowalker_model::{Config, Model, Recording};
 
 /// How a point ended. A fall or divergence is a result, never an error.
@@ -71,10 +71,11 @@ pub fn evaluate(config: &Config) -> Evaluation {
     // One recording per worker thread, reused walk after walk (allocating and faulting in ~12 MB per
     // walk cost a sweep a tenth of its time, most of it in the kernel).
     thread_local! {
-        static BUFFER: std::cell::RefCell<Recording> = std::cell::RefCell::new(Recording::for_analysis());
+        static BUFFER: std::cell::RefCell<Recording> =
+            std::cell::RefCell::new(Recording::with_columns(analysis::read_columns()));
     }
     let buffer = BUFFER.with(|b| b.take());
-    let walk = simulate::run_reusing(config, config.protocol.duration_s, Record::Analysis, buffer, &mut |_, _| {});
+    let walk = simulate::run_into(config, config.protocol.duration_s, buffer, &mut |_, _| {});
     let (outcome, fall_time_s) = match walk.outcome {
         Outcome::Walked => (PointOutcome::Walked, None),
         Outcome::Fell { t, .. } => (PointOutcome::Fell, Some(t)),

@@ -74,10 +74,32 @@ pub fn value_range(map: &Map) -> Option<(f64, f64)> {
     Some(it.fold((first, first), |(lo, hi), v| (lo.min(v), hi.max(v))))
 }
 
-/// The map's colour of a value at `h` in [0, 1] of its range (viridis), RGB.
-pub fn color(h: f64) -> [u8; 3] {
-    let c = ViridisRGB::get_color(h.clamp(0.0, 1.0));
-    [c.0, c.1, c.2]
+/// Grey: a cell where the robot did not walk.
+pub const NOT_WALKED: [u8; 3] = [170, 170, 170];
+
+impl Map {
+    /// Whether the robot walked at cell (`iy`, `ix`).
+    pub fn walked(&self, iy: usize, ix: usize) -> bool {
+        self.outcomes[iy][ix] == PointOutcome::Walked.name()
+    }
+
+    /// Each cell's colour, RGB: viridis over the map's range where the robot walked, else grey.
+    pub fn colors(&self) -> Vec<Vec<[u8; 3]>> {
+        let range = value_range(self);
+        (0..self.y.len())
+            .map(|iy| {
+                (0..self.x.len())
+                    .map(|ix| match (self.values[iy][ix], range) {
+                        (Some(v), Some((lo, hi))) if self.walked(iy, ix) => {
+                            let c = ViridisRGB::get_color(if hi > lo { (v - lo) / (hi - lo) } else { 0.5 });
+                            [c.0, c.1, c.2]
+                        }
+                        _ => NOT_WALKED,
+                    })
+                    .collect()
+            })
+            .collect()
+    }
 }
 
 /// Edges of the cells around grid values (midpoints; the ends half a spacing out).
@@ -142,19 +164,11 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>, map
         .label_style(("sans-serif", 13))
         .axis_desc_style(("sans-serif", 14))
         .draw()?;
-    let walked = PointOutcome::Walked.name();
-    for (iy, row) in map.values.iter().enumerate() {
-        for (ix, v) in row.iter().enumerate() {
+    for (iy, row) in map.colors().iter().enumerate() {
+        for (ix, &[r, g, b]) in row.iter().enumerate() {
             let cell = [(xe[ix], ye[iy]), (xe[ix + 1], ye[iy + 1])];
-            let color = match (v, range) {
-                (Some(v), Some((lo, hi))) if map.outcomes[iy][ix] == walked => {
-                    let h = if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
-                    ViridisRGB::get_color(h)
-                }
-                _ => RGBColor(170, 170, 170),
-            };
-            chart.draw_series(std::iter::once(Rectangle::new(cell, color.filled())))?;
-            if map.outcomes[iy][ix] != walked {
+            chart.draw_series(std::iter::once(Rectangle::new(cell, RGBColor(r, g, b).filled())))?;
+            if !map.walked(iy, ix) {
                 let (cx, cy) = ((xe[ix] + xe[ix + 1]) / 2.0, (ye[iy] + ye[iy + 1]) / 2.0);
                 chart.draw_series(std::iter::once(Cross::new((cx, cy), 4, BLACK.stroke_width(1))))?;
             }

@@ -143,7 +143,7 @@ impl Spec {
             (Some(axes), None) => grid(axes)?,
             (None, Some(sample)) => sampled(sample)?,
         };
-        check_parameters(&parameters, &self.set, &base)?;
+        check_parameters(&parameters, &self.set)?;
         let hash = hash(&base, &parameters, &design);
         let points = crate::design::points(&design);
         let sweep = Sweep { name: self.name.clone(), base, parameters, design, hash, points };
@@ -185,7 +185,7 @@ impl Sweep {
     /// The configuration of point `id`.
     pub fn config(&self, id: u64) -> Result<Config, SpecError> {
         let sets = derived::to_config_values(&self.base, &self.parameters, self.values(id))?;
-        let mut config = presets::apply_values(&self.base, &sets).map_err(|e| SpecError::config("grid", e))?;
+        let mut config = presets::apply_values(&self.base, &sets).map_err(|e| SpecError::config("point", e))?;
         config.name = format!("{}#{id}", self.base.name);
         Ok(config)
     }
@@ -281,11 +281,7 @@ fn sampled(s: &Sample) -> Result<(Vec<String>, Design), SpecError> {
 }
 
 /// Each parameter once; none also fixed in `set`; none both set directly and through a derived one.
-fn check_parameters(
-    parameters: &[String],
-    set: &serde_json::Map<String, Value>,
-    base: &Config,
-) -> Result<(), SpecError> {
+fn check_parameters(parameters: &[String], set: &serde_json::Map<String, Value>) -> Result<(), SpecError> {
     for (i, p) in parameters.iter().enumerate() {
         if parameters[..i].contains(p) {
             return Err(SpecError::contradiction(p, "is swept twice"));
@@ -294,7 +290,7 @@ fn check_parameters(
             return Err(SpecError::contradiction(p, "is both swept and fixed in `set`"));
         }
     }
-    derived::check(parameters, set.keys().map(String::as_str), base)
+    derived::check(parameters, set.keys().map(String::as_str))
 }
 
 fn hash(base: &Config, parameters: &[String], design: &Design) -> String {

@@ -96,18 +96,44 @@ pub fn metadata(sweep: &Sweep, shard: Shard, program: &str) -> Vec<(String, Stri
     ]
 }
 
-/// What a sweep folder holds for one spec.
+/// One result file of a sweep's folder.
+#[derive(Debug)]
+pub struct ResultFile {
+    pub path: PathBuf,
+    pub table: Table,
+}
+
+impl ResultFile {
+    /// The point ids it holds.
+    pub fn ids(&self) -> impl Iterator<Item = u64> + '_ {
+        self.table.rows.iter().filter_map(|r| point_id(r))
+    }
+}
+
+/// What a sweep folder holds for one spec: every file, read once.
 #[derive(Debug, Default)]
 pub struct Contents {
-    /// Finished shard files and progress files, with the ids each holds.
-    pub files: Vec<(PathBuf, Vec<u64>)>,
+    /// Finished shard files and progress files.
+    pub files: Vec<ResultFile>,
     pub done: BTreeSet<u64>,
 }
 
-/// Reads every result file under `dir` (missing folder = nothing done). A file of another spec is an
-/// error: results of two specs never mix in one folder.
+fn point_id(row: &[Cell]) -> Option<u64> {
+    if let Cell::Int(i) = row[0] { Some(i as u64) } else { None }
+}
+
+/// Sorts rows by point id and drops repeats (a crash between folding progress into a shard file and
+/// removing it leaves a point twice).
+fn sort_by_id(rows: &mut Vec<Vec<Cell>>) {
+    rows.sort_by_key(|r| point_id(r).unwrap_or(u64::MAX));
+    rows.dedup_by_key(|r| point_id(r).unwrap_or(u64::MAX));
+}
+
+/// Reads every result file under `dir` (missing folder = nothing done). A file of another spec, or
+/// with other columns, is an error: results of two specs never mix in one folder.
 pub fn scan(dir: &Path, sweep: &Sweep) -> Result<Contents, StoreError> {
     let mut contents = Contents::default();
+    let expected = columns(sweep);
     for folder in [dir.to_path_buf(), dir.join(PROGRESS_DIR)] {
         let entries = match std::fs::read_dir(&folder) {
             Ok(e) => e,
@@ -139,14 +165,12 @@ pub fn scan(dir: &Path, sweep: &Sweep) -> Result<Contents, StoreError> {
                     ),
                 ));
             }
-            let col = table.column(POINT_ID).ok_or_else(|| StoreError::format(&path, "no point_id column"))?;
-            let ids: Vec<u64> = table
-                .rows
-                .iter()
-                .filter_map(|r| if let Cell::Int(i) = r[col] { Some(i as u64) } else { None })
-                .collect();
-            contents.done.extend(ids.iter().copied());
-            contents.files.push((path, ids));
+            if table.columns != expected {
+                return Err(StoreError::format(&path, "its columns differ from this spec's"));
+            }
+            let file = ResultFile { path, table };
+            contents.done.extend(file.ids());
+            contents.files.push(file);
         }
     }
     Ok(contents)
@@ -163,40 +187,30 @@ pub fn finish_shard(dir: &Path, sweep: &Sweep, shard: Shard, program: &str) -> R
     let contents = scan(dir, sweep)?;
     let progress = dir.join(PROGRESS_DIR);
     let final_path = dir.join(shard.file_name());
-    let mut finished = BTreeSet::new();
-    for (path, ids) in &contents.files {
-        if path.parent() == Some(dir) {
-            finished.extend(ids.iter().copied());
-        }
-    }
     let prefix = shard.chunk_prefix();
-    let chunks: Vec<&PathBuf> = contents
-        .files
-        .iter()
-        .map(|(p, _)| p)
-        .filter(|p| p.parent() == Some(progress.as_path()))
-        .filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with(&prefix)))
+    let (finals, chunks): (Vec<&ResultFile>, Vec<&ResultFile>) =
+        contents.files.iter().partition(|f| f.path.parent() == Some(dir));
+    let chunks: Vec<&ResultFile> = chunks
+        .into_iter()
+        .filter(|f| f.path.parent() == Some(progress.as_path()))
+        .filter(|f| f.path.file_name().is_some_and(|n| n.to_string_lossy().starts_with(&prefix)))
         .collect();
     if chunks.is_empty() {
         return Ok(None);
     }
+    let finished: BTreeSet<u64> = finals.iter().flat_map(|f| f.ids()).collect();
     let mut table = Table::new(columns(sweep), metadata(sweep, shard, program));
-    if final_path.exists() {
-        table.rows = Table::read(&final_path)?.rows;
+    if let Some(own) = finals.iter().find(|f| f.path == final_path) {
+        table.rows = own.table.rows.clone();
     }
     for chunk in &chunks {
-        for r in Table::read(chunk)?.rows {
-            let Cell::Int(id) = r[0] else { continue };
-            if !finished.contains(&(id as u64)) {
-                table.rows.push(r);
-            }
-        }
+        let new = chunk.table.rows.iter().filter(|r| point_id(r).is_some_and(|id| !finished.contains(&id)));
+        table.rows.extend(new.cloned());
     }
-    table.rows.sort_by_key(|r| if let Cell::Int(id) = r[0] { id } else { i64::MAX });
-    table.rows.dedup_by_key(|r| if let Cell::Int(id) = r[0] { id } else { i64::MAX });
+    sort_by_id(&mut table.rows);
     table.write(&final_path)?;
     for chunk in chunks {
-        std::fs::remove_file(chunk).map_err(|e| StoreError::io(chunk, e))?;
+        std::fs::remove_file(&chunk.path).map_err(|e| StoreError::io(&chunk.path, e))?;
     }
     // `.progress/` stays: other shards may be writing into it.
     Ok(Some(final_path))
@@ -206,18 +220,12 @@ pub fn finish_shard(dir: &Path, sweep: &Sweep, shard: Shard, program: &str) -> R
 pub fn read_all(dir: &Path, sweep: &Sweep) -> Result<Table, StoreError> {
     let contents = scan(dir, sweep)?;
     let mut table = Table::new(columns(sweep), Vec::new());
-    for (path, _) in &contents.files {
-        let t = Table::read(path)?;
-        if t.columns != table.columns {
-            return Err(StoreError::format(path, "its columns differ from this spec's"));
-        }
+    for file in contents.files {
         if table.metadata.is_empty() {
-            table.metadata = t.metadata;
+            table.metadata = file.table.metadata;
         }
-        table.rows.extend(t.rows);
+        table.rows.extend(file.table.rows);
     }
-    table.rows.sort_by_key(|r| if let Cell::Int(id) = r[0] { id } else { i64::MAX });
-    // A crash between folding progress into a shard file and removing it leaves a point twice.
-    table.rows.dedup_by_key(|r| if let Cell::Int(id) = r[0] { id } else { i64::MAX });
+    sort_by_id(&mut table.rows);
     Ok(table)
 }

@@ -68,13 +68,21 @@ impl Objective {
         })
     }
 
-    /// The score, minimised: the objective of a walk; of a fall, a penalty above any walk's score,
-    /// graded from `fall` (fell at once) down to `base` (fell at the very end).
-    pub fn score(self, e: &Evaluation, duration_s: f64) -> f64 {
-        let (base, fall) = match self {
+    /// Scores bounding the penalties: every walk scores below `base`; a fall scores from `fall` (at
+    /// once) down to `base` (at the very end).
+    fn penalties(self) -> (f64, f64) {
+        match self {
             Objective::Speed => (1.0, 2.0),
             Objective::Cot => (10.0, 20.0),
-        };
+        }
+    }
+
+    /// The score, minimised, of a walk (`None`: its configuration was invalid, scored as a fall at
+    /// once): the objective of a walk (speed negated, CoT capped at the base), a graded penalty for
+    /// a fall, the base for no gait.
+    pub fn score(self, e: Option<&Evaluation>, duration_s: f64) -> f64 {
+        let (base, fall) = self.penalties();
+        let Some(e) = e else { return fall };
         match (e.outcome, self.metric(e)) {
             (PointOutcome::Walked, Some(m)) if m.is_finite() => match self {
                 Objective::Speed => -m,
@@ -85,6 +93,16 @@ impl Objective {
                 base + (fall - base) * (1.0 - walked)
             }
             _ => base,
+        }
+    }
+
+    /// The objective a fitness stands for, if it is a walk's (not a penalty).
+    fn objective_of(self, fitness: f64) -> Option<f64> {
+        let (base, _) = self.penalties();
+        match self {
+            Objective::Speed if fitness < 0.0 => Some(-fitness),
+            Objective::Cot if fitness < base => Some(fitness),
+            _ => None,
         }
     }
 }
@@ -276,21 +294,8 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
                 let outside: f64 = x.iter().map(|u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
                 fitness[c] = 10.0 * outside;
             }
-            let worst = o.objective.score(
-                &Evaluation {
-                    outcome: PointOutcome::Fell,
-                    fall_time_s: Some(0.0),
-                    simulated_s: 0.0,
-                    summary: None,
-                    analysis_error: None,
-                    wall_time_s: 0.0,
-                },
-                o.duration_s,
-            );
-            let scores: Vec<f64> = results
-                .iter()
-                .map(|(_, _, _, r)| r.as_ref().map_or(worst, |e| o.objective.score(e, o.duration_s)))
-                .collect();
+            let scores: Vec<f64> =
+                results.iter().map(|(_, _, _, r)| o.objective.score(r.as_ref().ok(), o.duration_s)).collect();
             for ((c, _, _, _), score) in results.iter().zip(&scores) {
                 fitness[*c] += score / o.starts as f64;
             }
@@ -324,11 +329,7 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
             }
             let stop = es.tell(&fitness);
             let (bf, _) = best.iter().min_by(|a, b| a.0.total_cmp(&b.0)).expect("one candidate at least");
-            let best_objective = match o.objective {
-                Objective::Speed if *bf < 0.0 => Some(-bf),
-                Objective::Cot if *bf < 10.0 => Some(*bf),
-                _ => None,
-            };
+            let best_objective = o.objective.objective_of(*bf);
             on_generation(&Generation {
                 restart,
                 generation: es.generation,
@@ -430,12 +431,12 @@ mod tests {
         };
         let fall = |t| Evaluation { outcome: PointOutcome::Fell, fall_time_s: Some(t), summary: None, ..walk(0.0) };
         for o in [Objective::Speed, Objective::Cot] {
-            let w = o.score(&walk(0.5), 60.0);
-            let late = o.score(&fall(50.0), 60.0);
-            let early = o.score(&fall(5.0), 60.0);
+            let w = o.score(Some(&walk(0.5)), 60.0);
+            let late = o.score(Some(&fall(50.0)), 60.0);
+            let early = o.score(Some(&fall(5.0)), 60.0);
             assert!(w < late && late < early && early.is_finite(), "{o:?}: {w} {late} {early}");
         }
-        assert!(Objective::Speed.score(&walk(0.6), 60.0) < Objective::Speed.score(&walk(0.5), 60.0));
+        assert!(Objective::Speed.score(Some(&walk(0.6)), 60.0) < Objective::Speed.score(Some(&walk(0.5)), 60.0));
     }
 
     fn dummy() -> ecowalker_model::analysis::Summary {

@@ -6,66 +6,23 @@
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 
-use assert_cmd::cargo::CommandCargoExt;
-
-const SPEC: &str = r#"{
-    "name": "cluster grid",
-    "config": "gas-sol",
-    "set": { "protocol.duration_s": 12.0, "protocol.transient_s": 6.0 },
-    "grid": [
-        { "parameter": "ankle.k_total_n_per_mm", "values": [3.0, 5.9] },
-        { "parameter": "ankle.sol_fraction", "from": 0.5, "to": 1.0, "steps": 3 }
-    ]
-}"#;
+// The end-to-end helpers, shared with the e2e binary.
+#[allow(dead_code)]
+#[path = "e2e/util.rs"]
+mod util;
+use util::{SWEEP_SPEC as SPEC, assert_same_sweep_results, ecowalker, run_stdout as ok, venv_bin as venv};
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn venv(name: &str) -> PathBuf {
-    let p = repo().join(".venv/bin").join(name);
-    assert!(p.exists(), "{} is missing: run scripts/test-all.sh, which installs tests/requirements.txt", p.display());
-    p
-}
-
-fn ecowalker() -> Command {
-    Command::cargo_bin("ecowalker").expect("ecowalker is built")
-}
-
-fn ecowalker_path() -> PathBuf {
-    ecowalker().get_program().into()
-}
-
-fn ok(cmd: &mut Command) -> String {
-    let out = cmd.output().unwrap();
-    assert!(
-        out.status.success(),
-        "{:?} failed: {}{}",
-        cmd,
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
 /// A local run of the spec, and the check that `folder` holds the same results.
 fn assert_same_as_local(dir: &Path, spec: &Path, folder: &Path) {
     let local = dir.join("local");
     ok(ecowalker().args(["sweep", "--spec"]).arg(spec).arg("--out").arg(&local));
-    let script = format!(
-        r#"
-import pandas as pd
-a = pd.read_parquet({a:?}).sort_values("point_id").drop(columns="wall_time_s").reset_index(drop=True)
-b = pd.read_parquet({b:?}).sort_values("point_id").drop(columns="wall_time_s").reset_index(drop=True)
-assert len(a) == 6, len(a)
-pd.testing.assert_frame_equal(a, b, check_exact=True)
-print(len(a), (a.outcome == "walked").sum())
-"#,
-        a = local.display().to_string(),
-        b = folder.display().to_string()
-    );
-    let counts = ok(Command::new(venv("python")).arg("-c").arg(script));
-    eprintln!("{}: {} points (walked) equal to the local run", folder.display(), counts.trim());
+    let (points, walked) = assert_same_sweep_results(&local, folder);
+    assert_eq!(points, 6);
+    eprintln!("{}: {points} points ({walked} walked) equal to the local run", folder.display());
 }
 
 /// Children killed when the test ends, however it ends.
@@ -147,7 +104,7 @@ fn a_dask_scheduler_with_two_workers_equals_the_local_sweep() {
         .arg("--out")
         .arg(&out)
         .args(["--shards", "4", "--wait-workers", "2", "--scheduler", &address, "--ecowalker"])
-        .arg(ecowalker_path()));
+        .arg(ecowalker().get_program()));
     assert!(printed.contains("6/6 points done, 0 missing"), "{printed}");
     assert_eq!(printed.matches("shard ").count(), 4, "{printed}");
     assert_same_as_local(dir.path(), &spec, &out);

@@ -17,6 +17,7 @@ pub fn save(maps: &[Map], png: &[u8], title: &str, path: &Path) -> Result<(), Vi
     let mut legend = format!("# {title}\n\nBoxes: one per grid point, grey where the robot did not walk.\n");
     for map in maps {
         let range = heatmap::value_range(map);
+        let cell_colors = map.colors();
         let mut centers = Vec::new();
         let mut colors = Vec::new();
         let mut labels = Vec::new();
@@ -24,16 +25,9 @@ pub fn save(maps: &[Map], png: &[u8], title: &str, path: &Path) -> Result<(), Vi
             for (ix, v) in row.iter().enumerate() {
                 // Rerun's 2-D y axis points down: higher y values drawn higher.
                 centers.push((ix as f32, -(iy as f32)));
-                let outcome = &map.outcomes[iy][ix];
-                let walked = outcome == "walked";
-                colors.push(match (v, range) {
-                    (Some(v), Some((lo, hi))) if walked => {
-                        let [r, g, b] = heatmap::color(if hi > lo { (v - lo) / (hi - lo) } else { 0.5 });
-                        rerun::Color::from_rgb(r, g, b)
-                    }
-                    _ => rerun::Color::from_rgb(170, 170, 170),
-                });
-                let value = v.map_or(outcome.clone(), |v| format!("{v:.4}"));
+                let [r, g, b] = cell_colors[iy][ix];
+                colors.push(rerun::Color::from_rgb(r, g, b));
+                let value = v.map_or(map.outcomes[iy][ix].clone(), |v| format!("{v:.4}"));
                 labels.push(format!(
                     "{}={:.4}, {}={:.4}: {} {value}",
                     map.x_name, map.x[ix], map.y_name, map.y[iy], map.metric

@@ -103,7 +103,6 @@ pub fn run(args: Args) -> Result<()> {
         report::write_recording(&walk.recording, &config, &args.out)?;
     }
     let result = report::analyse(&config, &walk.recording, &walk.outcome, duration, args.summary_json.as_deref())?;
-    let model = Model::from_config(&config);
     if let (Some(path), Ok(a)) = (&args.curves_json, &result) {
         write_json(path, &a.curves)?;
     }
@@ -112,7 +111,7 @@ pub fn run(args: Args) -> Result<()> {
             name,
             config: config.clone(),
             recording: walk.recording,
-            model,
+            model: Model::from_config(&config),
             analysis: result.map_err(|e| e.to_string()),
         };
         if let Some(l) = live {

@@ -1,13 +1,11 @@
 //! `ecowalker sweep`: run a sweep spec on all cores (or one shard of it), say what a folder holds,
 //! write a Slurm job-array script, draw the map of two swept parameters.
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use ecowalker_sweep::runner::{self, Progress, RunOptions};
 use ecowalker_sweep::{Shard, Spec, Sweep, slurm, store};
-use indicatif::{ProgressBar, ProgressStyle};
 
 #[derive(clap::Args)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -153,30 +151,12 @@ fn sweep(a: RunArgs) -> Result<()> {
         shard.count,
         a.out.display()
     );
-    let terminal = std::io::stderr().is_terminal();
-    let bar = terminal.then(|| {
-        let bar = ProgressBar::new(0);
-        bar.set_style(
-            ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} points ({eta})").expect("valid template"),
-        );
-        bar
-    });
-    // In a batch log: one line per tenth of the shard.
-    let mut next_line = 0;
+    let mut progress = crate::report::BatchProgress::new("points");
     let report = runner::run_shard(&sweep, &a.out, shard, &options, &mut |p: &Progress| {
-        let done = p.already_done + p.computed;
-        if let Some(bar) = &bar {
-            bar.set_length(p.total);
-            bar.set_position(done);
-            bar.set_message(format!("walked {} fell {}", p.walked, p.fell));
-        } else if done >= next_line || done == p.total {
-            eprintln!("{done}/{} points (computed {}, walked {}, fell {})", p.total, p.computed, p.walked, p.fell);
-            next_line = done + (p.total / 10).max(1);
-        }
+        let status = || format!("points: computed {}, walked {}, fell {}", p.computed, p.walked, p.fell);
+        progress.update(p.already_done + p.computed, p.total, status);
     })?;
-    if let Some(bar) = bar {
-        bar.finish_and_clear();
-    }
+    progress.finish();
     let p = &report.progress;
     eprintln!(
         "computed {} points in {:.1} s ({} already done): walked {}, fell {}, other {}",
@@ -232,7 +212,7 @@ fn status(a: StatusArgs) -> Result<()> {
         done: contents.done.len() as u64,
         missing: missing.len() as u64,
         missing_ids: missing.clone(),
-        files: contents.files.iter().map(|(p, _)| p.display().to_string()).collect(),
+        files: contents.files.iter().map(|f| f.path.display().to_string()).collect(),
         shards,
     };
     if a.json {

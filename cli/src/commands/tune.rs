@@ -1,7 +1,6 @@
 //! `ecowalker tune`: CMA-ES over the CPG parameters of a configuration, for speed or cost of
 //! transport; writes the tuned configuration, the log of every walk (Parquet) and a JSON summary.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
@@ -94,28 +93,13 @@ pub fn run(a: Args) -> Result<()> {
         a.duration,
         a.starts
     );
-    let terminal = std::io::stderr().is_terminal();
-    let bar = terminal.then(|| {
-        let bar = indicatif::ProgressBar::new(a.evals as u64);
-        bar.set_style(
-            indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} walks ({eta})").expect("template"),
-        );
-        bar
-    });
-    let mut last_line = 0;
+    let mut progress = crate::report::BatchProgress::new("walks");
     let result = tune::tune(&base, &options, &mut |g: &Generation| {
         let best = g.best_objective.map_or("no walk yet".to_string(), |v| format!("best {v:.4}"));
-        if let Some(bar) = &bar {
-            bar.set_position(g.evals_used as u64);
-            bar.set_message(format!("restart {} gen {} {best}", g.restart, g.generation));
-        } else if g.evals_used >= last_line {
-            eprintln!("{}/{} walks, restart {}, generation {}: {best}", g.evals_used, a.evals, g.restart, g.generation);
-            last_line = g.evals_used + a.evals / 10;
-        }
+        let status = || format!("walks, restart {}, generation {}: {best}", g.restart, g.generation);
+        progress.update(g.evals_used as u64, a.evals as u64, status);
     })?;
-    if let Some(bar) = bar {
-        bar.finish_and_clear();
-    }
+    progress.finish();
     result.log.write(&log_path).with_context(|| format!("writing {}", log_path.display()))?;
     crate::commands::simulate::write_json(&a.out, &result.config)?;
     let summary = SummaryJson {

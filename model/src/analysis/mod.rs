@@ -219,6 +219,15 @@ pub fn required_columns() -> Vec<String> {
     v
 }
 
+/// Every column the analysis reads: the required ones, and the belt speed and the left foot's
+/// vertical force when present (a sweep records only these).
+pub fn read_columns() -> Vec<String> {
+    let mut v = required_columns();
+    v.push(channels::BELT.to_string());
+    v.push(channels::grf_z(Side::Left));
+    v
+}
+
 /// Checks that `rec` has every column the analysis needs, each finite.
 pub fn check_columns(rec: &Recording) -> Result<(), AnalysisError> {
     for name in required_columns() {

@@ -4,31 +4,18 @@
 
 use std::path::Path;
 use std::process::{Command, Stdio};
+
 use std::time::{Duration, Instant};
 
-use crate::util::{ecowalker, python, read_json, rerun_cli, run_err, run_ok};
-
-/// 2 x 3 grid of 12 s walks (last 6 s analysed).
-const SPEC: &str = r#"{
-    "name": "e2e grid",
-    "config": "sol",
-    "set": { "protocol.duration_s": 12.0, "protocol.transient_s": 6.0 },
-    "grid": [
-        { "parameter": "ankle.k_total_n_per_mm", "values": [4.0, 7.0] },
-        { "parameter": "ankle.sol_fraction", "values": [0.5, 0.75, 1.0] }
-    ]
-}"#;
+use crate::util::{
+    SWEEP_SPEC as SPEC, assert_same_sweep_results, ecowalker, python_stdout as py, read_json, rerun_cli, run_err,
+    run_ok,
+};
 
 fn write_spec(dir: &Path, text: &str) -> std::path::PathBuf {
     let p = dir.join("spec.json");
     std::fs::write(&p, text).unwrap();
     p
-}
-
-fn py(script: &str) -> String {
-    let out = Command::new(python()).arg("-c").arg(script).output().unwrap();
-    assert!(out.status.success(), "python failed: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
 #[test]
@@ -145,16 +132,8 @@ fn an_interrupted_sweep_resumes_where_it_stopped() {
     // The resumed folder holds what an uninterrupted run gives (all but the wall time).
     let whole = dir.path().join("whole");
     run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out").arg(&whole));
-    py(&format!(
-        r#"
-import pandas as pd
-a = pd.read_parquet({a:?}).sort_values("point_id").drop(columns="wall_time_s").reset_index(drop=True)
-b = pd.read_parquet({b:?}).sort_values("point_id").drop(columns="wall_time_s").reset_index(drop=True)
-pd.testing.assert_frame_equal(a, b, check_exact=True)
-"#,
-        a = out.display().to_string(),
-        b = whole.display().to_string()
-    ));
+    let (points, _) = assert_same_sweep_results(&out, &whole);
+    assert_eq!(points, 18);
 }
 
 #[test]

@@ -54,3 +54,49 @@ pub fn analyze_summary(csv: &Path, args: &[&str]) -> serde_json::Value {
     run_ok(ecowalker().arg("analyze").arg(csv).args(args).arg("--summary-json").arg(&json));
     read_json(&json)
 }
+
+/// Runs a command that must succeed; returns its standard output.
+pub fn run_stdout(cmd: &mut Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed: {}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Runs a Python script in the project's environment; returns what it printed.
+pub fn python_stdout(script: &str) -> String {
+    run_stdout(Command::new(python()).arg("-c").arg(script))
+}
+
+/// A 2 x 3 sweep grid of 12 s walks (the last 6 s analysed): a few seconds in all.
+pub const SWEEP_SPEC: &str = r#"{
+    "name": "e2e grid",
+    "config": "sol",
+    "set": { "protocol.duration_s": 12.0, "protocol.transient_s": 6.0 },
+    "grid": [
+        { "parameter": "ankle.k_total_n_per_mm", "values": [4.0, 7.0] },
+        { "parameter": "ankle.sol_fraction", "values": [0.5, 0.75, 1.0] }
+    ]
+}"#;
+
+/// Asserts (pandas, exactly) that two sweep folders hold the same results but for the wall time;
+/// returns the number of points and of walks that walked.
+pub fn assert_same_sweep_results(a: &Path, b: &Path) -> (usize, usize) {
+    let printed = python_stdout(&format!(
+        r#"
+import pandas as pd
+a = pd.read_parquet({a:?}).sort_values("point_id").drop(columns="wall_time_s").reset_index(drop=True)
+b = pd.read_parquet({b:?}).sort_values("point_id").drop(columns="wall_time_s").reset_index(drop=True)
+pd.testing.assert_frame_equal(a, b, check_exact=True)
+print(len(a), (a.outcome == "walked").sum())
+"#,
+        a = a.display().to_string(),
+        b = b.display().to_string()
+    ));
+    let n: Vec<usize> = printed.split_whitespace().map(|x| x.parse().unwrap()).collect();
+    (n[0], n[1])
+}
