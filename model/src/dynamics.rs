@@ -45,6 +45,24 @@ fn rank_one(mat: &mut BlockArrow, side: usize, axis: usize, j: &nalgebra::RowVec
     mat.l[side] += j.transpose() * sj;
 }
 
+/// Adds one segment's `m J^T J + I r^T r` to a leg block (`r`: the segment angle's row). Only the
+/// lower triangle is computed and then mirrored: the block is symmetric, and each element is the same
+/// product either way, so this is the full product's result bit for bit at about half the work.
+#[inline]
+// Index loops read as the linear algebra they are.
+#[allow(clippy::needless_range_loop)]
+fn add_body_mass(l: &mut nalgebra::Matrix4<f64>, jac: &nalgebra::Matrix2x4<f64>, m: f64, row: &[f64; 4], inertia: f64) {
+    for j in 0..4 {
+        for i in j..4 {
+            let e = (jac[(0, i)] * jac[(0, j)] + jac[(1, i)] * jac[(1, j)]) * m + row[i] * row[j] * inertia;
+            l[(i, j)] += e;
+            if i != j {
+                l[(j, i)] += e;
+            }
+        }
+    }
+}
+
 /// Evaluates kinematics, mass matrix and state-dependent forces.
 pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
     let mut out = Evaluated::default();
@@ -88,8 +106,7 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
             (&kin.toe_com, seg.toe_mass, seg.toe_inertia),
         ];
         for (b, (site, m, inertia)) in bodies.into_iter().enumerate() {
-            let row = nalgebra::RowVector4::from(SEGMENT_ANGLE_ROWS[b]);
-            mass.l[s] += site.jac.transpose() * site.jac * m + row.transpose() * row * inertia;
+            add_body_mass(&mut mass.l[s], &site.jac, m, &SEGMENT_ANGLE_ROWS[b], inertia);
             mass.b[s] += site.jac * m;
             mass.c[(0, 0)] += m;
             mass.c[(1, 1)] += m;
