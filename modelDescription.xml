@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{6716d0cc-f249-7b3c-6309-3d9b2aaf238a}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{8c51771e-e35e-56ee-7806-abf01d8ace2c}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EcoWalkerPlant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -352,8 +352,8 @@
     <ScalarVariable name="protocol.initial_speed_mps" valueReference="1085" description="Initial fore-aft trunk speed (assumed start state). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.physics_dt_s" valueReference="1086" description="Physics step; the controller period must be a whole multiple of it. Source: protocol." causality="parameter" variability="fixed">
-      <Real unit="s" start="0.00025"/>
+    <ScalarVariable name="protocol.physics_dt_s" valueReference="1086" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README). Source: protocol." causality="parameter" variability="fixed">
+      <Real unit="s" start="0.0005"/>
     </ScalarVariable>
     <ScalarVariable name="left_hip_current_command_a" valueReference="10" description="left hip motor current command (saturated by the motor model)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>

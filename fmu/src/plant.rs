@@ -9,6 +9,7 @@ use std::sync::Arc;
 use ecowalker_model::conventions::{Joint, MOTORS, Side, X, Z, q_index};
 use ecowalker_model::recording::channels;
 use ecowalker_model::simulate::start_plant;
+use ecowalker_model::state::Previous;
 use ecowalker_model::{Inputs, Outputs, Plant, State};
 
 use crate::instance::Core;
@@ -359,6 +360,15 @@ impl Core for PlantCore {
                 w.params(KIND, built);
                 let s = plant.state();
                 w.f64(s.t).f64s(s.q.as_slice()).f64s(s.v.as_slice());
+                // The two-step integrator's memory: without it a restored run would differ.
+                match &s.previous {
+                    Some(p) => {
+                        w.u8(1).f64s(p.q.as_slice()).f64s(p.v.as_slice()).f64(p.h).f64(f64::from(p.active));
+                    }
+                    None => {
+                        w.u8(0);
+                    }
+                }
             }
             None => {
                 w.u8(0);
@@ -379,6 +389,16 @@ impl Core for PlantCore {
             state.t = r.f64()?;
             state.q.copy_from_slice(&r.f64s::<10>()?);
             state.v.copy_from_slice(&r.f64s::<10>()?);
+            state.previous = if r.u8()? == 1 {
+                let (q, v) = (r.f64s::<10>()?, r.f64s::<10>()?);
+                let (h, active) = (r.f64()?, r.f64()?);
+                if !(active >= 0.0 && active < f64::from(1u32 << 22) && active.fract() == 0.0) {
+                    return Err("saved state has an invalid active set".into());
+                }
+                Some(Previous { q: q.into(), v: v.into(), h, active: active as u32 })
+            } else {
+                None
+            };
             if !state.is_finite() {
                 return Err("saved state is not finite".into());
             }

@@ -29,6 +29,15 @@ impl BlockArrow {
         }
     }
 
+    /// `2 self - previous`: the linear extrapolation one step ahead.
+    pub fn extrapolate(&self, previous: &BlockArrow) -> BlockArrow {
+        BlockArrow {
+            c: self.c * 2.0 - previous.c,
+            b: [0, 1].map(|k| self.b[k] * 2.0 - previous.b[k]),
+            l: [0, 1].map(|k| self.l[k] * 2.0 - previous.l[k]),
+        }
+    }
+
     /// Matrix-vector product.
     pub fn mul(&self, v: &VecN) -> VecN {
         let v0 = Vector2::new(v[0], v[1]);
@@ -102,6 +111,216 @@ impl BlockArrow {
             m.fixed_view_mut::<4, 4>(o, o).copy_from(&self.l[s]);
         }
         m
+    }
+}
+
+/// A block-arrow matrix that need not be symmetric: the step's system once the ground's friction,
+/// which depends on the normal force, couples a contact's vertical motion into its horizontal force.
+/// `[[c, top0, top1], [left0, l0, 0], [left1, 0, l1]]`, in plain arrays (row-major): the step builds
+/// and solves one or more of these every physics step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Arrow {
+    pub c: [[f64; 2]; 2],
+    pub top: [[[f64; 4]; 2]; 2],
+    pub left: [[[f64; 2]; 4]; 2],
+    pub l: [[[f64; 4]; 4]; 2],
+}
+
+// Index loops read as the linear algebra they are.
+#[allow(clippy::needless_range_loop)]
+impl Arrow {
+    /// `a + s1 b + s2 c` of three symmetric block-arrow matrices.
+    pub fn combine(a: &BlockArrow, b: &BlockArrow, s1: f64, c: &BlockArrow, s2: f64) -> Arrow {
+        let mut out = Arrow::default();
+        for i in 0..2 {
+            for j in 0..2 {
+                out.c[i][j] = a.c[(i, j)] + b.c[(i, j)] * s1 + c.c[(i, j)] * s2;
+            }
+        }
+        for s in 0..2 {
+            for r in 0..2 {
+                for j in 0..4 {
+                    let x = a.b[s][(r, j)] + b.b[s][(r, j)] * s1 + c.b[s][(r, j)] * s2;
+                    out.top[s][r][j] = x;
+                    out.left[s][j][r] = x;
+                }
+            }
+            for i in 0..4 {
+                for j in 0..4 {
+                    out.l[s][i][j] = a.l[s][(i, j)] + b.l[s][(i, j)] * s1 + c.l[s][(i, j)] * s2;
+                }
+            }
+        }
+        out
+    }
+
+    /// Adds `s u w^T` with `u`, `w` over (x, z | leg `side`).
+    #[inline(always)]
+    pub fn add_outer(&mut self, side: usize, u: &[f64; 6], w: &[f64; 6], s: f64) {
+        for i in 0..2 {
+            let su = s * u[i];
+            for j in 0..2 {
+                self.c[i][j] += su * w[j];
+            }
+            for j in 0..4 {
+                self.top[side][i][j] += su * w[2 + j];
+            }
+        }
+        for i in 0..4 {
+            let su = s * u[2 + i];
+            for j in 0..2 {
+                self.left[side][i][j] += su * w[j];
+            }
+            for j in 0..4 {
+                self.l[side][i][j] += su * w[2 + j];
+            }
+        }
+    }
+
+    /// Solves `self x = rhs` (per leg Gaussian elimination, then the 2x2 Schur complement of the
+    /// trunk); `None` if the matrix is singular.
+    pub fn solve(&self, rhs: &VecN) -> Option<VecN> {
+        let mut schur = self.c;
+        let mut top = [rhs[0], rhs[1]];
+        let mut sol = [[[0.0; 3]; 4]; 2];
+        for s in 0..2 {
+            let mut cols = [[0.0; 3]; 4];
+            for i in 0..4 {
+                cols[i] = [rhs[2 + 4 * s + i], self.left[s][i][0], self.left[s][i][1]];
+            }
+            sol[s] = match lu4_solve_unpivoted(&self.l[s], cols) {
+                Some(x) => x,
+                None => lu4_solve(&self.l[s], cols)?,
+            };
+            for i in 0..4 {
+                let [y, m0, m1] = sol[s][i];
+                for r in 0..2 {
+                    let t = self.top[s][r][i];
+                    top[r] -= t * y;
+                    schur[r][0] -= t * m0;
+                    schur[r][1] -= t * m1;
+                }
+            }
+        }
+        let det = schur[0][0] * schur[1][1] - schur[0][1] * schur[1][0];
+        let scale = schur[0][0].abs().max(schur[1][1].abs());
+        if det.is_nan() || det.abs() <= 1e-14 * scale * scale {
+            return None;
+        }
+        let x0 = (schur[1][1] * top[0] - schur[0][1] * top[1]) / det;
+        let x1 = (schur[0][0] * top[1] - schur[1][0] * top[0]) / det;
+        let mut out = VecN::zeros();
+        out[0] = x0;
+        out[1] = x1;
+        for s in 0..2 {
+            for i in 0..4 {
+                let [y, m0, m1] = sol[s][i];
+                out[2 + 4 * s + i] = y - m0 * x0 - m1 * x1;
+            }
+        }
+        Some(out)
+    }
+
+    /// The dense matrix (for tests and diagnostics).
+    pub fn to_dense(&self) -> nalgebra::SMatrix<f64, NQ, NQ> {
+        let mut m = nalgebra::SMatrix::<f64, NQ, NQ>::zeros();
+        for i in 0..2 {
+            for j in 0..2 {
+                m[(i, j)] = self.c[i][j];
+            }
+        }
+        for s in 0..2 {
+            let o = 2 + 4 * s;
+            for i in 0..4 {
+                for r in 0..2 {
+                    m[(r, o + i)] = self.top[s][r][i];
+                    m[(o + i, r)] = self.left[s][i][r];
+                }
+                for j in 0..4 {
+                    m[(o + i, o + j)] = self.l[s][i][j];
+                }
+            }
+        }
+        m
+    }
+}
+
+/// Gaussian elimination without pivoting (the step's leg blocks are dominated by their symmetric
+/// positive definite part); `None` when a pivot is small against its row, for [`lu4_solve`].
+#[inline]
+#[allow(clippy::needless_range_loop)]
+fn lu4_solve_unpivoted(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
+    let mut m = *a;
+    let mut inv = [0.0; 4];
+    for k in 0..4 {
+        let p = m[k][k];
+        let row = m[k][0].abs() + m[k][1].abs() + m[k][2].abs() + m[k][3].abs();
+        if p.is_nan() || p.abs() <= 1e-3 * row {
+            return None;
+        }
+        inv[k] = 1.0 / p;
+        for i in k + 1..4 {
+            let f = m[i][k] * inv[k];
+            for j in k + 1..4 {
+                m[i][j] -= f * m[k][j];
+            }
+            for c in 0..3 {
+                rhs[i][c] -= f * rhs[k][c];
+            }
+        }
+    }
+    back_substitute(&m, &inv, &mut rhs);
+    Some(rhs)
+}
+
+/// Gaussian elimination with partial pivoting of a 4x4 matrix for three right-hand sides (rows of
+/// `rhs` are the unknowns' rows); `None` if a pivot vanishes.
+#[allow(clippy::needless_range_loop)]
+fn lu4_solve(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
+    let mut m = *a;
+    let norm = m.iter().flatten().fold(0.0f64, |x, v| x.max(v.abs()));
+    let mut inv = [0.0; 4];
+    for k in 0..4 {
+        let mut p = k;
+        for i in k + 1..4 {
+            if m[i][k].abs() > m[p][k].abs() {
+                p = i;
+            }
+        }
+        if m[p][k].is_nan() || m[p][k].abs() <= 1e-14 * norm {
+            return None;
+        }
+        m.swap(k, p);
+        rhs.swap(k, p);
+        inv[k] = 1.0 / m[k][k];
+        for i in k + 1..4 {
+            let f = m[i][k] * inv[k];
+            for j in k + 1..4 {
+                m[i][j] -= f * m[k][j];
+            }
+            for c in 0..3 {
+                rhs[i][c] -= f * rhs[k][c];
+            }
+        }
+    }
+    back_substitute(&m, &inv, &mut rhs);
+    Some(rhs)
+}
+
+/// Back substitution through the upper triangle of `m` (its diagonal's inverses in `inv`).
+#[inline]
+#[allow(clippy::needless_range_loop)]
+fn back_substitute(m: &[[f64; 4]; 4], inv: &[f64; 4], rhs: &mut [[f64; 3]; 4]) {
+    for i in (0..4).rev() {
+        for k in i + 1..4 {
+            let f = m[i][k];
+            for c in 0..3 {
+                rhs[i][c] -= f * rhs[k][c];
+            }
+        }
+        for c in 0..3 {
+            rhs[i][c] *= inv[i];
+        }
     }
 }
 
@@ -181,5 +400,30 @@ mod tests {
         let dense = a.to_dense().cholesky().unwrap().solve(&rhs);
         assert!((x - dense).norm() < 1e-12, "{}", (x - dense).norm());
         assert!((a.mul(&x) - rhs).norm() < 1e-12);
+    }
+
+    #[test]
+    fn general_arrow_solve_equals_dense_solve() {
+        let mut sym = BlockArrow::zeros();
+        sym.c = Matrix2::new(5.0, 0.3, 0.3, 4.0);
+        for s in 0..2 {
+            sym.b[s] = Matrix2x4::from_fn(|i, j| 0.1 * (i as f64 + 1.0) - 0.05 * j as f64 + 0.02 * s as f64);
+            let r = Matrix4::from_fn(|i, j| ((i * 4 + j + s) as f64 * 0.37).sin());
+            sym.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
+        }
+        let mut a = Arrow::combine(&sym, &BlockArrow::zeros(), 0.0, &BlockArrow::zeros(), 0.0);
+        // A friction-like, non-symmetric rank-one term on each leg.
+        for s in 0..2 {
+            let u = [1.0, -0.4, 0.3, -0.2, 0.1, 0.05 * s as f64];
+            let w = [0.0, 1.0, -0.1, 0.25, 0.2, -0.3];
+            a.add_outer(s, &u, &w, 3.0);
+        }
+        let dense = a.to_dense();
+        assert!((dense - dense.transpose()).norm() > 0.1, "the test matrix is not symmetric");
+        let rhs = VecN::from_fn(|i, _| (i as f64 * 0.7).cos());
+        let x = a.solve(&rhs).unwrap();
+        let reference = dense.lu().solve(&rhs).unwrap();
+        assert!((x - reference).norm() < 1e-12, "{}", (x - reference).norm());
+        assert!(Arrow::default().solve(&rhs).is_none(), "a zero matrix is singular");
     }
 }

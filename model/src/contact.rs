@@ -3,23 +3,17 @@
 //! Normal: `F_n = max(0, k d + c d')` for penetration `d = -z > 0`; the clip keeps the damper from
 //! pulling the foot down as it leaves. Tangential: regularised Coulomb friction against the belt,
 //! `F_t = -mu F_n u / sqrt(u^2 + eps^2)` with slip `u = x' + v_belt` (the belt surface moves backwards
-//! at `v_belt`). The derivatives with respect to height and velocities are returned for the implicit
-//! integrator; the friction's dependence on `F_n` is left explicit.
+//! at `v_belt`). This is the law at one state, for outputs; the integrator applies the same law at the
+//! end of its step (`integrator`).
 
 use crate::kinematics::{Site, V2};
 use crate::model::Model;
 
-/// Force on one contact point and its point-space derivatives.
+/// Force on one contact point.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ContactForce {
     /// (tangential, normal) force on the foot, N.
     pub force: V2,
-    /// dF_n / dz, N/m (<= 0).
-    pub dfn_dz: f64,
-    /// dF_n / dz', N s/m (<= 0).
-    pub dfn_dvz: f64,
-    /// dF_t / dx', N s/m (<= 0).
-    pub dft_dvx: f64,
 }
 
 /// Contact force on a point of a foot at `site` with the belt moving at `belt_speed`.
@@ -37,10 +31,5 @@ pub fn point(model: &Model, site: &Site, belt_speed: f64) -> ContactForce {
     let eps = model.friction_velocity;
     let root = (slip * slip + eps * eps).sqrt();
     let mu_fn = model.friction * fn_raw;
-    ContactForce {
-        force: V2::new(-mu_fn * slip / root, fn_raw),
-        dfn_dz: -model.contact_stiffness,
-        dfn_dvz: -model.contact_damping,
-        dft_dvx: -mu_fn * eps * eps / (root * root * root),
-    }
+    ContactForce { force: V2::new(-mu_fn * slip / root, fn_raw) }
 }

@@ -1,10 +1,14 @@
 //! Assembly of the equations of motion at one state (stage 5): `M(q) q'' = f(q, q') + tau_motor`,
-//! with the derivatives `K = df/dq`, `D = df/dq'` of the stiff terms for the implicit integrator.
+//! with the derivatives `K = df/dq`, `D = df/dq'` of the smooth stiff terms for the implicit integrator.
 //!
 //! `M = sum_b m_b J_b^T J_b + I_b s_b^T s_b` over the eight leg segments (plus the trunk and boom in x, z
-//! and the motors' reflected rotor inertia on hip and knee), `f` = gravity minus velocity-product terms
-//! (`-sum_b m_b J_b^T (J_b' q')`) plus passive and contact forces. Motor torques are added by the
-//! integrator because they depend on the inputs, not on the state alone.
+//! and the motors' reflected rotor inertia on hip and knee). `f` is kept in the parts the integrator
+//! treats differently: the explicit force (gravity minus velocity-product terms
+//! `-sum_b m_b J_b^T (J_b' q')`), the linearised force (springs, joint and boom friction, with `K`
+//! and `D`), and the one-sided ground contacts and joint stops, which the integrator
+//! evaluates at the end of its step from the contact points' kinematics here (the contact forces and
+//! stop torques at this state are kept for outputs). Motor torques are added by the integrator because
+//! they depend on the inputs, not on the state alone.
 
 use nalgebra::SVector;
 
@@ -26,23 +30,14 @@ pub struct Evaluated {
     /// Per leg: heel, toe joint, toe tip.
     pub contacts: [[ContactForce; 3]; 2],
     pub mass: BlockArrow,
-    pub force: VecN,
+    /// Gravity and velocity products.
+    pub explicit_force: VecN,
+    /// Springs, joint and boom friction (what `stiffness` and `damping` linearise).
+    pub linearised_force: VecN,
     pub stiffness: BlockArrow,
     pub damping: BlockArrow,
-}
-
-/// Adds `scale * r r^T` for the Jacobian row `r = (e_axis, j)` of a site over (x, z | leg), `axis` 0 = x, 1 = z.
-#[inline]
-fn rank_one(mat: &mut BlockArrow, side: usize, axis: usize, j: &nalgebra::RowVector4<f64>, scale: f64) {
-    if scale == 0.0 {
-        return;
-    }
-    mat.c[(axis, axis)] += scale;
-    let sj = j * scale;
-    for k in 0..4 {
-        mat.b[side][(axis, k)] += sj[k];
-    }
-    mat.l[side] += j.transpose() * sj;
+    /// The belt speed the contacts were evaluated with, m/s.
+    pub belt_speed: f64,
 }
 
 /// Adds one segment's `m J^T J + I r^T r` to a leg block (`r`: the segment angle's row). Only the
@@ -72,13 +67,25 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
 
 /// [`evaluate`] into an existing buffer (the hot path: no copies of the result).
 pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Evaluated) {
-    let Evaluated { legs, passive: passives, contacts, mass, force, stiffness, damping } = out;
+    let Evaluated {
+        legs,
+        passive: passives,
+        contacts,
+        mass,
+        explicit_force: force,
+        linearised_force,
+        stiffness,
+        damping,
+        belt_speed: belt,
+    } = out;
+    *belt = belt_speed;
     let q = &state.q;
     let v = &state.v;
     let hip_pos = V2::new(q[X], q[Z]);
     let hip_vel = V2::new(v[X], v[Z]);
     *mass = BlockArrow::zeros();
     *force = VecN::zeros();
+    *linearised_force = VecN::zeros();
     *stiffness = BlockArrow::zeros();
     *damping = BlockArrow::zeros();
     *contacts = [[ContactForce::default(); 3]; 2];
@@ -88,8 +95,8 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
     mass.c[(0, 0)] += model.mass_x;
     mass.c[(1, 1)] += model.mass_z;
     force[Z] -= model.trunk_mass * model.gravity;
-    force[X] -= model.boom_friction[0] * v[X];
-    force[Z] -= model.boom_friction[1] * v[Z];
+    linearised_force[X] -= model.boom_friction[0] * v[X];
+    linearised_force[Z] -= model.boom_friction[1] * v[Z];
     damping.c[(0, 0)] -= model.boom_friction[0];
     damping.c[(1, 1)] -= model.boom_friction[1];
 
@@ -123,29 +130,15 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
 
         passives[s] = passive::leg(model, ql, vl);
         let pas = &passives[s];
-        let tau = pas.total();
+        let tau = pas.smooth();
         for i in 0..4 {
-            force[o + i] += tau[i];
+            linearised_force[o + i] += tau[i];
         }
         stiffness.l[s] += pas.stiffness;
         damping.l[s] += pas.damping;
 
         for (c, site) in kin.contacts().into_iter().enumerate() {
-            let cf = contact::point(model, site, belt_speed);
-            if cf.force.y == 0.0 {
-                continue;
-            }
-            force[X] += cf.force.x;
-            force[Z] += cf.force.y;
-            let fl = site.jac.transpose() * cf.force;
-            for i in 0..4 {
-                force[o + i] += fl[i];
-            }
-            let (jx, jz) = (site.jac.row(0).into_owned(), site.jac.row(1).into_owned());
-            rank_one(stiffness, s, 1, &jz, cf.dfn_dz);
-            rank_one(damping, s, 1, &jz, cf.dfn_dvz);
-            rank_one(damping, s, 0, &jx, cf.dft_dvx);
-            contacts[s][c] = cf;
+            contacts[s][c] = contact::point(model, site, belt_speed);
         }
     }
 }

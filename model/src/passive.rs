@@ -25,9 +25,9 @@ pub struct PassiveLeg {
     pub tau_springs: [f64; 4],
     pub tau_stops: [f64; 4],
     pub tau_friction: [f64; 4],
-    /// d tau / d q (springs and stops), N m/rad.
+    /// d tau / d q of the springs, N m/rad (the stops, one-sided, are the integrator's: `integrator`).
     pub stiffness: Matrix4<f64>,
-    /// d tau / d q' (stops and friction), N m s/rad.
+    /// d tau / d q' of the joint friction, N m s/rad.
     pub damping: Matrix4<f64>,
     pub forces: SpringForces,
     /// Stored energy: SOL, GAS, VAS, toe spring, toe tendon, J.
@@ -37,8 +37,14 @@ pub struct PassiveLeg {
 }
 
 impl PassiveLeg {
+    /// Springs, stops and friction.
     pub fn total(&self) -> [f64; 4] {
         std::array::from_fn(|i| self.tau_springs[i] + self.tau_stops[i] + self.tau_friction[i])
+    }
+
+    /// The torques that `stiffness` and `damping` linearise: springs and friction.
+    pub fn smooth(&self) -> [f64; 4] {
+        std::array::from_fn(|i| self.tau_springs[i] + self.tau_friction[i])
     }
 }
 
@@ -99,15 +105,11 @@ pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
             let t = model.stop_stiffness * below - model.stop_damping * v[j];
             if t > 0.0 {
                 tau_stops[j] = t;
-                stiff[(j, j)] -= model.stop_stiffness;
-                damping[(j, j)] -= model.stop_damping;
             }
         } else if above > 0.0 {
             let t = -model.stop_stiffness * above - model.stop_damping * v[j];
             if t < 0.0 {
                 tau_stops[j] = t;
-                stiff[(j, j)] -= model.stop_stiffness;
-                damping[(j, j)] -= model.stop_damping;
             }
         }
         tau_friction[j] = -model.joint_damping[j] * v[j];

@@ -6,7 +6,7 @@ use crate::actuation;
 use crate::conventions::{MOTORS, Side, X, Z, q_index};
 use crate::dynamics::{self, Evaluated, VecN};
 use crate::error::StepError;
-use crate::integrator;
+use crate::integrator::{self, PreviousTerms};
 use crate::kinematics::{self, V2};
 use crate::model::Model;
 use crate::passive::{self, SpringForces};
@@ -64,12 +64,15 @@ pub struct Plant {
     /// Derived values at `state` (valid while `fresh`); never serialised.
     scratch: Evaluated,
     fresh: bool,
+    /// The explicit force and mass of the step that led to `state` (for BDF2); recomputed from
+    /// `state.previous` when missing (after `set_state`).
+    previous_terms: Option<PreviousTerms>,
 }
 
 impl Plant {
     pub fn new(model: Model, state: State) -> Self {
         let scratch = dynamics::evaluate(&model, &state, 0.0);
-        Plant { model, state, inputs: Inputs::default(), scratch, fresh: true }
+        Plant { model, state, inputs: Inputs::default(), scratch, fresh: true, previous_terms: None }
     }
 
     /// The current state.
@@ -91,6 +94,7 @@ impl Plant {
     pub fn set_state(&mut self, state: State) {
         self.state = state;
         self.fresh = false;
+        self.previous_terms = None;
     }
 
     fn evaluated(&mut self) -> &Evaluated {
@@ -132,8 +136,15 @@ impl Plant {
         for k in 0..n {
             self.evaluated();
             let (tau, _) = self.motor_torques();
+            if let (Some(p), None) = (&self.state.previous, &self.previous_terms) {
+                let before = State { t: self.state.t, q: p.q, v: p.v, previous: None };
+                let eval = dynamics::evaluate(&self.model, &before, self.inputs.belt_speed);
+                self.previous_terms = Some(PreviousTerms::of(&eval));
+            }
+            let terms = PreviousTerms::of(&self.scratch);
             self.fresh = false;
-            integrator::step(&self.scratch, &tau, &mut self.state, dt)?;
+            integrator::step(&self.model, &self.scratch, &tau, &mut self.state, dt, self.previous_terms.as_ref())?;
+            self.previous_terms = Some(terms);
             // Time as t0 + k h, never accumulated.
             self.state.t = t0 + (k + 1) as f64 * dt;
         }

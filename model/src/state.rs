@@ -5,17 +5,31 @@ use serde::{Deserialize, Serialize};
 use crate::conventions::Side;
 use crate::dynamics::VecN;
 
-/// Time, generalised positions and velocities (see [`crate::conventions`] for their order and signs).
+/// Time, generalised positions and velocities (see [`crate::conventions`] for their order and signs),
+/// and the step that led here (the two-step integrator's memory).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct State {
     pub t: f64,
     pub q: VecN,
     pub v: VecN,
+    /// The previous step's start and length; `None` at a start (the next step is then implicit Euler).
+    #[serde(default)]
+    pub previous: Option<Previous>,
+}
+
+/// Positions and velocities at the start of the last step, its length, and which one-sided elements
+/// pushed at its end (the next step's first guess; bits 0-5 contact points, 6-21 joint stops).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Previous {
+    pub q: VecN,
+    pub v: VecN,
+    pub h: f64,
+    pub active: u32,
 }
 
 impl State {
     pub fn zeros() -> Self {
-        State { t: 0.0, q: VecN::zeros(), v: VecN::zeros() }
+        State { t: 0.0, q: VecN::zeros(), v: VecN::zeros(), previous: None }
     }
 
     /// The joint angles (hip, knee, ankle, toe) of one leg, rad.
@@ -32,6 +46,10 @@ impl State {
 
     /// True when every number of the state is finite.
     pub fn is_finite(&self) -> bool {
-        self.t.is_finite() && self.q.iter().chain(self.v.iter()).all(|x| x.is_finite())
+        // x * 0 is 0 for every finite x, NaN otherwise.
+        let finite = |q: &VecN, v: &VecN| (q * 0.0).sum() + (v * 0.0).sum() == 0.0;
+        self.t.is_finite()
+            && finite(&self.q, &self.v)
+            && self.previous.as_ref().is_none_or(|p| p.h.is_finite() && finite(&p.q, &p.v))
     }
 }

@@ -83,14 +83,15 @@ impl Map {
         self.outcomes[iy][ix] == PointOutcome::Walked.name()
     }
 
-    /// Each cell's colour, RGB: viridis over the map's range where the robot walked, else grey.
+    /// Each cell's colour, RGB: viridis over the map's range where the robot walked and the metric is
+    /// a number, else grey (an amplification without a negative peak is not a number).
     pub fn colors(&self) -> Vec<Vec<[u8; 3]>> {
         let range = value_range(self);
         (0..self.y.len())
             .map(|iy| {
                 (0..self.x.len())
                     .map(|ix| match (self.values[iy][ix], range) {
-                        (Some(v), Some((lo, hi))) if self.walked(iy, ix) => {
+                        (Some(v), Some((lo, hi))) if v.is_finite() && self.walked(iy, ix) => {
                             let c = ViridisRGB::get_color(if hi > lo { (v - lo) / (hi - lo) } else { 0.5 });
                             [c.0, c.1, c.2]
                         }
@@ -227,5 +228,21 @@ mod tests {
         let bytes = std::fs::read(&path).unwrap();
         assert_eq!(&bytes[1..4], b"PNG");
         assert!(bytes.len() > 5000, "a drawn picture, not an empty one: {} bytes", bytes.len());
+    }
+
+    #[test]
+    fn a_walk_whose_metric_is_not_a_number_is_grey() {
+        let map = Map {
+            metric: "ankle_power_amplification".into(),
+            x_name: "ankle.sol_fraction".into(),
+            y_name: "ankle.k_total_n_per_mm".into(),
+            x: vec![0.0, 1.0],
+            y: vec![2.0],
+            values: vec![vec![Some(f64::NAN), Some(2.0)]],
+            outcomes: vec![vec!["walked".into(), "walked".into()]],
+        };
+        let colors = map.colors();
+        assert_eq!(colors[0][0], NOT_WALKED);
+        assert_ne!(colors[0][1], NOT_WALKED);
     }
 }

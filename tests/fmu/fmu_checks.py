@@ -278,10 +278,13 @@ def check_bad_calls(d):
         p.step()
         print(f"ok  {v} the instance still steps after the refused calls")
         p.free()
-        # A diverging state: stiff contact without damping at a coarse physics step blows up.
+        # A diverging state: a 1 MA current limit (and a bus to drive it) and a 1 MA command spin the hip
+        # beyond any physics (the integrator is implicit in every stiff element, so stiff values alone no
+        # longer blow up).
         q = Fmu(path, "diverge")
-        q.set(["protocol.physics_dt_s", "contact.stiffness_n_per_m", "contact.damping_ns_per_m"], [1e-3, 1e8, 0.0])
+        q.set(["motor.current_limit_a", "motor.bus_voltage_v"], [1e6, 1e9])
         q.init()
+        q.set(["left_hip_current_command_a"], [1e6])
         def run_until_error():
             for _ in range(5000):
                 q.step()

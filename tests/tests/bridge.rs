@@ -249,10 +249,10 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
     let bridge = loop {
         attempt += 1;
         let link = Link::new(&format!("f{attempt}"));
-        let robot = link.robot(&["--duration", "12"]);
+        let robot = link.robot(&["--duration", "24"]);
         std::thread::sleep(Duration::from_millis(300));
         let bridge = link
-            .bridge_with(&controller_fmu("fmi3"), &["--duration", "8", "--record", rec.to_str().unwrap()])
+            .bridge_with(&controller_fmu("fmi3"), &["--duration", "20", "--record", rec.to_str().unwrap()])
             .wait_with_output()
             .unwrap();
         let robot = robot.wait_with_output().unwrap();
@@ -263,18 +263,17 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
         break bridge;
     };
     assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}", text(&bridge));
-    let (names, rows) = read_csv(&rec);
-    assert!(rows.len() >= 8000, "{} rows", rows.len());
-    let x = names.iter().position(|n| n == "trunk_x_m").unwrap();
-    let travelled = rows[rows.len() - 1][x] - rows[0][x];
-    // The same 8 s in `simulate` (the start-up ramp takes 4.8 s of them).
-    let native = dir.path().join("native8.csv");
-    run_ok(ecowalker().args(["simulate", "--duration", "8", "--out"]).arg(&native));
-    let (n_names, n_rows) = read_csv(&native);
-    let nx = n_names.iter().position(|n| n == "trunk_x_m").unwrap();
-    let expected = n_rows[n_rows.len() - 1][nx] - n_rows[0][nx];
-    eprintln!("FMI 3.0 controller through the bridge: {travelled:.3} m in 8 s, simulate {expected:.3} m");
-    assert!((travelled - expected).abs() / expected < 0.05, "walked {travelled} m, simulate {expected} m");
+    // Steady walking speed from the bridge's own recording against `simulate` over the same 20 s
+    // (the distance of the first seconds depends on how the start-up unfolds, not on the controller).
+    let v = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "5"])["speed_mps"].as_f64().unwrap();
+    let native = dir.path().join("native20.csv");
+    run_ok(ecowalker().args(["simulate", "--duration", "20", "--out"]).arg(&native));
+    let v0 = speed(&native);
+    eprintln!(
+        "FMI 3.0 controller through the bridge: {v:.4} m/s, simulate {v0:.4} m/s ({:+.2} %)",
+        100.0 * (v - v0) / v0
+    );
+    assert!((v - v0).abs() / v0 < 0.05, "speed through the bridge {v} vs simulate {v0}");
 }
 
 #[test]
