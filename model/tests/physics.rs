@@ -70,7 +70,8 @@ fn swing_energy_drift(dt: f64) -> (f64, f64) {
 
 #[test]
 fn frictionless_undamped_swinging_legs_conserve_energy() {
-    // Symplectic Euler (no stiff terms act here): the drift is the step's, first order or better.
+    // BDF2 (no stiff terms act here): its numerical damping is the drift, and it shrinks with the
+    // step, faster than first order (0.1 ms -> 0.025 ms: 5.5e-5 J -> 4.3e-6 J).
     let (coarse, scale) = swing_energy_drift(1e-4);
     let (fine, _) = swing_energy_drift(2.5e-5);
     println!("energy drift over 10 s: {coarse:.3e} J at dt 0.1 ms, {fine:.3e} J at 0.025 ms (scale {scale:.2} J)");
