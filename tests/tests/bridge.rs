@@ -101,8 +101,10 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (names, rows)
 }
 
+/// Walking speed after the first 10 s: the start-up (4.8 s ramp, then the gait settling) differs
+/// between a robot held until its motors are ready and `simulate`'s free start, the walk does not.
 fn speed(recording: &Path) -> f64 {
-    analyze_summary(recording, &["--transient", "5"])["speed_mps"].as_f64().unwrap()
+    analyze_summary(recording, &["--transient", "10"])["speed_mps"].as_f64().unwrap()
 }
 
 /// This machine is a virtual machine: its vCPUs are sometimes descheduled for tens of milliseconds.
@@ -263,9 +265,9 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
         break bridge;
     };
     assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}", text(&bridge));
-    // Steady walking speed from the bridge's own recording against `simulate` over the same 20 s
-    // (the distance of the first seconds depends on how the start-up unfolds, not on the controller).
-    let v = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "5"])["speed_mps"].as_f64().unwrap();
+    // Walking speed from the bridge's own recording against `simulate` over the same 20 s, after the
+    // start-up (see `speed`).
+    let v = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "10"])["speed_mps"].as_f64().unwrap();
     let native = dir.path().join("native20.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "20", "--out"]).arg(&native));
     let v0 = speed(&native);
