@@ -1,6 +1,7 @@
 //! The block-arrow matrices of this robot: the trunk's (x, z) couple to each leg, the legs never to
-//! each other. Mass, stiffness and damping all have this shape, so the step's linear system is solved
-//! with two 4x4 Cholesky factorisations and a 2x2 Schur complement instead of a dense 10x10.
+//! each other. Mass, stiffness and damping all have this shape (`BlockArrow`, symmetric), and so has
+//! the step's linear system (`Arrow`, unsymmetric through friction), which is solved with two 4x4
+//! eliminations and a 2x2 Schur complement instead of a dense 10x10.
 
 use nalgebra::{Matrix2, Matrix2x4, Matrix4, Vector2, Vector4};
 
@@ -18,15 +19,6 @@ pub struct BlockArrow {
 impl BlockArrow {
     pub fn zeros() -> Self {
         BlockArrow { c: Matrix2::zeros(), b: [Matrix2x4::zeros(); 2], l: [Matrix4::zeros(); 2] }
-    }
-
-    /// `self + s * other`.
-    pub fn add_scaled(&self, other: &BlockArrow, s: f64) -> BlockArrow {
-        BlockArrow {
-            c: self.c + other.c * s,
-            b: [self.b[0] + other.b[0] * s, self.b[1] + other.b[1] * s],
-            l: [self.l[0] + other.l[0] * s, self.l[1] + other.l[1] * s],
-        }
     }
 
     /// `2 self - previous`: the linear extrapolation one step ahead.
@@ -53,51 +45,6 @@ impl BlockArrow {
             }
         }
         out
-    }
-
-    /// Solves `self x = rhs` for a symmetric positive definite matrix; `None` if it is not.
-    // Index loops read as the linear algebra they are.
-    #[allow(clippy::needless_range_loop)]
-    pub fn solve(&self, rhs: &VecN) -> Option<VecN> {
-        // Per leg: L L^T = A_l, and with it A_l^-1 [r_l | b_l^T] (three right-hand sides at once).
-        let mut schur = self.c;
-        let mut top = Vector2::new(rhs[0], rhs[1]);
-        let mut sol = [[[0.0; 3]; 4]; 2];
-        for s in 0..2 {
-            let mut cols = [[0.0; 3]; 4];
-            for i in 0..4 {
-                cols[i] = [rhs[2 + 4 * s + i], self.b[s][(0, i)], self.b[s][(1, i)]];
-            }
-            sol[s] = cholesky4_solve(&self.l[s], cols)?;
-            for i in 0..4 {
-                let [y, m0, m1] = sol[s][i];
-                for r in 0..2 {
-                    let b = self.b[s][(r, i)];
-                    top[r] -= b * y;
-                    schur[(r, 0)] -= b * m0;
-                    schur[(r, 1)] -= b * m1;
-                }
-            }
-        }
-        // The 2x2 Schur complement, symmetric positive definite: Cramer's rule.
-        let det = schur[(0, 0)] * schur[(1, 1)] - schur[(0, 1)] * schur[(1, 0)];
-        if !(schur[(0, 0)] > 0.0 && det > 0.0) {
-            return None;
-        }
-        let x0 = Vector2::new(
-            (schur[(1, 1)] * top[0] - schur[(0, 1)] * top[1]) / det,
-            (schur[(0, 0)] * top[1] - schur[(1, 0)] * top[0]) / det,
-        );
-        let mut out = VecN::zeros();
-        out[0] = x0.x;
-        out[1] = x0.y;
-        for s in 0..2 {
-            for i in 0..4 {
-                let [y, m0, m1] = sol[s][i];
-                out[2 + 4 * s + i] = y - m0 * x0.x - m1 * x0.y;
-            }
-        }
-        Some(out)
     }
 
     /// The dense matrix (for tests and diagnostics).
@@ -324,58 +271,6 @@ fn back_substitute(m: &[[f64; 4]; 4], inv: &[f64; 4], rhs: &mut [[f64; 3]; 4]) {
     }
 }
 
-/// Cholesky factorisation of a 4x4 symmetric positive definite matrix and solve for three
-/// right-hand sides (rows of `rhs` are the unknowns' rows); `None` if not positive definite.
-#[inline]
-#[allow(clippy::needless_range_loop)]
-fn cholesky4_solve(a: &Matrix4<f64>, mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
-    let mut l = [[0.0; 4]; 4];
-    let mut inv = [0.0; 4];
-    for j in 0..4 {
-        let mut d = a[(j, j)];
-        for k in 0..j {
-            d -= l[j][k] * l[j][k];
-        }
-        if d.is_nan() || d <= 0.0 {
-            return None;
-        }
-        let ljj = d.sqrt();
-        inv[j] = 1.0 / ljj;
-        l[j][j] = ljj;
-        for i in j + 1..4 {
-            let mut v = a[(i, j)];
-            for k in 0..j {
-                v -= l[i][k] * l[j][k];
-            }
-            l[i][j] = v * inv[j];
-        }
-    }
-    // Forward: L y = rhs; backward: L^T x = y.
-    for i in 0..4 {
-        for k in 0..i {
-            let f = l[i][k];
-            for c in 0..3 {
-                rhs[i][c] -= f * rhs[k][c];
-            }
-        }
-        for c in 0..3 {
-            rhs[i][c] *= inv[i];
-        }
-    }
-    for i in (0..4).rev() {
-        for k in i + 1..4 {
-            let f = l[k][i];
-            for c in 0..3 {
-                rhs[i][c] -= f * rhs[k][c];
-            }
-        }
-        for c in 0..3 {
-            rhs[i][c] *= inv[i];
-        }
-    }
-    Some(rhs)
-}
-
 #[inline]
 fn leg(v: &VecN, s: usize) -> Vector4<f64> {
     let o = 2 + 4 * s;
@@ -387,7 +282,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn block_solve_equals_dense_solve() {
+    fn block_product_and_extrapolation_equal_the_dense_ones() {
         let mut a = BlockArrow::zeros();
         a.c = Matrix2::new(5.0, 0.3, 0.3, 4.0);
         for s in 0..2 {
@@ -395,11 +290,13 @@ mod tests {
             let r = Matrix4::from_fn(|i, j| ((i * 4 + j + s) as f64 * 0.37).sin());
             a.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
         }
-        let rhs = VecN::from_fn(|i, _| (i as f64 * 0.7).cos());
-        let x = a.solve(&rhs).unwrap();
-        let dense = a.to_dense().cholesky().unwrap().solve(&rhs);
-        assert!((x - dense).norm() < 1e-12, "{}", (x - dense).norm());
-        assert!((a.mul(&x) - rhs).norm() < 1e-12);
+        let v = VecN::from_fn(|i, _| (i as f64 * 0.7).cos());
+        assert!((a.mul(&v) - a.to_dense() * v).norm() < 1e-12);
+        let mut b = a;
+        b.c[(0, 1)] += 1.0;
+        b.c[(1, 0)] += 1.0;
+        b.l[1][(2, 2)] -= 0.5;
+        assert!((a.extrapolate(&b).to_dense() - (a.to_dense() * 2.0 - b.to_dense())).norm() < 1e-12);
     }
 
     #[test]
