@@ -363,7 +363,7 @@ impl Core for PlantCore {
                 // The two-step integrator's memory: without it a restored run would differ.
                 match &s.previous {
                     Some(p) => {
-                        w.u8(1).f64s(p.q.as_slice()).f64s(p.v.as_slice()).f64(p.h).f64(f64::from(p.active));
+                        w.u8(1).f64s(p.q.as_slice()).f64s(p.v.as_slice()).f64(p.h).u64(u64::from(p.active));
                     }
                     None => {
                         w.u8(0);
@@ -391,11 +391,12 @@ impl Core for PlantCore {
             state.v.copy_from_slice(&r.f64s::<10>()?);
             state.previous = if r.u8()? == 1 {
                 let (q, v) = (r.f64s::<10>()?, r.f64s::<10>()?);
-                let (h, active) = (r.f64()?, r.f64()?);
-                if !(active >= 0.0 && active < f64::from(1u32 << 22) && active.fract() == 0.0) {
-                    return Err("saved state has an invalid active set".into());
-                }
-                Some(Previous { q: q.into(), v: v.into(), h, active: active as u32 })
+                let (h, active) = (r.f64()?, r.u64()?);
+                let active = u32::try_from(active)
+                    .ok()
+                    .filter(|a| a >> 22 == 0)
+                    .ok_or("saved state has an invalid active set")?;
+                Some(Previous { q: q.into(), v: v.into(), h, active })
             } else {
                 None
             };

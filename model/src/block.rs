@@ -76,25 +76,26 @@ pub struct Arrow {
 // Index loops read as the linear algebra they are.
 #[allow(clippy::needless_range_loop)]
 impl Arrow {
-    /// `a + s1 b + s2 c` of three symmetric block-arrow matrices.
-    pub fn combine(a: &BlockArrow, b: &BlockArrow, s1: f64, c: &BlockArrow, s2: f64) -> Arrow {
+    /// `a + s1 b + s2 k` of two symmetric block-arrow matrices and a leg-diagonal one (`k`: the
+    /// legs' blocks; the springs couple no leg to the trunk).
+    pub fn combine(a: &BlockArrow, b: &BlockArrow, s1: f64, k: [&Matrix4<f64>; 2], s2: f64) -> Arrow {
         let mut out = Arrow::default();
         for i in 0..2 {
             for j in 0..2 {
-                out.c[i][j] = a.c[(i, j)] + b.c[(i, j)] * s1 + c.c[(i, j)] * s2;
+                out.c[i][j] = a.c[(i, j)] + b.c[(i, j)] * s1;
             }
         }
         for s in 0..2 {
             for r in 0..2 {
                 for j in 0..4 {
-                    let x = a.b[s][(r, j)] + b.b[s][(r, j)] * s1 + c.b[s][(r, j)] * s2;
+                    let x = a.b[s][(r, j)] + b.b[s][(r, j)] * s1;
                     out.top[s][r][j] = x;
                     out.left[s][j][r] = x;
                 }
             }
             for i in 0..4 {
                 for j in 0..4 {
-                    out.l[s][i][j] = a.l[s][(i, j)] + b.l[s][(i, j)] * s1 + c.l[s][(i, j)] * s2;
+                    out.l[s][i][j] = a.l[s][(i, j)] + b.l[s][(i, j)] * s1 + k[s][(i, j)] * s2;
                 }
             }
         }
@@ -135,9 +136,9 @@ impl Arrow {
             for i in 0..4 {
                 cols[i] = [rhs[2 + 4 * s + i], self.left[s][i][0], self.left[s][i][1]];
             }
-            sol[s] = match lu4_solve_unpivoted(&self.l[s], cols) {
+            sol[s] = match lu4_solve::<false>(&self.l[s], cols) {
                 Some(x) => x,
-                None => lu4_solve(&self.l[s], cols)?,
+                None => lu4_solve::<true>(&self.l[s], cols)?,
             };
             for i in 0..4 {
                 let [y, m0, m1] = sol[s][i];
@@ -192,53 +193,33 @@ impl Arrow {
     }
 }
 
-/// Gaussian elimination without pivoting (the step's leg blocks are dominated by their symmetric
-/// positive definite part); `None` when a pivot is small against its row, for [`lu4_solve`].
+/// Gaussian elimination of a 4x4 matrix for three right-hand sides (rows of `rhs` are the unknowns'
+/// rows), then back substitution. Without `PIVOT` (the step's leg blocks are dominated by their
+/// symmetric positive definite part) it gives up when a pivot is small against its row, so that the
+/// caller can try again with partial pivoting; with it, only when a pivot vanishes.
 #[inline]
 #[allow(clippy::needless_range_loop)]
-fn lu4_solve_unpivoted(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
+fn lu4_solve<const PIVOT: bool>(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
     let mut m = *a;
+    let norm = if PIVOT { m.iter().flatten().fold(0.0f64, |x, v| x.max(v.abs())) } else { 0.0 };
     let mut inv = [0.0; 4];
     for k in 0..4 {
-        let p = m[k][k];
-        let row = m[k][0].abs() + m[k][1].abs() + m[k][2].abs() + m[k][3].abs();
-        if p.is_nan() || p.abs() <= 1e-3 * row {
+        let small = if PIVOT {
+            let mut p = k;
+            for i in k + 1..4 {
+                if m[i][k].abs() > m[p][k].abs() {
+                    p = i;
+                }
+            }
+            m.swap(k, p);
+            rhs.swap(k, p);
+            1e-14 * norm
+        } else {
+            1e-3 * (m[k][0].abs() + m[k][1].abs() + m[k][2].abs() + m[k][3].abs())
+        };
+        if m[k][k].is_nan() || m[k][k].abs() <= small {
             return None;
         }
-        inv[k] = 1.0 / p;
-        for i in k + 1..4 {
-            let f = m[i][k] * inv[k];
-            for j in k + 1..4 {
-                m[i][j] -= f * m[k][j];
-            }
-            for c in 0..3 {
-                rhs[i][c] -= f * rhs[k][c];
-            }
-        }
-    }
-    back_substitute(&m, &inv, &mut rhs);
-    Some(rhs)
-}
-
-/// Gaussian elimination with partial pivoting of a 4x4 matrix for three right-hand sides (rows of
-/// `rhs` are the unknowns' rows); `None` if a pivot vanishes.
-#[allow(clippy::needless_range_loop)]
-fn lu4_solve(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
-    let mut m = *a;
-    let norm = m.iter().flatten().fold(0.0f64, |x, v| x.max(v.abs()));
-    let mut inv = [0.0; 4];
-    for k in 0..4 {
-        let mut p = k;
-        for i in k + 1..4 {
-            if m[i][k].abs() > m[p][k].abs() {
-                p = i;
-            }
-        }
-        if m[p][k].is_nan() || m[p][k].abs() <= 1e-14 * norm {
-            return None;
-        }
-        m.swap(k, p);
-        rhs.swap(k, p);
         inv[k] = 1.0 / m[k][k];
         for i in k + 1..4 {
             let f = m[i][k] * inv[k];
@@ -250,14 +231,7 @@ fn lu4_solve(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]>
             }
         }
     }
-    back_substitute(&m, &inv, &mut rhs);
-    Some(rhs)
-}
-
-/// Back substitution through the upper triangle of `m` (its diagonal's inverses in `inv`).
-#[inline]
-#[allow(clippy::needless_range_loop)]
-fn back_substitute(m: &[[f64; 4]; 4], inv: &[f64; 4], rhs: &mut [[f64; 3]; 4]) {
+    // Back substitution through the upper triangle.
     for i in (0..4).rev() {
         for k in i + 1..4 {
             let f = m[i][k];
@@ -269,6 +243,7 @@ fn back_substitute(m: &[[f64; 4]; 4], inv: &[f64; 4], rhs: &mut [[f64; 3]; 4]) {
             rhs[i][c] *= inv[i];
         }
     }
+    Some(rhs)
 }
 
 #[inline]
@@ -308,7 +283,8 @@ mod tests {
             let r = Matrix4::from_fn(|i, j| ((i * 4 + j + s) as f64 * 0.37).sin());
             sym.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
         }
-        let mut a = Arrow::combine(&sym, &BlockArrow::zeros(), 0.0, &BlockArrow::zeros(), 0.0);
+        let zero = Matrix4::zeros();
+        let mut a = Arrow::combine(&sym, &BlockArrow::zeros(), 0.0, [&zero, &zero], 0.0);
         // A friction-like, non-symmetric rank-one term on each leg.
         for s in 0..2 {
             let u = [1.0, -0.4, 0.3, -0.2, 0.1, 0.05 * s as f64];

@@ -16,17 +16,21 @@ pub struct ContactForce {
     pub force: V2,
 }
 
+/// The normal law at height `z` and vertical velocity `vz`: `F_n = -k z - c z'`, and whether it acts
+/// (the point is below the ground and the force pushes). [`point`] reports it at a state; the
+/// integrator applies it at the end of its step.
+#[inline]
+pub fn normal(model: &Model, z: f64, vz: f64) -> (f64, bool) {
+    let f = model.contact_stiffness * -z - model.contact_damping * vz;
+    (f, z < 0.0 && f > 0.0)
+}
+
 /// Contact force on a point of a foot at `site` with the belt moving at `belt_speed`.
 #[inline]
 pub fn point(model: &Model, site: &Site, belt_speed: f64) -> ContactForce {
-    let depth = -site.pos.y;
-    if depth <= 0.0 {
+    let (fn_raw, true) = normal(model, site.pos.y, site.vel.y) else {
         return ContactForce::default();
-    }
-    let fn_raw = model.contact_stiffness * depth - model.contact_damping * site.vel.y;
-    if fn_raw <= 0.0 {
-        return ContactForce::default();
-    }
+    };
     let slip = site.vel.x + belt_speed;
     let eps = model.friction_velocity;
     let root = (slip * slip + eps * eps).sqrt();

@@ -1,5 +1,6 @@
 //! Assembly of the equations of motion at one state (stage 5): `M(q) q'' = f(q, q') + tau_motor`,
-//! with the derivatives `K = df/dq`, `D = df/dq'` of the smooth stiff terms for the implicit integrator.
+//! with the derivatives `D = df/dq'` (here) and `K = df/dq` (per leg, `passive`) of the smooth stiff terms
+//! for the implicit integrator.
 //!
 //! `M = sum_b m_b J_b^T J_b + I_b s_b^T s_b` over the eight leg segments (plus the trunk and boom in x, z
 //! and the motors' reflected rotor inertia on hip and knee). `f` is kept in the parts the integrator
@@ -32,9 +33,8 @@ pub struct Evaluated {
     pub mass: BlockArrow,
     /// Gravity and velocity products.
     pub explicit_force: VecN,
-    /// Springs, joint and boom friction (what `stiffness` and `damping` linearise).
+    /// Springs, joint and boom friction (what the legs' `passive[s].stiffness` and `damping` linearise).
     pub linearised_force: VecN,
-    pub stiffness: BlockArrow,
     pub damping: BlockArrow,
     /// The belt speed the contacts were evaluated with, m/s.
     pub belt_speed: f64,
@@ -74,7 +74,6 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
         mass,
         explicit_force: force,
         linearised_force,
-        stiffness,
         damping,
         belt_speed: belt,
     } = out;
@@ -86,7 +85,6 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
     *mass = BlockArrow::zeros();
     *force = VecN::zeros();
     *linearised_force = VecN::zeros();
-    *stiffness = BlockArrow::zeros();
     *damping = BlockArrow::zeros();
     *contacts = [[ContactForce::default(); 3]; 2];
     let g = V2::new(0.0, -model.gravity);
@@ -134,7 +132,6 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
         for i in 0..4 {
             linearised_force[o + i] += tau[i];
         }
-        stiffness.l[s] += pas.stiffness;
         damping.l[s] += pas.damping;
 
         for (c, site) in kin.contacts().into_iter().enumerate() {

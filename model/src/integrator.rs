@@ -21,10 +21,12 @@
 //! makes it unsymmetric, so each leg's block is solved by LU (`block::Arrow`).
 
 use crate::block::{Arrow, BlockArrow};
+use crate::contact;
 use crate::dynamics::{Evaluated, VecN};
 use crate::error::StepError;
 use crate::model::Model;
-use crate::state::{Previous, State};
+use crate::passive;
+use crate::state::{Previous, State, all_finite};
 
 /// Active-set passes per step before the last one is accepted (it settles in 1-3 passes).
 const MAX_PASSES: usize = 8;
@@ -74,8 +76,7 @@ pub fn step(
     state.v = v0 + dv;
     state.q = qa + state.v * b;
     state.previous = Some(Previous { q: q0, v: v0, h, active });
-    // x * 0 is 0 for every finite x, NaN otherwise.
-    if (state.q * 0.0).sum() + (state.v * 0.0).sum() != 0.0 {
+    if !all_finite(&state.q, &state.v) {
         return Err(StepError::NonFinite { t: state.t });
     }
     Ok(())
@@ -110,6 +111,24 @@ const STOPS: [(usize, usize, bool); 16] = {
     t
 };
 
+/// The one-sided elements that act (bits: contact points 0-5, stops 6-21) when the state moves from
+/// `q0` by `dq` to the velocity `v1`, the points' kinematics linearised at the start.
+fn acting(model: &Model, points: &[Point; 6], q0: &VecN, dq: &VecN, v1: &VecN) -> u32 {
+    let mut bits = 0u32;
+    for (i, p) in points.iter().enumerate() {
+        if contact::normal(model, p.z0 + rate(&p.gz, dq, p.side), rate(&p.gz, v1, p.side)).1 {
+            bits |= 1 << i;
+        }
+    }
+    for (i, &(side, joint, lower)) in STOPS.iter().enumerate() {
+        let j = 2 + 4 * side + joint;
+        if passive::stop(model, joint, lower, q0[j] + dq[j], v1[j]).1 {
+            bits |= 1 << (6 + i);
+        }
+    }
+    bits
+}
+
 /// Solves the step for `dv = v1 - v0` (see the module's equations), iterating the active set from
 /// `guess` (the last step's, else the elements pushing now); returns `dv` and the final set.
 #[allow(clippy::too_many_arguments)]
@@ -126,11 +145,19 @@ fn solve(
     guess: Option<u32>,
 ) -> Option<(VecN, u32)> {
     let (k, c, mu, eps) = (model.contact_stiffness, model.contact_damping, model.friction, model.friction_velocity);
-    let (ks, cs) = (model.stop_stiffness, model.stop_damping);
     // q1 - q0 = dq0 + b dv.
     let dq0 = qa - q0 + v0 * b;
-    let base = Arrow::combine(mass, &eval.damping, -b, &eval.stiffness, -b * b);
-    let rhs_base = (force + eval.stiffness.mul(&dq0)) * b - mass.mul(&(v0 - va));
+    let stiffness = [&eval.passive[0].stiffness, &eval.passive[1].stiffness];
+    let base = Arrow::combine(mass, &eval.damping, -b, stiffness, -b * b);
+    let mut k_dq0 = VecN::zeros();
+    for (s, k_leg) in stiffness.iter().enumerate() {
+        let o = 2 + 4 * s;
+        let f = *k_leg * nalgebra::Vector4::new(dq0[o], dq0[o + 1], dq0[o + 2], dq0[o + 3]);
+        for i in 0..4 {
+            k_dq0[o + i] = f[i];
+        }
+    }
+    let rhs_base = (force + k_dq0) * b - mass.mul(&(v0 - va));
 
     let points: [Point; 6] = std::array::from_fn(|i| {
         let (side, n) = (i / 3, i % 3);
@@ -145,24 +172,14 @@ fn solve(
             normal0: eval.contacts[side][n].force.y,
         }
     });
-    let stop_bound = |joint: usize, lower: bool| if lower { model.joint_min[joint] } else { model.joint_max[joint] };
     let mut active = match guess {
         Some(bits) => bits,
-        None => {
-            let contacts = (0..6).filter(|&i| points[i].normal0 > 0.0).fold(0, |b, i| b | 1 << i);
-            let stops = (0..16)
-                .filter(|&i| {
-                    let (side, joint, lower) = STOPS[i];
-                    let t = eval.passive[side].tau_stops[joint];
-                    if lower { t > 0.0 } else { t < 0.0 }
-                })
-                .fold(0, |b, i| b | 1 << (6 + i));
-            contacts | stops
-        }
+        // The elements that act now.
+        None => acting(model, &points, q0, &VecN::zeros(), v0),
     };
 
     let mut dv = VecN::zeros();
-    let (ak, aks) = (k * b + c, ks * b + cs);
+    let (ak, aks) = (k * b + c, model.stop_stiffness * b + model.stop_damping);
     for _ in 0..MAX_PASSES {
         let mut a = base;
         let mut rhs = rhs_base;
@@ -174,7 +191,7 @@ fn solve(
             let s0 = p.slip0 / root;
             let ds = eps * eps / (root * root * root);
             // F_n(dv) = f_star - ak (gz . dv); the force acts along w = gz - mu s0 gx.
-            let f_star = -k * (p.z0 + rate(&p.gz, &dq0, p.side)) - c * rate(&p.gz, v0, p.side);
+            let (f_star, _) = contact::normal(model, p.z0 + rate(&p.gz, &dq0, p.side), rate(&p.gz, v0, p.side));
             let w: [f64; 6] = std::array::from_fn(|r| p.gz[r] - mu * s0 * p.gx[r]);
             let o = 2 + 4 * p.side;
             rhs[0] += b * f_star * w[0];
@@ -193,34 +210,12 @@ fn solve(
                 continue;
             }
             let j = 2 + 4 * side + joint;
-            let bound = stop_bound(joint, lower);
-            let q1 = q0[j] + dq0[j];
-            let t_star = if lower { ks * (bound - q1) } else { -ks * (q1 - bound) } - cs * v0[j];
+            let (t_star, _) = passive::stop(model, joint, lower, q0[j] + dq0[j], v0[j]);
             rhs[j] += b * t_star;
             a.l[side][joint][joint] += b * aks;
         }
         dv = a.solve(&rhs)?;
-        let v1 = v0 + dv;
-        let dq = dq0 + dv * b;
-        let mut now = 0u32;
-        for (i, p) in points.iter().enumerate() {
-            let z1 = p.z0 + rate(&p.gz, &dq, p.side);
-            if z1 < 0.0 && -k * z1 - c * rate(&p.gz, &v1, p.side) > 0.0 {
-                now |= 1 << i;
-            }
-        }
-        for (i, &(side, joint, lower)) in STOPS.iter().enumerate() {
-            let j = 2 + 4 * side + joint;
-            let (q1, bound) = (q0[j] + dq[j], stop_bound(joint, lower));
-            let on = if lower {
-                q1 < bound && ks * (bound - q1) - cs * v1[j] > 0.0
-            } else {
-                q1 > bound && -ks * (q1 - bound) - cs * v1[j] < 0.0
-            };
-            if on {
-                now |= 1 << (6 + i);
-            }
-        }
+        let now = acting(model, &points, q0, &(dq0 + dv * b), &(v0 + dv));
         let changed = now != active;
         active = now;
         if !changed {

@@ -37,14 +37,26 @@ pub struct PassiveLeg {
 }
 
 impl PassiveLeg {
-    /// Springs, stops and friction.
-    pub fn total(&self) -> [f64; 4] {
-        std::array::from_fn(|i| self.tau_springs[i] + self.tau_stops[i] + self.tau_friction[i])
-    }
-
     /// The torques that `stiffness` and `damping` linearise: springs and friction.
     pub fn smooth(&self) -> [f64; 4] {
         std::array::from_fn(|i| self.tau_springs[i] + self.tau_friction[i])
+    }
+}
+
+/// One joint stop's law at angle `q` and rate `v`: the torque `k (q_min - q) - c q'` of the lower stop
+/// or `-k (q - q_max) - c q'` of the upper one, and whether it acts (the joint is past the stop and the
+/// torque pushes it back: the damper never pulls). [`leg`] reports it at a state; the integrator
+/// applies it at the end of its step.
+#[inline]
+pub fn stop(model: &Model, joint: usize, lower: bool, q: f64, v: f64) -> (f64, bool) {
+    if lower {
+        let below = model.joint_min[joint] - q;
+        let t = model.stop_stiffness * below - model.stop_damping * v;
+        (t, below > 0.0 && t > 0.0)
+    } else {
+        let above = q - model.joint_max[joint];
+        let t = -model.stop_stiffness * above - model.stop_damping * v;
+        (t, above > 0.0 && t < 0.0)
     }
 }
 
@@ -99,16 +111,8 @@ pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
     let mut damping = Matrix4::zeros();
     let mut tau_friction = [0.0; 4];
     for j in 0..4 {
-        let below = model.joint_min[j] - q[j];
-        let above = q[j] - model.joint_max[j];
-        if below > 0.0 {
-            let t = model.stop_stiffness * below - model.stop_damping * v[j];
-            if t > 0.0 {
-                tau_stops[j] = t;
-            }
-        } else if above > 0.0 {
-            let t = -model.stop_stiffness * above - model.stop_damping * v[j];
-            if t < 0.0 {
+        for lower in [true, false] {
+            if let (t, true) = stop(model, j, lower, q[j], v[j]) {
                 tau_stops[j] = t;
             }
         }

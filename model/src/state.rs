@@ -46,10 +46,15 @@ impl State {
 
     /// True when every number of the state is finite.
     pub fn is_finite(&self) -> bool {
-        // x * 0 is 0 for every finite x, NaN otherwise.
-        let finite = |q: &VecN, v: &VecN| (q * 0.0).sum() + (v * 0.0).sum() == 0.0;
         self.t.is_finite()
-            && finite(&self.q, &self.v)
-            && self.previous.as_ref().is_none_or(|p| p.h.is_finite() && finite(&p.q, &p.v))
+            && all_finite(&self.q, &self.v)
+            && self.previous.as_ref().is_none_or(|p| p.h.is_finite() && all_finite(&p.q, &p.v))
     }
+}
+
+/// True when every number of `q` and `v` is finite (the physics step's check, once a step).
+#[inline]
+pub fn all_finite(q: &VecN, v: &VecN) -> bool {
+    // x * 0 is 0 for every finite x, NaN otherwise.
+    (q * 0.0).sum() + (v * 0.0).sum() == 0.0
 }

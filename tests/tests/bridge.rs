@@ -267,7 +267,7 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
     assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}", text(&bridge));
     // Walking speed from the bridge's own recording against `simulate` over the same 20 s, after the
     // start-up (see `speed`).
-    let v = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "10"])["speed_mps"].as_f64().unwrap();
+    let v = speed(&rec);
     let native = dir.path().join("native20.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "20", "--out"]).arg(&native));
     let v0 = speed(&native);
