@@ -76,52 +76,57 @@ pub struct Arrow {
 // Index loops read as the linear algebra they are.
 #[allow(clippy::needless_range_loop)]
 impl Arrow {
-    /// `a + s1 b + s2 k` of two symmetric block-arrow matrices and a leg-diagonal one (`k`: the
-    /// legs' blocks; the springs couple no leg to the trunk).
-    pub fn combine(a: &BlockArrow, b: &BlockArrow, s1: f64, k: [&Matrix4<f64>; 2], s2: f64) -> Arrow {
-        let mut out = Arrow::default();
-        for i in 0..2 {
-            for j in 0..2 {
-                out.c[i][j] = a.c[(i, j)] + b.c[(i, j)] * s1;
-            }
-        }
+    /// `m + s1 diag(d) + s2 k` of a symmetric block-arrow matrix, a diagonal and a leg-diagonal one
+    /// (`k`: the legs' blocks; the springs couple no leg to the trunk).
+    pub fn combine(m: &BlockArrow, d: &[f64; NQ], s1: f64, k: [&Matrix4<f64>; 2], s2: f64) -> Arrow {
+        let mut out = Arrow {
+            c: [[m.c[(0, 0)] + d[0] * s1, m.c[(0, 1)]], [m.c[(1, 0)], m.c[(1, 1)] + d[1] * s1]],
+            ..Arrow::default()
+        };
         for s in 0..2 {
             for r in 0..2 {
                 for j in 0..4 {
-                    let x = a.b[s][(r, j)] + b.b[s][(r, j)] * s1;
+                    let x = m.b[s][(r, j)];
                     out.top[s][r][j] = x;
                     out.left[s][j][r] = x;
                 }
             }
             for i in 0..4 {
                 for j in 0..4 {
-                    out.l[s][i][j] = a.l[s][(i, j)] + b.l[s][(i, j)] * s1 + k[s][(i, j)] * s2;
+                    out.l[s][i][j] = m.l[s][(i, j)] + k[s][(i, j)] * s2;
                 }
+                out.l[s][i][i] += d[2 + 4 * s + i] * s1;
             }
         }
         out
     }
 
-    /// Adds `s u w^T` with `u`, `w` over (x, z | leg `side`).
+    /// Adds `G C G^T` for one point of leg `side`: `G = [gx gz]` are the point's horizontal and
+    /// vertical Jacobian rows over (x, z | leg), `(1, 0 | jac row 0)` and `(0, 1 | jac row 1)`, and
+    /// `C` (2x2: row, column = x, z) couples them, e.g. `C[x][z]` adds `C[x][z] gx gz^T`.
     #[inline(always)]
-    pub fn add_outer(&mut self, side: usize, u: &[f64; 6], w: &[f64; 6], s: f64) {
+    pub fn add_contact(&mut self, side: usize, jac: &Matrix2x4<f64>, cm: [[f64; 2]; 2]) {
         for i in 0..2 {
-            let su = s * u[i];
             for j in 0..2 {
-                self.c[i][j] += su * w[j];
+                self.c[i][j] += cm[i][j];
             }
-            for j in 0..4 {
-                self.top[side][i][j] += su * w[2 + j];
+        }
+        // H = G C over the leg's rows; the trunk's rows of G are the identity.
+        let h: [[f64; 2]; 4] = std::array::from_fn(|r| {
+            let (x, z) = (jac[(0, r)], jac[(1, r)]);
+            [x * cm[0][0] + z * cm[1][0], x * cm[0][1] + z * cm[1][1]]
+        });
+        for j in 0..4 {
+            let (x, z) = (jac[(0, j)], jac[(1, j)]);
+            for r in 0..2 {
+                self.top[side][r][j] += cm[r][0] * x + cm[r][1] * z;
+            }
+            for i in 0..4 {
+                self.l[side][i][j] += h[i][0] * x + h[i][1] * z;
             }
         }
         for i in 0..4 {
-            let su = s * u[2 + i];
-            for j in 0..2 {
-                self.left[side][i][j] += su * w[j];
-            }
-            for j in 0..4 {
-                self.l[side][i][j] += su * w[2 + j];
-            }
+            self.left[side][i] = [self.left[side][i][0] + h[i][0], self.left[side][i][1] + h[i][1]];
         }
     }
 
@@ -284,14 +289,23 @@ mod tests {
             sym.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
         }
         let zero = Matrix4::zeros();
-        let mut a = Arrow::combine(&sym, &BlockArrow::zeros(), 0.0, [&zero, &zero], 0.0);
-        // A friction-like, non-symmetric rank-one term on each leg.
+        let mut a = Arrow::combine(&sym, &[0.0; NQ], 0.0, [&zero, &zero], 0.0);
+        // A contact's friction-like, non-symmetric term on each leg, against its dense form.
+        let mut dense = a.to_dense();
         for s in 0..2 {
-            let u = [1.0, -0.4, 0.3, -0.2, 0.1, 0.05 * s as f64];
-            let w = [0.0, 1.0, -0.1, 0.25, 0.2, -0.3];
-            a.add_outer(s, &u, &w, 3.0);
+            let jac = Matrix2x4::new(0.3, -0.2, 0.1, 0.05 * s as f64, -0.1, 0.25, 0.2, -0.3);
+            let cm = [[0.7, -1.5], [0.2 * s as f64, 3.0]];
+            a.add_contact(s, &jac, cm);
+            let mut g = nalgebra::SMatrix::<f64, NQ, 2>::zeros();
+            g[(0, 0)] = 1.0;
+            g[(1, 1)] = 1.0;
+            for j in 0..4 {
+                g[(2 + 4 * s + j, 0)] = jac[(0, j)];
+                g[(2 + 4 * s + j, 1)] = jac[(1, j)];
+            }
+            dense += g * Matrix2::new(cm[0][0], cm[0][1], cm[1][0], cm[1][1]) * g.transpose();
         }
-        let dense = a.to_dense();
+        assert!((a.to_dense() - dense).norm() < 1e-12, "add_contact differs from G C G^T");
         assert!((dense - dense.transpose()).norm() > 0.1, "the test matrix is not symmetric");
         let rhs = VecN::from_fn(|i, _| (i as f64 * 0.7).cos());
         let x = a.solve(&rhs).unwrap();

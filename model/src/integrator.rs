@@ -24,6 +24,7 @@ use crate::block::{Arrow, BlockArrow};
 use crate::contact;
 use crate::dynamics::{Evaluated, VecN};
 use crate::error::StepError;
+use crate::kinematics::Site;
 use crate::model::Model;
 use crate::passive;
 use crate::state::{Previous, State, all_finite};
@@ -31,29 +32,16 @@ use crate::state::{Previous, State, all_finite};
 /// Active-set passes per step before the last one is accepted (it settles in 1-3 passes).
 const MAX_PASSES: usize = 8;
 
-/// What BDF2 needs of the previous step besides its state: its explicit force and mass matrix.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PreviousTerms {
-    pub explicit_force: VecN,
-    pub mass: BlockArrow,
-}
-
-impl PreviousTerms {
-    pub fn of(eval: &Evaluated) -> Self {
-        PreviousTerms { explicit_force: eval.explicit_force, mass: eval.mass }
-    }
-}
-
-/// Advances `state` by `h` with generalised motor torques `tau`; `previous` holds the terms of the
-/// step that led to `state` (BDF2 when it matches `state.previous` and `h`, implicit Euler otherwise).
-/// Records the step in `state.previous`.
+/// Advances `state` by `h` with generalised motor torques `tau`; `eval` is the evaluation at `state`
+/// and `previous` the one at `state.previous` (BDF2 when that step had the length `h`, implicit Euler
+/// otherwise). Records the step in `state.previous`.
 pub fn step(
     model: &Model,
     eval: &Evaluated,
     tau: &VecN,
     state: &mut State,
     h: f64,
-    previous: Option<&PreviousTerms>,
+    previous: Option<&Evaluated>,
 ) -> Result<(), StepError> {
     let (q0, v0) = (state.q, state.v);
     let bdf2 = match (&state.previous, previous) {
@@ -82,48 +70,40 @@ pub fn step(
     Ok(())
 }
 
-/// One contact point in the step's terms: its rows of the Jacobian over (x, z | leg), height, slip
-/// and normal force at the start.
-struct Point {
-    side: usize,
-    gx: [f64; 6],
-    gz: [f64; 6],
-    z0: f64,
-    slip0: f64,
-    normal0: f64,
-}
-
-/// `g . v` over (x, z | leg `side`).
+/// The contact points in bit order (left heel, toe joint, toe tip, then the right's).
 #[inline]
-fn rate(g: &[f64; 6], v: &VecN, side: usize) -> f64 {
-    let o = 2 + 4 * side;
-    g[0] * v[0] + g[1] * v[1] + g[2] * v[o] + g[3] * v[o + 1] + g[4] * v[o + 2] + g[5] * v[o + 3]
+fn point(eval: &Evaluated, i: usize) -> (usize, &Site) {
+    let side = i / 3;
+    (side, eval.legs[side].contacts()[i % 3])
 }
 
-/// The joint stops in `passive`'s order: (side, joint, lower?).
-const STOPS: [(usize, usize, bool); 16] = {
-    let mut t = [(0, 0, false); 16];
-    let mut i = 0;
-    while i < 16 {
-        t[i] = (i / 8, (i % 8) / 2, i % 2 == 0);
-        i += 1;
-    }
-    t
-};
+/// A point's vertical motion `gz . x` over (x, z | its leg), for a state change or a velocity `x`.
+#[inline]
+fn vertical(site: &Site, x: &VecN, side: usize) -> f64 {
+    let (j, o) = (&site.jac, 2 + 4 * side);
+    x[1] + j[(1, 0)] * x[o] + j[(1, 1)] * x[o + 1] + j[(1, 2)] * x[o + 2] + j[(1, 3)] * x[o + 3]
+}
 
 /// The one-sided elements that act (bits: contact points 0-5, stops 6-21) when the state moves from
 /// `q0` by `dq` to the velocity `v1`, the points' kinematics linearised at the start.
-fn acting(model: &Model, points: &[Point; 6], q0: &VecN, dq: &VecN, v1: &VecN) -> u32 {
+fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u32 {
     let mut bits = 0u32;
-    for (i, p) in points.iter().enumerate() {
-        if contact::normal(model, p.z0 + rate(&p.gz, dq, p.side), rate(&p.gz, v1, p.side)).1 {
+    for i in 0..6 {
+        let (side, site) = point(eval, i);
+        let z1 = site.pos.y + vertical(site, dq, side);
+        if contact::normal(model, z1, vertical(site, v1, side)).1 {
             bits |= 1 << i;
         }
     }
-    for (i, &(side, joint, lower)) in STOPS.iter().enumerate() {
-        let j = 2 + 4 * side + joint;
-        if passive::stop(model, joint, lower, q0[j] + dq[j], v1[j]).1 {
-            bits |= 1 << (6 + i);
+    // Stops in `STOP` bit order: per leg and joint, the lower then the upper.
+    for j in 0..8 {
+        let (k, joint) = (2 + j, j % 4);
+        let (q1, w1) = (q0[k] + dq[k], v1[k]);
+        if passive::stop(model, joint, true, q1, w1).1 {
+            bits |= 1 << (6 + 2 * j);
+        }
+        if passive::stop(model, joint, false, q1, w1).1 {
+            bits |= 1 << (7 + 2 * j);
         }
     }
     bits
@@ -148,34 +128,22 @@ fn solve(
     // q1 - q0 = dq0 + b dv.
     let dq0 = qa - q0 + v0 * b;
     let stiffness = [&eval.passive[0].stiffness, &eval.passive[1].stiffness];
-    let base = Arrow::combine(mass, &eval.damping, -b, stiffness, -b * b);
-    let mut k_dq0 = VecN::zeros();
+    let base = Arrow::combine(mass, &model.viscous_friction, b, stiffness, -b * b);
+    // The springs' force at the end of the step without dv: f + K dq0.
+    let mut spring_force = *force;
     for (s, k_leg) in stiffness.iter().enumerate() {
         let o = 2 + 4 * s;
         let f = *k_leg * nalgebra::Vector4::new(dq0[o], dq0[o + 1], dq0[o + 2], dq0[o + 3]);
         for i in 0..4 {
-            k_dq0[o + i] = f[i];
+            spring_force[o + i] += f[i];
         }
     }
-    let rhs_base = (force + k_dq0) * b - mass.mul(&(v0 - va));
+    let rhs_base = spring_force * b - mass.mul(&(v0 - va));
 
-    let points: [Point; 6] = std::array::from_fn(|i| {
-        let (side, n) = (i / 3, i % 3);
-        let site = eval.legs[side].contacts()[n];
-        let j = &site.jac;
-        Point {
-            side,
-            gx: [1.0, 0.0, j[(0, 0)], j[(0, 1)], j[(0, 2)], j[(0, 3)]],
-            gz: [0.0, 1.0, j[(1, 0)], j[(1, 1)], j[(1, 2)], j[(1, 3)]],
-            z0: site.pos.y,
-            slip0: site.vel.x + eval.belt_speed,
-            normal0: eval.contacts[side][n].force.y,
-        }
-    });
     let mut active = match guess {
         Some(bits) => bits,
         // The elements that act now.
-        None => acting(model, &points, q0, &VecN::zeros(), v0),
+        None => acting(model, eval, q0, &VecN::zeros(), v0),
     };
 
     let mut dv = VecN::zeros();
@@ -183,39 +151,40 @@ fn solve(
     for _ in 0..MAX_PASSES {
         let mut a = base;
         let mut rhs = rhs_base;
-        for (i, p) in points.iter().enumerate() {
-            if active & (1 << i) == 0 {
-                continue;
-            }
-            let root = (p.slip0 * p.slip0 + eps * eps).sqrt();
-            let s0 = p.slip0 / root;
-            let ds = eps * eps / (root * root * root);
-            // F_n(dv) = f_star - ak (gz . dv); the force acts along w = gz - mu s0 gx.
-            let (f_star, _) = contact::normal(model, p.z0 + rate(&p.gz, &dq0, p.side), rate(&p.gz, v0, p.side));
-            let w: [f64; 6] = std::array::from_fn(|r| p.gz[r] - mu * s0 * p.gx[r]);
-            let o = 2 + 4 * p.side;
-            rhs[0] += b * f_star * w[0];
-            rhs[1] += b * f_star * w[1];
-            for r in 0..4 {
-                rhs[o + r] += b * f_star * w[2 + r];
-            }
-            a.add_outer(p.side, &w, &p.gz, b * ak);
+        let mut bits = active & 0x3f;
+        while bits != 0 {
+            let i = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let (side, site) = point(eval, i);
+            let slip0 = site.vel.x + eval.belt_speed;
+            let normal0 = eval.contacts[side][i % 3].force.y;
+            let root = (slip0 * slip0 + eps * eps).sqrt();
+            let s0 = slip0 / root;
+            // F_n(dv) = f_star - ak (gz . dv); the force acts along gz - mu s0 gx.
+            let z = site.pos.y + vertical(site, &dq0, side);
+            let (f_star, _) = contact::normal(model, z, vertical(site, v0, side));
             // Friction's slope in the slip, at the normal force of the start.
-            if p.normal0 > 0.0 {
-                a.add_outer(p.side, &p.gx, &p.gx, b * mu * p.normal0 * ds);
+            let slope = if normal0 > 0.0 { b * mu * normal0 * eps * eps / (root * root * root) } else { 0.0 };
+            a.add_contact(side, &site.jac, [[slope, -b * ak * mu * s0], [0.0, b * ak]]);
+            let (fx, fz) = (-b * f_star * mu * s0, b * f_star);
+            let (j, o) = (&site.jac, 2 + 4 * side);
+            rhs[0] += fx;
+            rhs[1] += fz;
+            for r in 0..4 {
+                rhs[o + r] += fx * j[(0, r)] + fz * j[(1, r)];
             }
         }
-        for (i, &(side, joint, lower)) in STOPS.iter().enumerate() {
-            if active & (1 << (6 + i)) == 0 {
-                continue;
-            }
-            let j = 2 + 4 * side + joint;
+        let mut bits = active >> 6;
+        while bits != 0 {
+            let i = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let (j, joint, lower) = (2 + i / 2, (i / 2) % 4, i.is_multiple_of(2));
             let (t_star, _) = passive::stop(model, joint, lower, q0[j] + dq0[j], v0[j]);
             rhs[j] += b * t_star;
-            a.l[side][joint][joint] += b * aks;
+            a.l[(j - 2) / 4][joint][joint] += b * aks;
         }
         dv = a.solve(&rhs)?;
-        let now = acting(model, &points, q0, &(dq0 + dv * b), &(v0 + dv));
+        let now = acting(model, eval, q0, &(dq0 + dv * b), &(v0 + dv));
         let changed = now != active;
         active = now;
         if !changed {

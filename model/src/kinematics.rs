@@ -1,45 +1,50 @@
-//! Positions, velocities and Jacobians of the points of one leg (stage 1 of a step).
+//! Geometry of one leg (stage 1 of a step): the segments' directions and the contact points'
+//! positions, velocities and Jacobians.
 //!
 //! Every point of a leg is the hip position plus one vector per segment, each fixed in its segment's
 //! frame: `p = H + c_thigh + c_shank + c_foot + c_toe`. Rotating segment k by its absolute angle `a_k`
-//! moves `c_k` by `perp(c_k) da_k`, so the Jacobian and the velocity-product acceleration
-//! (`-sum c_k da_k^2`, planar) follow from the same vectors with no further trigonometry.
+//! moves `c_k` by `perp(c_k) da_k`, so a point's Jacobian over the absolute angles has the columns
+//! `perp(c_k)`, and over the joint angles (`a = P S q`, see [`crate::conventions`]) the suffix sums of
+//! those columns, the knee's with its sign flipped ([`joint_columns`]).
 
-use nalgebra::{Matrix2x4, Vector2, Vector4};
+use nalgebra::{Matrix2x4, Vector2};
 
 use crate::conventions::segment_angles;
 use crate::model::Model;
 
 pub type V2 = Vector2<f64>;
 
-/// A point of a leg: position, velocity, Jacobian w.r.t. (hip, knee, ankle, toe) — the trunk's x and z
-/// columns are the identity — and the acceleration bias `J' q'`.
+/// A contact point of a leg: position, velocity and Jacobian w.r.t. (hip, knee, ankle, toe) — the
+/// trunk's x and z columns are the identity.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Site {
     pub pos: V2,
     pub vel: V2,
     pub jac: Matrix2x4<f64>,
-    pub bias: V2,
 }
 
-/// One leg's kinematics at the current state.
+/// One leg's geometry at the current state.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct LegKinematics {
-    pub thigh_com: Site,
-    pub shank_com: Site,
-    pub foot_com: Site,
-    pub toe_com: Site,
+    /// Unit directions of the thigh, shank, foot (forward along the sole) and toe: `(sin a, -cos a)`.
+    pub dirs: [V2; 4],
+    /// Absolute segment angular velocities (thigh, shank, foot, toe), rad/s.
+    pub segment_rates: [f64; 4],
     pub heel: Site,
     pub toe_joint: Site,
     pub toe_tip: Site,
-    /// Absolute segment angular velocities (thigh, shank, foot, toe), rad/s.
-    pub segment_rates: [f64; 4],
 }
 
 impl LegKinematics {
     /// The contact points in the order heel, toe joint, toe tip.
     pub fn contacts(&self) -> [&Site; 3] {
         [&self.heel, &self.toe_joint, &self.toe_tip]
+    }
+
+    /// A point given in the foot's frame (forward, up) from the ankle, as a world vector.
+    #[inline]
+    pub fn in_foot(&self, p: [f64; 2]) -> V2 {
+        in_foot(self.dirs[2], p)
     }
 }
 
@@ -49,45 +54,60 @@ fn dir(a: f64) -> V2 {
     V2::new(s, -c)
 }
 
+/// The vector turned a quarter to the left.
 #[inline]
-fn perp(v: V2) -> V2 {
+pub fn perp(v: V2) -> V2 {
     V2::new(-v.y, v.x)
 }
 
-/// Kinematics of one leg with hip at `hip_pos` moving at `hip_vel`; `q`, `v` are (hip, knee, ankle,
+#[inline]
+fn in_foot(fwd: V2, p: [f64; 2]) -> V2 {
+    fwd * p[0] + perp(fwd) * p[1]
+}
+
+/// Joint-angle columns (hip, knee, ankle, toe) from absolute-angle columns (thigh, shank, foot, toe):
+/// `col_j = s_j sum_{k >= j} abs_k` with `s = (1, -1, 1, 1)`.
+#[inline]
+pub fn joint_columns<T>(abs: [T; 4]) -> [T; 4]
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Neg<Output = T>,
+{
+    let toe = abs[3];
+    let ankle = abs[2] + toe;
+    let knee = abs[1] + ankle;
+    [abs[0] + knee, -knee, ankle, toe]
+}
+
+/// A contact point whose chain vectors are `c` (per segment) and their left turns `p`.
+#[inline]
+fn site(base: V2, base_vel: V2, c: [V2; 4], p: [V2; 4], w: [f64; 4]) -> Site {
+    let cols = joint_columns(p);
+    Site {
+        pos: base + c[0] + c[1] + c[2] + c[3],
+        vel: base_vel + p[0] * w[0] + p[1] * w[1] + p[2] * w[2] + p[3] * w[3],
+        jac: Matrix2x4::from_columns(&cols),
+    }
+}
+
+/// Geometry of one leg with hip at `hip_pos` moving at `hip_vel`; `q`, `v` are (hip, knee, ankle,
 /// toe), written into `out` (the physics step's hot path: no copy of the result).
 pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4], out: &mut LegKinematics) {
     let seg = &model.seg;
     let a = segment_angles(model.pitch, q);
-    let rates = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
-    let u_thigh = dir(a[0]);
-    let u_shank = dir(a[1]);
-    let fwd = dir(a[2]);
-    let up = perp(fwd);
-    let u_toe = dir(a[3]);
-    let thigh = u_thigh * seg.thigh_length;
-    let shank = u_shank * seg.shank_length;
-    let in_foot = |p: [f64; 2]| fwd * p[0] + up * p[1];
-    let ball = in_foot(seg.toe_joint);
-    let qv = Vector4::from(v);
-    let site = |c: [V2; 4]| {
-        let p = [perp(c[0]), perp(c[1]), perp(c[2]), perp(c[3])];
-        let jac = Matrix2x4::from_columns(&[p[0] + p[1] + p[2] + p[3], -(p[1] + p[2] + p[3]), p[2] + p[3], p[3]]);
-        let bias = -(c[0] * (rates[0] * rates[0])
-            + c[1] * (rates[1] * rates[1])
-            + c[2] * (rates[2] * rates[2])
-            + c[3] * (rates[3] * rates[3]));
-        Site { pos: hip_pos + c[0] + c[1] + c[2] + c[3], vel: hip_vel + jac * qv, jac, bias }
-    };
+    let w = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
+    let dirs = [dir(a[0]), dir(a[1]), dir(a[2]), dir(a[3])];
+    let thigh = dirs[0] * seg.thigh_length;
+    let shank = dirs[1] * seg.shank_length;
+    let heel = in_foot(dirs[2], seg.heel);
+    let ball = in_foot(dirs[2], seg.toe_joint);
+    let toe = dirs[3] * seg.toe_length;
     let zero = V2::zeros();
-    out.thigh_com = site([thigh * seg.thigh_com_fraction, zero, zero, zero]);
-    out.shank_com = site([thigh, shank * seg.shank_com_fraction, zero, zero]);
-    out.foot_com = site([thigh, shank, in_foot(seg.foot_com), zero]);
-    out.toe_com = site([thigh, shank, ball, u_toe * (seg.toe_length / 2.0)]);
-    out.heel = site([thigh, shank, in_foot(seg.heel), zero]);
-    out.toe_joint = site([thigh, shank, ball, zero]);
-    out.toe_tip = site([thigh, shank, ball, u_toe * seg.toe_length]);
-    out.segment_rates = rates;
+    let (pt, ps, pb) = (perp(thigh), perp(shank), perp(ball));
+    out.heel = site(hip_pos, hip_vel, [thigh, shank, heel, zero], [pt, ps, perp(heel), zero], w);
+    out.toe_joint = site(hip_pos, hip_vel, [thigh, shank, ball, zero], [pt, ps, pb, zero], w);
+    out.toe_tip = site(hip_pos, hip_vel, [thigh, shank, ball, toe], [pt, ps, pb, perp(toe)], w);
+    out.dirs = dirs;
+    out.segment_rates = w;
 }
 
 /// Positions of the joints and foot points of one leg, for drawing and outputs:
@@ -98,9 +118,8 @@ pub fn leg_points(model: &Model, hip_pos: V2, q: [f64; 4]) -> [V2; 6] {
     let knee = hip_pos + dir(a[0]) * seg.thigh_length;
     let ankle = knee + dir(a[1]) * seg.shank_length;
     let fwd = dir(a[2]);
-    let up = perp(fwd);
-    let heel = ankle + fwd * seg.heel[0] + up * seg.heel[1];
-    let ball = ankle + fwd * seg.toe_joint[0] + up * seg.toe_joint[1];
+    let heel = ankle + in_foot(fwd, seg.heel);
+    let ball = ankle + in_foot(fwd, seg.toe_joint);
     let tip = ball + dir(a[3]) * seg.toe_length;
     [hip_pos, knee, ankle, heel, ball, tip]
 }

@@ -2,6 +2,7 @@
 //! Nothing here changes while a simulation runs (MuJoCo's `mjModel`).
 
 use crate::config::Config;
+use crate::conventions::NQ;
 
 /// Per-leg segment data in SI.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,6 +24,51 @@ pub struct Segments {
     pub heel: [f64; 2],
     pub toe_joint: [f64; 2],
     pub foot_com: [f64; 2],
+}
+
+/// How a leg's mass is distributed along its chain of segments (derived from [`Segments`]): what
+/// the closed-form mass matrix and forces of `dynamics` need (docs/model.md#equations-of-motion).
+///
+/// Segment k carries the bodies b from k down to the toe; body b's position from the hip is the sum
+/// of one vector per segment it hangs from, `c_bk` (the whole segment, or up to b's centre of mass on b's
+/// own segment). `D_k = sum_b m_b c_bk` is a fixed length along the segment for the thigh, shank and
+/// toe, and a fixed vector in the foot's frame for the foot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chain {
+    /// `|D_k|` of the thigh, shank and toe (entry 2, the foot's, is unused: see `foot_moment`), kg m.
+    pub moment: [f64; 4],
+    /// `D_foot` in the foot's frame (forward, up) from the ankle, kg m.
+    pub foot_moment: [f64; 2],
+    /// `sum_b m_b |c_bk|^2 + I_k`: the diagonal of the mass matrix over absolute segment angles, kg m^2.
+    pub inertia: [f64; 4],
+    /// Mass of one leg, kg.
+    pub leg_mass: f64,
+}
+
+impl Chain {
+    pub fn of(seg: &Segments) -> Self {
+        let norm2 = |p: [f64; 2]| p[0] * p[0] + p[1] * p[1];
+        let (lt, ls) = (seg.thigh_length, seg.shank_length);
+        let (ct, cs, ctoe) = (seg.thigh_com_fraction * lt, seg.shank_com_fraction * ls, seg.toe_length / 2.0);
+        let below_thigh = seg.shank_mass + seg.foot_mass + seg.toe_mass;
+        let below_shank = seg.foot_mass + seg.toe_mass;
+        Chain {
+            moment: [
+                seg.thigh_mass * ct + below_thigh * lt,
+                seg.shank_mass * cs + below_shank * ls,
+                0.0,
+                seg.toe_mass * ctoe,
+            ],
+            foot_moment: [0, 1].map(|i| seg.foot_mass * seg.foot_com[i] + seg.toe_mass * seg.toe_joint[i]),
+            inertia: [
+                seg.thigh_mass * ct * ct + below_thigh * lt * lt + seg.thigh_inertia,
+                seg.shank_mass * cs * cs + below_shank * ls * ls + seg.shank_inertia,
+                seg.foot_mass * norm2(seg.foot_com) + seg.toe_mass * norm2(seg.toe_joint) + seg.foot_inertia,
+                seg.toe_mass * ctoe * ctoe + seg.toe_inertia,
+            ],
+            leg_mass: seg.thigh_mass + below_thigh,
+        }
+    }
 }
 
 /// Spring-tendons in SI (N/m, m, rad, N m/rad).
@@ -70,6 +116,7 @@ pub struct Motor {
 pub struct Model {
     pub config: Config,
     pub seg: Segments,
+    pub chain: Chain,
     pub springs: Springs,
     pub motor: Motor,
     pub trunk_mass: f64,
@@ -85,6 +132,9 @@ pub struct Model {
     pub stop_stiffness: f64,
     pub stop_damping: f64,
     pub joint_damping: [f64; 4],
+    /// Viscous friction coefficient per generalised coordinate, `f_i = -d_i q'_i` (the boom on x and
+    /// z, N s/m; the joints, N m s/rad).
+    pub viscous_friction: [f64; NQ],
     pub contact_stiffness: f64,
     pub contact_damping: f64,
     pub friction: f64,
@@ -157,7 +207,19 @@ impl Model {
         let st = &c.stops;
         let control_period = 1.0 / c.controller.rate_hz;
         let substeps = (control_period / c.protocol.physics_dt_s).round().max(1.0) as usize;
+        let joint_damping = [
+            st.actuated_joint_damping_nms_per_rad,
+            st.actuated_joint_damping_nms_per_rad,
+            st.ankle_damping_nms_per_rad,
+            st.toe_damping_nms_per_rad,
+        ];
+        let boom_friction = [b.boom_friction_x_ns_per_m, b.boom_friction_z_ns_per_m];
+        let mut viscous_friction = [0.0; NQ];
+        viscous_friction[..2].copy_from_slice(&boom_friction);
+        viscous_friction[2..6].copy_from_slice(&joint_damping);
+        viscous_friction[6..].copy_from_slice(&joint_damping);
         Model {
+            chain: Chain::of(&seg),
             seg,
             springs,
             motor,
@@ -166,17 +228,13 @@ impl Model {
             mass_z: b.trunk_mass_kg + b.boom_mass_z_kg,
             pitch: b.trunk_pitch_deg.to_radians(),
             gravity: b.gravity_mps2,
-            boom_friction: [b.boom_friction_x_ns_per_m, b.boom_friction_z_ns_per_m],
+            boom_friction,
             joint_min: [st.hip_min_deg, st.knee_min_deg, st.ankle_min_deg, st.toe_min_deg].map(f64::to_radians),
             joint_max: [st.hip_max_deg, st.knee_max_deg, st.ankle_max_deg, st.toe_max_deg].map(f64::to_radians),
             stop_stiffness: st.stiffness_nm_per_rad,
             stop_damping: st.damping_nms_per_rad,
-            joint_damping: [
-                st.actuated_joint_damping_nms_per_rad,
-                st.actuated_joint_damping_nms_per_rad,
-                st.ankle_damping_nms_per_rad,
-                st.toe_damping_nms_per_rad,
-            ],
+            joint_damping,
+            viscous_friction,
             contact_stiffness: c.contact.stiffness_n_per_m,
             contact_damping: c.contact.damping_ns_per_m,
             friction: c.contact.friction_coefficient,

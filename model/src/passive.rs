@@ -1,4 +1,5 @@
-//! Passive joint torques of one leg: spring-tendons, joint stops and joint friction (stage 2).
+//! Passive joint torques of one leg (stage 2): the spring-tendons, and the joint stops' law (the
+//! joints' viscous friction is the model's `viscous_friction`, applied in `dynamics`).
 //!
 //! Each tendon is a linear spring on a stretch that is linear in the joint angles,
 //! `s = g . q + s0`, one-sided: force `F = k s` for `s > 0`, else slack. Its joint torques are
@@ -19,16 +20,12 @@ pub struct SpringForces {
     pub toe_tendon: f64,
 }
 
-/// Passive torques of one leg on (hip, knee, ankle, toe), with their derivatives.
+/// The springs' torques on one leg's (hip, knee, ankle, toe), with their derivative.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct PassiveLeg {
     pub tau_springs: [f64; 4],
-    pub tau_stops: [f64; 4],
-    pub tau_friction: [f64; 4],
     /// d tau / d q of the springs, N m/rad (the stops, one-sided, are the integrator's: `integrator`).
     pub stiffness: Matrix4<f64>,
-    /// d tau / d q' of the joint friction, N m s/rad.
-    pub damping: Matrix4<f64>,
     pub forces: SpringForces,
     /// Stored energy: SOL, GAS, VAS, toe spring, toe tendon, J.
     pub energy: [f64; 5],
@@ -36,17 +33,10 @@ pub struct PassiveLeg {
     pub ankle_spring_torque: f64,
 }
 
-impl PassiveLeg {
-    /// The torques that `stiffness` and `damping` linearise: springs and friction.
-    pub fn smooth(&self) -> [f64; 4] {
-        std::array::from_fn(|i| self.tau_springs[i] + self.tau_friction[i])
-    }
-}
-
 /// One joint stop's law at angle `q` and rate `v`: the torque `k (q_min - q) - c q'` of the lower stop
 /// or `-k (q - q_max) - c q'` of the upper one, and whether it acts (the joint is past the stop and the
-/// torque pushes it back: the damper never pulls). [`leg`] reports it at a state; the integrator
-/// applies it at the end of its step.
+/// torque pushes it back: the damper never pulls). The integrator applies it at the end of its step,
+/// and at the start of a step to find which stops push.
 #[inline]
 pub fn stop(model: &Model, joint: usize, lower: bool, q: f64, v: f64) -> (f64, bool) {
     if lower {
@@ -76,8 +66,8 @@ fn tendon(k: f64, stretch: f64, grad: [f64; 4], tau: &mut [f64; 4], stiff: &mut 
     (f, 0.5 * k * stretch * stretch)
 }
 
-/// Passive torques of one leg at joint angles `q` and rates `v` (hip, knee, ankle, toe).
-pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
+/// The springs' torques on one leg at joint angles `q` (hip, knee, ankle, toe).
+pub fn leg(model: &Model, q: [f64; 4]) -> PassiveLeg {
     let s = &model.springs;
     let (knee, ankle, toe) = (q[1], q[2], q[3]);
     let mut tau = [0.0; 4];
@@ -107,25 +97,9 @@ pub fn leg(model: &Model, q: [f64; 4], v: [f64; 4]) -> PassiveLeg {
         &mut stiff,
     );
 
-    let mut tau_stops = [0.0; 4];
-    let mut damping = Matrix4::zeros();
-    let mut tau_friction = [0.0; 4];
-    for j in 0..4 {
-        for lower in [true, false] {
-            if let (t, true) = stop(model, j, lower, q[j], v[j]) {
-                tau_stops[j] = t;
-            }
-        }
-        tau_friction[j] = -model.joint_damping[j] * v[j];
-        damping[(j, j)] -= model.joint_damping[j];
-    }
-
     PassiveLeg {
         tau_springs: tau,
-        tau_stops,
-        tau_friction,
         stiffness: stiff,
-        damping,
         forces: SpringForces { sol, gas, vas, toe_spring_torque, toe_tendon },
         energy: [e_sol, e_gas, e_vas, e_toe, e_tt],
         ankle_spring_torque,

@@ -6,7 +6,7 @@ use crate::actuation;
 use crate::conventions::{MOTORS, Side, X, Z, q_index};
 use crate::dynamics::{self, Evaluated, VecN};
 use crate::error::StepError;
-use crate::integrator::{self, PreviousTerms};
+use crate::integrator;
 use crate::kinematics::{self, V2};
 use crate::model::Model;
 use crate::passive::{self, SpringForces};
@@ -61,18 +61,20 @@ pub struct Plant {
     pub model: Model,
     state: State,
     inputs: Inputs,
-    /// Derived values at `state` (valid while `fresh`); never serialised.
-    scratch: Evaluated,
+    /// Two evaluations, never serialised: `evals[now]` at `state` (valid while `fresh`), the other
+    /// at the start of the step that led to `state` (BDF2's previous terms; valid while
+    /// `previous_fresh`, recomputed from `state.previous` after `set_state`). A step swaps them
+    /// instead of copying.
+    evals: Box<[Evaluated; 2]>,
+    now: usize,
     fresh: bool,
-    /// The explicit force and mass of the step that led to `state` (for BDF2); recomputed from
-    /// `state.previous` when missing (after `set_state`).
-    previous_terms: Option<PreviousTerms>,
+    previous_fresh: bool,
 }
 
 impl Plant {
     pub fn new(model: Model, state: State) -> Self {
-        let scratch = dynamics::evaluate(&model, &state, 0.0);
-        Plant { model, state, inputs: Inputs::default(), scratch, fresh: true, previous_terms: None }
+        let evals = Box::new([dynamics::evaluate(&model, &state, 0.0), Evaluated::default()]);
+        Plant { model, state, inputs: Inputs::default(), evals, now: 0, fresh: true, previous_fresh: false }
     }
 
     /// The current state.
@@ -94,21 +96,22 @@ impl Plant {
     pub fn set_state(&mut self, state: State) {
         self.state = state;
         self.fresh = false;
-        self.previous_terms = None;
+        self.previous_fresh = false;
     }
 
     fn evaluated(&mut self) -> &Evaluated {
         if !self.fresh {
-            dynamics::evaluate_into(&self.model, &self.state, self.inputs.belt_speed, &mut self.scratch);
+            dynamics::evaluate_into(&self.model, &self.state, self.inputs.belt_speed, &mut self.evals[self.now]);
             self.fresh = true;
         }
-        &self.scratch
+        &self.evals[self.now]
     }
 
     /// Sets the inputs for the next step; the belt speed changes state-dependent forces, so it drops the cache.
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs.belt_speed != self.inputs.belt_speed {
             self.fresh = false;
+            self.previous_fresh = false;
         }
         self.inputs = inputs;
     }
@@ -136,15 +139,19 @@ impl Plant {
         for k in 0..n {
             self.evaluated();
             let (tau, _) = self.motor_torques();
-            if let (Some(p), None) = (&self.state.previous, &self.previous_terms) {
-                let before = State { t: self.state.t, q: p.q, v: p.v, previous: None };
-                let eval = dynamics::evaluate(&self.model, &before, self.inputs.belt_speed);
-                self.previous_terms = Some(PreviousTerms::of(&eval));
+            let before = 1 - self.now;
+            if let (Some(p), false) = (&self.state.previous, self.previous_fresh) {
+                let at = State { t: self.state.t, q: p.q, v: p.v, previous: None };
+                dynamics::evaluate_into(&self.model, &at, self.inputs.belt_speed, &mut self.evals[before]);
+                self.previous_fresh = true;
             }
-            let terms = PreviousTerms::of(&self.scratch);
+            let previous = self.previous_fresh.then_some(&self.evals[before]);
+            let result = integrator::step(&self.model, &self.evals[self.now], &tau, &mut self.state, dt, previous);
+            // The evaluation at the step's start is the next step's previous one.
+            self.now = before;
             self.fresh = false;
-            integrator::step(&self.model, &self.scratch, &tau, &mut self.state, dt, self.previous_terms.as_ref())?;
-            self.previous_terms = Some(terms);
+            self.previous_fresh = result.is_ok();
+            result?;
             // Time as t0 + k h, never accumulated.
             self.state.t = t0 + (k + 1) as f64 * dt;
         }
@@ -161,7 +168,7 @@ impl Plant {
         self.evaluated();
         let (_, currents) = self.motor_torques();
         let model = &self.model;
-        let eval = &self.scratch;
+        let eval = &self.evals[self.now];
         let st = &self.state;
         let mut angles = [[0.0; 4]; 2];
         let mut rates = [[0.0; 4]; 2];

@@ -21,7 +21,7 @@ fn sol_and_gas_at_full_dorsiflexion_support_a_third_of_body_weight() {
         [("gas-sol", 4.5e3, 1.4e3, 2.22), ("sol", 6.1e3, 0.0, 2.05), ("gas", 0.0, 6.1e3, 2.05)]
     {
         let m = model(name);
-        let p = passive::leg(&m, [0.0, 0.0, deg(15.0), 0.0], [0.0; 4]);
+        let p = passive::leg(&m, [0.0, 0.0, deg(15.0), 0.0]);
         let by_hand = -(k_sol + k_gas) * 0.013 * 0.013 * deg(37.0);
         assert_relative_eq!(p.ankle_spring_torque, by_hand, max_relative = 1e-12);
         // Supported weight at the foot's length (heel to toe tip, 96 mm): one third within 10 %.
@@ -43,8 +43,8 @@ fn gas_to_sol_ankle_torque_is_one_to_three() {
     let mut gas_only = m.clone();
     gas_only.springs.k_sol = 0.0;
     let q = [0.0, 0.0, deg(10.0), 0.0];
-    let sol = passive::leg(&sol_only, q, [0.0; 4]).ankle_spring_torque;
-    let gas = passive::leg(&gas_only, q, [0.0; 4]).ankle_spring_torque;
+    let sol = passive::leg(&sol_only, q).ankle_spring_torque;
+    let gas = passive::leg(&gas_only, q).ankle_spring_torque;
     assert!((gas / sol - 1.0 / 3.0).abs() < 0.03, "GAS:SOL = {}", gas / sol);
 }
 
@@ -53,14 +53,14 @@ fn gas_flexes_the_knee_and_slackens_with_knee_flexion() {
     let mut m = model("gas");
     m.springs.k_vas = 0.0;
     m.springs.k_toe_tendon = 0.0;
-    let p = passive::leg(&m, [0.0, 0.0, deg(10.0), 0.0], [0.0; 4]);
+    let p = passive::leg(&m, [0.0, 0.0, deg(10.0), 0.0]);
     // Stretch r (32 deg): knee torque +F r (flexion), ankle -F r (plantarflexion).
     let f = 6.1e3 * 0.013 * deg(32.0);
     assert_relative_eq!(p.forces.gas, f, max_relative = 1e-12);
     assert_relative_eq!(p.tau_springs[1], f * 0.013, max_relative = 1e-12);
     assert_relative_eq!(p.tau_springs[2], -f * 0.013, max_relative = 1e-12);
     // Knee flexed by more than ankle + 22 deg: slack.
-    let slack = passive::leg(&m, [0.0, deg(40.0), deg(10.0), 0.0], [0.0; 4]);
+    let slack = passive::leg(&m, [0.0, deg(40.0), deg(10.0), 0.0]);
     assert_eq!(slack.forces.gas, 0.0);
 }
 
@@ -69,20 +69,20 @@ fn vas_at_20_deg_knee_flexion() {
     let mut m = model("gas-sol");
     m.springs.k_gas = 0.0;
     m.springs.k_toe_tendon = 0.0;
-    let p = passive::leg(&m, [0.0, deg(20.0), deg(-22.0), 0.0], [0.0; 4]);
+    let p = passive::leg(&m, [0.0, deg(20.0), deg(-22.0), 0.0]);
     let by_hand = -2.16e3 * 0.012 * 0.012 * deg(20.0);
     assert_relative_eq!(p.tau_springs[1], by_hand, max_relative = 1e-12);
     // 10 % of body weight on a lever of torque / force: report it (the paper gives no lever).
     println!("VAS at 20 deg: {:.4} N m = 10 % BW x {:.1} mm", -by_hand, -by_hand / (0.1 * 2.22 * G) * 1e3);
     // Straight knee: slack.
-    assert_eq!(passive::leg(&m, [0.0, 0.0, deg(-22.0), 0.0], [0.0; 4]).forces.vas, 0.0);
+    assert_eq!(passive::leg(&m, [0.0, 0.0, deg(-22.0), 0.0]).forces.vas, 0.0);
 }
 
 #[test]
 fn toe_spring_from_15_to_45_deg() {
     let mut m = model("gas-sol");
     m.springs.k_toe_tendon = 0.0;
-    let at = |toe: f64| passive::leg(&m, [0.0, 0.0, deg(-22.0), deg(toe)], [0.0; 4]).tau_springs[3];
+    let at = |toe: f64| passive::leg(&m, [0.0, 0.0, deg(-22.0), deg(toe)]).tau_springs[3];
     assert_eq!(at(10.0), 0.0);
     // 8.04 N mm/deg over 30 deg.
     assert_relative_eq!(at(45.0), -8.04e-3 * 30.0, max_relative = 1e-12);
@@ -93,11 +93,11 @@ fn toe_tendon_is_slack_in_stance_and_lifts_toe_and_foot_in_swing() {
     let m = model("gas-sol");
     // Stance: knee below 20 deg, ankle dorsiflexed.
     for (knee, ankle) in [(0.0, 0.0), (15.0, 5.0), (19.0, 10.0)] {
-        let p = passive::leg(&m, [0.0, deg(knee), deg(ankle), 0.0], [0.0; 4]);
+        let p = passive::leg(&m, [0.0, deg(knee), deg(ankle), 0.0]);
         assert_eq!(p.forces.toe_tendon, 0.0, "knee {knee} ankle {ankle}");
     }
     // Swing: knee 60 deg, ankle at max plantarflexion.
-    let p = passive::leg(&m, [0.0, deg(60.0), deg(-22.0), 0.0], [0.0; 4]);
+    let p = passive::leg(&m, [0.0, deg(60.0), deg(-22.0), 0.0]);
     let s = &m.springs;
     let stretch = s.toe_tendon_r_knee * deg(40.0) + s.toe_tendon_r_ankle * deg(22.0);
     assert_relative_eq!(p.forces.toe_tendon, 60e3 * stretch, max_relative = 1e-12);
@@ -109,7 +109,7 @@ fn toe_tendon_is_slack_in_stance_and_lifts_toe_and_foot_in_swing() {
         n.springs.k_toe = 0.0;
         n
     };
-    let p = passive::leg(&m_tt, [0.0, deg(60.0), deg(-22.0), 0.0], [0.0; 4]);
+    let p = passive::leg(&m_tt, [0.0, deg(60.0), deg(-22.0), 0.0]);
     assert!(p.tau_springs[3] > 0.0 && p.tau_springs[2] > 0.0 && p.tau_springs[1] < 0.0, "{:?}", p.tau_springs);
 }
 
@@ -121,7 +121,7 @@ fn paper_ankle_power_equals_spring_torque_times_velocity() {
             let knee = deg(-2.0 + 1.7 * k as f64);
             let ankle = deg(-21.0 + 0.7 * k as f64);
             let rate = (k as f64 * 0.9).sin() * 3.0;
-            let p = passive::leg(&m, [0.0, knee, ankle, 0.0], [0.0; 4]);
+            let p = passive::leg(&m, [0.0, knee, ankle, 0.0]);
             let spring = p.ankle_spring_torque * rate;
             let paper = passive::ankle_power_paper(&m, knee, ankle, rate);
             assert!((spring - paper).abs() < 1e-12, "{name}: {spring} vs {paper}");
