@@ -14,6 +14,10 @@ use crate::model::Model;
 pub struct ContactForce {
     /// (tangential, normal) force on the foot, N.
     pub force: V2,
+    /// While in contact: the friction's direction `u / sqrt(u^2 + eps^2)` and its slope in the slip
+    /// `eps^2 / (u^2 + eps^2)^(3/2)`, 1/(m/s) (the integrator's linearisation); zero otherwise.
+    pub slip_direction: f64,
+    pub slip_slope: f64,
 }
 
 /// The normal law at height `z` and vertical velocity `vz`: `F_n = -k z - c z'`, and whether it acts
@@ -33,7 +37,11 @@ pub fn point(model: &Model, site: &Site, belt_speed: f64) -> ContactForce {
     };
     let slip = site.vel.x + belt_speed;
     let eps = model.friction_velocity;
-    let root = (slip * slip + eps * eps).sqrt();
-    let mu_fn = model.friction * fn_raw;
-    ContactForce { force: V2::new(-mu_fn * slip / root, fn_raw) }
+    let inv_root = 1.0 / (slip * slip + eps * eps).sqrt();
+    let slip_direction = slip * inv_root;
+    ContactForce {
+        force: V2::new(-model.friction * fn_raw * slip_direction, fn_raw),
+        slip_direction,
+        slip_slope: eps * eps * inv_root * inv_root * inv_root,
+    }
 }

@@ -48,19 +48,23 @@ pub fn step(
         (Some(p), Some(terms)) if p.h == h => Some((p, terms)),
         _ => None,
     };
+    let extrapolated;
     let (qa, va, b, force, mass) = match bdf2 {
-        Some((p, terms)) => (
-            (q0 * 4.0 - p.q) / 3.0,
-            (v0 * 4.0 - p.v) / 3.0,
-            2.0 * h / 3.0,
-            eval.linearised_force + eval.explicit_force * 2.0 - terms.explicit_force + tau,
-            eval.mass.extrapolate(&terms.mass),
-        ),
-        None => (q0, v0, h, eval.linearised_force + eval.explicit_force + tau, eval.mass),
+        Some((p, terms)) => {
+            extrapolated = eval.mass.extrapolate(&terms.mass);
+            (
+                (q0 * 4.0 - p.q) / 3.0,
+                (v0 * 4.0 - p.v) / 3.0,
+                2.0 * h / 3.0,
+                eval.linearised_force + eval.explicit_force * 2.0 - terms.explicit_force + tau,
+                &extrapolated,
+            )
+        }
+        None => (q0, v0, h, eval.linearised_force + eval.explicit_force + tau, &eval.mass),
     };
     let guess = state.previous.map(|p| p.active);
     let (dv, active) =
-        solve(model, eval, &q0, &v0, &qa, &va, b, &force, &mass, guess).ok_or(StepError::Singular { t: state.t })?;
+        solve(model, eval, &q0, &v0, &qa, &va, b, &force, mass, guess).ok_or(StepError::Singular { t: state.t })?;
     state.v = v0 + dv;
     state.q = qa + state.v * b;
     state.previous = Some(Previous { q: q0, v: v0, h, active });
@@ -84,26 +88,28 @@ fn vertical(site: &Site, x: &VecN, side: usize) -> f64 {
     x[1] + j[(1, 0)] * x[o] + j[(1, 1)] * x[o + 1] + j[(1, 2)] * x[o + 2] + j[(1, 3)] * x[o + 3]
 }
 
-/// The one-sided elements that act (bits: contact points 0-5, stops 6-21) when the state moves from
-/// `q0` by `dq` to the velocity `v1`, the points' kinematics linearised at the start.
+/// The one-sided elements that act (bits: contact points 0-5, then per leg and joint the lower and
+/// the upper stop, 6-21) when the state moves from `q0` by `dq` to the velocity `v1`, the points'
+/// kinematics linearised at the start.
 fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u32 {
     let mut bits = 0u32;
-    for i in 0..6 {
-        let (side, site) = point(eval, i);
-        let z1 = site.pos.y + vertical(site, dq, side);
-        if contact::normal(model, z1, vertical(site, v1, side)).1 {
-            bits |= 1 << i;
+    for (side, leg) in eval.legs.iter().enumerate() {
+        for (n, site) in leg.contacts().into_iter().enumerate() {
+            let z1 = site.pos.y + vertical(site, dq, side);
+            if z1 < 0.0 && contact::normal(model, z1, vertical(site, v1, side)).1 {
+                bits |= 1 << (3 * side + n);
+            }
         }
-    }
-    // Stops in `STOP` bit order: per leg and joint, the lower then the upper.
-    for j in 0..8 {
-        let (k, joint) = (2 + j, j % 4);
-        let (q1, w1) = (q0[k] + dq[k], v1[k]);
-        if passive::stop(model, joint, true, q1, w1).1 {
-            bits |= 1 << (6 + 2 * j);
-        }
-        if passive::stop(model, joint, false, q1, w1).1 {
-            bits |= 1 << (7 + 2 * j);
+        for joint in 0..4 {
+            let k = 2 + 4 * side + joint;
+            let (q1, bit) = (q0[k] + dq[k], 6 + 8 * side + 2 * joint);
+            // Only a joint past a limit can be stopped (the laws check it again).
+            if q1 < model.joint_min[joint] && passive::stop(model, joint, true, q1, v1[k]).1 {
+                bits |= 1 << bit;
+            }
+            if q1 > model.joint_max[joint] && passive::stop(model, joint, false, q1, v1[k]).1 {
+                bits |= 1 << (bit + 1);
+            }
         }
     }
     bits
@@ -128,7 +134,7 @@ fn solve(
     // q1 - q0 = dq0 + b dv.
     let dq0 = qa - q0 + v0 * b;
     let stiffness = [&eval.passive[0].stiffness, &eval.passive[1].stiffness];
-    let base = Arrow::combine(mass, &model.viscous_friction, b, stiffness, -b * b);
+    let base = || Arrow::combine(mass, &model.viscous_friction, b, stiffness, -b * b);
     // The springs' force at the end of the step without dv: f + K dq0.
     let mut spring_force = *force;
     for (s, k_leg) in stiffness.iter().enumerate() {
@@ -148,23 +154,28 @@ fn solve(
 
     let mut dv = VecN::zeros();
     let (ak, aks) = (k * b + c, model.stop_stiffness * b + model.stop_damping);
-    for _ in 0..MAX_PASSES {
-        let mut a = base;
+    let mut a = base();
+    for pass in 1..=MAX_PASSES {
+        if pass > 1 {
+            a = base();
+        }
         let mut rhs = rhs_base;
         let mut bits = active & 0x3f;
         while bits != 0 {
             let i = bits.trailing_zeros() as usize;
             bits &= bits - 1;
             let (side, site) = point(eval, i);
-            let slip0 = site.vel.x + eval.belt_speed;
-            let normal0 = eval.contacts[side][i % 3].force.y;
-            let root = (slip0 * slip0 + eps * eps).sqrt();
-            let s0 = slip0 / root;
+            let start = &eval.contacts[side][i % 3];
+            // The friction's direction and slope at the start (computed there for a point in contact).
+            let (s0, slope) = if start.force.y > 0.0 {
+                (start.slip_direction, b * mu * start.force.y * start.slip_slope)
+            } else {
+                let slip0 = site.vel.x + eval.belt_speed;
+                (slip0 / (slip0 * slip0 + eps * eps).sqrt(), 0.0)
+            };
             // F_n(dv) = f_star - ak (gz . dv); the force acts along gz - mu s0 gx.
             let z = site.pos.y + vertical(site, &dq0, side);
             let (f_star, _) = contact::normal(model, z, vertical(site, v0, side));
-            // Friction's slope in the slip, at the normal force of the start.
-            let slope = if normal0 > 0.0 { b * mu * normal0 * eps * eps / (root * root * root) } else { 0.0 };
             a.add_contact(side, &site.jac, [[slope, -b * ak * mu * s0], [0.0, b * ak]]);
             let (fx, fz) = (-b * f_star * mu * s0, b * f_star);
             let (j, o) = (&site.jac, 2 + 4 * side);

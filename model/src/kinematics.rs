@@ -48,9 +48,10 @@ impl LegKinematics {
     }
 }
 
+/// The unit direction of an absolute angle.
 #[inline]
 fn dir(a: f64) -> V2 {
-    let (s, c) = a.sin_cos();
+    let (s, c) = crate::trig::sin_cos(a);
     V2::new(s, -c)
 }
 

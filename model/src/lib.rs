@@ -26,6 +26,7 @@ pub mod presets;
 pub mod recording;
 pub mod simulate;
 pub mod state;
+pub mod trig;
 
 pub use config::Config;
 pub use error::{AnalysisError, ConfigError, StepError};

@@ -50,49 +50,50 @@ pub fn stop(model: &Model, joint: usize, lower: bool, q: f64, v: f64) -> (f64, b
     }
 }
 
-/// One-sided linear tendon; returns (force, energy) and adds its torques and stiffness.
+/// One-sided linear tendon on (knee, ankle, toe) (no tendon crosses the hip); returns (force,
+/// energy) and adds its torques and stiffness.
 #[inline]
-fn tendon(k: f64, stretch: f64, grad: [f64; 4], tau: &mut [f64; 4], stiff: &mut Matrix4<f64>) -> (f64, f64) {
+fn tendon(k: f64, stretch: f64, grad: [f64; 3], tau: &mut [f64; 4], stiff: &mut Matrix4<f64>) -> (f64, f64) {
     if stretch <= 0.0 || k == 0.0 {
         return (0.0, 0.0);
     }
     let f = k * stretch;
-    for i in 0..4 {
-        tau[i] -= f * grad[i];
-        for j in 0..4 {
-            stiff[(i, j)] -= k * grad[i] * grad[j];
+    for i in 0..3 {
+        tau[1 + i] -= f * grad[i];
+        let kg = k * grad[i];
+        for j in 0..3 {
+            stiff[(1 + i, 1 + j)] -= kg * grad[j];
         }
     }
     (f, 0.5 * k * stretch * stretch)
 }
 
 /// The springs' torques on one leg at joint angles `q` (hip, knee, ankle, toe).
+#[inline]
 pub fn leg(model: &Model, q: [f64; 4]) -> PassiveLeg {
     let s = &model.springs;
     let (knee, ankle, toe) = (q[1], q[2], q[3]);
     let mut tau = [0.0; 4];
     let mut stiff = Matrix4::zeros();
 
-    let (sol, e_sol) =
-        tendon(s.k_sol, s.r_sol * (ankle - s.sol_rest_ankle), [0.0, 0.0, s.r_sol, 0.0], &mut tau, &mut stiff);
+    let (sol, e_sol) = tendon(s.k_sol, s.r_sol * (ankle - s.sol_rest_ankle), [0.0, s.r_sol, 0.0], &mut tau, &mut stiff);
     let (gas, e_gas) = tendon(
         s.k_gas,
         s.r_gas_ankle * (ankle - s.gas_rest_ankle) - s.r_gas_knee * (knee - s.gas_rest_knee),
-        [0.0, -s.r_gas_knee, s.r_gas_ankle, 0.0],
+        [-s.r_gas_knee, s.r_gas_ankle, 0.0],
         &mut tau,
         &mut stiff,
     );
     let ankle_spring_torque = tau[2];
-    let (vas, e_vas) =
-        tendon(s.k_vas, s.r_vas * (knee - s.vas_rest_knee), [0.0, s.r_vas, 0.0, 0.0], &mut tau, &mut stiff);
+    let (vas, e_vas) = tendon(s.k_vas, s.r_vas * (knee - s.vas_rest_knee), [s.r_vas, 0.0, 0.0], &mut tau, &mut stiff);
     // A rotational spring is a tendon of unit radius on the angle.
-    let (toe_spring_torque, e_toe) = tendon(s.k_toe, toe - s.toe_rest, [0.0, 0.0, 0.0, 1.0], &mut tau, &mut stiff);
+    let (toe_spring_torque, e_toe) = tendon(s.k_toe, toe - s.toe_rest, [0.0, 0.0, 1.0], &mut tau, &mut stiff);
     let (toe_tendon, e_tt) = tendon(
         s.k_toe_tendon,
         s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee)
             - s.toe_tendon_r_ankle * ankle
             - s.toe_tendon_r_toe * toe,
-        [0.0, s.toe_tendon_r_knee, -s.toe_tendon_r_ankle, -s.toe_tendon_r_toe],
+        [s.toe_tendon_r_knee, -s.toe_tendon_r_ankle, -s.toe_tendon_r_toe],
         &mut tau,
         &mut stiff,
     );

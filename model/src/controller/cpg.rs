@@ -52,7 +52,9 @@ impl CpgParams {
     pub fn phase_rates(&self, phase: [f64; 2]) -> [f64; 2] {
         let w = TAU * self.frequency;
         let d = self.phase_difference;
-        [w + self.coupling * (phase[1] - phase[0] - d).sin(), w + self.coupling * (phase[0] - phase[1] + d).sin()]
+        // The two coupling terms are sin(x) and sin(-x): one sine (x and -x round alike, sin is odd).
+        let coupling = self.coupling * (phase[1] - phase[0] - d).sin();
+        [w + coupling, w - coupling]
     }
 
     /// Advances the phases by `h` with one classical Runge-Kutta step; phases wrapped to `[0, 2 pi)`.
