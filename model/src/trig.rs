@@ -31,7 +31,8 @@ const C6: f64 = f64::from_bits(0xBDA8FAE9BE8838D4); // -1.1359647557788195e-11
 /// `(sin x, cos x)`, within about one unit in the last place.
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < 1e6) {
+    // Also every NaN and infinity.
+    if x.is_nan() || x.abs() >= 1e6 {
         return libm::sincos(x);
     }
     let n = (x * INV_PIO2 + TO_INT) - TO_INT;
