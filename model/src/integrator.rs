@@ -29,7 +29,8 @@ use crate::model::Model;
 use crate::passive;
 use crate::state::{Previous, State, all_finite};
 
-/// Active-set passes per step before the last one is accepted (it settles in 1-3 passes).
+/// Active-set passes per step before the last one is accepted (it settles or alternates between two
+/// sets within 1-3 passes).
 const MAX_PASSES: usize = 8;
 
 /// Advances `state` by `h` with generalised motor torques `tau`; `eval` is the evaluation at `state`
@@ -155,6 +156,7 @@ fn solve(
     let mut dv = VecN::zeros();
     let (ak, aks) = (k * b + c, model.stop_stiffness * b + model.stop_damping);
     let mut a = base();
+    let mut before = None;
     for pass in 1..=MAX_PASSES {
         if pass > 1 {
             a = base();
@@ -196,9 +198,14 @@ fn solve(
         }
         dv = a.solve(&rhs)?;
         let now = acting(model, eval, q0, &(dq0 + dv * b), &(v0 + dv));
-        let changed = now != active;
+        // Settled, or alternating between two sets: an element at the edge of acting (a point that
+        // a contact's damping would push out of the ground within the step, say) acts in one
+        // solve and not in the other. Further passes would only alternate, so this pass's solve is
+        // taken (and the other set is the next step's first guess).
+        let settled = now == active || before == Some(now);
+        before = Some(active);
         active = now;
-        if !changed {
+        if settled {
             break;
         }
     }
