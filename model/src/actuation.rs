@@ -14,9 +14,10 @@ pub fn achieved_current(motor: &Motor, command: f64, joint_rate: f64) -> f64 {
     let mut i = if command.is_nan() { 0.0 } else { command.clamp(-motor.current_limit, motor.current_limit) };
     if motor.back_emf_limit {
         let emf = motor.back_emf_constant * motor.gear * joint_rate;
-        let hi = (motor.voltage_limit - emf) / motor.resistance;
-        let lo = (-motor.voltage_limit - emf) / motor.resistance;
-        i = i.clamp(lo.min(hi), hi.max(lo));
+        // The resistance is positive (validated), so lo < hi; max/min, not clamp: no panic on a NaN rate.
+        let hi = (motor.voltage_limit - emf) * motor.conductance;
+        let lo = (-motor.voltage_limit - emf) * motor.conductance;
+        i = i.max(lo).min(hi);
     }
     i
 }

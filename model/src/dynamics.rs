@@ -120,7 +120,7 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
         out.moments[s] = d;
 
         let pas = &mut out.passive[s];
-        *pas = passive::leg(model, ql);
+        passive::leg_into(model, ql, pas);
         for (k, (f, t)) in f_leg.iter().zip(&pas.tau_springs).enumerate() {
             out.explicit_force[o + k] = *f;
             out.linearised_force[o + k] += t;

@@ -92,6 +92,7 @@ fn site(base: V2, base_vel: V2, c: [V2; 4], p: [V2; 4], w: [f64; 4]) -> Site {
 
 /// Geometry of one leg with hip at `hip_pos` moving at `hip_vel`; `q`, `v` are (hip, knee, ankle,
 /// toe), written into `out` (the physics step's hot path: no copy of the result).
+#[inline(always)]
 pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4], out: &mut LegKinematics) {
     let seg = &model.seg;
     let a = segment_angles(model.pitch, q);

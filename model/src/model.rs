@@ -101,6 +101,8 @@ pub struct Motor {
     pub gear: f64,
     pub current_limit: f64,
     pub resistance: f64,
+    /// `1 / resistance`, S (the back-EMF limit divides by the resistance every physics step).
+    pub conductance: f64,
     /// Largest phase voltage the driver can apply (space-vector modulation: bus / sqrt 3), V.
     pub voltage_limit: f64,
     /// Back-EMF constant, phase peak, V s/rad (kt / 1.5 for amplitude-invariant FOC).
@@ -198,6 +200,7 @@ impl Model {
             gear: m.gear_ratio,
             current_limit: m.current_limit_a,
             resistance: m.phase_resistance_ohm,
+            conductance: 1.0 / m.phase_resistance_ohm,
             voltage_limit: m.bus_voltage_v / 3f64.sqrt(),
             back_emf_constant: m.torque_constant_nm_per_a / 1.5,
             back_emf_limit: m.back_emf_limit,

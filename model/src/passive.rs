@@ -50,61 +50,76 @@ pub fn stop(model: &Model, joint: usize, lower: bool, q: f64, v: f64) -> (f64, b
     }
 }
 
-/// One-sided linear tendon on (knee, ankle, toe) (no tendon crosses the hip); returns (force,
-/// energy) and adds its torques and stiffness.
-#[inline]
-fn tendon(k: f64, stretch: f64, grad: [f64; 3], tau: &mut [f64; 4], stiff: &mut Matrix4<f64>) -> (f64, f64) {
+/// One-sided linear tendon on the joints `joints` (indices into hip, knee, ankle, toe) with the
+/// stretch's gradient `grad` on them; returns (force, energy) and adds its torques and stiffness.
+#[inline(always)]
+fn tendon<const N: usize>(
+    k: f64,
+    stretch: f64,
+    joints: [usize; N],
+    grad: [f64; N],
+    tau: &mut [f64; 4],
+    stiff: &mut Matrix4<f64>,
+) -> (f64, f64) {
     if stretch <= 0.0 || k == 0.0 {
         return (0.0, 0.0);
     }
     let f = k * stretch;
-    for i in 0..3 {
-        tau[1 + i] -= f * grad[i];
+    for i in 0..N {
+        tau[joints[i]] -= f * grad[i];
         let kg = k * grad[i];
-        for j in 0..3 {
-            stiff[(1 + i, 1 + j)] -= kg * grad[j];
+        for j in 0..N {
+            stiff[(joints[i], joints[j])] -= kg * grad[j];
         }
     }
     (f, 0.5 * k * stretch * stretch)
 }
 
-/// The springs' torques on one leg at joint angles `q` (hip, knee, ankle, toe).
+/// The springs' torques on one leg at joint angles `q` (hip, knee, ankle, toe), into `out`.
 #[inline]
-pub fn leg(model: &Model, q: [f64; 4]) -> PassiveLeg {
+pub fn leg_into(model: &Model, q: [f64; 4], out: &mut PassiveLeg) {
     let s = &model.springs;
     let (knee, ankle, toe) = (q[1], q[2], q[3]);
     let mut tau = [0.0; 4];
-    let mut stiff = Matrix4::zeros();
+    let stiff = &mut out.stiffness;
+    *stiff = Matrix4::zeros();
+    const KNEE: usize = 1;
+    const ANKLE: usize = 2;
+    const TOE: usize = 3;
 
-    let (sol, e_sol) = tendon(s.k_sol, s.r_sol * (ankle - s.sol_rest_ankle), [0.0, s.r_sol, 0.0], &mut tau, &mut stiff);
+    let (sol, e_sol) = tendon(s.k_sol, s.r_sol * (ankle - s.sol_rest_ankle), [ANKLE], [s.r_sol], &mut tau, stiff);
     let (gas, e_gas) = tendon(
         s.k_gas,
         s.r_gas_ankle * (ankle - s.gas_rest_ankle) - s.r_gas_knee * (knee - s.gas_rest_knee),
-        [-s.r_gas_knee, s.r_gas_ankle, 0.0],
+        [KNEE, ANKLE],
+        [-s.r_gas_knee, s.r_gas_ankle],
         &mut tau,
-        &mut stiff,
+        stiff,
     );
-    let ankle_spring_torque = tau[2];
-    let (vas, e_vas) = tendon(s.k_vas, s.r_vas * (knee - s.vas_rest_knee), [s.r_vas, 0.0, 0.0], &mut tau, &mut stiff);
+    out.ankle_spring_torque = tau[ANKLE];
+    let (vas, e_vas) = tendon(s.k_vas, s.r_vas * (knee - s.vas_rest_knee), [KNEE], [s.r_vas], &mut tau, stiff);
     // A rotational spring is a tendon of unit radius on the angle.
-    let (toe_spring_torque, e_toe) = tendon(s.k_toe, toe - s.toe_rest, [0.0, 0.0, 1.0], &mut tau, &mut stiff);
+    let (toe_spring_torque, e_toe) = tendon(s.k_toe, toe - s.toe_rest, [TOE], [1.0], &mut tau, stiff);
     let (toe_tendon, e_tt) = tendon(
         s.k_toe_tendon,
         s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee)
             - s.toe_tendon_r_ankle * ankle
             - s.toe_tendon_r_toe * toe,
+        [KNEE, ANKLE, TOE],
         [s.toe_tendon_r_knee, -s.toe_tendon_r_ankle, -s.toe_tendon_r_toe],
         &mut tau,
-        &mut stiff,
+        stiff,
     );
+    out.tau_springs = tau;
+    out.forces = SpringForces { sol, gas, vas, toe_spring_torque, toe_tendon };
+    out.energy = [e_sol, e_gas, e_vas, e_toe, e_tt];
+}
 
-    PassiveLeg {
-        tau_springs: tau,
-        stiffness: stiff,
-        forces: SpringForces { sol, gas, vas, toe_spring_torque, toe_tendon },
-        energy: [e_sol, e_gas, e_vas, e_toe, e_tt],
-        ankle_spring_torque,
-    }
+/// [`leg_into`] as a value.
+pub fn leg(model: &Model, q: [f64; 4]) -> PassiveLeg {
+    let mut out = PassiveLeg::default();
+    leg_into(model, q, &mut out);
+    out
 }
 
 /// Ankle power by the paper's formula (Methods), W, positive when the springs deliver power (push-off).
