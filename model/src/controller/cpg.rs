@@ -42,7 +42,7 @@ pub fn knee_phase(phase: f64, duty: f64) -> f64 {
 impl CpgParams {
     /// Hip and knee reference angles of one leg at oscillator phase `phase`, rad.
     pub fn references(&self, phase: f64) -> [f64; 2] {
-        let p = phase.rem_euclid(TAU);
+        let p = wrap_tau(phase);
         let hip = self.hip_amplitude * hip_phase(p, self.hip_duty, self.hip_swing_steady).cos() + self.hip_offset;
         let knee = self.knee_amplitude * knee_phase(p, self.knee_duty).sin() + self.knee_offset;
         [hip, knee]
@@ -64,7 +64,22 @@ impl CpgParams {
         let k2 = self.phase_rates(add(phase, k1, h / 2.0));
         let k3 = self.phase_rates(add(phase, k2, h / 2.0));
         let k4 = self.phase_rates(add(phase, k3, h));
-        std::array::from_fn(|i| (phase[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])).rem_euclid(TAU))
+        std::array::from_fn(|i| wrap_tau(phase[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])))
+    }
+}
+
+/// `x.rem_euclid(2 pi)`, bit for bit, without its division for the phases of one step, which lie
+/// within a turn of `[0, 2 pi)` (`x - 2 pi` is exact there).
+#[inline]
+pub fn wrap_tau(x: f64) -> f64 {
+    if (0.0..TAU).contains(&x) {
+        x
+    } else if (TAU..2.0 * TAU).contains(&x) {
+        x - TAU
+    } else if x < 0.0 && x > -TAU {
+        x + TAU
+    } else {
+        x.rem_euclid(TAU)
     }
 }
 
@@ -91,6 +106,17 @@ mod tests {
             coupling: 5.0,
             phase_difference: PI,
         }
+    }
+
+    #[test]
+    fn wrap_tau_is_rem_euclid_bit_for_bit() {
+        let edges = [0.0, -0.0, TAU, -TAU, 2.0 * TAU, -2.0 * TAU, 1e-300, -1e-300, 3e5, -3e5];
+        let near = edges.iter().flat_map(|&e: &f64| [e, e.next_up(), e.next_down()]);
+        let grid = (-40_000..40_000).map(|i| i as f64 * 4.1e-4);
+        for x in near.chain(grid) {
+            assert_eq!(wrap_tau(x).to_bits(), x.rem_euclid(TAU).to_bits(), "at {x:e}");
+        }
+        assert!(wrap_tau(f64::NAN).is_nan());
     }
 
     #[test]
