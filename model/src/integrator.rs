@@ -199,9 +199,10 @@ fn solve(
         dv = a.solve(&rhs)?;
         let now = acting(model, eval, q0, &(dq0 + dv * b), &(v0 + dv));
         // Settled, or alternating between two sets: an element at the edge of acting (a point that
-        // a contact's damping would push out of the ground within the step, say) acts in one
-        // solve and not in the other. Further passes would only alternate, so this pass's solve is
-        // taken (and the other set is the next step's first guess).
+        // its contact's damping pushes back above the ground within the step, or a stop's joint
+        // back inside its range) acts in one solve and is clear in the other. Further passes would
+        // only alternate, so this pass's solve is taken (and the other set is the next step's
+        // first guess).
         let settled = now == active || before == Some(now);
         before = Some(active);
         active = now;
