@@ -14,8 +14,9 @@
 //!   `F_t = -mu s(u1) F_n` (linearised in `u1` and `F_n`), a stop `k (q_min - q1) - c q1'`, each only while
 //!   it pushes. Which elements push at the end is not known in advance: the step is solved with the
 //!   elements that pushed at its start, every element's force at the end is checked, and the step is
-//!   solved again with the corrected set until no element changes (a few times at most). A contact
-//!   therefore acts from the step it touches in, and never pulls at the end of a step.
+//!   solved again with the corrected set until no element changes, or until it alternates between
+//!   two sets (an element at the edge of acting; the second is taken). A contact therefore acts from
+//!   the step it touches in, and never pulls at the end of a step.
 //!
 //! The matrix `M - b D - b^2 K` plus the elements' terms keeps the robot's block-arrow shape; friction
 //! makes it unsymmetric, so each leg's block is solved by LU (`block::Arrow`).
