@@ -117,7 +117,8 @@ fn main() {
                     let v: f64 = v.parse().unwrap();
                     let nv =
                         if k.ends_with("pitch_deg") { v + rng.range(-2.0, 2.0) } else { v * rng.range(0.85, 1.15) };
-                    format!("{k}={nv:.6}")
+                    // Shortest exact form: a fixed number of decimals would round tiny values (a rotor inertia of 7e-6).
+                    format!("{k}={nv}")
                 })
                 .collect()
         } else {
