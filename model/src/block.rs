@@ -261,8 +261,8 @@ fn leg(v: &VecN, s: usize) -> Vector4<f64> {
 mod tests {
     use super::*;
 
-    #[test]
-    fn block_product_and_extrapolation_equal_the_dense_ones() {
+    /// A symmetric positive definite block-arrow matrix with every block filled.
+    fn symmetric() -> BlockArrow {
         let mut a = BlockArrow::zeros();
         a.c = Matrix2::new(5.0, 0.3, 0.3, 4.0);
         for s in 0..2 {
@@ -270,6 +270,12 @@ mod tests {
             let r = Matrix4::from_fn(|i, j| ((i * 4 + j + s) as f64 * 0.37).sin());
             a.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
         }
+        a
+    }
+
+    #[test]
+    fn block_product_and_extrapolation_equal_the_dense_ones() {
+        let a = symmetric();
         let v = VecN::from_fn(|i, _| (i as f64 * 0.7).cos());
         assert!((a.mul(&v) - a.to_dense() * v).norm() < 1e-12);
         let mut b = a;
@@ -281,15 +287,8 @@ mod tests {
 
     #[test]
     fn general_arrow_solve_equals_dense_solve() {
-        let mut sym = BlockArrow::zeros();
-        sym.c = Matrix2::new(5.0, 0.3, 0.3, 4.0);
-        for s in 0..2 {
-            sym.b[s] = Matrix2x4::from_fn(|i, j| 0.1 * (i as f64 + 1.0) - 0.05 * j as f64 + 0.02 * s as f64);
-            let r = Matrix4::from_fn(|i, j| ((i * 4 + j + s) as f64 * 0.37).sin());
-            sym.l[s] = r * r.transpose() + Matrix4::identity() * 2.0;
-        }
         let zero = Matrix4::zeros();
-        let mut a = Arrow::combine(&sym, &[0.0; NQ], 0.0, [&zero, &zero], 0.0);
+        let mut a = Arrow::combine(&symmetric(), &[0.0; NQ], 0.0, [&zero, &zero], 0.0);
         // A contact's friction-like, non-symmetric term on each leg, against its dense form.
         let mut dense = a.to_dense();
         for s in 0..2 {

@@ -68,7 +68,7 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
     let v = &state.v;
     let hip_pos = V2::new(q[X], q[Z]);
     let hip_vel = V2::new(v[X], v[Z]);
-    let (seg, chain, gravity) = (&model.seg, &model.chain, model.gravity);
+    let (chain, gravity) = (&model.chain, model.gravity);
     out.belt_speed = belt_speed;
     let legs_mass = 2.0 * chain.leg_mass;
     out.mass.c = nalgebra::Matrix2::new(model.mass_x + legs_mass, 0.0, 0.0, model.mass_z + legs_mass);
@@ -86,7 +86,7 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
         let u = kin.dirs;
         let d =
             [u[0] * chain.moment[0], u[1] * chain.moment[1], kin.in_foot(chain.foot_moment), u[3] * chain.moment[3]];
-        let e = [u[0] * seg.thigh_length, u[1] * seg.shank_length, kin.in_foot(seg.toe_joint)];
+        let e = kin.segments;
         let w2 = kin.segment_rates.map(|w| w * w);
 
         // Mass over the absolute angles, then over the joints: T^T A T, one transform per side.

@@ -28,6 +28,8 @@ pub struct Site {
 pub struct LegKinematics {
     /// Unit directions of the thigh, shank, foot (forward along the sole) and toe: `(sin a, -cos a)`.
     pub dirs: [V2; 4],
+    /// The chain's vectors: hip to knee, knee to ankle, ankle to toe joint, m.
+    pub segments: [V2; 3],
     /// Absolute segment angular velocities (thigh, shank, foot, toe), rad/s.
     pub segment_rates: [f64; 4],
     pub heel: Site,
@@ -109,6 +111,7 @@ pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4
     out.toe_joint = site(hip_pos, hip_vel, [thigh, shank, ball, zero], [pt, ps, pb, zero], w);
     out.toe_tip = site(hip_pos, hip_vel, [thigh, shank, ball, toe], [pt, ps, pb, perp(toe)], w);
     out.dirs = dirs;
+    out.segments = [thigh, shank, ball];
     out.segment_rates = w;
 }
 

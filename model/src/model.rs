@@ -122,18 +122,16 @@ pub struct Model {
     pub springs: Springs,
     pub motor: Motor,
     pub trunk_mass: f64,
-    /// Translational inertia of everything in x and z (trunk, legs, boom), kg.
+    /// Translational inertia of the trunk and the boom in x and z, kg (the dynamics adds the legs').
     pub mass_x: f64,
     pub mass_z: f64,
     pub pitch: f64,
     pub gravity: f64,
-    pub boom_friction: [f64; 2],
     /// Joint ranges (hip, knee, ankle, toe), rad.
     pub joint_min: [f64; 4],
     pub joint_max: [f64; 4],
     pub stop_stiffness: f64,
     pub stop_damping: f64,
-    pub joint_damping: [f64; 4],
     /// Viscous friction coefficient per generalised coordinate, `f_i = -d_i q'_i` (the boom on x and
     /// z, N s/m; the joints, N m s/rad).
     pub viscous_friction: [f64; NQ],
@@ -231,12 +229,10 @@ impl Model {
             mass_z: b.trunk_mass_kg + b.boom_mass_z_kg,
             pitch: b.trunk_pitch_deg.to_radians(),
             gravity: b.gravity_mps2,
-            boom_friction,
             joint_min: [st.hip_min_deg, st.knee_min_deg, st.ankle_min_deg, st.toe_min_deg].map(f64::to_radians),
             joint_max: [st.hip_max_deg, st.knee_max_deg, st.ankle_max_deg, st.toe_max_deg].map(f64::to_radians),
             stop_stiffness: st.stiffness_nm_per_rad,
             stop_damping: st.damping_nms_per_rad,
-            joint_damping,
             viscous_friction,
             contact_stiffness: c.contact.stiffness_n_per_m,
             contact_damping: c.contact.damping_ns_per_m,

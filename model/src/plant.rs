@@ -107,11 +107,12 @@ impl Plant {
         &self.evals[self.now]
     }
 
-    /// Sets the inputs for the next step; the belt speed changes state-dependent forces, so it drops the cache.
+    /// Sets the inputs for the next step; the belt speed changes the contact forces, so it drops the
+    /// evaluation at `state` (the previous one stays: BDF2 reads only its mass and explicit force,
+    /// which the belt does not touch).
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs.belt_speed != self.inputs.belt_speed {
             self.fresh = false;
-            self.previous_fresh = false;
         }
         self.inputs = inputs;
     }
@@ -234,4 +235,35 @@ pub fn standing_state(model: &Model, joints: [[f64; 4]; 2], clearance: f64, spee
     state.q[Z] = clearance - lowest;
     state.v[X] = speed;
     state
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A belt change keeps the cached evaluation of the previous step: stepping on from it gives the
+    /// same states, bit for bit, as recomputing both evaluations (`set_state`).
+    #[test]
+    fn a_belt_change_keeps_the_previous_evaluation_valid() {
+        let config = crate::presets::preset("gas-sol").unwrap();
+        let mut cached = crate::simulate::start_plant(&config);
+        let inputs = |belt| Inputs { currents: [0.5, -0.3, 0.2, 0.4], belt_speed: belt };
+        cached.set_inputs(inputs(0.0));
+        for _ in 0..200 {
+            cached.step(1e-3).unwrap();
+        }
+        let mut fresh = cached.clone();
+        fresh.set_state(cached.state().clone());
+        for k in 0..200 {
+            let belt = 0.1 + 0.001 * k as f64;
+            cached.set_inputs(inputs(belt));
+            fresh.set_inputs(inputs(belt));
+            cached.step(1e-3).unwrap();
+            fresh.step(1e-3).unwrap();
+            // Recomputing every time: set_state drops both evaluations.
+            fresh.set_state(fresh.state().clone());
+        }
+        assert_eq!(cached.state(), fresh.state());
+        assert!(cached.state().previous.is_some());
+    }
 }
