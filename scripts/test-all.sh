@@ -33,5 +33,15 @@ cargo build --release --workspace --bins --lib
 # The one-node Slurm cluster the sweep tests submit to (munge, slurmctld, slurmd; idempotent).
 SLURM_CONF=$(scripts/slurm-up.sh)
 export SLURM_CONF
-cargo test --release --workspace
+# The suite runs with a temporary directory of its own, which must be empty when it ends: a test (or
+# a tool it drives) that leaves files behind fills the disk over many runs, so that is a failure.
+# Removed in any case at exit (after the listing below), so that a failed run does not leave it either.
+suite_tmp=$(mktemp -d "${TMPDIR:-/tmp}/ecowalker-tests.XXXXXX")
+trap 'rm -rf "$suite_tmp"' EXIT
+TMPDIR=$suite_tmp cargo test --release --workspace
+if [[ -n $(find "$suite_tmp" -mindepth 1 -maxdepth 1) ]]; then
+  echo "test-all: the tests left files in their temporary directory $suite_tmp ($(du -sh "$suite_tmp" | cut -f1)):" >&2
+  find "$suite_tmp" -mindepth 1 -maxdepth 2 | head -20 >&2
+  exit 1
+fi
 echo "test-all: finished in $(( $(date +%s) - start )) s"

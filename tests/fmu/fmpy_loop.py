@@ -13,6 +13,7 @@ import csv
 import json
 import sys
 
+import scratch  # noqa: F401  (first: the importers' temporary files go into its directory)
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave

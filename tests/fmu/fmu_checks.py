@@ -14,6 +14,7 @@ import os
 import sys
 from ctypes import POINTER, byref, c_double, c_uint, cast
 
+import scratch  # noqa: F401  (first: the importers' temporary files go into its directory)
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)

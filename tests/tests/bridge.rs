@@ -12,7 +12,7 @@ use std::time::Duration;
 #[allow(dead_code)]
 #[path = "e2e/util.rs"]
 mod util;
-use util::{analyze_summary, ecowalker, read_json, run_ok, venv_bin};
+use util::{analyze_summary, ecowalker, fixture_dir, read_json, run_ok, venv_bin};
 
 static SERIAL: Mutex<()> = Mutex::new(());
 
@@ -24,7 +24,7 @@ fn exe() -> PathBuf {
 fn controller_fmu(standard: &str) -> PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     let dir = DIR.get_or_init(|| {
-        let dir = tempfile::tempdir().unwrap().keep();
+        let dir = fixture_dir("bridge-fmus");
         run_ok(ecowalker().args(["fmu", "build", "--out-dir"]).arg(&dir));
         dir
     });

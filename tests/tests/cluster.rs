@@ -81,8 +81,10 @@ fn a_dask_scheduler_with_two_workers_equals_the_local_sweep() {
     std::fs::write(&spec, SPEC).unwrap();
     let port = free_port();
     let address = format!("tcp://127.0.0.1:{port}");
+    // Dask keeps a scratch space in the temporary directory (and these processes are killed): the
+    // test's own directory holds it.
     let quiet = |c: &mut Command| {
-        c.stdout(Stdio::null()).stderr(Stdio::null());
+        c.stdout(Stdio::null()).stderr(Stdio::null()).env("TMPDIR", dir.path());
     };
     let mut scheduler = Command::new(venv("dask"));
     scheduler.args(["scheduler", "--host", "127.0.0.1", "--port", &port.to_string(), "--no-dashboard"]);

@@ -7,13 +7,13 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use crate::util::{analyze_summary, ecowalker, python, read_json, run_ok, venv_bin};
+use crate::util::{analyze_summary, ecowalker, fixture_dir, python, read_json, run_ok, venv_bin};
 
 /// The FMUs and the SSP, built once for all tests.
 fn fmu_dir() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
-        let dir = tempfile::tempdir().unwrap().keep();
+        let dir = fixture_dir("e2e-fmus");
         run_ok(ecowalker().args(["fmu", "build", "--out-dir"]).arg(&dir));
         dir
     })
@@ -23,7 +23,7 @@ fn fmu_dir() -> &'static Path {
 fn native() -> &'static (Csv, serde_json::Value) {
     static NATIVE: OnceLock<(Csv, serde_json::Value)> = OnceLock::new();
     NATIVE.get_or_init(|| {
-        let dir = tempfile::tempdir().unwrap().keep();
+        let dir = fixture_dir("e2e-native");
         let (csv, json) = (dir.join("native.csv"), dir.join("native.json"));
         run_ok(ecowalker().args(["simulate", "--out"]).arg(&csv).arg("--summary-json").arg(&json));
         (Csv::read(&csv), read_json(&json))
@@ -162,17 +162,19 @@ fn run_fmpy_loop(standard: &str, duration: &str, out: &Path, args: &[&std::ffi::
     assert!(status.success(), "fmpy loop ({standard}, {args:?}) failed");
 }
 
-fn fmpy_loop(standard: &str) -> PathBuf {
-    let out = tempfile::tempdir().unwrap().keep().join("loop.csv");
+/// The fmpy loop of `standard` over 120 s, written to `dir`.
+fn fmpy_loop(standard: &str, dir: &Path) -> PathBuf {
+    let out = dir.join(format!("loop-{standard}.csv"));
     run_fmpy_loop(standard, "120", &out, &["--columns".as_ref(), columns_of_native().as_ref()]);
     out
 }
 
 #[test]
 fn fmpy_master_reproduces_native_fmi2_and_fmi3_agree() {
-    let a = fmpy_loop("fmi2");
+    let dir = tempfile::tempdir().unwrap();
+    let a = fmpy_loop("fmi2", dir.path());
     assert_reproduces_native("fmpy master, FMI 2.0", &a);
-    let b = fmpy_loop("fmi3");
+    let b = fmpy_loop("fmi3", dir.path());
     assert_reproduces_native("fmpy master, FMI 3.0", &b);
     let (a, b) = (Csv::read(&a), Csv::read(&b));
     for name in &a.names {
@@ -206,8 +208,8 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
 #[test]
 fn rust_fmi_importer_reproduces_native_fmi2_and_fmi3() {
     for standard in ["fmi2", "fmi3"] {
-        let dir = tempfile::tempdir().unwrap().keep();
-        let out = dir.join("cosim.csv");
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("cosim.csv");
         let d = fmu_dir().join(standard);
         run_ok(
             ecowalker()
@@ -226,7 +228,7 @@ fn rust_fmi_importer_reproduces_native_fmi2_and_fmi3() {
 fn native_latency_1() -> &'static (Csv, serde_json::Value) {
     static NATIVE: OnceLock<(Csv, serde_json::Value)> = OnceLock::new();
     NATIVE.get_or_init(|| {
-        let dir = tempfile::tempdir().unwrap().keep();
+        let dir = fixture_dir("e2e-native-latency");
         let (csv, json) = (dir.join("native-latency.csv"), dir.join("native-latency.json"));
         run_ok(
             ecowalker()

@@ -10,6 +10,20 @@ pub fn ecowalker() -> Command {
     Command::cargo_bin("ecowalker").expect("ecowalker is built")
 }
 
+/// The directory `name` for a fixture that the tests of one run share from a static (statics are never
+/// dropped, so a temporary directory there would outlive the run). It lies under cargo's `target/tmp`
+/// and is emptied when made: each run replaces the last run's fixture instead of leaving one behind.
+pub fn fixture_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fixtures").join(name);
+    match std::fs::remove_dir_all(&dir) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        Err(e) => panic!("cannot empty {}: {e}", dir.display()),
+    }
+    std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("cannot create {}: {e}", dir.display()));
+    dir
+}
+
 /// Runs a command that must succeed; returns its standard error.
 pub fn run_ok(cmd: &mut Command) -> String {
     let out = cmd.output().unwrap();
