@@ -140,6 +140,9 @@ pub fn run(
     let mut next_tick = Instant::now();
     let mut t_active = 0.0;
     let mut released = false;
+    // How late a tick started against the 1 ms schedule at worst, and when: a stall of this process
+    // (the machine's, not the bridge's) shows here.
+    let mut worst_late = (Duration::ZERO, 0.0);
     let started = Instant::now();
     loop {
         match board {
@@ -184,6 +187,10 @@ pub fn run(
             Board::Active | Board::Error => {
                 let tick = next_tick;
                 next_tick += Duration::from_millis(1);
+                let late = Instant::now().saturating_duration_since(tick);
+                if late > worst_late.0 {
+                    worst_late = (late, t_active);
+                }
                 let stopped = faults.stop_sending_at_s.is_some_and(|s| t_active >= s);
                 // Late answers to the previous packet are applied now, never queued behind.
                 if !stopped {
@@ -325,6 +332,10 @@ pub fn run(
                 sleep_until(next_tick);
             }
         }
+    }
+    if active_since.is_some() {
+        let (late, at) = worst_late;
+        log.push(format!("worst tick start {:.1} ms late, at t = {at:.3} s", late.as_secs_f64() * 1e3));
     }
     Ok(VirtualRun { recording, log })
 }

@@ -107,12 +107,63 @@ fn speed(recording: &Path) -> f64 {
     analyze_summary(recording, &["--transient", "10"])["speed_mps"].as_f64().unwrap()
 }
 
-/// This machine is a virtual machine: its vCPUs are sometimes descheduled for tens of milliseconds.
-/// A stall longer than the 20 ms timeouts ends a session safely (as it must), and a run with more
-/// than 10 missed deadlines was starved; such a session is reported and run again, once or twice,
-/// never counted as a pass.
-fn stalled(bridge: &Output, robot: &Output) -> bool {
-    text(bridge).contains("no sensor packet for") || text(robot).contains("no command for 20 ms")
+/// How many times a session runs when the machine, not the code, ended it (see `retry_stalls`).
+const ATTEMPTS: u32 = 5;
+
+/// This machine is a virtual machine: its vCPUs are sometimes descheduled for tens of milliseconds,
+/// now and then several times in a minute. A stall longer than the 20 ms timeouts ends a session
+/// safely (as it must: `a_silent_robot_latches_the_safety` checks that), and a run with more than 10
+/// missed deadlines was starved. Such a session is reported with what the machine did (the virtual
+/// robot's worst late tick, the hypervisor's steal time) and run again after a pause, up to
+/// `ATTEMPTS` times; it is never counted as a pass. `session` runs attempt `n`; `outputs` gives its
+/// bridge's and robot's messages.
+fn retry_stalls<T>(what: &str, mut session: impl FnMut(u32) -> T, outputs: impl Fn(&T) -> (String, String)) -> T {
+    let mut attempt = 1;
+    loop {
+        let steal_before = steal_ms();
+        let run = session(attempt);
+        let (bridge, robot) = outputs(&run);
+        let why = if bridge.contains("no sensor packet for") || robot.contains("no command for 20 ms") {
+            Some("a stall over 20 ms ended the session safely".to_string())
+        } else {
+            deadline_misses(&bridge)
+                .filter(|&n| n > 10)
+                .map(|n| format!("the machine starved the loop ({n} missed deadlines)"))
+        };
+        match why {
+            Some(why) if attempt < ATTEMPTS => {
+                let late = robot.lines().find(|l| l.contains("worst tick start")).unwrap_or("no tick report");
+                let steal = steal_ms().zip(steal_before).map(|(a, b)| format!("{} ms", a - b));
+                eprintln!(
+                    "{what}, attempt {attempt}: {why}; again.\n  virtual robot: {late}; hypervisor steal over the \
+                     session: {}\n  bridge: {}",
+                    steal.as_deref().unwrap_or("unknown"),
+                    bridge
+                        .lines()
+                        .filter(|l| l.contains("SAFETY") || l.contains("cycles;"))
+                        .collect::<Vec<_>>()
+                        .join("\n  ")
+                );
+                std::thread::sleep(Duration::from_secs(2));
+                attempt += 1;
+            }
+            _ => return run,
+        }
+    }
+}
+
+/// The machine's steal time so far, summed over its CPUs (from /proc/stat, in 10 ms ticks).
+fn steal_ms() -> Option<u64> {
+    let stat = std::fs::read_to_string("/proc/stat").ok()?;
+    let cpu = stat.lines().next()?.split_whitespace().collect::<Vec<_>>();
+    (cpu.first() == Some(&"cpu")).then_some(())?;
+    Some(cpu.get(8)?.parse::<u64>().ok()? * 10)
+}
+
+/// The missed deadlines of the bridge's closing statistics line ("..., N deadline misses, ...").
+fn deadline_misses(bridge: &str) -> Option<u64> {
+    let before = bridge.split(" deadline misses").next().filter(|b| b.len() < bridge.len())?;
+    before.rsplit(' ').next()?.parse().ok()
 }
 
 #[test]
@@ -121,40 +172,20 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     let dir = tempfile::tempdir().unwrap();
     let (truth, rec, rrd) =
         (dir.path().join("truth.csv"), dir.path().join("bridge.csv"), dir.path().join("bridge.rrd"));
-    let mut attempt = 0;
-    let (bridge, robot) = loop {
-        attempt += 1;
-        let link = Link::new(&format!("w{attempt}"));
-        let robot = link.robot(&["--duration", "25", "--record", truth.to_str().unwrap()]);
-        std::thread::sleep(Duration::from_millis(300));
-        let bridge = link
-            .bridge(&["--duration", "20", "--record", rec.to_str().unwrap(), "--rrd", rrd.to_str().unwrap()])
-            .wait_with_output()
-            .unwrap();
-        let robot = robot.wait_with_output().unwrap();
-        if attempt < 3 && stalled(&bridge, &robot) {
-            eprintln!(
-                "attempt {attempt}: a machine stall over 20 ms ended the session safely; again.\n{}",
-                text(&bridge)
-            );
-            continue;
-        }
-        // Many missed deadlines mean the machine starved the real-time loops (commands then reach
-        // the robot late, in bursts): not the loop under test. Reported, and run again.
-        let misses = std::fs::read_to_string(rec.with_extension("stats.json"))
-            .ok()
-            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-            .and_then(|v| v["deadline_misses"].as_u64())
-            .unwrap_or(0);
-        if attempt < 3 && misses > 10 {
-            eprintln!(
-                "attempt {attempt}: the machine starved the loop ({misses} missed deadlines); again.\n{}",
-                text(&bridge)
-            );
-            continue;
-        }
-        break (bridge, robot);
-    };
+    let (bridge, robot) = retry_stalls(
+        "walk",
+        |attempt| {
+            let link = Link::new(&format!("w{attempt}"));
+            let robot = link.robot(&["--duration", "25", "--record", truth.to_str().unwrap()]);
+            std::thread::sleep(Duration::from_millis(300));
+            let bridge = link
+                .bridge(&["--duration", "20", "--record", rec.to_str().unwrap(), "--rrd", rrd.to_str().unwrap()])
+                .wait_with_output()
+                .unwrap();
+            (bridge, robot.wait_with_output().unwrap())
+        },
+        |(bridge, robot)| (text(bridge), text(robot)),
+    );
     assert!(bridge.status.success(), "bridge: {}\nrobot: {}", text(&bridge), text(&robot));
     assert!(robot.status.success(), "robot: {}", text(&robot));
     eprintln!("{}", text(&bridge));
@@ -205,6 +236,11 @@ fn faulty(tag: &str, fault: &[&str]) -> (Output, PathBuf, String, tempfile::Temp
     (bridge, rec, text(&robot), dir)
 }
 
+/// `faulty`, run again when a machine stall ended the session before its fault did (`retry_stalls`).
+fn faulty_retrying(what: &str, tag: &str, fault: &[&str]) -> (Output, PathBuf, String, tempfile::TempDir) {
+    retry_stalls(what, |attempt| faulty(&format!("{tag}{attempt}"), fault), |(out, _, log, _)| (text(out), log.clone()))
+}
+
 fn assert_safe_stop(what: &str, out: &Output, rec: &Path, needle: &str) {
     assert_eq!(out.status.code(), Some(3), "{what}: expected the safety exit code 3: {}", text(out));
     assert!(text(out).contains(needle), "{what}: message should say {needle:?}: {}", text(out));
@@ -223,7 +259,7 @@ fn a_silent_robot_latches_the_safety() {
 #[test]
 fn a_wrong_session_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty("i", &["wrong-session=1.5"]);
+    let (out, rec, _, _d) = faulty_retrying("wrong session", "i", &["wrong-session=1.5"]);
     assert_safe_stop("wrong session", &out, &rec, "sensor packets carry session");
 }
 
@@ -238,7 +274,7 @@ fn a_wrong_version_is_refused_at_the_handshake() {
 #[test]
 fn a_driver_error_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty("d", &["driver-error=1.5"]);
+    let (out, rec, _, _d) = faulty_retrying("driver error", "d", &["driver-error=1.5"]);
     assert_safe_stop("driver error", &out, &rec, "driver 0 reports error code 3 (temperature)");
 }
 
@@ -247,23 +283,20 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge3.csv");
-    let mut attempt = 0;
-    let bridge = loop {
-        attempt += 1;
-        let link = Link::new(&format!("f{attempt}"));
-        let robot = link.robot(&["--duration", "24"]);
-        std::thread::sleep(Duration::from_millis(300));
-        let bridge = link
-            .bridge_with(&controller_fmu("fmi3"), &["--duration", "20", "--record", rec.to_str().unwrap()])
-            .wait_with_output()
-            .unwrap();
-        let robot = robot.wait_with_output().unwrap();
-        if attempt < 3 && stalled(&bridge, &robot) {
-            eprintln!("attempt {attempt}: a machine stall over 20 ms ended the session safely; again.");
-            continue;
-        }
-        break bridge;
-    };
+    let (bridge, _robot) = retry_stalls(
+        "FMI 3.0 walk",
+        |attempt| {
+            let link = Link::new(&format!("f{attempt}"));
+            let robot = link.robot(&["--duration", "24"]);
+            std::thread::sleep(Duration::from_millis(300));
+            let bridge = link
+                .bridge_with(&controller_fmu("fmi3"), &["--duration", "20", "--record", rec.to_str().unwrap()])
+                .wait_with_output()
+                .unwrap();
+            (bridge, robot.wait_with_output().unwrap())
+        },
+        |(bridge, robot)| (text(bridge), text(robot)),
+    );
     assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}", text(&bridge));
     // Walking speed from the bridge's own recording against `simulate` over the same 20 s, after the
     // start-up (see `speed`).
@@ -281,7 +314,7 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
 #[test]
 fn a_joint_past_its_limit_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty("l", &["joint-past-limit=1.5"]);
+    let (out, rec, _, _d) = faulty_retrying("joint limit", "l", &["joint-past-limit=1.5"]);
     assert_safe_stop("joint limit", &out, &rec, "outside its limits");
     assert!(text(&out).contains("left_knee at 20"), "{}", text(&out));
 }
@@ -289,14 +322,7 @@ fn a_joint_past_its_limit_latches_the_safety() {
 #[test]
 fn random_packet_loss_is_survived_and_counted() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (mut out, mut rec, mut log, mut _d) = faulty("p", &["drop=0.05"]);
-    for attempt in 2..=3 {
-        if !(text(&out).contains("no sensor packet for") || log.contains("no command for 20 ms")) {
-            break;
-        }
-        eprintln!("a machine stall over 20 ms ended the session safely; attempt {attempt}");
-        (out, rec, log, _d) = faulty(&format!("p{attempt}"), &["drop=0.05"]);
-    }
+    let (out, rec, _, _d) = faulty_retrying("5 % loss", "p", &["drop=0.05"]);
     assert!(out.status.success(), "5 % loss must not stop the bridge: {}", text(&out));
     let stats = read_json(&rec.with_extension("stats.json"));
     let lost = stats["sensor_packets_lost"].as_u64().unwrap();
@@ -311,16 +337,21 @@ fn sigint_mid_walk_stops_safely_with_a_complete_recording() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge.csv");
-    let link = Link::new("c");
-    let robot = link.robot(&["--duration", "10"]);
-    std::thread::sleep(Duration::from_millis(300));
-    let bridge = link.bridge(&["--duration", "8", "--record", rec.to_str().unwrap()]);
-    std::thread::sleep(Duration::from_secs(3));
-    // `ip netns exec` execs the program: this pid is the bridge.
-    let status = Command::new("sh").args(["-c", &format!("kill -INT {}", bridge.id())]).status().unwrap();
-    assert!(status.success());
-    let out = bridge.wait_with_output().unwrap();
-    let robot = robot.wait_with_output().unwrap();
+    let (out, robot) = retry_stalls(
+        "SIGINT",
+        |attempt| {
+            let link = Link::new(&format!("c{attempt}"));
+            let robot = link.robot(&["--duration", "10"]);
+            std::thread::sleep(Duration::from_millis(300));
+            let bridge = link.bridge(&["--duration", "8", "--record", rec.to_str().unwrap()]);
+            std::thread::sleep(Duration::from_secs(3));
+            // `ip netns exec` execs the program: this pid is the bridge.
+            let status = Command::new("sh").args(["-c", &format!("kill -INT {}", bridge.id())]).status().unwrap();
+            assert!(status.success());
+            (bridge.wait_with_output().unwrap(), robot.wait_with_output().unwrap())
+        },
+        |(bridge, robot)| (text(bridge), text(robot)),
+    );
     assert_safe_stop("SIGINT", &out, &rec, "stopped by a signal");
     let (_, rows) = read_csv(&rec);
     // Complete: one row per millisecond up to the stop, then the safe mode (0.2 s).
