@@ -4,6 +4,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# A clean clone takes about 5 GB (target/ 3.8, .venv 1.2) and the suite up to 1 GB more in its
+# temporary files: say so at once when the disk is short, rather than as an error deep in a build.
+for where in . "${TMPDIR:-/tmp}"; do
+  free_gb=$(df --output=avail -BG "$where" 2>/dev/null | tail -1 | tr -dc 0-9) || true
+  if [[ -n $free_gb ]] && ((free_gb < 7)); then
+    echo "test-all: warning: only ${free_gb} GB free for $where; a clean build and the suite need about 7 GB" >&2
+  fi
+done
+
 # Debian packages: libclang-dev (the `fmi` crate's bindgen), libtbb12 (ecospy's engine), iproute2
 # (network namespaces for the bridge tests, which run as root), slurm-wlm and munge (the one-node
 # Slurm of the sweep tests, brought up by scripts/slurm-up.sh).
