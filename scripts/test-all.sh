@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# A clean clone takes about 5 GB (target/ 3.8, .venv 1.2) and the suite up to 1 GB more in its
+# A clean clone takes about 5.3 GB (target/ 4.1, .venv 1.2) and the suite up to 1 GB more in its
 # temporary files: say so at once when the disk is short, rather than as an error deep in a build.
 for where in . "${TMPDIR:-/tmp}"; do
   free_gb=$(df --output=avail -BG "$where" 2>/dev/null | tail -1 | tr -dc 0-9) || true
