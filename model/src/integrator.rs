@@ -138,7 +138,6 @@ fn solve(
     // q1 - q0 = dq0 + b dv.
     let dq0 = qa - q0 + v0 * b;
     let stiffness = [&eval.passive[0].stiffness, &eval.passive[1].stiffness];
-    let base = || Arrow::combine(mass, &model.viscous_friction, b, stiffness, -b * b);
     // The springs' force at the end of the step without dv: f + K dq0.
     let mut spring_force = *force;
     for (s, k_leg) in stiffness.iter().enumerate() {
@@ -158,12 +157,9 @@ fn solve(
 
     let mut dv = VecN::zeros();
     let (ak, aks) = (k * b + c, model.stop_stiffness * b + model.stop_damping);
-    let mut a = base();
     let mut before = None;
-    for pass in 1..=MAX_PASSES {
-        if pass > 1 {
-            a = base();
-        }
+    for _ in 0..MAX_PASSES {
+        let mut a = Arrow::combine(mass, &model.viscous_friction, b, stiffness, -b * b);
         let mut rhs = rhs_base;
         let mut bits = active & 0x3f;
         while bits != 0 {

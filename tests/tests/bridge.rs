@@ -110,45 +110,60 @@ fn speed(recording: &Path) -> f64 {
 /// How many times a session runs when the machine, not the code, ended it (see `retry_stalls`).
 const ATTEMPTS: u32 = 5;
 
+/// One session on a new link `tag`: the virtual robot with `robot_args`, then, once it listens, the
+/// bridge that `bridge` runs on the link; the outputs of both.
+fn session(tag: &str, robot_args: &[&str], bridge: impl FnOnce(&Link) -> Output) -> (Output, Output) {
+    let link = Link::new(tag);
+    let robot = link.robot(robot_args);
+    std::thread::sleep(Duration::from_millis(300));
+    let bridge = bridge(&link);
+    (bridge, robot.wait_with_output().unwrap())
+}
+
 /// This machine is a virtual machine: its vCPUs are sometimes descheduled for tens of milliseconds,
 /// now and then several times in a minute. A stall longer than the 20 ms timeouts ends a session
 /// safely (as it must: `a_silent_robot_latches_the_safety` checks that), and a run with more than 10
-/// missed deadlines was starved. Such a session is reported with what the machine did (the virtual
-/// robot's worst late tick, the hypervisor's steal time) and run again after a pause, up to
-/// `ATTEMPTS` times; it is never counted as a pass. `session` runs attempt `n`; `outputs` gives its
-/// bridge's and robot's messages.
-fn retry_stalls<T>(what: &str, mut session: impl FnMut(u32) -> T, outputs: impl Fn(&T) -> (String, String)) -> T {
+/// missed deadlines (the statistics beside the bridge's recording `rec`) was starved. Such a session
+/// is reported with what the machine did (the virtual robot's worst late tick, the hypervisor's
+/// steal time) and run again after a pause, on link `{tag}{attempt}`, up to `ATTEMPTS` times; it is
+/// never counted as a pass.
+fn retry_stalls(
+    what: &str,
+    tag: &str,
+    robot_args: &[&str],
+    rec: &Path,
+    bridge: impl Fn(&Link) -> Output,
+) -> (Output, Output) {
+    let stats = rec.with_extension("stats.json");
     let mut attempt = 1;
     loop {
+        // A session that writes no statistics must not be judged by the last attempt's.
+        let _ = std::fs::remove_file(&stats);
         let steal_before = steal_ms();
-        let run = session(attempt);
-        let (bridge, robot) = outputs(&run);
-        let why = if bridge.contains("no sensor packet for") || robot.contains("no command for 20 ms") {
+        let (out, robot) = session(&format!("{tag}{attempt}"), robot_args, &bridge);
+        let (bridge_text, robot_text) = (text(&out), text(&robot));
+        let misses = std::fs::read_to_string(&stats)
+            .ok()
+            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+            .and_then(|v| v["deadline_misses"].as_u64());
+        let why = if bridge_text.contains("no sensor packet for") || robot_text.contains("no command for 20 ms") {
             Some("a stall over 20 ms ended the session safely".to_string())
         } else {
-            deadline_misses(&bridge)
-                .filter(|&n| n > 10)
-                .map(|n| format!("the machine starved the loop ({n} missed deadlines)"))
+            misses.filter(|&n| n > 10).map(|n| format!("the machine starved the loop ({n} missed deadlines)"))
         };
-        match why {
-            Some(why) if attempt < ATTEMPTS => {
-                let late = robot.lines().find(|l| l.contains("worst tick start")).unwrap_or("no tick report");
-                let steal = steal_ms().zip(steal_before).map(|(a, b)| format!("{} ms", a - b));
-                eprintln!(
-                    "{what}, attempt {attempt}: {why}; again.\n  virtual robot: {late}; hypervisor steal over the \
-                     session: {}\n  bridge: {}",
-                    steal.as_deref().unwrap_or("unknown"),
-                    bridge
-                        .lines()
-                        .filter(|l| l.contains("SAFETY") || l.contains("cycles;"))
-                        .collect::<Vec<_>>()
-                        .join("\n  ")
-                );
-                std::thread::sleep(Duration::from_secs(2));
-                attempt += 1;
-            }
-            _ => return run,
-        }
+        let Some(why) = why.filter(|_| attempt < ATTEMPTS) else { return (out, robot) };
+        let late = robot_text.lines().find(|l| l.contains("worst tick start")).unwrap_or("no tick report");
+        let steal = steal_ms().zip(steal_before).map(|(a, b)| format!("{} ms", a - b));
+        let bridge_lines: Vec<_> =
+            bridge_text.lines().filter(|l| l.contains("SAFETY") || l.contains("cycles;")).collect();
+        eprintln!(
+            "{what}, attempt {attempt}: {why}; again.\n  virtual robot: {late}; hypervisor steal over the session: \
+             {}\n  bridge: {}",
+            steal.as_deref().unwrap_or("unknown"),
+            bridge_lines.join("\n  ")
+        );
+        std::thread::sleep(Duration::from_secs(2));
+        attempt += 1;
     }
 }
 
@@ -160,32 +175,18 @@ fn steal_ms() -> Option<u64> {
     Some(cpu.get(8)?.parse::<u64>().ok()? * 10)
 }
 
-/// The missed deadlines of the bridge's closing statistics line ("..., N deadline misses, ...").
-fn deadline_misses(bridge: &str) -> Option<u64> {
-    let before = bridge.split(" deadline misses").next().filter(|b| b.len() < bridge.len())?;
-    before.rsplit(' ').next()?.parse().ok()
-}
-
 #[test]
 fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let (truth, rec, rrd) =
         (dir.path().join("truth.csv"), dir.path().join("bridge.csv"), dir.path().join("bridge.rrd"));
-    let (bridge, robot) = retry_stalls(
-        "walk",
-        |attempt| {
-            let link = Link::new(&format!("w{attempt}"));
-            let robot = link.robot(&["--duration", "25", "--record", truth.to_str().unwrap()]);
-            std::thread::sleep(Duration::from_millis(300));
-            let bridge = link
-                .bridge(&["--duration", "20", "--record", rec.to_str().unwrap(), "--rrd", rrd.to_str().unwrap()])
+    let (bridge, robot) =
+        retry_stalls("walk", "w", &["--duration", "25", "--record", truth.to_str().unwrap()], &rec, |link| {
+            link.bridge(&["--duration", "20", "--record", rec.to_str().unwrap(), "--rrd", rrd.to_str().unwrap()])
                 .wait_with_output()
-                .unwrap();
-            (bridge, robot.wait_with_output().unwrap())
-        },
-        |(bridge, robot)| (text(bridge), text(robot)),
-    );
+                .unwrap()
+        });
     assert!(bridge.status.success(), "bridge: {}\nrobot: {}", text(&bridge), text(&robot));
     assert!(robot.status.success(), "robot: {}", text(&robot));
     eprintln!("{}", text(&bridge));
@@ -220,25 +221,22 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     assert!(out.status.success(), "rerun rrd verify: {}", text(&out));
 }
 
-/// Runs a short session with `fault`; returns the bridge's output, its recording and the robot's log.
-fn faulty(tag: &str, fault: &[&str]) -> (Output, PathBuf, String, tempfile::TempDir) {
+/// Runs a short session with `fault` (run again after a machine stall when `retry` names it, see
+/// `retry_stalls`); returns the bridge's output, its recording and the robot's log.
+fn faulty(retry: Option<&str>, tag: &str, fault: &[&str]) -> (Output, PathBuf, String, tempfile::TempDir) {
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge.csv");
-    let link = Link::new(tag);
     let mut args = vec!["--duration", "6"];
     for f in fault {
         args.extend(["--fault", f]);
     }
-    let robot = link.robot(&args);
-    std::thread::sleep(Duration::from_millis(300));
-    let bridge = link.bridge(&["--duration", "4", "--record", rec.to_str().unwrap()]).wait_with_output().unwrap();
-    let robot = robot.wait_with_output().unwrap();
+    let bridge =
+        |link: &Link| link.bridge(&["--duration", "4", "--record", rec.to_str().unwrap()]).wait_with_output().unwrap();
+    let (bridge, robot) = match retry {
+        Some(what) => retry_stalls(what, tag, &args, &rec, bridge),
+        None => session(tag, &args, bridge),
+    };
     (bridge, rec, text(&robot), dir)
-}
-
-/// `faulty`, run again when a machine stall ended the session before its fault did (`retry_stalls`).
-fn faulty_retrying(what: &str, tag: &str, fault: &[&str]) -> (Output, PathBuf, String, tempfile::TempDir) {
-    retry_stalls(what, |attempt| faulty(&format!("{tag}{attempt}"), fault), |(out, _, log, _)| (text(out), log.clone()))
 }
 
 fn assert_safe_stop(what: &str, out: &Output, rec: &Path, needle: &str) {
@@ -252,21 +250,21 @@ fn assert_safe_stop(what: &str, out: &Output, rec: &Path, needle: &str) {
 #[test]
 fn a_silent_robot_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty("s", &["stop-sending=1.5"]);
+    let (out, rec, _, _d) = faulty(None, "s", &["stop-sending=1.5"]);
     assert_safe_stop("robot stops sending", &out, &rec, "no sensor packet for 20 ms");
 }
 
 #[test]
 fn a_wrong_session_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty_retrying("wrong session", "i", &["wrong-session=1.5"]);
+    let (out, rec, _, _d) = faulty(Some("wrong session"), "i", &["wrong-session=1.5"]);
     assert_safe_stop("wrong session", &out, &rec, "sensor packets carry session");
 }
 
 #[test]
 fn a_wrong_version_is_refused_at_the_handshake() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, _, _, _d) = faulty("v", &["wrong-version"]);
+    let (out, _, _, _d) = faulty(None, "v", &["wrong-version"]);
     assert_eq!(out.status.code(), Some(2), "{}", text(&out));
     assert!(text(&out).contains("speaks protocol v3"), "{}", text(&out));
 }
@@ -274,7 +272,7 @@ fn a_wrong_version_is_refused_at_the_handshake() {
 #[test]
 fn a_driver_error_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty_retrying("driver error", "d", &["driver-error=1.5"]);
+    let (out, rec, _, _d) = faulty(Some("driver error"), "d", &["driver-error=1.5"]);
     assert_safe_stop("driver error", &out, &rec, "driver 0 reports error code 3 (temperature)");
 }
 
@@ -283,20 +281,11 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge3.csv");
-    let (bridge, _robot) = retry_stalls(
-        "FMI 3.0 walk",
-        |attempt| {
-            let link = Link::new(&format!("f{attempt}"));
-            let robot = link.robot(&["--duration", "24"]);
-            std::thread::sleep(Duration::from_millis(300));
-            let bridge = link
-                .bridge_with(&controller_fmu("fmi3"), &["--duration", "20", "--record", rec.to_str().unwrap()])
-                .wait_with_output()
-                .unwrap();
-            (bridge, robot.wait_with_output().unwrap())
-        },
-        |(bridge, robot)| (text(bridge), text(robot)),
-    );
+    let (bridge, _robot) = retry_stalls("FMI 3.0 walk", "f", &["--duration", "24"], &rec, |link| {
+        link.bridge_with(&controller_fmu("fmi3"), &["--duration", "20", "--record", rec.to_str().unwrap()])
+            .wait_with_output()
+            .unwrap()
+    });
     assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}", text(&bridge));
     // Walking speed from the bridge's own recording against `simulate` over the same 20 s, after the
     // start-up (see `speed`).
@@ -314,7 +303,7 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
 #[test]
 fn a_joint_past_its_limit_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty_retrying("joint limit", "l", &["joint-past-limit=1.5"]);
+    let (out, rec, _, _d) = faulty(Some("joint limit"), "l", &["joint-past-limit=1.5"]);
     assert_safe_stop("joint limit", &out, &rec, "outside its limits");
     assert!(text(&out).contains("left_knee at 20"), "{}", text(&out));
 }
@@ -322,7 +311,7 @@ fn a_joint_past_its_limit_latches_the_safety() {
 #[test]
 fn random_packet_loss_is_survived_and_counted() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty_retrying("5 % loss", "p", &["drop=0.05"]);
+    let (out, rec, _, _d) = faulty(Some("5 % loss"), "p", &["drop=0.05"]);
     assert!(out.status.success(), "5 % loss must not stop the bridge: {}", text(&out));
     let stats = read_json(&rec.with_extension("stats.json"));
     let lost = stats["sensor_packets_lost"].as_u64().unwrap();
@@ -337,21 +326,14 @@ fn sigint_mid_walk_stops_safely_with_a_complete_recording() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge.csv");
-    let (out, robot) = retry_stalls(
-        "SIGINT",
-        |attempt| {
-            let link = Link::new(&format!("c{attempt}"));
-            let robot = link.robot(&["--duration", "10"]);
-            std::thread::sleep(Duration::from_millis(300));
-            let bridge = link.bridge(&["--duration", "8", "--record", rec.to_str().unwrap()]);
-            std::thread::sleep(Duration::from_secs(3));
-            // `ip netns exec` execs the program: this pid is the bridge.
-            let status = Command::new("sh").args(["-c", &format!("kill -INT {}", bridge.id())]).status().unwrap();
-            assert!(status.success());
-            (bridge.wait_with_output().unwrap(), robot.wait_with_output().unwrap())
-        },
-        |(bridge, robot)| (text(bridge), text(robot)),
-    );
+    let (out, robot) = retry_stalls("SIGINT", "c", &["--duration", "10"], &rec, |link| {
+        let bridge = link.bridge(&["--duration", "8", "--record", rec.to_str().unwrap()]);
+        std::thread::sleep(Duration::from_secs(3));
+        // `ip netns exec` execs the program: this pid is the bridge.
+        let status = Command::new("sh").args(["-c", &format!("kill -INT {}", bridge.id())]).status().unwrap();
+        assert!(status.success());
+        bridge.wait_with_output().unwrap()
+    });
     assert_safe_stop("SIGINT", &out, &rec, "stopped by a signal");
     let (_, rows) = read_csv(&rec);
     // Complete: one row per millisecond up to the stop, then the safe mode (0.2 s).
