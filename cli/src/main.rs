@@ -44,6 +44,9 @@ enum Command {
     Sweep(commands::sweep::Args),
     /// Tune the CPG parameters for speed or cost of transport (CMA-ES with restarts).
     Tune(commands::tune::Args),
+    /// Walk each configuration's robustness set: friction 0.5-1.2, perturbed starts, each assumed
+    /// parameter -10 %/+10 %, physics steps 0.25 / 1 ms.
+    Robustness(commands::robustness::Args),
 }
 
 fn main() -> ExitCode {
@@ -60,6 +63,7 @@ fn main() -> ExitCode {
         Command::BridgeRobot(a) => commands::bridge::robot_json(a),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Tune(a) => commands::tune::run(a),
+        Command::Robustness(a) => commands::robustness::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

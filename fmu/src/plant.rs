@@ -1,8 +1,10 @@
 //! EcoWalkerPlant: the robot's physics as a co-simulation component. Inputs: the four motor
 //! current commands and the belt speed; outputs: every channel of a simulated recording that the
 //! plant computes (same names as `simulate`'s CSV columns, SI units); parameters: every physical
-//! value of the configuration. Any communication step is taken in equal physics sub-steps no longer
-//! than `protocol.physics_dt_s`.
+//! value of the configuration. A communication step that is a whole number of physics steps (to a
+//! millionth of a step: a master's `t_(k+1) - t_k` rounding does not matter) is taken as that many
+//! steps of exactly `protocol.physics_dt_s`; any other in equal sub-steps no longer than it, with the
+//! variable-step BDF2 coefficients (`ecowalker_model::plant::Plant::substeps`).
 
 use std::sync::Arc;
 
@@ -51,6 +53,7 @@ enum Out {
     Energy(Side, usize),
     AnklePowerPaper(Side),
     AnklePowerSpring(Side),
+    FootHeight(Side, usize),
     MechanicalEnergy,
 }
 
@@ -83,6 +86,7 @@ impl Out {
             Out::Energy(side, k) => o.spring_energy[side.index()][k],
             Out::AnklePowerPaper(side) => o.ankle_power_paper[side.index()],
             Out::AnklePowerSpring(side) => o.ankle_power_spring[side.index()],
+            Out::FootHeight(side, k) => o.foot_heights[side.index()][k],
             Out::MechanicalEnergy => o.mechanical_energy,
             Out::TrunkPos(_) | Out::TrunkVel(_) | Out::Angle(..) | Out::Rate(..) => unreachable!("state outputs"),
         }
@@ -159,6 +163,11 @@ fn output_rows() -> Vec<(String, Out, String)> {
             Out::AnklePowerSpring(side),
             format!("{s} ankle power as SOL+GAS torque times ankle velocity"),
         ));
+        let points = ["heel", "toe joint", "toe tip"];
+        for (k, name) in channels::foot_heights(side).into_iter().enumerate() {
+            let what = format!("{s} {} height above the ground (negative: pressed into the sole)", points[k]);
+            rows.push((name, Out::FootHeight(side, k), what));
+        }
     }
     rows.push((
         channels::MECHANICAL_ENERGY.to_string(),

@@ -21,12 +21,21 @@ impl BlockArrow {
         BlockArrow { c: Matrix2::zeros(), b: [Matrix2x4::zeros(); 2], l: [Matrix4::zeros(); 2] }
     }
 
-    /// `2 self - previous`: the linear extrapolation one step ahead.
-    pub fn extrapolate(&self, previous: &BlockArrow) -> BlockArrow {
+    /// `self + w (self - previous)`: the linear extrapolation one step ahead when this step is `w`
+    /// times as long as the previous one; `w = 1` is computed as `2 self - previous` (what every step
+    /// of a constant length takes, so that those results do not depend on this general form).
+    pub fn extrapolate(&self, previous: &BlockArrow, w: f64) -> BlockArrow {
+        if w == 1.0 {
+            return BlockArrow {
+                c: self.c * 2.0 - previous.c,
+                b: [0, 1].map(|k| self.b[k] * 2.0 - previous.b[k]),
+                l: [0, 1].map(|k| self.l[k] * 2.0 - previous.l[k]),
+            };
+        }
         BlockArrow {
-            c: self.c * 2.0 - previous.c,
-            b: [0, 1].map(|k| self.b[k] * 2.0 - previous.b[k]),
-            l: [0, 1].map(|k| self.l[k] * 2.0 - previous.l[k]),
+            c: self.c + (self.c - previous.c) * w,
+            b: [0, 1].map(|k| self.b[k] + (self.b[k] - previous.b[k]) * w),
+            l: [0, 1].map(|k| self.l[k] + (self.l[k] - previous.l[k]) * w),
         }
     }
 
@@ -282,7 +291,9 @@ mod tests {
         b.c[(0, 1)] += 1.0;
         b.c[(1, 0)] += 1.0;
         b.l[1][(2, 2)] -= 0.5;
-        assert!((a.extrapolate(&b).to_dense() - (a.to_dense() * 2.0 - b.to_dense())).norm() < 1e-12);
+        assert!((a.extrapolate(&b, 1.0).to_dense() - (a.to_dense() * 2.0 - b.to_dense())).norm() < 1e-12);
+        let w = 0.7;
+        assert!((a.extrapolate(&b, w).to_dense() - (a.to_dense() * (1.0 + w) - b.to_dense() * w)).norm() < 1e-12);
     }
 
     #[test]

@@ -3,8 +3,9 @@
 //!
 //! Both schemes have the form `q1 = qa + b v1`, `M (v1 - va) = b F(q1, v1)`:
 //! implicit Euler `qa = q0`, `va = v0`, `b = h`; BDF2 `qa = (4 q0 - q_1) / 3`, `va = (4 v0 - v_1) / 3`,
-//! `b = 2 h / 3` with the previous step's `q_1`, `v_1` (the first step, and any step of another length
-//! than the last, is implicit Euler). `F` is
+//! `b = 2 h / 3` with the previous step's `q_1`, `v_1`; a step `w` times as long as the previous one
+//! takes the variable-step coefficients of [`bdf2_start`] (the first step, and a step more than
+//! [`MAX_STEP_RATIO`] times the last, is implicit Euler). `F` is
 //! - the springs, joint and boom friction, linearised: `f_s + K (q1 - q0) + D (v1 - v0)`;
 //! - gravity and velocity products, explicit (BDF2 extrapolates them and the mass
 //!   matrix to the end of the step, `2 x0 - x_1`, which keeps the scheme second order);
@@ -34,9 +35,28 @@ use crate::state::{Previous, State, all_finite};
 /// sets within 1-3 passes).
 const MAX_PASSES: usize = 8;
 
+/// The largest ratio of a step to the previous one that BDF2 takes; a longer step restarts with
+/// implicit Euler. Variable-step BDF2 is zero-stable for ratios below 1 + sqrt 2 (Grigorieff 1983);
+/// 2 keeps a margin.
+pub const MAX_STEP_RATIO: f64 = 2.0;
+
+/// The known part `qa`, `va` and the factor `b` of a BDF2 step of length `h`, `w` times the previous
+/// one (which started at `q_1`, `v_1`): `x1 = ((1 + w)^2 x0 - w^2 x_1) / (1 + 2w) + b x1'` with
+/// `b = h (1 + w) / (1 + 2w)`. `w = 1` is computed as the constant-step formula
+/// `(4 x0 - x_1) / 3`, `b = 2h / 3`, which every step of a constant length takes.
+#[inline]
+fn bdf2_start(q0: &VecN, v0: &VecN, q_1: &VecN, v_1: &VecN, h: f64, w: f64) -> (VecN, VecN, f64) {
+    if w == 1.0 {
+        return ((q0 * 4.0 - q_1) / 3.0, (v0 * 4.0 - v_1) / 3.0, 2.0 * h / 3.0);
+    }
+    let d = 1.0 + 2.0 * w;
+    let (a0, a1) = ((1.0 + w) * (1.0 + w) / d, w * w / d);
+    (q0 * a0 - q_1 * a1, v0 * a0 - v_1 * a1, h * (1.0 + w) / d)
+}
+
 /// Advances `state` by `h` with generalised motor torques `tau`; `eval` is the evaluation at `state`
-/// and `previous` the one at `state.previous` (BDF2 when that step had the length `h`, implicit Euler
-/// otherwise). Records the step in `state.previous`.
+/// and `previous` the one at `state.previous` (BDF2 when there is one, implicit Euler otherwise).
+/// Records the step in `state.previous`.
 pub fn step(
     model: &Model,
     eval: &Evaluated,
@@ -46,21 +66,23 @@ pub fn step(
     previous: Option<&Evaluated>,
 ) -> Result<(), StepError> {
     let (q0, v0) = (state.q, state.v);
+    // BDF2 with the ratio w of this step to the previous one; beyond MAX_STEP_RATIO the two-step
+    // method is not zero-stable enough, and a fresh start is taken.
     let bdf2 = match (&state.previous, previous) {
-        (Some(p), Some(terms)) if p.h == h => Some((p, terms)),
+        (Some(p), Some(terms)) if p.h > 0.0 && h / p.h <= MAX_STEP_RATIO => Some((p, terms, h / p.h)),
         _ => None,
     };
     let extrapolated;
     let (qa, va, b, force, mass) = match bdf2 {
-        Some((p, terms)) => {
-            extrapolated = eval.mass.extrapolate(&terms.mass);
-            (
-                (q0 * 4.0 - p.q) / 3.0,
-                (v0 * 4.0 - p.v) / 3.0,
-                2.0 * h / 3.0,
-                eval.linearised_force + eval.explicit_force * 2.0 - terms.explicit_force + tau,
-                &extrapolated,
-            )
+        Some((p, terms, w)) => {
+            extrapolated = eval.mass.extrapolate(&terms.mass, w);
+            let (qa, va, b) = bdf2_start(&q0, &v0, &p.q, &p.v, h, w);
+            let explicit = if w == 1.0 {
+                eval.explicit_force * 2.0 - terms.explicit_force
+            } else {
+                eval.explicit_force + (eval.explicit_force - terms.explicit_force) * w
+            };
+            (qa, va, b, eval.linearised_force + explicit + tau, &extrapolated)
         }
         None => (q0, v0, h, eval.linearised_force + eval.explicit_force + tau, &eval.mass),
     };

@@ -16,6 +16,11 @@ use crate::state::State;
 /// physics (the fastest joint of a walk turns at tens of rad/s).
 pub const DIVERGED_RATE: f64 = 1e4;
 
+/// How far from a whole number of physics steps (in steps) a communication step may be and still be
+/// taken as that whole number: far above a master clock's rounding (1e-16 s .. 1e-12 s on steps of
+/// 0.5 ms), far below any step a master means to take.
+pub const GRID_TOLERANCE: f64 = 1e-6;
+
 /// What the plant is driven by.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Inputs {
@@ -51,6 +56,8 @@ pub struct Outputs {
     pub ankle_power_paper: [f64; 2],
     /// Ankle power as SOL+GAS torque times ankle velocity, W.
     pub ankle_power_spring: [f64; 2],
+    /// Per foot: height of the heel, toe joint and toe tip above the ground, m.
+    pub foot_heights: [[f64; 3]; 2],
     /// Kinetic plus gravitational energy, J.
     pub mechanical_energy: f64,
 }
@@ -129,13 +136,26 @@ impl Plant {
         (tau, currents)
     }
 
-    /// Advances by `h` seconds in equal physics steps no longer than the model's step.
+    /// The physics steps that advance by `h`: `h` a whole number of the model's steps (to
+    /// [`GRID_TOLERANCE`]) is that many steps of exactly the model's length, so that a step passed as
+    /// `t_(k+1) - t_k` of a master's clock, which differs from `h` in its last bits, gives the same
+    /// steps, bit for bit; any other `h` is cut into equal steps no longer than the model's.
+    pub fn substeps(&self, h: f64) -> (usize, f64) {
+        let dt = self.model.dt;
+        let whole = (h / dt).round();
+        if whole >= 1.0 && (h / dt - whole).abs() <= GRID_TOLERANCE {
+            return (whole as usize, dt);
+        }
+        let n = (h / dt - GRID_TOLERANCE).ceil().max(1.0) as usize;
+        (n, h / n as f64)
+    }
+
+    /// Advances by `h` seconds in the physics steps of [`Self::substeps`].
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
         if !self.inputs.currents.iter().all(|c| c.is_finite()) || !self.inputs.belt_speed.is_finite() {
             return Err(StepError::NonFiniteInput { t: self.state.t });
         }
-        let n = (h / self.model.dt - 1e-9).ceil().max(1.0) as usize;
-        let dt = h / n as f64;
+        let (n, dt) = self.substeps(h);
         let t0 = self.state.t;
         for k in 0..n {
             self.evaluated();
@@ -176,6 +196,7 @@ impl Plant {
         let mut grf = [[0.0; 2]; 2];
         let mut ankle_power_paper = [0.0; 2];
         let mut ankle_power_spring = [0.0; 2];
+        let mut foot_heights = [[0.0; 3]; 2];
         for side in Side::BOTH {
             let s = side.index();
             angles[s] = st.leg_angles(side);
@@ -186,6 +207,7 @@ impl Plant {
             }
             ankle_power_paper[s] = passive::ankle_power_paper(model, angles[s][1], angles[s][2], rates[s][2]);
             ankle_power_spring[s] = eval.passive[s].ankle_spring_torque * rates[s][2];
+            foot_heights[s] = eval.legs[s].contacts().map(|site| site.pos.y);
         }
         let mut motor_torques = [0.0; 4];
         let mut motor_power = [0.0; 4];
@@ -211,6 +233,7 @@ impl Plant {
             spring_energy: [eval.passive[0].energy, eval.passive[1].energy],
             ankle_power_paper,
             ankle_power_spring,
+            foot_heights,
             mechanical_energy,
         }
     }

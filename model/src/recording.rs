@@ -66,6 +66,12 @@ pub mod channels {
     pub fn ankle_power_spring(side: Side) -> String {
         format!("{}_ankle_power_spring_w", side.name())
     }
+    /// Heights above the ground of one foot's contact points: heel, toe joint, toe tip (negative
+    /// while a point presses into the sole and belt).
+    pub fn foot_heights(side: Side) -> [String; 3] {
+        let s = side.name();
+        ["heel", "toe_joint", "toe_tip"].map(|p| format!("{s}_{p}_z_m"))
+    }
     pub fn cpg_phase(side: Side) -> String {
         format!("{}_cpg_phase_rad", side.name())
     }
@@ -95,6 +101,7 @@ pub mod channels {
             v.extend(spring_energies(side));
             v.push(ankle_power_paper(side));
             v.push(ankle_power_spring(side));
+            v.extend(foot_heights(side));
             v.push(cpg_phase(side));
         }
         v.push(MECHANICAL_ENERGY.into());
@@ -200,6 +207,7 @@ fn sample_values(out: &Outputs, ctrl: &ControllerOutput, mut put: impl FnMut(f64
         out.spring_energy[s].iter().for_each(|&e| put(e));
         put(out.ankle_power_paper[s]);
         put(out.ankle_power_spring[s]);
+        out.foot_heights[s].iter().for_each(|&z| put(z));
         put(ctrl.phases[s]);
     }
     put(out.mechanical_energy);

@@ -3,7 +3,8 @@
 //! A sweep is a spec ([`spec`]) resolved into points ([`design`]), each walked and analysed
 //! ([`evaluate`]) on all cores ([`runner`]) and stored as Parquet ([`table`], [`store`]), one file per
 //! shard, resumable. [`slurm`] writes job-array scripts for clusters, [`tune`] optimises the CPG with
-//! CMA-ES ([`cmaes`]), and [`heatmap`] draws a two-parameter map as a PNG.
+//! CMA-ES ([`cmaes`]), [`heatmap`] draws a two-parameter map as a PNG, and [`robustness`] walks a
+//! configuration's robustness set (friction, perturbed starts, assumed parameters, physics steps).
 
 pub mod cmaes;
 pub mod derived;
@@ -11,6 +12,7 @@ pub mod design;
 pub mod error;
 pub mod evaluate;
 pub mod heatmap;
+pub mod robustness;
 pub mod runner;
 pub mod slurm;
 pub mod spec;

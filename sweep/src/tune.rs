@@ -440,26 +440,7 @@ mod tests {
     }
 
     fn dummy() -> ecowalker_model::analysis::Summary {
-        ecowalker_model::analysis::Summary {
-            speed_mps: 0.0,
-            cot_total: 0.0,
-            cot_net: 0.0,
-            ankle_power_amplification: 0.0,
-            mean_power_w: 0.0,
-            mean_motor_power_w: 0.0,
-            cycles: 0,
-            stride_time_s: 0.0,
-            stride_length_m: 0.0,
-            cadence_steps_per_min: 0.0,
-            toe_off_percent: 0.0,
-            positive_ankle_power_peak_w: 0.0,
-            positive_ankle_power_peak_percent: 0.0,
-            negative_ankle_power_peak_w: 0.0,
-            negative_ankle_power_peak_percent: 0.0,
-            knee_at_push_off_start_deg: 0.0,
-            ankle_at_knee_flexion_start_deg: 0.0,
-            window_s: [0.0, 0.0],
-        }
+        ecowalker_model::analysis::Summary::default()
     }
 
     #[test]

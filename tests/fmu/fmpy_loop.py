@@ -4,9 +4,15 @@ controller's current commands (read after its inputs are set: its sample) go to 
 both step. Writes a CSV with the columns of `ecowalker simulate` (so `ecowalker analyze` reads it).
 
 usage: fmpy_loop.py PLANT.fmu CONTROLLER.fmu DURATION_S OUT.csv [--configuration N] [--config-json F]
+                    [--stepping constant|grid] [--restart-at T]
 
 --config-json: a whole configuration file (as `ecowalker tune` writes): every key that is a parameter
 of an FMU (`section.key`) is set on it before initialisation, as any importer would.
+--stepping: `constant` passes the step h to every doStep; `grid` passes (k+1) h - k h, the difference of
+the master's grid times, as masters that keep time as start + k h do (it differs from h in its last
+bits on most steps).
+--restart-at T: at the step nearest T, both FMUs' states are serialised, the instances freed, new
+instances made from the same files and the states deserialised into them; the loop goes on with those.
 """
 import argparse
 import csv
@@ -21,6 +27,7 @@ from fmpy.fmi3 import FMU3Slave
 
 class Slave:
     def __init__(self, path, name):
+        self.path, self.name = path, name
         self.md = read_model_description(path)
         self.dir = extract(path)
         cls = FMU3Slave if self.md.fmiVersion.startswith("3") else FMU2Slave
@@ -73,6 +80,37 @@ class Slave:
         else:
             self.fmu.setReal(vrs, values)
 
+    def serialized_state(self):
+        if self.fmi3:
+            state = self.fmu.getFMUState()
+            data = self.fmu.serializeFMUState(state)
+            self.fmu.freeFMUState(state)
+        else:
+            state = self.fmu.getFMUstate()
+            data = self.fmu.serializeFMUstate(state)
+            self.fmu.freeFMUstate(state)
+        return data
+
+    def restore(self, data):
+        if self.fmi3:
+            state = self.fmu.deserializeFMUState(data)
+            self.fmu.setFMUState(state)
+            self.fmu.freeFMUState(state)
+        else:
+            state = self.fmu.deSerializeFMUstate(data)
+            self.fmu.setFMUstate(state)
+            self.fmu.freeFMUstate(state)
+
+    def restarted(self, stop):
+        """A new instance of the same FMU in this one's serialised state; this one is freed."""
+        data = self.serialized_state()
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+        fresh = Slave(self.path, self.name)
+        fresh.init(stop)
+        fresh.restore(data)
+        return fresh
+
     def init(self, stop):
         if self.fmi3:
             self.fmu.enterInitializationMode(startTime=0.0, stopTime=stop)
@@ -91,6 +129,8 @@ def main():
     ap.add_argument("--configuration", type=int, default=1)
     ap.add_argument("--config-json", help="a whole configuration file whose keys set the FMUs' parameters")
     ap.add_argument("--columns", help="comma-separated recording columns (default: every plant and controller output)")
+    ap.add_argument("--stepping", choices=["constant", "grid"], default="constant")
+    ap.add_argument("--restart-at", type=float, help="serialise both states at this time and go on in new instances")
     a = ap.parse_args()
     plant = Slave(a.plant, "plant")
     ctrl = Slave(a.controller, "controller")
@@ -135,21 +175,22 @@ def main():
     c_angles = [ctrl.vr[n] for n in c_in]
     c_currents = [ctrl.vr[n] for n in p_in_from_ctrl]
     p_currents = [plant.vr[n] for n in p_in_from_ctrl]
+    restart = None if a.restart_at is None else int(round(a.restart_at / h))
     with open(a.out, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(columns)
         for k in range(steps):
             t = k * h
+            if k == restart:
+                plant, ctrl = plant.restarted(stop), ctrl.restarted(stop)
             ctrl.set(c_angles, plant.get(p_angles))
             plant.set(p_currents, ctrl.get(c_currents))
             pv = iter(plant.get(p_rec))
             cv = iter(ctrl.get(c_rec))
             w.writerow([repr(t)] + [repr(next(pv) if s == "p" else next(cv)) for s in order])
+            step = (k + 1) * h - t if a.stepping == "grid" else h
             for s in (ctrl, plant):
-                if s.fmi3:
-                    s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-                else:
-                    s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+                s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
             if plant.get([plant.vr["trunk_z_m"]])[0] < 0.0:
                 break
     for s in (plant, ctrl):

@@ -3,10 +3,17 @@
 //! touch-down, mean ± SD over cycles on 0-100 %, toe-off, ankle power amplification, speed, cost of
 //! transport (total and net positive power), cadence, stride length and the timing of power peaks.
 //!
-//! Cycles are those of the left leg. Ankle power is the paper's formula evaluated on the recorded
-//! angles, with the ankle velocity differentiated from the ankle angle (as from real encoders).
+//! Both legs are analysed, each over its own cycles; the summary's gait figures are those of both
+//! legs' cycles pooled (the paper-style table), each leg's are in [`Summary::legs`], and
+//! [`Summary::symmetry_index_percent`] compares them. Ankle power is the paper's formula evaluated on
+//! the recorded angles, with the ankle velocity differentiated from the ankle angle (as from real
+//! encoders). The amplification is push-off over the storage peak in stance (`figures`); the swing's
+//! ankle power is reported apart. With ground forces and foot heights in the recording, the swing
+//! clearance of each foot is measured (`clearance`).
 
+pub mod clearance;
 pub mod cycles;
+pub mod figures;
 pub mod resample;
 
 use serde::{Deserialize, Serialize};
@@ -16,6 +23,7 @@ use crate::error::AnalysisError;
 use crate::model::Model;
 use crate::passive;
 use crate::recording::{Recording, channels};
+pub use clearance::SwingClearance;
 
 /// Analysis grid, Hz (the paper's interpolation rate).
 pub const GRID_HZ: f64 = 1000.0;
@@ -26,34 +34,94 @@ pub const CYCLE_POINTS: usize = 101;
 const TOUCH_DOWN_RISE_OF_RANGE: f64 = 0.25;
 /// Cycles shorter or longer than this factor of the median are dropped as mis-detections.
 const CYCLE_TOLERANCE: f64 = 0.5;
+/// Toe-off is where the foot's vertical force drops below this share of the body weight.
+const TOE_OFF_SHARE_OF_WEIGHT: f64 = 0.02;
+/// A foot lands with the first contact after its knee's swing peak that carries this share of the
+/// body weight (a scuff of the swing foot carries a few percent).
+const LANDING_SHARE_OF_WEIGHT: f64 = 0.25;
+/// ... within this time of the contact's start, s.
+const LANDING_RISE_S: f64 = 0.02;
 
-/// The paper's measures of one walk.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The paper's measures of one walk. The gait figures (stride, toe-off, power peaks, coordination)
+/// are those of both legs' cycles pooled; speed and power are the whole robot's over the left leg's
+/// whole cycles.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Summary {
     pub speed_mps: f64,
     pub cot_total: f64,
     pub cot_net: f64,
+    /// Push-off peak over |storage peak| of the pooled averaged ankle power (the paper's Fig. 3).
     pub ankle_power_amplification: f64,
     /// Mean total positive electrical power including standby, W.
     pub mean_power_w: f64,
     /// Mean positive electrical power of the four motors, W.
     pub mean_motor_power_w: f64,
+    /// Strides (cycles of the left leg) in the analysed window.
     pub cycles: usize,
     pub stride_time_s: f64,
     pub stride_length_m: f64,
     pub cadence_steps_per_min: f64,
     pub toe_off_percent: f64,
+    /// Push-off: the largest ankle power in stance, W, and where in the cycle, %.
     pub positive_ankle_power_peak_w: f64,
     pub positive_ankle_power_peak_percent: f64,
+    /// Storage: the most negative ankle power in stance before push-off, W, and where, %.
     pub negative_ankle_power_peak_w: f64,
     pub negative_ankle_power_peak_percent: f64,
+    /// The largest |ankle power| in swing (the unloaded foot ringing on its springs and stops), W,
+    /// and where, %: reported apart, never part of the amplification.
+    pub swing_ankle_power_peak_w: f64,
+    pub swing_ankle_power_peak_percent: f64,
     /// Knee flexion when the ankle push-off starts (the ankle's peak dorsiflexion in stance), deg.
     pub knee_at_push_off_start_deg: f64,
     /// Ankle dorsiflexion when the knee starts flexing in late stance (the knee's last stance
     /// minimum before toe-off), deg.
     pub ankle_at_knee_flexion_start_deg: f64,
+    /// Both feet's swing clearance (`None` without ground forces in the recording).
+    pub swing_clearance: Option<SwingClearance>,
+    /// Each leg's own figures: left, right.
+    pub legs: [LegSummary; 2],
+    /// Left against right.
+    pub symmetry_index_percent: Symmetry,
     /// Start and end of the analysed window, s.
     pub window_s: [f64; 2],
+}
+
+/// One leg's figures, over its own cycles.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct LegSummary {
+    pub cycles: usize,
+    pub stride_time_s: f64,
+    pub toe_off_percent: f64,
+    pub ankle_power_amplification: f64,
+    pub positive_ankle_power_peak_w: f64,
+    pub positive_ankle_power_peak_percent: f64,
+    pub negative_ankle_power_peak_w: f64,
+    pub negative_ankle_power_peak_percent: f64,
+    pub swing_ankle_power_peak_w: f64,
+    pub swing_ankle_power_peak_percent: f64,
+    pub knee_at_push_off_start_deg: f64,
+    pub ankle_at_knee_flexion_start_deg: f64,
+    /// Mean positive electrical power of this leg's hip and knee motors over the window, W.
+    pub hip_motor_power_w: f64,
+    pub knee_motor_power_w: f64,
+    pub swing_clearance: Option<SwingClearance>,
+}
+
+/// Symmetry indices, `100 (L - R) / ((L + R) / 2)` % (Robinson et al. 1987): 0 is a symmetric gait,
+/// positive where the left leg's figure is the larger.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Symmetry {
+    pub hip_motor_power: f64,
+    pub knee_motor_power: f64,
+    pub positive_ankle_power_peak: f64,
+    pub ankle_power_amplification: f64,
+    pub stride_time: f64,
+    pub toe_off: f64,
+}
+
+fn symmetry_index(l: f64, r: f64) -> f64 {
+    200.0 * (l - r) / (l + r)
 }
 
 /// Mean and standard deviation of one signal over the normalised cycle.
@@ -63,7 +131,7 @@ pub struct CycleCurve {
     pub sd: Vec<f64>,
 }
 
-/// Cycle-averaged curves of the left leg (angles in degrees at this edge, power in W).
+/// Cycle-averaged curves (angles in degrees at this edge, power in W).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Curves {
     pub percent: Vec<f64>,
@@ -82,7 +150,54 @@ pub struct Curves {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Analysis {
     pub summary: Summary,
+    /// Curves over both legs' cycles pooled (touch-down times: the left leg's, then the right's).
     pub curves: Curves,
+    /// Each leg's curves: left, right.
+    pub legs: [Curves; 2],
+}
+
+/// One leg's cycles: touch-downs, the normalised cycles of its signals and its toe-offs.
+struct LegCycles {
+    touch_downs: Vec<usize>,
+    hip: Vec<Vec<f64>>,
+    knee: Vec<Vec<f64>>,
+    ankle: Vec<Vec<f64>>,
+    power: Vec<Vec<f64>>,
+    /// Each cycle's toe-off, % of the cycle.
+    toe_off_percent: Vec<f64>,
+    clearance: Option<SwingClearance>,
+}
+
+impl LegCycles {
+    fn toe_off_mean(&self) -> f64 {
+        self.toe_off_percent.iter().sum::<f64>() / self.toe_off_percent.len() as f64
+    }
+}
+
+fn curve(c: &[Vec<f64>]) -> CycleCurve {
+    let (mean, sd) = cycles::mean_sd(c);
+    CycleCurve { mean, sd }
+}
+
+fn curves_of(legs: &[&LegCycles], t: &[f64]) -> Curves {
+    let pooled = |f: fn(&LegCycles) -> &Vec<Vec<f64>>| legs.iter().flat_map(|l| f(l).iter().cloned()).collect::<Vec<_>>();
+    let knee_cycles = pooled(|l| &l.knee);
+    let ankle_cycles = pooled(|l| &l.ankle);
+    Curves {
+        percent: (0..CYCLE_POINTS).map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64).collect(),
+        hip_deg: curve(&pooled(|l| &l.hip)),
+        knee_deg: curve(&knee_cycles),
+        ankle_deg: curve(&ankle_cycles),
+        ankle_power_w: curve(&pooled(|l| &l.power)),
+        knee_cycles_deg: knee_cycles,
+        ankle_cycles_deg: ankle_cycles,
+        touch_down_s: legs.iter().flat_map(|l| l.touch_downs.iter().map(|&i| t[i])).collect(),
+    }
+}
+
+/// The figures of averaged `curves` whose cycles have their toe-off at `toe_off_percent` on average.
+fn figures_of(curves: &Curves, toe_off_percent: f64) -> figures::CycleFigures {
+    figures::cycle_figures(&curves.ankle_power_w.mean, &curves.ankle_deg.mean, &curves.knee_deg.mean, toe_off_percent)
 }
 
 /// Analyses a recording with the robot described by `model`, skipping the first `transient_s`.
@@ -100,49 +215,70 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     }
     let col = |name: &str| rec.get(name).map(|c| &c[first..]);
     let t = col(channels::TIME)?;
-    let knee = col(&channels::angle(Side::Left, Joint::Knee))?;
-    let ankle = col(&channels::angle(Side::Left, Joint::Ankle))?;
-    let hip = col(&channels::angle(Side::Left, Joint::Hip))?;
-    let grf = rec.get(&channels::grf_z(Side::Left)).ok().map(|c| &c[first..]);
+    let threshold = TOE_OFF_SHARE_OF_WEIGHT * model.total_mass_kg() * model.gravity;
 
-    let tds = touch_downs_filtered(knee, ankle);
-    if tds.len() < 3 {
-        return Err(AnalysisError::NoCycles(format!(
-            "{} touch-downs of the left leg in {:.1} s (the robot does not walk?)",
-            tds.len(),
-            t[t.len() - 1] - t[0]
-        )));
-    }
-    let (a, b) = (tds[0], tds[tds.len() - 1]);
-
-    // Ankle power (paper's formula) with the ankle velocity from the angle, central differences.
-    let h = 1.0 / GRID_HZ;
-    let power: Vec<f64> = (0..t.len())
-        .map(|i| {
-            let (lo, hi) = (i.saturating_sub(1), (i + 1).min(t.len() - 1));
-            let rate = (ankle[hi] - ankle[lo]) / ((hi - lo) as f64 * h);
-            passive::ankle_power_paper(model, knee[i], ankle[i], rate)
+    let leg = |side: Side| -> Result<LegCycles, AnalysisError> {
+        let knee = col(&channels::angle(side, Joint::Knee))?;
+        let ankle = col(&channels::angle(side, Joint::Ankle))?;
+        let hip = col(&channels::angle(side, Joint::Hip))?;
+        let grf = col(&channels::grf_z(side)).ok();
+        let tds = touch_downs_filtered(knee, ankle);
+        if tds.len() < 3 {
+            return Err(AnalysisError::NoCycles(format!(
+                "{} touch-downs of the {} leg in {:.1} s (the robot does not walk?)",
+                tds.len(),
+                side.name(),
+                t[t.len() - 1] - t[0]
+            )));
+        }
+        // Ankle power (paper's formula) with the ankle velocity from the angle, central differences.
+        let h = 1.0 / GRID_HZ;
+        let power: Vec<f64> = (0..t.len())
+            .map(|i| {
+                let (lo, hi) = (i.saturating_sub(1), (i + 1).min(t.len() - 1));
+                let rate = (ankle[hi] - ankle[lo]) / ((hi - lo) as f64 * h);
+                passive::ankle_power_paper(model, knee[i], ankle[i], rate)
+            })
+            .collect();
+        let pairs: Vec<(usize, usize)> = tds.windows(2).map(|w| (w[0], w[1])).collect();
+        let deg = |x: &[f64]| x.iter().map(|v| v.to_degrees()).collect::<Vec<f64>>();
+        let norm = |s: &[f64]| pairs.iter().map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS)).collect::<Vec<_>>();
+        let toe_offs: Vec<usize> =
+            pairs.iter().map(|&(p, q)| cycles::toe_off(p, q, knee, ankle, grf, threshold)).collect();
+        let toe_off_percent =
+            pairs.iter().zip(&toe_offs).map(|(&(p, q), &to)| 100.0 * (to - p) as f64 / (q - p) as f64).collect();
+        let clearance = grf.map(|f| {
+            let landing_force = LANDING_SHARE_OF_WEIGHT * model.total_mass_kg() * model.gravity;
+            let windows: Vec<(usize, usize)> = pairs
+                .iter()
+                .zip(&toe_offs)
+                .map(|(&(_, q), &to)| {
+                    let peak = (to..q).max_by(|&a, &b| knee[a].total_cmp(&knee[b])).unwrap_or(to);
+                    clearance::swing_window(f, to, peak, q, landing_force, (LANDING_RISE_S * GRID_HZ) as usize)
+                })
+                .collect();
+            let bounces = pairs.iter().zip(&windows).map(|(&(_, q), &(_, land))| clearance::landing_bounces(f, land, q)).sum();
+            let heights = channels::foot_heights(side).map(|name| col(&name).ok());
+            let heights = match heights {
+                [Some(a), Some(b), Some(c)] => Some([a, b, c]),
+                _ => None,
+            };
+            clearance::swing_clearance(f, heights, &windows, bounces)
+        });
+        Ok(LegCycles {
+            hip: norm(&deg(hip)),
+            knee: norm(&deg(knee)),
+            ankle: norm(&deg(ankle)),
+            power: norm(&power),
+            toe_off_percent,
+            clearance,
+            touch_downs: tds,
         })
-        .collect();
-
-    let pairs: Vec<(usize, usize)> = tds.windows(2).map(|w| (w[0], w[1])).collect();
-    let deg = |x: &[f64]| x.iter().map(|v| v.to_degrees()).collect::<Vec<f64>>();
-    let norm = |s: &[f64]| pairs.iter().map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS)).collect::<Vec<_>>();
-    let curve = |c: &[Vec<f64>]| {
-        let (mean, sd) = cycles::mean_sd(c);
-        CycleCurve { mean, sd }
     };
-    let knee_cycles = norm(&deg(knee));
-    let ankle_cycles = norm(&deg(ankle));
-    let ankle_power_w = curve(&norm(&power));
-    let threshold = 0.02 * model.total_mass_kg() * model.gravity;
-    let toe_off_percent = pairs
-        .iter()
-        .map(|&(p, q)| 100.0 * (cycles::toe_off(p, q, knee, ankle, grf, threshold) - p) as f64 / (q - p) as f64)
-        .sum::<f64>()
-        / pairs.len() as f64;
+    let legs = [leg(Side::Left)?, leg(Side::Right)?];
+    let (a, b) = (legs[0].touch_downs[0], legs[0].touch_downs[legs[0].touch_downs.len() - 1]);
 
-    // Speed over the whole cycles: trunk displacement plus belt.
+    // Speed over the left leg's whole cycles: trunk displacement plus belt.
     let x = col(channels::TRUNK_X)?;
     let duration = t[b] - t[a];
     let belt = rec.get(channels::BELT).ok().map(|c| &c[first..]);
@@ -150,27 +286,60 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let speed = (x[b] - x[a]) / duration + belt_mean;
 
     // Positive electrical power: each motor's negative (regenerating) power removed, plus standby.
-    let mut motor_power = 0.0;
+    let mut motor = [[0.0; 2]; 2];
     for &(side, joint) in &MOTORS {
         let p = col(&channels::power(side, joint))?;
-        motor_power += p[a..b].iter().map(|v| v.max(0.0)).sum::<f64>() / (b - a) as f64;
+        motor[side.index()][usize::from(joint == Joint::Knee)] =
+            p[a..b].iter().map(|v| v.max(0.0)).sum::<f64>() / (b - a) as f64;
     }
+    let motor_power: f64 = motor.iter().flatten().sum();
     let total_power = motor_power + model.motor.standby_power;
     let weight = model.total_mass_kg() * model.gravity;
 
-    let mean_p = &ankle_power_w.mean;
-    let (pos_i, pos) = argmax(mean_p);
-    let (neg_i, neg) = argmin(mean_p);
-    let stride_time = duration / pairs.len() as f64;
-    let ankle_mean = curve(&ankle_cycles);
-    let knee_mean = curve(&knee_cycles);
-    // Push-off starts at the ankle's peak dorsiflexion in stance (before toe-off).
-    let to = (toe_off_percent.round() as usize).clamp(1, CYCLE_POINTS - 1);
-    let (push_i, _) = argmax(&ankle_mean.mean[..to]);
-    // The knee starts flexing in late stance where it leaves its stance minimum for the last time.
-    let knee_stance = &knee_mean.mean[..to];
-    let low = knee_stance.iter().cloned().fold(f64::INFINITY, f64::min);
-    let flex_i = knee_stance.iter().rposition(|&k| k <= low + 0.5).unwrap_or(0);
+    let leg_curves = [curves_of(&[&legs[0]], t), curves_of(&[&legs[1]], t)];
+    let leg_summary = |s: usize| {
+        let l = &legs[s];
+        let f = figures_of(&leg_curves[s], l.toe_off_mean());
+        let tds = &l.touch_downs;
+        LegSummary {
+            cycles: tds.len() - 1,
+            stride_time_s: (t[tds[tds.len() - 1]] - t[tds[0]]) / (tds.len() - 1) as f64,
+            toe_off_percent: l.toe_off_mean(),
+            ankle_power_amplification: f.amplification,
+            positive_ankle_power_peak_w: f.positive_peak_w,
+            positive_ankle_power_peak_percent: f.positive_peak_percent,
+            negative_ankle_power_peak_w: f.negative_peak_w,
+            negative_ankle_power_peak_percent: f.negative_peak_percent,
+            swing_ankle_power_peak_w: f.swing_peak_w,
+            swing_ankle_power_peak_percent: f.swing_peak_percent,
+            knee_at_push_off_start_deg: f.knee_at_push_off_start_deg,
+            ankle_at_knee_flexion_start_deg: f.ankle_at_knee_flexion_start_deg,
+            hip_motor_power_w: motor[s][0],
+            knee_motor_power_w: motor[s][1],
+            swing_clearance: l.clearance,
+        }
+    };
+    let per_leg = [leg_summary(0), leg_summary(1)];
+    let [l, r] = &per_leg;
+    let symmetry = Symmetry {
+        hip_motor_power: symmetry_index(l.hip_motor_power_w, r.hip_motor_power_w),
+        knee_motor_power: symmetry_index(l.knee_motor_power_w, r.knee_motor_power_w),
+        positive_ankle_power_peak: symmetry_index(l.positive_ankle_power_peak_w, r.positive_ankle_power_peak_w),
+        ankle_power_amplification: symmetry_index(l.ankle_power_amplification, r.ankle_power_amplification),
+        stride_time: symmetry_index(l.stride_time_s, r.stride_time_s),
+        toe_off: symmetry_index(l.toe_off_percent, r.toe_off_percent),
+    };
+
+    // Both legs' cycles pooled.
+    let curves = curves_of(&[&legs[0], &legs[1]], t);
+    let all_toe_offs: Vec<f64> = legs.iter().flat_map(|l| l.toe_off_percent.iter().copied()).collect();
+    let toe_off_percent = all_toe_offs.iter().sum::<f64>() / all_toe_offs.len() as f64;
+    let f = figures_of(&curves, toe_off_percent);
+    let stride_time = duration / per_leg[0].cycles as f64;
+    let swing_clearance = match (l.swing_clearance, r.swing_clearance) {
+        (Some(a), Some(b)) => Some(SwingClearance::combine(&a, &b)),
+        _ => None,
+    };
 
     // Cost of transport is undefined for a robot that does not move forward: NaN (JSON null).
     let cot = |p: f64| if speed > 0.0 { p / (weight * speed) } else { f64::NAN };
@@ -178,33 +347,28 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         speed_mps: speed,
         cot_total: cot(total_power),
         cot_net: cot(motor_power),
-        ankle_power_amplification: pos / neg.abs(),
+        ankle_power_amplification: f.amplification,
         mean_power_w: total_power,
         mean_motor_power_w: motor_power,
-        cycles: pairs.len(),
+        cycles: per_leg[0].cycles,
         stride_time_s: stride_time,
         stride_length_m: speed * stride_time,
         cadence_steps_per_min: 2.0 * 60.0 / stride_time,
         toe_off_percent,
-        positive_ankle_power_peak_w: pos,
-        positive_ankle_power_peak_percent: pos_i as f64,
-        negative_ankle_power_peak_w: neg,
-        negative_ankle_power_peak_percent: neg_i as f64,
-        knee_at_push_off_start_deg: knee_mean.mean[push_i],
-        ankle_at_knee_flexion_start_deg: ankle_mean.mean[flex_i],
+        positive_ankle_power_peak_w: f.positive_peak_w,
+        positive_ankle_power_peak_percent: f.positive_peak_percent,
+        negative_ankle_power_peak_w: f.negative_peak_w,
+        negative_ankle_power_peak_percent: f.negative_peak_percent,
+        swing_ankle_power_peak_w: f.swing_peak_w,
+        swing_ankle_power_peak_percent: f.swing_peak_percent,
+        knee_at_push_off_start_deg: f.knee_at_push_off_start_deg,
+        ankle_at_knee_flexion_start_deg: f.ankle_at_knee_flexion_start_deg,
+        swing_clearance,
+        legs: per_leg,
+        symmetry_index_percent: symmetry,
         window_s: [t[a], t[b]],
     };
-    let curves = Curves {
-        percent: (0..CYCLE_POINTS).map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64).collect(),
-        hip_deg: curve(&norm(&deg(hip))),
-        knee_deg: knee_mean,
-        ankle_deg: ankle_mean,
-        ankle_power_w,
-        knee_cycles_deg: knee_cycles,
-        ankle_cycles_deg: ankle_cycles,
-        touch_down_s: tds.iter().map(|&i| t[i]).collect(),
-    };
-    Ok(Analysis { summary, curves })
+    Ok(Analysis { summary, curves, legs: leg_curves })
 }
 
 /// The columns the analysis needs, each present and finite.
@@ -219,12 +383,15 @@ pub fn required_columns() -> Vec<String> {
     v
 }
 
-/// Every column the analysis reads: the required ones, and the belt speed and the left foot's
-/// vertical force when present (a sweep records only these).
+/// Every column the analysis reads: the required ones, and the belt speed, the feet's vertical forces
+/// and their contact points' heights when present (a sweep records only these).
 pub fn read_columns() -> Vec<String> {
     let mut v = required_columns();
     v.push(channels::BELT.to_string());
-    v.push(channels::grf_z(Side::Left));
+    for side in Side::BOTH {
+        v.push(channels::grf_z(side));
+        v.extend(channels::foot_heights(side));
+    }
     v
 }
 
@@ -260,12 +427,4 @@ fn touch_downs_filtered(knee: &[f64], ankle: &[f64]) -> Vec<usize> {
         }
     }
     tds[best.0..=best.1].to_vec()
-}
-
-fn argmax(v: &[f64]) -> (usize, f64) {
-    v.iter().cloned().enumerate().fold((0, f64::MIN), |m, (i, x)| if x > m.1 { (i, x) } else { m })
-}
-
-fn argmin(v: &[f64]) -> (usize, f64) {
-    v.iter().cloned().enumerate().fold((0, f64::MAX), |m, (i, x)| if x < m.1 { (i, x) } else { m })
 }

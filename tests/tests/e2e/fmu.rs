@@ -182,6 +182,33 @@ fn fmpy_master_reproduces_native_fmi2_and_fmi3_agree() {
     }
 }
 
+/// What a master cannot change: constant steps, steps passed as differences of grid times
+/// (`(k+1) h - k h`, different from `h` in the last bits on most steps) and a run restarted at 1 s
+/// from serialised states in new instances give the same recording, bit for bit, over 11 s of walking
+/// (FMI 2.0 and 3.0; every output of both FMUs).
+#[test]
+fn grid_stepping_and_a_restart_from_saved_states_change_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    for standard in ["fmi2", "fmi3"] {
+        let run = |name: &str, args: &[&str]| {
+            let out = dir.path().join(format!("{standard}-{name}.csv"));
+            let args: Vec<&std::ffi::OsStr> = args.iter().map(|a| a.as_ref()).collect();
+            run_fmpy_loop(standard, "11", &out, &args);
+            Csv::read(&out)
+        };
+        let constant = run("constant", &["--stepping", "constant"]);
+        let grid = run("grid", &["--stepping", "grid"]);
+        let restarted = run("restarted", &["--stepping", "grid", "--restart-at", "1"]);
+        assert_eq!(constant.col("time_s").len(), 11_000, "{standard}: the walk must last the 11 s");
+        let z = constant.col("trunk_z_m");
+        assert!(z[z.len() - 1] > 0.3, "{standard}: the robot must still walk");
+        for name in &constant.names {
+            assert_eq!(constant.col(name), grid.col(name), "{standard}: grid steps change {name}");
+            assert_eq!(constant.col(name), restarted.col(name), "{standard}: the restart changes {name}");
+        }
+    }
+}
+
 #[test]
 fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
     // The committed result of `ecowalker tune --config sol --objective speed`.

@@ -1,0 +1,90 @@
+//! The figures the paper reads off an averaged cycle: the ankle power peaks of push-off and of the
+//! storage phase before it, the swing's power (reported apart), and the ankle-knee coordination.
+
+/// Figures of one averaged cycle (curves on 0-100 %, angles in degrees, power in W).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CycleFigures {
+    /// Push-off: the largest ankle power in stance (touch-down to toe-off), W, and where, %.
+    pub positive_peak_w: f64,
+    pub positive_peak_percent: f64,
+    /// Storage: the most negative ankle power in stance before the push-off peak, W, and where, %.
+    pub negative_peak_w: f64,
+    pub negative_peak_percent: f64,
+    /// Push-off peak over |storage peak| (the paper's amplification, Fig. 3).
+    pub amplification: f64,
+    /// The largest |ankle power| in swing (after toe-off): the unloaded foot's motion on its springs
+    /// and stops, never part of the amplification. W, and where, %.
+    pub swing_peak_w: f64,
+    pub swing_peak_percent: f64,
+    /// Knee flexion when the ankle push-off starts (the ankle's peak dorsiflexion in stance), deg.
+    pub knee_at_push_off_start_deg: f64,
+    /// Ankle dorsiflexion when the knee starts flexing in late stance (the knee's last stance
+    /// minimum before toe-off), deg.
+    pub ankle_at_knee_flexion_start_deg: f64,
+}
+
+/// Reads the figures off the averaged ankle power, ankle and knee curves (equal lengths, first point
+/// at touch-down), with toe-off at `toe_off_percent`.
+pub fn cycle_figures(power: &[f64], ankle_deg: &[f64], knee_deg: &[f64], toe_off_percent: f64) -> CycleFigures {
+    let n = power.len();
+    let per = |i: usize| 100.0 * i as f64 / (n - 1) as f64;
+    // Toe-off as an index: stance is [0, to], swing (to, n).
+    let to = ((toe_off_percent / 100.0 * (n - 1) as f64).round() as usize).clamp(1, n - 1);
+    let (pos_i, pos) = argmax(&power[..=to]);
+    let (neg_i, neg) = argmin(&power[..=pos_i]);
+    let (swing_i, swing) = power[to + 1..]
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| (to + 1 + i, p))
+        .fold((to, 0.0f64), |m, (i, p)| if p.abs() > m.1.abs() { (i, p) } else { m });
+    // Push-off starts at the ankle's peak dorsiflexion in stance.
+    let (push_i, _) = argmax(&ankle_deg[..to]);
+    // The knee starts flexing in late stance where it leaves its stance minimum for the last time.
+    let knee_stance = &knee_deg[..to];
+    let low = knee_stance.iter().copied().fold(f64::INFINITY, f64::min);
+    let flex_i = knee_stance.iter().rposition(|&k| k <= low + 0.5).unwrap_or(0);
+    CycleFigures {
+        positive_peak_w: pos,
+        positive_peak_percent: per(pos_i),
+        negative_peak_w: neg,
+        negative_peak_percent: per(neg_i),
+        // A stance without storage (no negative power before push-off) amplifies without bound.
+        amplification: if neg < 0.0 { pos / -neg } else { f64::INFINITY },
+        swing_peak_w: swing,
+        swing_peak_percent: per(swing_i),
+        knee_at_push_off_start_deg: knee_deg[push_i],
+        ankle_at_knee_flexion_start_deg: ankle_deg[flex_i],
+    }
+}
+
+fn argmax(v: &[f64]) -> (usize, f64) {
+    v.iter().copied().enumerate().fold((0, f64::MIN), |m, (i, x)| if x > m.1 { (i, x) } else { m })
+}
+
+fn argmin(v: &[f64]) -> (usize, f64) {
+    v.iter().copied().enumerate().fold((0, f64::MAX), |m, (i, x)| if x < m.1 { (i, x) } else { m })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cycle with storage at 40 % (-1 W), push-off at 55 % (+3 W), toe-off at 60 % and a swing
+    /// spike of -5 W at 70 %: the amplification is 3, the spike is reported as the swing's.
+    #[test]
+    fn the_swing_spike_is_not_the_storage_peak() {
+        let mut power = vec![0.0; 101];
+        power[40] = -1.0;
+        power[55] = 3.0;
+        power[70] = -5.0;
+        let ankle: Vec<f64> = (0..101).map(|i| if i < 50 { i as f64 * 0.3 } else { 15.0 - i as f64 * 0.2 }).collect();
+        let knee: Vec<f64> = (0..101).map(|i| if i < 52 { 5.0 } else { 5.0 + (i - 52) as f64 }).collect();
+        let f = cycle_figures(&power, &ankle, &knee, 60.0);
+        assert_eq!((f.positive_peak_w, f.positive_peak_percent), (3.0, 55.0));
+        assert_eq!((f.negative_peak_w, f.negative_peak_percent), (-1.0, 40.0));
+        assert_eq!(f.amplification, 3.0);
+        assert_eq!((f.swing_peak_w, f.swing_peak_percent), (-5.0, 70.0));
+        assert_eq!(f.knee_at_push_off_start_deg, 5.0);
+        assert_eq!(f.ankle_at_knee_flexion_start_deg, ankle[52]);
+    }
+}
