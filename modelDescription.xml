@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{8c51771e-e35e-56ee-7806-abf01d8ace2c}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{1356c323-f4af-a094-db8c-f36e9daaa96f}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EcoWalkerPlant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -97,17 +97,17 @@
     <ScalarVariable name="body.ankle_height_m" valueReference="1000" description="Ankle axis above the sole (derived: foot height 1 unit = 27.5 mm). Source: derived." causality="parameter" variability="fixed">
       <Real unit="m" start="0.0275"/>
     </ScalarVariable>
-    <ScalarVariable name="body.ankle_to_toe_joint_m" valueReference="1001" description="Ankle to toe joint along the sole, the paper&apos;s l_heel (paper value, layout assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.048"/>
+    <ScalarVariable name="body.ankle_to_toe_joint_m" valueReference="1001" description="Ankle to toe joint along the sole: the 72 mm rear foot (the derived 96 mm foot less the paper&apos;s 24 mm toe) less the heel&apos;s lever (assumed, calibrated). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="m" start="0.024"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_friction_x_ns_per_m" valueReference="1002" description="Viscous friction of the boom&apos;s fore-aft slider (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="0.28"/>
+      <Real unit="N.s/m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_friction_z_ns_per_m" valueReference="1003" description="Viscous friction of the boom&apos;s vertical guide (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_mass_x_kg" valueReference="1004" description="Boom mass that moves with the trunk fore-aft (assumed; its weight is taken as counterbalanced). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="kg" start="2"/>
+      <Real unit="kg" start="2.5498"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_mass_z_kg" valueReference="1005" description="Boom mass that moves with the trunk up-down (assumed; weight counterbalanced). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="kg" start="0"/>
@@ -121,11 +121,11 @@
     <ScalarVariable name="body.gyration_ratio" valueReference="1008" description="Radius of gyration about the centre of mass, as a fraction of segment length (assumed uniform rod: 1/sqrt(12)). Source: assumed." causality="parameter" variability="fixed">
       <Real start="0.2887"/>
     </ScalarVariable>
-    <ScalarVariable name="body.heel_behind_ankle_m" valueReference="1009" description="Heel contact point behind the ankle, along the sole (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.024"/>
+    <ScalarVariable name="body.heel_behind_ankle_m" valueReference="1009" description="Heel contact point behind the ankle, along the sole: the paper&apos;s l_heel = 48 mm read as the heel&apos;s lever (assumed, calibrated between 24 and 48 mm; docs/calibration.md). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="m" start="0.048"/>
     </ScalarVariable>
-    <ScalarVariable name="body.shank_com_fraction" valueReference="1010" description="Shank centre of mass as a fraction of its length from the knee (assumed uniform). Source: assumed." causality="parameter" variability="fixed">
-      <Real start="0.5"/>
+    <ScalarVariable name="body.shank_com_fraction" valueReference="1010" description="Shank centre of mass as a fraction of its length from the knee (assumed, calibrated; 0.5 = uniform). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real start="0.45644"/>
     </ScalarVariable>
     <ScalarVariable name="body.shank_length_m" valueReference="1011" description="Knee to ankle (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.16"/>
@@ -134,7 +134,7 @@
       <Real unit="kg" start="0.138"/>
     </ScalarVariable>
     <ScalarVariable name="body.thigh_com_fraction" valueReference="1013" description="Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the knee motor of a SOLO-style leg sits near the hip, which moves it up). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.18"/>
+      <Real start="0.26726"/>
     </ScalarVariable>
     <ScalarVariable name="body.thigh_length_m" valueReference="1014" description="Hip to knee (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.16"/>
@@ -146,7 +146,7 @@
       <Real unit="m" start="0.024"/>
     </ScalarVariable>
     <ScalarVariable name="body.toe_mass_fraction" valueReference="1017" description="Share of the foot mass in the toe segment (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.28"/>
+      <Real start="0.2853"/>
     </ScalarVariable>
     <ScalarVariable name="body.trunk_length_m" valueReference="1018" description="Trunk length, hip to top (derived: 5.09 foot heights). Drawing only: trunk rotation is locked. Source: derived." causality="parameter" variability="fixed">
       <Real unit="m" start="0.14"/>
@@ -155,13 +155,13 @@
       <Real unit="kg" start="0.739"/>
     </ScalarVariable>
     <ScalarVariable name="body.trunk_pitch_deg" valueReference="1020" description="Pitch at which the boom locks the trunk, positive leaning forward (assumed; the hip angle is measured against the trunk axis, so this rotates the whole leg pattern). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="deg" start="-4"/>
+      <Real unit="deg" start="-2.4765"/>
     </ScalarVariable>
     <ScalarVariable name="springs.gas_rest_ankle_deg" valueReference="1021" description="Ankle angle at which GAS is at rest with the knee at `gas_rest_knee_deg` (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="-22"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.gas_rest_knee_deg" valueReference="1022" description="Knee angle at which GAS is at rest (assumed: straight knee). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="0"/>
+    <ScalarVariable name="springs.gas_rest_knee_deg" valueReference="1022" description="Knee angle at which GAS is at rest with the ankle at `gas_rest_ankle_deg` (assumed, calibrated; 0 = straight knee). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="deg" start="5.716"/>
     </ScalarVariable>
     <ScalarVariable name="springs.k_gas_n_per_mm" valueReference="1023" description="Gastrocnemius spring stiffness (paper, Table II). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N/mm" start="1.4"/>
@@ -197,7 +197,7 @@
       <Real unit="deg" start="15"/>
     </ScalarVariable>
     <ScalarVariable name="springs.toe_tendon_r_ankle_m" valueReference="1034" description="Toe tendon effective radius at the ankle, which it crosses on the way from thigh to toe (assumed; dorsiflexion slackens it, so it lifts the foot in swing). 0 = routed through the axis. Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0054"/>
+      <Real unit="m" start="0.01018"/>
     </ScalarVariable>
     <ScalarVariable name="springs.toe_tendon_r_knee_m" valueReference="1035" description="Toe tendon effective radius at the knee (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m" start="0.012"/>
@@ -212,10 +212,10 @@
       <Real unit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="stops.actuated_joint_damping_nms_per_rad" valueReference="1039" description="Viscous joint friction of the hip and knee, joint side, including the transmission (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.052"/>
+      <Real unit="N.m.s/rad" start="0.04163"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.ankle_damping_nms_per_rad" valueReference="1040" description="Viscous joint friction of the passive ankle (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.002"/>
+    <ScalarVariable name="stops.ankle_damping_nms_per_rad" valueReference="1040" description="Viscous joint friction of the passive ankle, with the bearing and the tendons&apos; sliding (assumed, calibrated; it damps the unloaded foot&apos;s swing ringing). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0061417"/>
     </ScalarVariable>
     <ScalarVariable name="stops.ankle_max_deg" valueReference="1041" description="Maximum dorsiflexion (paper: +15). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="15"/>
@@ -239,7 +239,7 @@
       <Real unit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="stops.stiffness_nm_per_rad" valueReference="1048" description="Stop stiffness (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="345"/>
+      <Real unit="N.m/rad" start="446.55"/>
     </ScalarVariable>
     <ScalarVariable name="stops.toe_damping_nms_per_rad" valueReference="1049" description="Viscous joint friction of the passive toe (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.001"/>
@@ -251,16 +251,16 @@
       <Real unit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="contact.damping_ns_per_m" valueReference="1052" description="Normal damping per contact point; the normal force is clipped at zero so it never pulls (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="135"/>
+      <Real unit="N.s/m" start="175.53"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.friction_coefficient" valueReference="1053" description="Coulomb friction coefficient sole-belt (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.48"/>
+    <ScalarVariable name="contact.friction_coefficient" valueReference="1053" description="Coulomb friction coefficient sole-belt (assumed: a rubber sole on a treadmill belt, 0.8; the model walks from 0.5 to 1.2, `ecowalker robustness`). Source: assumed." causality="parameter" variability="fixed">
+      <Real start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="contact.friction_regularisation_mps" valueReference="1054" description="Slip speed at which regularised friction reaches 71 % of its Coulomb value (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="contact.stiffness_n_per_m" valueReference="1055" description="Normal stiffness per contact point: sole and belt compliance (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N/m" start="35000"/>
+      <Real unit="N/m" start="15000"/>
     </ScalarVariable>
     <ScalarVariable name="motor.back_emf_limit" valueReference="1056" description="Limit the current by the voltage left over after back-EMF (derived from kt and the bus voltage). Source: derived." causality="parameter" variability="fixed">
       <Boolean start="true"/>
@@ -278,7 +278,7 @@
       <Real unit="Ohm" start="0.2326"/>
     </ScalarVariable>
     <ScalarVariable name="motor.rotor_inertia_kgm2" valueReference="1061" description="Rotor inertia, motor side; reflected to the joint times gear_ratio squared (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.000007"/>
+      <Real unit="kg.m2" start="0.000003133"/>
     </ScalarVariable>
     <ScalarVariable name="motor.standby_power_w" valueReference="1062" description="Standby power of the drivers and master board (paper: about 9 W). Source: paper." causality="parameter" variability="fixed">
       <Real unit="W" start="9"/>
@@ -341,7 +341,7 @@
       <Real start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="controller.startup_ramp_s" valueReference="1082" description="Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks started; from rest, full amplitudes make the robot trip in its first steps. Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="s" start="4.8"/>
+      <Real unit="s" start="9.3293"/>
     </ScalarVariable>
     <ScalarVariable name="protocol.initial_ankle_deg" valueReference="1083" description="Ankle angle at the start, both legs (assumed start state). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="0"/>
@@ -511,49 +511,67 @@
     <ScalarVariable name="left_ankle_power_spring_w" valueReference="146" description="left ankle power as SOL+GAS torque times ankle velocity" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="right_grf_x_n" valueReference="147" description="right foot ground reaction force, fore-aft" causality="output" variability="continuous">
+    <ScalarVariable name="left_heel_z_m" valueReference="147" description="left heel height above the ground (negative: pressed into the sole)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_toe_joint_z_m" valueReference="148" description="left toe joint height above the ground (negative: pressed into the sole)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="left_toe_tip_z_m" valueReference="149" description="left toe tip height above the ground (negative: pressed into the sole)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_grf_x_n" valueReference="150" description="right foot ground reaction force, fore-aft" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="right_grf_z_n" valueReference="148" description="right foot ground reaction force, vertical" causality="output" variability="continuous">
+    <ScalarVariable name="right_grf_z_n" valueReference="151" description="right foot ground reaction force, vertical" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="right_sol_force_n" valueReference="149" description="right SOL force (one-sided)" causality="output" variability="continuous">
+    <ScalarVariable name="right_sol_force_n" valueReference="152" description="right SOL force (one-sided)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="right_gas_force_n" valueReference="150" description="right GAS force (one-sided)" causality="output" variability="continuous">
+    <ScalarVariable name="right_gas_force_n" valueReference="153" description="right GAS force (one-sided)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="right_vas_force_n" valueReference="151" description="right VAS force (one-sided)" causality="output" variability="continuous">
+    <ScalarVariable name="right_vas_force_n" valueReference="154" description="right VAS force (one-sided)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="right_toe_spring_torque_nm" valueReference="152" description="right toe spring torque (one-sided)" causality="output" variability="continuous">
+    <ScalarVariable name="right_toe_spring_torque_nm" valueReference="155" description="right toe spring torque (one-sided)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="right_toe_tendon_force_n" valueReference="153" description="right toe tendon force (one-sided)" causality="output" variability="continuous">
+    <ScalarVariable name="right_toe_tendon_force_n" valueReference="156" description="right toe tendon force (one-sided)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="right_sol_energy_j" valueReference="154" description="right SOL stored energy" causality="output" variability="continuous">
+    <ScalarVariable name="right_sol_energy_j" valueReference="157" description="right SOL stored energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="right_gas_energy_j" valueReference="155" description="right GAS stored energy" causality="output" variability="continuous">
+    <ScalarVariable name="right_gas_energy_j" valueReference="158" description="right GAS stored energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="right_vas_energy_j" valueReference="156" description="right VAS stored energy" causality="output" variability="continuous">
+    <ScalarVariable name="right_vas_energy_j" valueReference="159" description="right VAS stored energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="right_toe_spring_energy_j" valueReference="157" description="right toe spring stored energy" causality="output" variability="continuous">
+    <ScalarVariable name="right_toe_spring_energy_j" valueReference="160" description="right toe spring stored energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="right_toe_tendon_energy_j" valueReference="158" description="right toe tendon stored energy" causality="output" variability="continuous">
+    <ScalarVariable name="right_toe_tendon_energy_j" valueReference="161" description="right toe tendon stored energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="right_ankle_power_paper_w" valueReference="159" description="right ankle power by the paper&apos;s formula" causality="output" variability="continuous">
+    <ScalarVariable name="right_ankle_power_paper_w" valueReference="162" description="right ankle power by the paper&apos;s formula" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="right_ankle_power_spring_w" valueReference="160" description="right ankle power as SOL+GAS torque times ankle velocity" causality="output" variability="continuous">
+    <ScalarVariable name="right_ankle_power_spring_w" valueReference="163" description="right ankle power as SOL+GAS torque times ankle velocity" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="mechanical_energy_j" valueReference="161" description="Kinetic plus gravitational energy" causality="output" variability="continuous">
+    <ScalarVariable name="right_heel_z_m" valueReference="164" description="right heel height above the ground (negative: pressed into the sole)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_toe_joint_z_m" valueReference="165" description="right toe joint height above the ground (negative: pressed into the sole)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="right_toe_tip_z_m" valueReference="166" description="right toe tip height above the ground (negative: pressed into the sole)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mechanical_energy_j" valueReference="167" description="Kinetic plus gravitational energy" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
@@ -621,6 +639,12 @@
       <Unknown index="153" dependencies=""/>
       <Unknown index="154" dependencies=""/>
       <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="94"/>
@@ -685,6 +709,12 @@
       <Unknown index="153"/>
       <Unknown index="154"/>
       <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -74,7 +74,8 @@ pub fn summary_json<'a>(
     }
 }
 
-/// Prints the analysis beside the paper's Table IV values for `config`.
+/// Prints the analysis beside the paper's Table IV values for `config`: the paper's figures from both
+/// legs' cycles pooled, then each leg's and their symmetry index, then the swing clearance.
 pub fn print(config: &str, s: &Summary) {
     let p = paper::results(config);
     let paper = |f: fn(&PaperResults) -> f64, digits: usize| {
@@ -90,19 +91,20 @@ pub fn print(config: &str, s: &Summary) {
     row("total power [W]", s.mean_power_w, 1, paper(|p| p.total_power_w, 0));
     row("motor power [W]", s.mean_motor_power_w, 1, "-".into());
     row(
-        "positive ankle power peak [% cycle]",
+        "push-off ankle power peak [% cycle]",
         s.positive_ankle_power_peak_percent,
         0,
         paper(|p| p.positive_peak_percent, 1),
     );
     row(
-        "negative ankle power peak [% cycle]",
+        "storage ankle power peak [% cycle]",
         s.negative_ankle_power_peak_percent,
         0,
         paper(|p| p.negative_peak_percent, 1),
     );
-    row("positive ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into());
-    row("negative ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into());
+    row("push-off ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into());
+    row("storage ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into());
+    row("swing ankle power peak [W] (apart)", s.swing_ankle_power_peak_w, 2, "-".into());
     row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into());
     row(
         "knee flexion at push-off start [deg]",
@@ -121,4 +123,47 @@ pub fn print(config: &str, s: &Summary) {
     row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into());
     println!("{:<38} {:>10}", "cycles analysed", s.cycles);
     println!("{:<38} {:>10}", "window [s]", format!("{:.1}-{:.1}", s.window_s[0], s.window_s[1]));
+
+    let [l, r] = &s.legs;
+    let y = &s.symmetry_index_percent;
+    println!();
+    println!("{:<38} {:>10} {:>10} {:>10}", "each leg", "left", "right", "SI [%]");
+    println!("{:-<71}", "");
+    let leg = |name: &str, a: f64, b: f64, digits: usize, si: Option<f64>| {
+        let si = si.map_or("-".to_string(), |v| format!("{v:+.1}"));
+        println!("{name:<38} {a:>10.digits$} {b:>10.digits$} {si:>10}");
+    };
+    leg("hip motor power [W]", l.hip_motor_power_w, r.hip_motor_power_w, 2, Some(y.hip_motor_power));
+    leg("knee motor power [W]", l.knee_motor_power_w, r.knee_motor_power_w, 2, Some(y.knee_motor_power));
+    leg(
+        "ankle power amplification [-]",
+        l.ankle_power_amplification,
+        r.ankle_power_amplification,
+        2,
+        Some(y.ankle_power_amplification),
+    );
+    leg(
+        "push-off ankle power peak [W]",
+        l.positive_ankle_power_peak_w,
+        r.positive_ankle_power_peak_w,
+        2,
+        Some(y.positive_ankle_power_peak),
+    );
+    leg("storage ankle power peak [W]", l.negative_ankle_power_peak_w, r.negative_ankle_power_peak_w, 2, None);
+    leg("swing ankle power peak [W]", l.swing_ankle_power_peak_w, r.swing_ankle_power_peak_w, 2, None);
+    leg("toe-off [% cycle]", l.toe_off_percent, r.toe_off_percent, 1, Some(y.toe_off));
+    leg("stride time [s]", l.stride_time_s, r.stride_time_s, 3, Some(y.stride_time));
+    leg("knee flexion at push-off start [deg]", l.knee_at_push_off_start_deg, r.knee_at_push_off_start_deg, 1, None);
+    if let (Some(a), Some(b)) = (&l.swing_clearance, &r.swing_clearance) {
+        let count = |name: &str, x: usize, y: usize| println!("{name:<38} {x:>10} {y:>10}");
+        count("swing-foot ground contacts", a.contacts, b.contacts);
+        leg("largest swing-foot force [N]", a.max_force_n, b.max_force_n, 2, None);
+        count("landing bounces", a.landing_bounces, b.landing_bounces);
+        if let (Some(at), Some(bt), Some(ah), Some(bh)) =
+            (a.min_toe_height_mm(), b.min_toe_height_mm(), a.min_heel_height_mm, b.min_heel_height_mm)
+        {
+            leg("lowest toe in swing [mm]", at, bt, 1, None);
+            leg("lowest heel in swing [mm]", ah, bh, 1, None);
+        }
+    }
 }

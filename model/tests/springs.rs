@@ -16,12 +16,13 @@ fn deg(x: f64) -> f64 {
 
 #[test]
 fn sol_and_gas_at_full_dorsiflexion_support_a_third_of_body_weight() {
-    // At +15 deg DF with a straight knee both tendons are stretched by r (15 + 22) deg.
+    // Both tendons are loaded from the maximum plantarflexion (paper), GAS with the knee at its rest
+    // angle (assumed): there, at +15 deg DF, both are stretched by r (15 + 22) deg.
     for (name, k_sol, k_gas, mass) in
         [("gas-sol", 4.5e3, 1.4e3, 2.22), ("sol", 6.1e3, 0.0, 2.05), ("gas", 0.0, 6.1e3, 2.05)]
     {
         let m = model(name);
-        let p = passive::leg(&m, [0.0, 0.0, deg(15.0), 0.0]);
+        let p = passive::leg(&m, [0.0, m.springs.gas_rest_knee, deg(15.0), 0.0]);
         let by_hand = -(k_sol + k_gas) * 0.013 * 0.013 * deg(37.0);
         assert_relative_eq!(p.ankle_spring_torque, by_hand, max_relative = 1e-12);
         // Supported weight at the foot's length (heel to toe tip, 96 mm): one third within 10 %.
@@ -42,7 +43,9 @@ fn gas_to_sol_ankle_torque_is_one_to_three() {
     sol_only.springs.k_gas = 0.0;
     let mut gas_only = m.clone();
     gas_only.springs.k_sol = 0.0;
-    let q = [0.0, 0.0, deg(10.0), 0.0];
+    // With the knee at GAS's rest angle both tendons stretch alike with the ankle: the ratio is the
+    // stiffnesses' (the paper's 1:3 of the physiological forces).
+    let q = [0.0, m.springs.gas_rest_knee, deg(10.0), 0.0];
     let sol = passive::leg(&sol_only, q).ankle_spring_torque;
     let gas = passive::leg(&gas_only, q).ankle_spring_torque;
     assert!((gas / sol - 1.0 / 3.0).abs() < 0.03, "GAS:SOL = {}", gas / sol);
@@ -54,13 +57,13 @@ fn gas_flexes_the_knee_and_slackens_with_knee_flexion() {
     m.springs.k_vas = 0.0;
     m.springs.k_toe_tendon = 0.0;
     let p = passive::leg(&m, [0.0, 0.0, deg(10.0), 0.0]);
-    // Stretch r (32 deg): knee torque +F r (flexion), ankle -F r (plantarflexion).
-    let f = 6.1e3 * 0.013 * deg(32.0);
+    // Stretch r (32 deg + rest knee angle): knee torque +F r (flexion), ankle -F r (plantarflexion).
+    let f = 6.1e3 * 0.013 * (deg(32.0) + m.springs.gas_rest_knee);
     assert_relative_eq!(p.forces.gas, f, max_relative = 1e-12);
     assert_relative_eq!(p.tau_springs[1], f * 0.013, max_relative = 1e-12);
     assert_relative_eq!(p.tau_springs[2], -f * 0.013, max_relative = 1e-12);
-    // Knee flexed by more than ankle + 22 deg: slack.
-    let slack = passive::leg(&m, [0.0, deg(40.0), deg(10.0), 0.0]);
+    // Knee flexed by more than ankle + 22 deg beyond its rest angle: slack.
+    let slack = passive::leg(&m, [0.0, deg(40.0) + m.springs.gas_rest_knee, deg(10.0), 0.0]);
     assert_eq!(slack.forces.gas, 0.0);
 }
 

@@ -17,9 +17,9 @@ fn walk_preset(name: &str, sets: &[String]) -> (Outcome, Summary) {
     walk(&presets::apply_overrides(&presets::preset(name).unwrap(), sets).unwrap())
 }
 
-#[test]
-fn all_three_configurations_walk_120_s_and_rank_as_in_the_paper() {
-    let results: Vec<(&str, Summary)> = presets::PRESET_NAMES
+/// The three configurations' 120 s walks, in the order gas-sol, sol, gas.
+fn paper_walks() -> Vec<(&'static str, Summary)> {
+    presets::PRESET_NAMES
         .iter()
         .map(|&name| {
             let (outcome, s) = walk_preset(name, &[]);
@@ -36,31 +36,78 @@ fn all_three_configurations_walk_120_s_and_rank_as_in_the_paper() {
             assert!(s.cycles >= 95, "{name}: only {} cycles", s.cycles);
             (name, s)
         })
-        .collect();
+        .collect()
+}
+
+/// Table IV's 15 numbers (speed, total CoT, net CoT, amplification, total power of each
+/// configuration) with the model's and their relative errors.
+fn table_iv(results: &[(&str, Summary)]) -> Vec<(String, f64, f64, f64)> {
+    let mut rows = Vec::new();
+    for (name, s) in results {
+        let p = paper::results(name).unwrap();
+        for (what, model, paper) in [
+            ("speed", s.speed_mps, p.speed_mps),
+            ("total CoT", s.cot_total, p.cot_total),
+            ("net CoT", s.cot_net, p.cot_net),
+            ("amplification", s.ankle_power_amplification, p.ankle_power_amplification),
+            ("total power", s.mean_power_w, p.total_power_w),
+        ] {
+            rows.push((format!("{name} {what}"), model, paper, model / paper - 1.0));
+        }
+    }
+    rows
+}
+
+#[test]
+fn all_three_configurations_walk_120_s_as_in_the_paper() {
+    let results = paper_walks();
     let get = |n: &str| &results.iter().find(|r| r.0 == n).unwrap().1;
     let (gs, sol, gas) = (get("gas-sol"), get("sol"), get("gas"));
-    // Table IV's ranking.
-    assert!(sol.speed_mps >= gs.speed_mps && gs.speed_mps > gas.speed_mps, "speed ranking");
+    for (what, model, paper, e) in table_iv(&results) {
+        println!("{what:<26} model {model:>7.3}  paper {paper:>6.2}  {:+6.1} %", 100.0 * e);
+    }
+    // The swing feet clear the ground, both legs, every swing.
+    for (name, s) in &results {
+        let c = s.swing_clearance.expect("the recording has ground forces");
+        println!(
+            "{name}: {} swings, {} swing contacts, lowest toe {:.2} mm, heel {:.2} mm",
+            c.swings,
+            c.contacts,
+            c.min_toe_height_mm().unwrap(),
+            c.min_heel_height_mm.unwrap()
+        );
+        assert_eq!(c.contacts, 0, "{name}: the swing foot touches the ground");
+        assert!(c.swings >= 190, "{name}: both legs' swings");
+    }
+    // Table IV's orderings (the paper's central findings).
+    assert!(sol.speed_mps >= gs.speed_mps && gs.speed_mps > gas.speed_mps, "speed SOL >= GAS+SOL > GAS");
+    assert!(
+        sol.ankle_power_amplification > gs.ankle_power_amplification
+            && gs.ankle_power_amplification > 1.0
+            && 1.0 > gas.ankle_power_amplification,
+        "amplification SOL > GAS+SOL > 1 > GAS"
+    );
     assert!(gas.cot_total > gs.cot_total && gas.cot_total > sol.cot_total, "GAS has the highest CoT");
-    assert!(gas.ankle_power_amplification < 1.0, "GAS: no amplification");
-    assert!(gs.ankle_power_amplification > 1.0 && sol.ankle_power_amplification > 1.0, "amplification");
     // Ankle-knee coordination (Results): push-off starts at more knee flexion SOL < GAS+SOL < GAS;
     // in GAS the knee starts flexing at less ankle dorsiflexion than in the other two.
     assert!(
         sol.knee_at_push_off_start_deg < gs.knee_at_push_off_start_deg
             && gs.knee_at_push_off_start_deg < gas.knee_at_push_off_start_deg,
-        "knee at push-off start"
+        "knee at push-off start SOL < GAS+SOL < GAS"
     );
     assert!(
         gas.ankle_at_knee_flexion_start_deg < gs.ankle_at_knee_flexion_start_deg
             && gas.ankle_at_knee_flexion_start_deg < sol.ankle_at_knee_flexion_start_deg,
-        "ankle at knee flexion start"
+        "ankle at knee flexion start: GAS lowest"
     );
     // Speeds within 25 % of the paper's.
     for (name, s) in &results {
         let p = paper::results(name).unwrap();
         let e = s.speed_mps / p.speed_mps - 1.0;
         assert!(e.abs() < 0.25, "{name}: speed {:.3} vs paper {:.2} ({:+.0} %)", s.speed_mps, p.speed_mps, 100.0 * e);
+        // The push-off peak within 5 % of the cycle of the paper's 54-55 %.
+        let peak = s.positive_ankle_power_peak_percent;
+        assert!((49.0..=60.0).contains(&peak), "{name}: push-off peak at {peak} %");
     }
 }
 
@@ -102,7 +149,11 @@ fn the_analysis_columns_alone_give_the_same_analysis() {
     let model = Model::from_config(&c);
     let full = simulate::run(&c, 20.0, true, &mut |_, _| {});
     let lean = simulate::run_into(&c, 20.0, Recording::with_columns(analysis::read_columns()), &mut |_, _| {});
-    assert_eq!(lean.recording.names.len(), analysis::required_columns().len() + 2, "+ belt speed and GRF");
+    assert_eq!(
+        lean.recording.names.len(),
+        analysis::required_columns().len() + 9,
+        "+ belt speed, both feet's vertical force and their contact points' heights"
+    );
     for (name, column) in lean.recording.names.iter().zip(&lean.recording.columns) {
         let reference = full.recording.get(name).unwrap();
         assert!(column.iter().zip(reference).all(|(p, q)| p.to_bits() == q.to_bits()), "{name}");

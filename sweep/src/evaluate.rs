@@ -46,7 +46,7 @@ pub struct Evaluation {
 pub type Metric = fn(&Summary) -> f64;
 
 /// Summary metrics recorded per point, by name (units in the names).
-pub const METRICS: [(&str, Metric); 16] = [
+pub const METRICS: [(&str, Metric); 20] = [
     ("speed_mps", |s| s.speed_mps),
     ("cot_total", |s| s.cot_total),
     ("cot_net", |s| s.cot_net),
@@ -63,6 +63,10 @@ pub const METRICS: [(&str, Metric); 16] = [
     ("negative_ankle_power_peak_percent", |s| s.negative_ankle_power_peak_percent),
     ("knee_at_push_off_start_deg", |s| s.knee_at_push_off_start_deg),
     ("ankle_at_knee_flexion_start_deg", |s| s.ankle_at_knee_flexion_start_deg),
+    ("swing_ankle_power_peak_w", |s| s.swing_ankle_power_peak_w),
+    ("swing_contacts", |s| s.swing_clearance.map_or(f64::NAN, |c| c.contacts as f64)),
+    ("min_swing_toe_height_mm", |s| s.swing_clearance.and_then(|c| c.min_toe_height_mm()).unwrap_or(f64::NAN)),
+    ("hip_power_symmetry_index_percent", |s| s.symmetry_index_percent.hip_motor_power),
 ];
 
 /// Walks `config` for its protocol's duration and analyses the steady part.

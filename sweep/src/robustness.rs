@@ -128,7 +128,8 @@ pub fn cases(base: &Config, o: &SetOptions) -> Result<Vec<Case>, String> {
         let ankle = p.initial_ankle_deg + rng.random_range(-5.0..5.0);
         // Rounded so that the listed start is the one walked.
         let r = |x: f64, d: i32| (x * 10f64.powi(d)).round() / 10f64.powi(d);
-        let (left, right, speed, ankle) = (r(left.rem_euclid(1.0), 4), r(right.rem_euclid(1.0), 4), r(speed, 4), r(ankle, 3));
+        let (left, right, speed, ankle) =
+            (r(left.rem_euclid(1.0), 4), r(right.rem_euclid(1.0), 4), r(speed, 4), r(ankle, 3));
         out.push(Case {
             family: Family::Start,
             label: format!("phases {left:.4}/{right:.4} cycles, push {speed:+.4} m/s, ankles {ankle:+.3} deg"),

@@ -3,8 +3,9 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use ecowalker_model::Model;
+use ecowalker_model::analysis;
 use ecowalker_model::simulate::{self, Outcome};
+use ecowalker_model::{Model, Recording};
 
 use crate::commands::view::{Loaded, show};
 use crate::config_arg::ConfigArgs;
@@ -67,7 +68,11 @@ pub fn run(args: Args) -> Result<()> {
     };
     let mut live_error = None;
     let started = std::time::Instant::now();
-    let walk = simulate::run(&config, duration, true, &mut |rec, t| {
+    // Without a CSV or a view, only the columns the analysis reads are recorded (the same analysis,
+    // tested; a fifth of the channels).
+    let lean = args.no_recording && args.rrd.is_none() && live.is_none();
+    let recording = if lean { Recording::with_columns(analysis::read_columns()) } else { Recording::simulated() };
+    let walk = simulate::run_into(&config, duration, recording, &mut |rec, t| {
         bar.set_position(t as u64);
         if let (Some(l), None) = (&mut live, &live_error)
             && let Err(e) = l.push(rec)

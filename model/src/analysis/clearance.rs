@@ -64,7 +64,8 @@ pub fn swing_window(
     while lift < next_td && grf_z[lift] > 0.0 {
         lift += 1;
     }
-    let lands = |i: usize| grf_z[i] > 0.0 && grf_z[i..(i + within).min(grf_z.len())].iter().any(|&f| f >= landing_force);
+    let lands =
+        |i: usize| grf_z[i] > 0.0 && grf_z[i..(i + within).min(grf_z.len())].iter().any(|&f| f >= landing_force);
     let mut land = (knee_peak.max(lift)..next_td).find(|&i| lands(i)).unwrap_or(next_td);
     while land > lift && grf_z[land - 1] > 0.0 {
         land -= 1;
@@ -132,7 +133,8 @@ mod tests {
         let c = swing_clearance(&grf, Some([&z, &z, &z]), &[(lift, land)], 0);
         assert_eq!((c.swings, c.contacts, c.max_force_n), (1, 1, 1.5));
         assert_eq!(c.min_toe_height_mm(), Some(-0.1));
-        let clean: Vec<f64> = grf.iter().enumerate().map(|(i, &f)| if (60..63).contains(&i) { 0.0 } else { f }).collect();
+        let clean: Vec<f64> =
+            grf.iter().enumerate().map(|(i, &f)| if (60..63).contains(&i) { 0.0 } else { f }).collect();
         let c = swing_clearance(&clean, None, &[(lift, land)], 0);
         assert_eq!((c.contacts, c.max_force_n, c.min_heel_height_mm), (0, 0.0, None));
     }

@@ -1,6 +1,10 @@
 //! The figures the paper reads off an averaged cycle: the ankle power peaks of push-off and of the
 //! storage phase before it, the swing's power (reported apart), and the ankle-knee coordination.
 
+/// How close to its stance extreme an angle must be to count as still there, deg (the averaged
+/// curve at a stop or at rest wavers by a few tenths).
+const LEAVE_DEG: f64 = 0.5;
+
 /// Figures of one averaged cycle (curves on 0-100 %, angles in degrees, power in W).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CycleFigures {
@@ -16,7 +20,8 @@ pub struct CycleFigures {
     /// and stops, never part of the amplification. W, and where, %.
     pub swing_peak_w: f64,
     pub swing_peak_percent: f64,
-    /// Knee flexion when the ankle push-off starts (the ankle's peak dorsiflexion in stance), deg.
+    /// Knee flexion when the ankle push-off starts (where the ankle leaves its peak dorsiflexion in
+    /// stance), deg.
     pub knee_at_push_off_start_deg: f64,
     /// Ankle dorsiflexion when the knee starts flexing in late stance (the knee's last stance
     /// minimum before toe-off), deg.
@@ -37,12 +42,15 @@ pub fn cycle_figures(power: &[f64], ankle_deg: &[f64], knee_deg: &[f64], toe_off
         .enumerate()
         .map(|(i, &p)| (to + 1 + i, p))
         .fold((to, 0.0f64), |m, (i, p)| if p.abs() > m.1.abs() { (i, p) } else { m });
-    // Push-off starts at the ankle's peak dorsiflexion in stance.
-    let (push_i, _) = argmax(&ankle_deg[..to]);
+    // Push-off starts where the ankle leaves its peak dorsiflexion in stance for the last time (within
+    // LEAVE_DEG: at a stop the peak is a plateau, and push-off is its end, where plantarflexion starts).
+    let ankle_stance = &ankle_deg[..to];
+    let high = ankle_stance.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let push_i = ankle_stance.iter().rposition(|&a| a >= high - LEAVE_DEG).unwrap_or(0);
     // The knee starts flexing in late stance where it leaves its stance minimum for the last time.
     let knee_stance = &knee_deg[..to];
     let low = knee_stance.iter().copied().fold(f64::INFINITY, f64::min);
-    let flex_i = knee_stance.iter().rposition(|&k| k <= low + 0.5).unwrap_or(0);
+    let flex_i = knee_stance.iter().rposition(|&k| k <= low + LEAVE_DEG).unwrap_or(0);
     CycleFigures {
         positive_peak_w: pos,
         positive_peak_percent: per(pos_i),

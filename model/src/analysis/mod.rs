@@ -72,7 +72,8 @@ pub struct Summary {
     /// and where, %: reported apart, never part of the amplification.
     pub swing_ankle_power_peak_w: f64,
     pub swing_ankle_power_peak_percent: f64,
-    /// Knee flexion when the ankle push-off starts (the ankle's peak dorsiflexion in stance), deg.
+    /// Knee flexion when the ankle push-off starts (where the ankle leaves its peak dorsiflexion in
+    /// stance: the end of the plateau when it rests on its stop), deg.
     pub knee_at_push_off_start_deg: f64,
     /// Ankle dorsiflexion when the knee starts flexing in late stance (the knee's last stance
     /// minimum before toe-off), deg.
@@ -180,7 +181,8 @@ fn curve(c: &[Vec<f64>]) -> CycleCurve {
 }
 
 fn curves_of(legs: &[&LegCycles], t: &[f64]) -> Curves {
-    let pooled = |f: fn(&LegCycles) -> &Vec<Vec<f64>>| legs.iter().flat_map(|l| f(l).iter().cloned()).collect::<Vec<_>>();
+    let pooled =
+        |f: fn(&LegCycles) -> &Vec<Vec<f64>>| legs.iter().flat_map(|l| f(l).iter().cloned()).collect::<Vec<_>>();
     let knee_cycles = pooled(|l| &l.knee);
     let ankle_cycles = pooled(|l| &l.ankle);
     Curves {
@@ -257,7 +259,8 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
                     clearance::swing_window(f, to, peak, q, landing_force, (LANDING_RISE_S * GRID_HZ) as usize)
                 })
                 .collect();
-            let bounces = pairs.iter().zip(&windows).map(|(&(_, q), &(_, land))| clearance::landing_bounces(f, land, q)).sum();
+            let bounces =
+                pairs.iter().zip(&windows).map(|(&(_, q), &(_, land))| clearance::landing_bounces(f, land, q)).sum();
             let heights = channels::foot_heights(side).map(|name| col(&name).ok());
             let heights = match heights {
                 [Some(a), Some(b), Some(c)] => Some([a, b, c]),

@@ -132,3 +132,27 @@ fn failed_write_leaves_nothing_behind() {
     assert!(e.contains("no-such-dir"), "{e}");
     assert!(!target.exists());
 }
+
+/// The quick subset of the robustness set (three friction coefficients from 0.5 to 1.2, three
+/// perturbed starts, three assumed parameters -10 %/+10 %, the 0.25 ms and 1 ms steps; all three
+/// configurations, the full 120 s protocol each): every case walks with its swing feet clear of the
+/// ground. `ecowalker robustness` runs the whole set (README).
+#[test]
+fn the_quick_robustness_set_walks() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("robustness.json");
+    let out = ecowalker().args(["robustness", "--quick", "--json"]).arg(&json).output().unwrap();
+    let table = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let configs = report["configs"].as_array().unwrap();
+    assert_eq!(configs.len(), 3, "{report}");
+    for c in configs {
+        let results = c["results"].as_array().unwrap();
+        assert_eq!(results.len(), 3 + 3 + 2 * 3 + 2, "{}: the quick set", c["config"]);
+        for r in results {
+            assert_eq!(r["walks"], true, "{}: {} does not walk\n{table}", c["config"], r["case"]["label"]);
+            assert_eq!(r["swing_contacts"], 0, "{}: {}", c["config"], r["case"]["label"]);
+        }
+    }
+}
