@@ -162,8 +162,11 @@ pub fn print(config: &str, s: &Summary) {
         if let (Some(at), Some(bt), Some(ah), Some(bh)) =
             (a.min_toe_height_mm(), b.min_toe_height_mm(), a.min_heel_height_mm, b.min_heel_height_mm)
         {
-            leg("lowest toe in swing [mm]", at, bt, 1, None);
-            leg("lowest heel in swing [mm]", ah, bh, 1, None);
+            leg("lowest toe in swing [mm]", at, bt, 2, None);
+            leg("lowest heel in swing [mm]", ah, bh, 2, None);
+        }
+        if let (Some(a), Some(b)) = (a.min_mid_swing_toe_height_mm, b.min_mid_swing_toe_height_mm) {
+            leg("lowest toe in mid-swing [mm]", a, b, 1, None);
         }
     }
 }

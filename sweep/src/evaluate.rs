@@ -65,7 +65,9 @@ pub const METRICS: [(&str, Metric); 20] = [
     ("ankle_at_knee_flexion_start_deg", |s| s.ankle_at_knee_flexion_start_deg),
     ("swing_ankle_power_peak_w", |s| s.swing_ankle_power_peak_w),
     ("swing_contacts", |s| s.swing_clearance.map_or(f64::NAN, |c| c.contacts as f64)),
-    ("min_swing_toe_height_mm", |s| s.swing_clearance.and_then(|c| c.min_toe_height_mm()).unwrap_or(f64::NAN)),
+    ("min_mid_swing_toe_height_mm", |s| {
+        s.swing_clearance.and_then(|c| c.min_mid_swing_toe_height_mm).unwrap_or(f64::NAN)
+    }),
     ("hip_power_symmetry_index_percent", |s| s.symmetry_index_percent.hip_motor_power),
 ];
 

@@ -208,12 +208,15 @@ def check_instances(d):
 
 def check_steps(d):
     """Variable communication steps: the plant sub-steps any step length; the controller commits every
-    sample inside a long step. Uneven steps (0.4 ms / 1.6 ms) track the 1 ms run."""
+    sample inside a long step. Uneven steps (0.4 ms / 1.6 ms: physics steps of 0.4 ms) are at least
+    as close to a fine-step reference (25 us) as 1 ms steps (physics steps of 0.5 ms) after 0.2 s."""
     for v in ("fmi2", "fmi3"):
         path = os.path.join(d, v, "EcoWalkerPlant.fmu")
         runs = []
-        for steps in ([1e-3], [4e-4, 1.6e-3]):
+        for steps, dt in (([1e-3], None), ([4e-4, 1.6e-3], None), ([1e-3], 2.5e-5)):
             p = Fmu(path, "steps")
+            if dt is not None:
+                p.set(["protocol.physics_dt_s"], [dt])
             p.init()
             p.set(CURRENTS, [1.0, -0.5, 0.5, 0.2])
             k = 0
@@ -224,10 +227,10 @@ def check_steps(d):
                 k += 1
             runs.append(p.get(PLANT_OUT))
             p.free()
-        worst = max(abs(a - b) for a, b in zip(runs[0][:4], runs[1][:4]))
-        if not all(math.isfinite(x) for x in runs[1]) or worst > 1e-3:
-            fail(f"{v}: uneven communication steps differ from 1 ms steps by {worst}")
-        print(f"ok  {v}: 0.4/1.6 ms steps track 1 ms steps to {worst:.2e} (angles rad, position m) after 0.2 s")
+        err = [max(abs(a - b) for a, b in zip(r[:4], runs[2][:4])) for r in runs[:2]]
+        if not all(math.isfinite(x) for x in runs[1]) or err[1] > err[0]:
+            fail(f"{v}: uneven communication steps are {err[1]} from the fine reference, 1 ms steps {err[0]}")
+        print(f"ok  {v}: 0.4/1.6 ms steps {err[1]:.2e} from a 25 us reference after 0.2 s, 1 ms steps {err[0]:.2e}")
         c = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "ctrl")
         c.init()
         c.set(ANGLES, [0.0] * 4)

@@ -94,7 +94,7 @@ pub fn run(a: Args) -> Result<()> {
     let show = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |v| format!("{v:.d$}"));
     let header = format!(
         "{:<10} {:<60} {:>9} {:>7} {:>6} {:>6} {:>8} {:>9}",
-        "config", "case", "outcome", "speed", "CoT", "amp", "scuffs", "toe [mm]"
+        "config", "case", "outcome", "speed", "CoT", "amp", "scuffs", "MTC [mm]"
     );
     let mut printed_header = false;
     for ((base, _), results) in bases.iter().zip(&all) {

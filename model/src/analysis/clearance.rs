@@ -22,6 +22,10 @@ pub struct SwingClearance {
     pub min_heel_height_mm: Option<f64>,
     pub min_toe_joint_height_mm: Option<f64>,
     pub min_toe_tip_height_mm: Option<f64>,
+    /// The lowest toe (toe joint or tip) over the middle half of each swing (25-75 % of its
+    /// duration), over all swings, mm: the minimum toe clearance of mid-swing, away from the
+    /// moments the toe leaves the ground and the foot lands.
+    pub min_mid_swing_toe_height_mm: Option<f64>,
 }
 
 impl SwingClearance {
@@ -41,6 +45,7 @@ impl SwingClearance {
             min_heel_height_mm: min(a.min_heel_height_mm, b.min_heel_height_mm),
             min_toe_joint_height_mm: min(a.min_toe_joint_height_mm, b.min_toe_joint_height_mm),
             min_toe_tip_height_mm: min(a.min_toe_tip_height_mm, b.min_toe_tip_height_mm),
+            min_mid_swing_toe_height_mm: min(a.min_mid_swing_toe_height_mm, b.min_mid_swing_toe_height_mm),
         }
     }
 }
@@ -89,7 +94,14 @@ pub fn swing_clearance(
 ) -> SwingClearance {
     let mut c = SwingClearance { swings: windows.len(), landing_bounces, ..Default::default() };
     let mut lowest = [f64::INFINITY; 3];
+    let mut mid = f64::INFINITY;
     for &(lift, land) in windows {
+        if let Some(h) = heights {
+            let quarter = (land - lift) / 4;
+            for i in lift + quarter..land - quarter {
+                mid = mid.min(h[1][i]).min(h[2][i]);
+            }
+        }
         let mut touching = false;
         for i in lift..land {
             let f = grf_z[i];
@@ -109,6 +121,7 @@ pub fn swing_clearance(
         let mm = lowest.map(|z| 1000.0 * z);
         (c.min_heel_height_mm, c.min_toe_joint_height_mm, c.min_toe_tip_height_mm) =
             (Some(mm[0]), Some(mm[1]), Some(mm[2]));
+        c.min_mid_swing_toe_height_mm = mid.is_finite().then_some(1000.0 * mid);
     }
     c
 }
@@ -133,6 +146,8 @@ mod tests {
         let c = swing_clearance(&grf, Some([&z, &z, &z]), &[(lift, land)], 0);
         assert_eq!((c.swings, c.contacts, c.max_force_n), (1, 1, 1.5));
         assert_eq!(c.min_toe_height_mm(), Some(-0.1));
+        // The scuff at 60..63 lies in the swing's middle half (40 + 12 .. 90 - 12).
+        assert_eq!(c.min_mid_swing_toe_height_mm, Some(-0.1));
         let clean: Vec<f64> =
             grf.iter().enumerate().map(|(i, &f)| if (60..63).contains(&i) { 0.0 } else { f }).collect();
         let c = swing_clearance(&clean, None, &[(lift, land)], 0);
