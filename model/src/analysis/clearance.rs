@@ -98,8 +98,9 @@ pub fn swing_clearance(
     for &(lift, land) in windows {
         if let Some(h) = heights {
             let quarter = (land - lift) / 4;
-            for i in lift + quarter..land - quarter {
-                mid = mid.min(h[1][i]).min(h[2][i]);
+            let middle = lift + quarter..land - quarter;
+            for (joint, tip) in h[1][middle.clone()].iter().zip(&h[2][middle]) {
+                mid = mid.min(*joint).min(*tip);
             }
         }
         let mut touching = false;
