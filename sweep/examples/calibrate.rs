@@ -86,6 +86,9 @@ fn walks() -> Vec<(usize, Vec<String>)> {
         out.push((n, vec!["contact.friction_coefficient=1.2".into()]));
         out.push((n, vec!["protocol.physics_dt_s=0.001".into()]));
         out.push((n, vec!["contact.friction_coefficient=1.0".into()]));
+        for mu in extra_frictions() {
+            out.push((n, vec![format!("contact.friction_coefficient={mu}")]));
+        }
         out.push((
             n,
             vec![
@@ -106,6 +109,13 @@ fn walks() -> Vec<(usize, Vec<String>)> {
         ));
     }
     out
+}
+
+/// More friction coefficients to walk at, from `CALIBRATE_EXTRA_FRICTIONS` (comma-separated).
+fn extra_frictions() -> Vec<f64> {
+    std::env::var("CALIBRATE_EXTRA_FRICTIONS")
+        .map(|v| v.split(',').map(|x| x.trim().parse().expect("CALIBRATE_EXTRA_FRICTIONS: numbers")).collect())
+        .unwrap_or_default()
 }
 
 struct Walked {
@@ -192,7 +202,8 @@ fn score(results: &[Walked]) -> (f64, Vec<String>) {
     let broken = orderings.iter().filter(|&&o| !o).count();
     s += broken as f64;
     lines.push(format!(
-        "{failed} of 21 walks failed; {within} of 15 Table IV numbers within 15 %; {broken} orderings broken"
+        "{failed} of {} walks failed; {within} of 15 Table IV numbers within 15 %; {broken} orderings broken",
+        results.len()
     ));
     (s, lines)
 }
