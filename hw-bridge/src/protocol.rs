@@ -1,4 +1,4 @@
-//! The ODRI master board's protocol v4 payloads (ODRI-MASTER-BOARD.md): init, ack, command and sensor
+//! The ODRI master board's protocol v4 payloads (docs/hw-bridge.md, from the ODRI master-board SDK): init, ack, command and sensor
 //! packets with their exact layouts (little-endian, packed), and the fixed-point scalings, which
 //! clamp at their limits instead of wrapping. Decoding never panics: a payload of the wrong length is
 //! an error.

@@ -17,7 +17,7 @@ pub struct JointMap {
     /// Driver board (0..6) and motor on it (0 or 1).
     pub driver: usize,
     pub motor: usize,
-    /// +1 or -1: the motor turns positive when the joint angle grows (ROBOT.md's signs).
+    /// +1 or -1: the motor turns positive when the joint angle grows (the sign conventions of docs/model.md).
     pub polarity: f64,
     pub gear_ratio: f64,
     /// Joint angle at motor position 0, rad (from calibration; replaced in the zero-pose mode).
@@ -84,7 +84,7 @@ pub const BOOM_ARM_M: f64 = 1.5;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SensorKind {
-    /// Ankle angle, rad, ROBOT.md's signs (dorsiflexion positive).
+    /// Ankle angle, rad, the sign conventions of docs/model.md (dorsiflexion positive).
     LeftAnkle,
     RightAnkle,
     /// Trunk fore-aft position, m.

@@ -1,6 +1,6 @@
 //! A virtual robot: the master board's side of protocol v4 over the plant model, so that the bridge
 //! and the controller FMU can be run before they touch hardware. State machine as the board's
-//! firmware (ODRI-MASTER-BOARD.md): waiting for init → SPI autodetect (50 ms) → sending acks every
+//! firmware (docs/hw-bridge.md, from the ODRI master-board firmware): waiting for init → SPI autodetect (50 ms) → sending acks every
 //! millisecond → first valid command → active control at 1 kHz; a command with another session is
 //! dropped; 20 ms without a command in active control (or 1000 ms without the first one) puts the
 //! board in its error state: the drivers get "enable system" only and zero references, so the motors

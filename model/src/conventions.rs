@@ -1,4 +1,4 @@
-//! The one place that defines coordinates and sign conventions (ROBOT.md's, the paper's figures).
+//! The one place that defines coordinates and sign conventions (the paper's figures: flexion and dorsiflexion positive).
 //!
 //! The plane is the robot's sagittal plane seen from its right side: `x` forward (walking direction),
 //! `z` up. Joint angles, in radians:

@@ -1,5 +1,5 @@
 //! Static torques of every elastic element at the paper's check-points, worked out by hand from
-//! ROBOT.md's numbers (one source of force at a time), and the ankle power's two definitions.
+//! the paper's numbers (docs/parameters.md) (one source of force at a time), and the ankle power's two definitions.
 
 use approx::assert_relative_eq;
 use ecowalker_model::{Model, passive, presets};
