@@ -1,4 +1,4 @@
-//! The codec against ODRI-MASTER-BOARD.md: sizes, field offsets, little-endian, fixed-point scaling
+//! The codec against the master board's protocol v4 (docs/hw-bridge.md): sizes, field offsets, little-endian, fixed-point scaling
 //! with clamping, round trips; and no byte sequence makes a parser panic.
 
 use ecowalker_hw_bridge::frame;
