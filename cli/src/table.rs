@@ -137,23 +137,35 @@ pub fn print(config: &str, s: &Summary) {
     leg("knee motor power [W]", l.knee_motor_power_w, r.knee_motor_power_w, 2, Some(y.knee_motor_power));
     leg(
         "ankle power amplification [-]",
-        l.ankle_power_amplification,
-        r.ankle_power_amplification,
+        l.figures.ankle_power_amplification,
+        r.figures.ankle_power_amplification,
         2,
         Some(y.ankle_power_amplification),
     );
     leg(
         "push-off ankle power peak [W]",
-        l.positive_ankle_power_peak_w,
-        r.positive_ankle_power_peak_w,
+        l.figures.positive_ankle_power_peak_w,
+        r.figures.positive_ankle_power_peak_w,
         2,
         Some(y.positive_ankle_power_peak),
     );
-    leg("storage ankle power peak [W]", l.negative_ankle_power_peak_w, r.negative_ankle_power_peak_w, 2, None);
-    leg("swing ankle power peak [W]", l.swing_ankle_power_peak_w, r.swing_ankle_power_peak_w, 2, None);
+    leg(
+        "storage ankle power peak [W]",
+        l.figures.negative_ankle_power_peak_w,
+        r.figures.negative_ankle_power_peak_w,
+        2,
+        None,
+    );
+    leg("swing ankle power peak [W]", l.figures.swing_ankle_power_peak_w, r.figures.swing_ankle_power_peak_w, 2, None);
     leg("toe-off [% cycle]", l.toe_off_percent, r.toe_off_percent, 1, Some(y.toe_off));
     leg("stride time [s]", l.stride_time_s, r.stride_time_s, 3, Some(y.stride_time));
-    leg("knee flexion at push-off start [deg]", l.knee_at_push_off_start_deg, r.knee_at_push_off_start_deg, 1, None);
+    leg(
+        "knee flexion at push-off start [deg]",
+        l.figures.knee_at_push_off_start_deg,
+        r.figures.knee_at_push_off_start_deg,
+        1,
+        None,
+    );
     if let (Some(a), Some(b)) = (&l.swing_clearance, &r.swing_clearance) {
         let count = |name: &str, x: usize, y: usize| println!("{name:<38} {x:>10} {y:>10}");
         count("swing-foot ground contacts", a.contacts, b.contacts);

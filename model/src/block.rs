@@ -8,6 +8,17 @@ use nalgebra::{Matrix2, Matrix2x4, Matrix4, Vector2, Vector4};
 use crate::conventions::NQ;
 use crate::dynamics::VecN;
 
+/// `now + w (now - before)`: a quantity extrapolated one step ahead when this step is `w` times as
+/// long as the previous one. `w = 1` is computed as `2 now - before`, what every step of a constant
+/// length takes, so that those results do not depend on the general form.
+#[inline]
+pub fn ahead<T>(now: T, before: T, w: f64) -> T
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<f64, Output = T>,
+{
+    if w == 1.0 { now * 2.0 - before } else { now + (now - before) * w }
+}
+
 /// `[[c, b0, b1], [b0^T, l0, 0], [b1^T, 0, l1]]` over (x, z | left leg | right leg).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct BlockArrow {
@@ -22,20 +33,12 @@ impl BlockArrow {
     }
 
     /// `self + w (self - previous)`: the linear extrapolation one step ahead when this step is `w`
-    /// times as long as the previous one; `w = 1` is computed as `2 self - previous` (what every step
-    /// of a constant length takes, so that those results do not depend on this general form).
+    /// times as long as the previous one ([`ahead`], block by block).
     pub fn extrapolate(&self, previous: &BlockArrow, w: f64) -> BlockArrow {
-        if w == 1.0 {
-            return BlockArrow {
-                c: self.c * 2.0 - previous.c,
-                b: [0, 1].map(|k| self.b[k] * 2.0 - previous.b[k]),
-                l: [0, 1].map(|k| self.l[k] * 2.0 - previous.l[k]),
-            };
-        }
         BlockArrow {
-            c: self.c + (self.c - previous.c) * w,
-            b: [0, 1].map(|k| self.b[k] + (self.b[k] - previous.b[k]) * w),
-            l: [0, 1].map(|k| self.l[k] + (self.l[k] - previous.l[k]) * w),
+            c: ahead(self.c, previous.c, w),
+            b: [0, 1].map(|k| ahead(self.b[k], previous.b[k], w)),
+            l: [0, 1].map(|k| ahead(self.l[k], previous.l[k], w)),
         }
     }
 

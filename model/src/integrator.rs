@@ -22,7 +22,7 @@
 //! The matrix `M - b D - b^2 K` plus the elements' terms keeps the robot's block-arrow shape; friction
 //! makes it unsymmetric, so each leg's block is solved by LU (`block::Arrow`).
 
-use crate::block::{Arrow, BlockArrow};
+use crate::block::{Arrow, BlockArrow, ahead};
 use crate::contact;
 use crate::dynamics::{Evaluated, VecN};
 use crate::error::StepError;
@@ -77,11 +77,7 @@ pub fn step(
         Some((p, terms, w)) => {
             extrapolated = eval.mass.extrapolate(&terms.mass, w);
             let (qa, va, b) = bdf2_start(&q0, &v0, &p.q, &p.v, h, w);
-            let explicit = if w == 1.0 {
-                eval.explicit_force * 2.0 - terms.explicit_force
-            } else {
-                eval.explicit_force + (eval.explicit_force - terms.explicit_force) * w
-            };
+            let explicit = ahead(eval.explicit_force, terms.explicit_force, w);
             (qa, va, b, eval.linearised_force + explicit + tau, &extrapolated)
         }
         None => (q0, v0, h, eval.linearised_force + eval.explicit_force + tau, &eval.mass),

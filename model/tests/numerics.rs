@@ -3,6 +3,8 @@
 //! constant `h`, bit for bit; a restart from a saved state continues the run bit for bit; and a step
 //! that is not a whole number of physics steps keeps BDF2's second order.
 
+mod common;
+
 use ecowalker_model::conventions::{Joint, Side, Z, q_index};
 use ecowalker_model::simulate::{Simulation, start_plant};
 use ecowalker_model::{Inputs, Model, Plant, State, presets};
@@ -90,17 +92,7 @@ fn error(a: &State, b: &State) -> f64 {
 #[test]
 fn uneven_steps_keep_second_order() {
     // Smooth dynamics: no one-sided element (tendons, stops) whose switching would cut the order.
-    let sets: Vec<String> = [
-        "springs.k_sol_n_per_mm=0",
-        "springs.k_gas_n_per_mm=0",
-        "springs.k_vas_n_per_mm=0",
-        "springs.k_toe_nmm_per_deg=0",
-        "springs.k_toe_tendon_n_per_mm=0",
-        "stops.stiffness_nm_per_rad=0",
-        "stops.damping_nms_per_rad=0",
-    ]
-    .map(String::from)
-    .into();
+    let sets: Vec<String> = common::ONE_SIDED_ELEMENTS_OFF.iter().map(|s| s.to_string()).collect();
     let config = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &sets).unwrap();
     let model = Model::from_config(&config);
     let mut fine_model = model.clone();

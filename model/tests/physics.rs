@@ -1,5 +1,7 @@
 //! Physics checks that can fail: energy, spring torques at the paper's check-points, free fall.
 
+mod common;
+
 use ecowalker_model::conventions::{Joint, Side, X, Z, q_index};
 use ecowalker_model::{Inputs, Model, Plant, State, presets};
 
@@ -8,24 +10,19 @@ fn frictionless_model() -> Model {
 }
 
 fn frictionless_model_with(extra: &[&str]) -> Model {
-    let mut sets: Vec<String> = [
-        "springs.k_sol_n_per_mm=0",
-        "springs.k_gas_n_per_mm=0",
-        "springs.k_vas_n_per_mm=0",
-        "springs.k_toe_nmm_per_deg=0",
-        "springs.k_toe_tendon_n_per_mm=0",
-        "stops.stiffness_nm_per_rad=0",
-        "stops.damping_nms_per_rad=0",
-        "stops.actuated_joint_damping_nms_per_rad=0",
-        "stops.ankle_damping_nms_per_rad=0",
-        "stops.toe_damping_nms_per_rad=0",
-        "motor.back_emf_limit=false",
-        "body.boom_friction_x_ns_per_m=0",
-        "body.boom_friction_z_ns_per_m=0",
-        "protocol.physics_dt_s=0.0001",
-    ]
-    .map(String::from)
-    .into();
+    let mut sets: Vec<String> = common::ONE_SIDED_ELEMENTS_OFF.iter().map(|s| s.to_string()).collect();
+    sets.extend(
+        [
+            "stops.actuated_joint_damping_nms_per_rad=0",
+            "stops.ankle_damping_nms_per_rad=0",
+            "stops.toe_damping_nms_per_rad=0",
+            "motor.back_emf_limit=false",
+            "body.boom_friction_x_ns_per_m=0",
+            "body.boom_friction_z_ns_per_m=0",
+            "protocol.physics_dt_s=0.0001",
+        ]
+        .map(String::from),
+    );
     sets.extend(extra.iter().map(|s| s.to_string()));
     let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &sets).unwrap();
     Model::from_config(&c)

@@ -184,7 +184,7 @@ pub struct CaseResult {
     pub ankle_power_amplification: Option<f64>,
     pub swing_contacts: Option<usize>,
     /// The lowest toe in mid-swing (the middle half of each swing), mm.
-    pub min_swing_toe_height_mm: Option<f64>,
+    pub min_mid_swing_toe_height_mm: Option<f64>,
     /// Walked the protocol with a gait, forward, its swing feet clear of the ground.
     pub walks: bool,
     pub wall_time_s: f64,
@@ -208,7 +208,7 @@ pub fn run_case(base: &Config, case: &Case) -> Result<CaseResult, String> {
         cot_total: s.map(|s| s.cot_total),
         ankle_power_amplification: s.map(|s| s.ankle_power_amplification),
         swing_contacts,
-        min_swing_toe_height_mm: clearance.and_then(|c| c.min_mid_swing_toe_height_mm),
+        min_mid_swing_toe_height_mm: clearance.and_then(|c| c.min_mid_swing_toe_height_mm),
         walks,
         wall_time_s: e.wall_time_s,
     })

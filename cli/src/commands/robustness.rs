@@ -117,7 +117,7 @@ pub fn run(a: Args) -> Result<()> {
                 show(r.cot_total, 2),
                 show(r.ankle_power_amplification, 2),
                 r.swing_contacts.map_or("-".into(), |n| n.to_string()),
-                show(r.min_swing_toe_height_mm, 1),
+                show(r.min_mid_swing_toe_height_mm, 1),
             );
         }
     }

@@ -1,25 +1,27 @@
 //! The figures the paper reads off an averaged cycle: the ankle power peaks of push-off and of the
 //! storage phase before it, the swing's power (reported apart), and the ankle-knee coordination.
 
+use serde::{Deserialize, Serialize};
+
 /// How close to its stance extreme an angle must be to count as still there, deg (the averaged
 /// curve at a stop or at rest wavers by a few tenths).
 const LEAVE_DEG: f64 = 0.5;
 
 /// Figures of one averaged cycle (curves on 0-100 %, angles in degrees, power in W).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct CycleFigures {
     /// Push-off: the largest ankle power in stance (touch-down to toe-off), W, and where, %.
-    pub positive_peak_w: f64,
-    pub positive_peak_percent: f64,
+    pub positive_ankle_power_peak_w: f64,
+    pub positive_ankle_power_peak_percent: f64,
     /// Storage: the most negative ankle power in stance before the push-off peak, W, and where, %.
-    pub negative_peak_w: f64,
-    pub negative_peak_percent: f64,
+    pub negative_ankle_power_peak_w: f64,
+    pub negative_ankle_power_peak_percent: f64,
     /// Push-off peak over |storage peak| (the paper's amplification, Fig. 3).
-    pub amplification: f64,
+    pub ankle_power_amplification: f64,
     /// The largest |ankle power| in swing (after toe-off): the unloaded foot's motion on its springs
     /// and stops, never part of the amplification. W, and where, %.
-    pub swing_peak_w: f64,
-    pub swing_peak_percent: f64,
+    pub swing_ankle_power_peak_w: f64,
+    pub swing_ankle_power_peak_percent: f64,
     /// Knee flexion when the ankle push-off starts (where the ankle leaves its peak dorsiflexion in
     /// stance), deg.
     pub knee_at_push_off_start_deg: f64,
@@ -52,14 +54,14 @@ pub fn cycle_figures(power: &[f64], ankle_deg: &[f64], knee_deg: &[f64], toe_off
     let low = knee_stance.iter().copied().fold(f64::INFINITY, f64::min);
     let flex_i = knee_stance.iter().rposition(|&k| k <= low + LEAVE_DEG).unwrap_or(0);
     CycleFigures {
-        positive_peak_w: pos,
-        positive_peak_percent: per(pos_i),
-        negative_peak_w: neg,
-        negative_peak_percent: per(neg_i),
+        positive_ankle_power_peak_w: pos,
+        positive_ankle_power_peak_percent: per(pos_i),
+        negative_ankle_power_peak_w: neg,
+        negative_ankle_power_peak_percent: per(neg_i),
         // A stance without storage (no negative power before push-off) amplifies without bound.
-        amplification: if neg < 0.0 { pos / -neg } else { f64::INFINITY },
-        swing_peak_w: swing,
-        swing_peak_percent: per(swing_i),
+        ankle_power_amplification: if neg < 0.0 { pos / -neg } else { f64::INFINITY },
+        swing_ankle_power_peak_w: swing,
+        swing_ankle_power_peak_percent: per(swing_i),
         knee_at_push_off_start_deg: knee_deg[push_i],
         ankle_at_knee_flexion_start_deg: ankle_deg[flex_i],
     }
@@ -88,10 +90,10 @@ mod tests {
         let ankle: Vec<f64> = (0..101).map(|i| if i < 50 { i as f64 * 0.3 } else { 15.0 - i as f64 * 0.2 }).collect();
         let knee: Vec<f64> = (0..101).map(|i| if i < 52 { 5.0 } else { 5.0 + (i - 52) as f64 }).collect();
         let f = cycle_figures(&power, &ankle, &knee, 60.0);
-        assert_eq!((f.positive_peak_w, f.positive_peak_percent), (3.0, 55.0));
-        assert_eq!((f.negative_peak_w, f.negative_peak_percent), (-1.0, 40.0));
-        assert_eq!(f.amplification, 3.0);
-        assert_eq!((f.swing_peak_w, f.swing_peak_percent), (-5.0, 70.0));
+        assert_eq!((f.positive_ankle_power_peak_w, f.positive_ankle_power_peak_percent), (3.0, 55.0));
+        assert_eq!((f.negative_ankle_power_peak_w, f.negative_ankle_power_peak_percent), (-1.0, 40.0));
+        assert_eq!(f.ankle_power_amplification, 3.0);
+        assert_eq!((f.swing_ankle_power_peak_w, f.swing_ankle_power_peak_percent), (-5.0, 70.0));
         assert_eq!(f.knee_at_push_off_start_deg, 5.0);
         assert_eq!(f.ankle_at_knee_flexion_start_deg, ankle[52]);
     }

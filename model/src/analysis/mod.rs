@@ -94,15 +94,9 @@ pub struct LegSummary {
     pub cycles: usize,
     pub stride_time_s: f64,
     pub toe_off_percent: f64,
-    pub ankle_power_amplification: f64,
-    pub positive_ankle_power_peak_w: f64,
-    pub positive_ankle_power_peak_percent: f64,
-    pub negative_ankle_power_peak_w: f64,
-    pub negative_ankle_power_peak_percent: f64,
-    pub swing_ankle_power_peak_w: f64,
-    pub swing_ankle_power_peak_percent: f64,
-    pub knee_at_push_off_start_deg: f64,
-    pub ankle_at_knee_flexion_start_deg: f64,
+    /// The figures of the leg's averaged cycle (the same names as in [`Summary`]).
+    #[serde(flatten)]
+    pub figures: figures::CycleFigures,
     /// Mean positive electrical power of this leg's hip and knee motors over the window, W.
     pub hip_motor_power_w: f64,
     pub knee_motor_power_w: f64,
@@ -217,7 +211,8 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     }
     let col = |name: &str| rec.get(name).map(|c| &c[first..]);
     let t = col(channels::TIME)?;
-    let threshold = TOE_OFF_SHARE_OF_WEIGHT * model.total_mass_kg() * model.gravity;
+    let weight = model.total_mass_kg() * model.gravity;
+    let threshold = TOE_OFF_SHARE_OF_WEIGHT * weight;
 
     let leg = |side: Side| -> Result<LegCycles, AnalysisError> {
         let knee = col(&channels::angle(side, Joint::Knee))?;
@@ -250,7 +245,7 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         let toe_off_percent =
             pairs.iter().zip(&toe_offs).map(|(&(p, q), &to)| 100.0 * (to - p) as f64 / (q - p) as f64).collect();
         let clearance = grf.map(|f| {
-            let landing_force = LANDING_SHARE_OF_WEIGHT * model.total_mass_kg() * model.gravity;
+            let landing_force = LANDING_SHARE_OF_WEIGHT * weight;
             let windows: Vec<(usize, usize)> = pairs
                 .iter()
                 .zip(&toe_offs)
@@ -297,26 +292,17 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     }
     let motor_power: f64 = motor.iter().flatten().sum();
     let total_power = motor_power + model.motor.standby_power;
-    let weight = model.total_mass_kg() * model.gravity;
 
     let leg_curves = [curves_of(&[&legs[0]], t), curves_of(&[&legs[1]], t)];
     let leg_summary = |s: usize| {
         let l = &legs[s];
-        let f = figures_of(&leg_curves[s], l.toe_off_mean());
+        let toe_off_percent = l.toe_off_mean();
         let tds = &l.touch_downs;
         LegSummary {
             cycles: tds.len() - 1,
             stride_time_s: (t[tds[tds.len() - 1]] - t[tds[0]]) / (tds.len() - 1) as f64,
-            toe_off_percent: l.toe_off_mean(),
-            ankle_power_amplification: f.amplification,
-            positive_ankle_power_peak_w: f.positive_peak_w,
-            positive_ankle_power_peak_percent: f.positive_peak_percent,
-            negative_ankle_power_peak_w: f.negative_peak_w,
-            negative_ankle_power_peak_percent: f.negative_peak_percent,
-            swing_ankle_power_peak_w: f.swing_peak_w,
-            swing_ankle_power_peak_percent: f.swing_peak_percent,
-            knee_at_push_off_start_deg: f.knee_at_push_off_start_deg,
-            ankle_at_knee_flexion_start_deg: f.ankle_at_knee_flexion_start_deg,
+            toe_off_percent,
+            figures: figures_of(&leg_curves[s], toe_off_percent),
             hip_motor_power_w: motor[s][0],
             knee_motor_power_w: motor[s][1],
             swing_clearance: l.clearance,
@@ -327,8 +313,14 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let symmetry = Symmetry {
         hip_motor_power: symmetry_index(l.hip_motor_power_w, r.hip_motor_power_w),
         knee_motor_power: symmetry_index(l.knee_motor_power_w, r.knee_motor_power_w),
-        positive_ankle_power_peak: symmetry_index(l.positive_ankle_power_peak_w, r.positive_ankle_power_peak_w),
-        ankle_power_amplification: symmetry_index(l.ankle_power_amplification, r.ankle_power_amplification),
+        positive_ankle_power_peak: symmetry_index(
+            l.figures.positive_ankle_power_peak_w,
+            r.figures.positive_ankle_power_peak_w,
+        ),
+        ankle_power_amplification: symmetry_index(
+            l.figures.ankle_power_amplification,
+            r.figures.ankle_power_amplification,
+        ),
         stride_time: symmetry_index(l.stride_time_s, r.stride_time_s),
         toe_off: symmetry_index(l.toe_off_percent, r.toe_off_percent),
     };
@@ -350,7 +342,7 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         speed_mps: speed,
         cot_total: cot(total_power),
         cot_net: cot(motor_power),
-        ankle_power_amplification: f.amplification,
+        ankle_power_amplification: f.ankle_power_amplification,
         mean_power_w: total_power,
         mean_motor_power_w: motor_power,
         cycles: per_leg[0].cycles,
@@ -358,12 +350,12 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         stride_length_m: speed * stride_time,
         cadence_steps_per_min: 2.0 * 60.0 / stride_time,
         toe_off_percent,
-        positive_ankle_power_peak_w: f.positive_peak_w,
-        positive_ankle_power_peak_percent: f.positive_peak_percent,
-        negative_ankle_power_peak_w: f.negative_peak_w,
-        negative_ankle_power_peak_percent: f.negative_peak_percent,
-        swing_ankle_power_peak_w: f.swing_peak_w,
-        swing_ankle_power_peak_percent: f.swing_peak_percent,
+        positive_ankle_power_peak_w: f.positive_ankle_power_peak_w,
+        positive_ankle_power_peak_percent: f.positive_ankle_power_peak_percent,
+        negative_ankle_power_peak_w: f.negative_ankle_power_peak_w,
+        negative_ankle_power_peak_percent: f.negative_ankle_power_peak_percent,
+        swing_ankle_power_peak_w: f.swing_ankle_power_peak_w,
+        swing_ankle_power_peak_percent: f.swing_ankle_power_peak_percent,
         knee_at_push_off_start_deg: f.knee_at_push_off_start_deg,
         ankle_at_knee_flexion_start_deg: f.ankle_at_knee_flexion_start_deg,
         swing_clearance,
