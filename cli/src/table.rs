@@ -1,6 +1,6 @@
 //! The paper-style table and the machine-readable summary of a walk.
 
-use ecowalker_model::analysis::Summary;
+use ecowalker_model::analysis::{PowerSource, Summary};
 use ecowalker_model::paper::{self, PaperResults};
 use ecowalker_model::simulate::Outcome;
 use serde::Serialize;
@@ -90,6 +90,14 @@ pub fn print(config: &str, s: &Summary) {
     row("net positive-power CoT [-]", s.cot_net, 2, paper(|p| p.cot_net, 2));
     row("total power [W]", s.mean_power_w, 1, paper(|p| p.total_power_w, 0));
     row("motor power [W]", s.mean_motor_power_w, 1, "-".into());
+    if s.power_source == PowerSource::Bus {
+        // The headline figures above are the power board's; the motor equation's beside them.
+        let m = &s.motor_equation;
+        println!("  (CoT and total power above: the measured bus power)");
+        row("total CoT, motor equation [-]", m.cot_total, 2, "-".into());
+        row("net CoT, motor equation [-]", m.cot_net, 2, "-".into());
+        row("total power, motor equation [W]", m.mean_power_w, 1, "-".into());
+    }
     row(
         "push-off ankle power peak [% cycle]",
         s.positive_ankle_power_peak_percent,

@@ -26,6 +26,21 @@ use crate::variables::{Causality, Component, Variable};
 pub const MODEL_IDENTIFIER: &str = "EcoWalkerController";
 const KIND: u8 = 2;
 const FIRST_INPUT_VR: u32 = 10;
+/// Value references of the fault-injection parameters (see [`FAULTS`]).
+const FIRST_FAULT_VR: u32 = 90;
+/// Fault injection, for testing a master's failure handling (a hardware bridge, a co-simulation
+/// master): from the given time on, `doStep` fails, or the current commands are NaN. Negative
+/// (the default) is never.
+pub const FAULTS: [(&str, &str); 2] = [
+    (
+        "fault.step_error_at_s",
+        "Test hook: doStep returns an error once the step reaches this time, s (negative = never). Source: test hook.",
+    ),
+    (
+        "fault.non_finite_at_s",
+        "Test hook: the current commands are NaN from this time on, s (negative = never). Source: test hook.",
+    ),
+];
 const FIRST_OUTPUT_VR: u32 = 100;
 
 /// The controller's variable table.
@@ -47,6 +62,13 @@ impl Table {
                         joint.name()
                     ))
                     .start(0.0),
+            );
+        }
+        for (k, (name, text)) in FAULTS.iter().enumerate() {
+            variables.push(
+                Variable::real(*name, FIRST_FAULT_VR + k as u32, Causality::Parameter, Some("s"))
+                    .describe(*text)
+                    .start(-1.0),
             );
         }
         let mut vr = FIRST_OUTPUT_VR;
@@ -110,6 +132,8 @@ pub struct ControllerCore {
     live: Option<ControllerOutput>,
     /// Inputs set since the last step (a measurement arrived at this instant).
     measured_now: bool,
+    /// The fault-injection times of [`FAULTS`], s (negative = never).
+    faults: [f64; 2],
 }
 
 impl ControllerCore {
@@ -124,6 +148,7 @@ impl ControllerCore {
             held: None,
             live: None,
             measured_now: false,
+            faults: [-1.0; 2],
         }
     }
 
@@ -146,7 +171,11 @@ impl ControllerCore {
             return Ok(held);
         }
         if self.live.is_none() {
-            self.live = Some(b.controller.sample(self.quantised(b)).0);
+            let mut sample = b.controller.sample(self.quantised(b)).0;
+            if self.faults[1] >= 0.0 && self.time >= self.faults[1] - 1e-6 * period {
+                sample.currents = [f64::NAN; 4];
+            }
+            self.live = Some(sample);
         }
         Ok(self.live.expect("just computed"))
     }
@@ -167,6 +196,9 @@ impl Core for ControllerCore {
         if let Some(m @ 0..4) = vr.checked_sub(FIRST_INPUT_VR) {
             return Ok(self.measured[m as usize]);
         }
+        if let Some(k @ 0..2) = vr.checked_sub(FIRST_FAULT_VR) {
+            return Ok(self.faults[k as usize]);
+        }
         let out = self.output()?;
         match vr.checked_sub(FIRST_OUTPUT_VR) {
             Some(i @ 0..4) => Ok(out.currents[i as usize]),
@@ -180,6 +212,14 @@ impl Core for ControllerCore {
         if let Some(p) = params_vars::param(&self.table.params, vr) {
             let p = p.clone();
             return self.params.set(&p, value);
+        }
+        if let Some(k @ 0..2) = vr.checked_sub(FIRST_FAULT_VR) {
+            if value.is_nan() {
+                return Err(format!("{} must be a number of seconds, got NaN", FAULTS[k as usize].0));
+            }
+            self.faults[k as usize] = value;
+            self.live = None;
+            return Ok(());
         }
         let Some(m @ 0..4) = vr.checked_sub(FIRST_INPUT_VR) else {
             return Err(format!("value reference {vr} cannot be set"));
@@ -232,6 +272,10 @@ impl Core for ControllerCore {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         let end = t + h;
+        let fail_at = self.faults[0];
+        if fail_at >= 0.0 && end >= fail_at {
+            return Err(format!("fault injected: fault.step_error_at_s = {fail_at} s, and this step ends at {end} s"));
+        }
         let measured = {
             let b = self.built.as_ref().ok_or("not initialised")?;
             self.quantised(b)
@@ -258,7 +302,8 @@ impl Core for ControllerCore {
             .f64(self.start_time)
             .f64(self.time)
             .f64s(&self.measured)
-            .u8(u8::from(self.measured_now));
+            .u8(u8::from(self.measured_now))
+            .f64s(&self.faults);
         match &self.held {
             Some(o) => w.u8(1).f64s(&o.currents).f64s(&o.references).f64s(&o.phases),
             None => w.u8(0),
@@ -285,6 +330,7 @@ impl Core for ControllerCore {
         let (start_time, time) = (r.f64()?, r.f64()?);
         let measured = r.f64s::<4>()?;
         let measured_now = r.u8()? != 0;
+        let faults = r.f64s::<2>()?;
         let held = if r.u8()? == 1 {
             Some(ControllerOutput { currents: r.f64s::<4>()?, references: r.f64s::<4>()?, phases: r.f64s::<2>()? })
         } else {
@@ -312,6 +358,7 @@ impl Core for ControllerCore {
             held,
             live: None,
             measured_now,
+            faults,
         };
         Ok(())
     }

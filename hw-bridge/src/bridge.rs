@@ -6,17 +6,17 @@
 //! output, a burst of missed deadlines or a stop signal: it switches to the safe mode (zero current,
 //! on-board damping) for `safe_hold_s`, then disables the drivers, and says why.
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use ecowalker_fmu_host::Slave;
+use ecowalker_fmu_host::{Slave, configure};
 use ecowalker_model::conventions::MOTORS;
 use ecowalker_model::recording::channels;
 use ecowalker_model::{Config, Model, Recording, actuation};
 
 use crate::link::Link;
 use crate::protocol::{self, Command, Init, Payload, Sensor, mode, q, status};
+use crate::recorder::{self, Recorder, Row};
 use crate::robot::{Calibration, Robot, SensorMap};
 use crate::signals;
 use crate::stats::{Collector, LoopStats};
@@ -46,12 +46,17 @@ pub enum Ending {
 /// What the bridge is asked to do.
 pub struct BridgeSpec {
     pub fmu: PathBuf,
-    /// Paper configuration index for the controller FMU (1 = gas-sol, 2 = sol, 3 = gas).
+    /// Paper configuration index the controller FMU's parameters start from (1 = gas-sol, 2 = sol,
+    /// 3 = gas).
     pub configuration: i32,
+    /// The configuration: its controller section is set on the FMU key by key and read back.
     pub config: Config,
     pub robot: Robot,
     pub duration_s: f64,
     pub record: Option<PathBuf>,
+    /// Further parameters set on the controller FMU after the configuration's (e.g. its fault
+    /// injection for tests), each read back and checked.
+    pub fmu_parameters: Vec<(String, f64)>,
 }
 
 /// The result of a run.
@@ -62,15 +67,7 @@ pub struct BridgeRun {
     pub recording: Recording,
 }
 
-/// Streams the recording: a CSV with `simulate`'s column names for what the bridge measures,
-/// flushed every 10 rows (a crash or Ctrl-C loses at most 10 ms).
-struct Recorder {
-    file: Option<std::io::BufWriter<std::fs::File>>,
-    rows: u64,
-    /// The same rows in memory, for the live view.
-    memory: Recording,
-}
-
+/// The recording's columns: `simulate`'s names for what the bridge measures.
 fn recording_columns(robot: &Robot) -> Vec<String> {
     let mut v = vec![channels::TIME.to_string()];
     v.extend(robot.sensors.iter().map(|s| s.name.column()));
@@ -86,49 +83,11 @@ fn recording_columns(robot: &Robot) -> Vec<String> {
     for side in ecowalker_model::conventions::Side::BOTH {
         v.push(channels::cpg_phase(side));
     }
+    v.extend(
+        [channels::BUS_VOLTAGE, channels::BUS_CURRENT, channels::BUS_POWER, channels::BUS_ENERGY].map(String::from),
+    );
     v.push("safe_mode".into());
     v
-}
-
-impl Recorder {
-    fn create(path: Option<&Path>, robot: &Robot) -> std::io::Result<Recorder> {
-        let file = match path {
-            Some(p) => {
-                let mut f = std::io::BufWriter::new(std::fs::File::create(p)?);
-                writeln!(f, "{}", recording_columns(robot).join(","))?;
-                f.flush()?;
-                Some(f)
-            }
-            None => None,
-        };
-        Ok(Recorder { file, rows: 0, memory: Recording::with_columns(recording_columns(robot)) })
-    }
-    fn row(&mut self, values: &[f64]) -> std::io::Result<()> {
-        for (c, &v) in self.memory.columns.iter_mut().zip(values) {
-            c.push(v);
-        }
-        self.rows += 1;
-        if let Some(f) = self.file.as_mut() {
-            // Straight into the buffered file: no strings built per value in the 1 kHz loop.
-            for (k, v) in values.iter().enumerate() {
-                if k > 0 {
-                    f.write_all(b",")?;
-                }
-                write!(f, "{v}")?;
-            }
-            f.write_all(b"\n")?;
-            if self.rows.is_multiple_of(10) {
-                f.flush()?;
-            }
-        }
-        Ok(())
-    }
-    fn finish(&mut self) -> std::io::Result<()> {
-        match self.file.as_mut() {
-            Some(f) => f.flush(),
-            None => Ok(()),
-        }
-    }
 }
 
 fn session_now() -> u16 {
@@ -216,24 +175,39 @@ fn ready(robot: &Robot, s: &Sensor) -> bool {
     })
 }
 
+/// The link, the session and the command index: everything that sends a command.
+struct Board<'a> {
+    link: &'a Link,
+    session: u16,
+    index: u16,
+}
+
+impl Board<'_> {
+    fn send(&mut self, make: impl FnOnce(u16, u16) -> Command) -> std::io::Result<()> {
+        self.index = self.index.wrapping_add(1);
+        self.link.send(&make(self.session, self.index).encode())
+    }
+}
+
 /// Runs the bridge on `link`. `say` gets progress lines for the operator; `observe` gets the rows
-/// recorded so far about every 100 ms and at the end (a live view, outside the command's deadline).
+/// recorded so far about every 100 ms and at the end, on the recorder's thread (normal priority,
+/// never the loop's).
+///
+/// Once the drivers have been enabled, every way out (the duration done, a latched safety, a signal,
+/// an FMU call, the link or the recording failing) passes through the safe mode and the disable
+/// command; only errors before that (loading the FMU, the handshake) return `Err`.
 pub fn run(
     link: &Link,
     spec: &BridgeSpec,
     say: &mut dyn FnMut(&str),
-    observe: &mut dyn FnMut(&Recording),
+    observe: &mut (dyn FnMut(&Recording) + Send),
 ) -> Result<BridgeRun, BridgeError> {
     spec.robot.validate().map_err(BridgeError::Robot)?;
     signals::install();
-    match signals::realtime(80) {
-        None => say("real-time scheduling (SCHED_FIFO 80, memory locked)"),
-        Some(why) => say(&format!("warning: no real-time scheduling ({why}); the 1 ms deadline may be missed")),
-    }
     let robot = &spec.robot;
-    let model = Model::from_config(&spec.config);
     let mut ctrl = Slave::load(&spec.fmu, "controller")?;
-    ctrl.set_integer("configuration", spec.configuration)?;
+    let mut settings = configure::set_configuration(&mut ctrl, &spec.config, spec.configuration, &["controller"])?;
+    settings.set_named_reals(&mut ctrl, &spec.fmu_parameters)?;
     let angle_vrs: Vec<u32> = MOTORS.iter().map(|&(s, j)| ctrl.vr(&channels::angle(s, j))).collect::<Result<_, _>>()?;
     let out_names: Vec<String> = MOTORS
         .iter()
@@ -243,12 +217,50 @@ pub fn run(
         .collect();
     let out_vrs: Vec<u32> = out_names.iter().map(|n| ctrl.vr(n)).collect::<Result<_, _>>()?;
     ctrl.initialize(0.0, None)?;
-    let mut recorder = Recorder::create(spec.record.as_deref(), robot)?;
-    // Everything the loop keeps is allocated now: growing a vector mid-walk (page faults in locked
-    // memory) stalls the loop for tens of milliseconds.
-    let capacity = (spec.duration_s * 1000.0).ceil() as usize + (robot.safe_hold_s * 1000.0).ceil() as usize + 16;
-    recorder.memory.reserve(capacity);
+    settings.verify(&mut ctrl)?;
+    // Every row the run can record, allocated now (growing memory mid-walk stalls a locked loop).
+    let total_rows = (spec.duration_s * 1000.0).ceil() as usize + (robot.safe_hold_s * 1000.0).ceil() as usize + 1000;
+    let columns = recording_columns(robot);
+    // Two seconds of rows in flight: the writer drains it every few milliseconds.
+    let (mut recorder, writer) = recorder::create(spec.record.as_deref(), &columns, 2000, total_rows)?;
+    std::thread::scope(|scope| {
+        // Spawned before the loop's thread turns real-time, so that it keeps the normal policy.
+        let writer = scope.spawn(move || writer.run(Duration::from_millis(100), observe));
+        match signals::realtime(80) {
+            None => say("real-time scheduling (SCHED_FIFO 80, memory locked)"),
+            Some(why) => say(&format!("warning: no real-time scheduling ({why}); the 1 ms deadline may be missed")),
+        }
+        let walked = walk(link, spec, &mut ctrl, &angle_vrs, &out_vrs, &mut recorder, say);
+        recorder.close();
+        let written = writer.join().map_err(|_| BridgeError::Robot("the recorder thread panicked".into()))?;
+        let _ = ctrl.terminate();
+        let (ending, mut stats) = walked?;
+        stats.ring_overflow_rows = recorder.overflow_rows;
+        stats.rows_in_file = written.rows_in_file;
+        stats.recording_error = written.error.clone();
+        stats.ending = match &ending {
+            Ending::Completed => "completed".into(),
+            Ending::Safety(why) => format!("safe stop: {why}"),
+        };
+        if recorder.overflow_rows > 0 {
+            say(&format!("warning: the recorder fell behind: {} rows dropped", recorder.overflow_rows));
+        }
+        Ok(BridgeRun { ending, stats, recording: written.recording })
+    })
+}
 
+/// The handshake, the enable, the control loop and the safe stop.
+fn walk(
+    link: &Link,
+    spec: &BridgeSpec,
+    ctrl: &mut Slave,
+    angle_vrs: &[u32],
+    out_vrs: &[u32],
+    recorder: &mut Recorder,
+    say: &mut dyn FnMut(&str),
+) -> Result<(Ending, LoopStats), BridgeError> {
+    let robot = &spec.robot;
+    let model = Model::from_config(&spec.config);
     // Handshake.
     let session = session_now();
     let mut buf = vec![0u8; 2048];
@@ -289,193 +301,284 @@ pub fn run(
     }
     say("ack: protocol v4, drivers connected; enabling the drivers");
 
-    // Enable and wait until the motors report ready.
-    let mut index: u16 = 0;
-    let mut first: Option<Sensor> = None;
-    let enable_started = Instant::now();
-    link.send(&current_command(robot, session, index, [0.0; 4], true).encode())?;
-    while first.is_none() {
-        if enable_started.elapsed() > timeout {
-            return Err(BridgeError::Handshake("the motors did not report ready in time".into()));
-        }
-        if let Some(p) = link.recv(Duration::from_millis(5), &mut buf)?
-            && let Ok(Payload::Sensor(s)) = Payload::decode(p)
-            && s.session == session
-        {
-            index = index.wrapping_add(1);
-            link.send(&current_command(robot, session, index, [0.0; 4], true).encode())?;
-            if ready(robot, &s) {
-                first = Some(*s);
-            }
-        }
-    }
-    let first = first.expect("loop ends when ready");
-    let mut robot = robot.clone();
-    if robot.calibration == Calibration::ZeroPose {
-        let turns = read_motors(&robot, &first).turns;
-        for (j, &t) in robot.joints.iter_mut().zip(&turns) {
-            j.calibrate(t);
-        }
-        for sensor in robot.sensors.iter_mut() {
-            sensor.calibrate(sensor_turns(sensor, &first));
-        }
-        say("motors ready; calibrated in the start pose (zero-pose mode)");
-    }
-    let robot = &robot;
-
-    // The control loop.
+    // From the first enable on, every way out goes through the safe mode and the disable.
+    let mut board = Board { link, session, index: 0 };
     let period = 1e-3;
     let steps = (spec.duration_s / period).round() as u64;
     let mut collector = Collector::with_capacity(steps as usize);
-    let mut last_arrival: Option<Instant> = None;
-    let mut last_sensor_index: Option<u16> = None;
-    // The board's milliseconds since its session became active: its sensor index, unwrapped.
-    let mut board_ms: u64 = 0;
-    let mut last_packet_time = Instant::now();
-    let mut misses_in_row = 0u32;
-    let mut wrong_session_seen = None;
-    let mut ending = Ending::Completed;
-    let mut t = 0.0;
-    let (mut angles, mut outs) = ([0.0; 4], vec![0.0; out_vrs.len()]);
-    let mut sensed = vec![0.0; robot.sensors.len()];
-    // One recorded row, reused every cycle.
-    let mut row: Vec<f64> = Vec::with_capacity(recording_columns(robot).len());
-    let mut cycles = 0u64;
-    while cycles < steps {
-        if signals::stop_requested() {
-            ending = Ending::Safety("stopped by a signal (Ctrl-C / SIGINT or SIGTERM)".into());
-            break;
-        }
-        let wait = Duration::from_secs_f64(robot.sensor_timeout_s).saturating_sub(last_packet_time.elapsed());
-        let Some(p) = link.recv(wait, &mut buf)? else {
-            if last_packet_time.elapsed() >= Duration::from_secs_f64(robot.sensor_timeout_s) {
-                let why = match wrong_session_seen {
-                    Some(s) => format!("sensor packets carry session {s}, expected {session}"),
-                    None => "no sensor packet".into(),
-                };
-                ending = Ending::Safety(format!("{why} for {:.0} ms", robot.sensor_timeout_s * 1e3));
-                break;
+    let mut row = Row::new();
+    let mut last = Last {
+        board_ms: 0,
+        sensed: vec![0.0; robot.sensors.len()],
+        angles: [0.0; 4],
+        outs: [0.0; 10],
+        bus: [f64::NAN; 4],
+    };
+    let ending = match enable(&mut board, robot, &mut buf, timeout) {
+        Err(why) => Ending::Safety(why),
+        Ok(first) => {
+            let mut robot = robot.clone();
+            if robot.calibration == Calibration::ZeroPose {
+                let turns = read_motors(&robot, &first).turns;
+                for (j, &t) in robot.joints.iter_mut().zip(&turns) {
+                    j.calibrate(t);
+                }
+                for sensor in robot.sensors.iter_mut() {
+                    sensor.calibrate(sensor_turns(sensor, &first));
+                }
+                say("motors ready; calibrated in the start pose (zero-pose mode)");
             }
-            continue;
-        };
-        let arrival = Instant::now();
-        let Ok(Payload::Sensor(s)) = Payload::decode(p) else { continue };
-        if s.session != session {
-            collector.stats.wrong_session_packets += 1;
-            wrong_session_seen = Some(s.session);
-            continue;
+            let mut lp = Loop { robot: &robot, model: &model, ctrl, angle_vrs, out_vrs, recorder, row: &mut row };
+            lp.run(&mut board, &mut buf, steps, &mut collector, &mut last, say)
         }
-        last_packet_time = arrival;
-        match last_sensor_index {
-            Some(prev) => {
-                collector.stats.sensor_packets_lost += u64::from(s.index.wrapping_sub(prev).saturating_sub(1));
-                // The board counts its milliseconds: the recording's time base, whatever was lost or late.
-                board_ms += u64::from(s.index.wrapping_sub(prev));
-            }
-            // The board's count since its session became active (unwrapped from here on).
-            None => board_ms = u64::from(s.index),
-        }
-        last_sensor_index = Some(s.index);
-        collector.stats.commands_lost_reported = u64::from(s.packet_loss);
-        let MotorReadings { turns, krpm, iq, error } = read_motors(robot, &s);
-        if let Some((driver, code)) = error {
-            ending = Ending::Safety(format!("driver {driver} reports error code {code} ({})", error_meaning(code)));
-            break;
-        }
-        let mut rates = [0.0; 4];
-        let mut bad = None;
-        for (k, j) in robot.joints.iter().enumerate() {
-            angles[k] = j.joint_angle(turns[k]);
-            rates[k] = j.joint_rate(krpm[k]);
-            if !(j.min_rad..=j.max_rad).contains(&angles[k]) {
-                bad = Some(format!(
-                    "{} at {:.1} deg, outside its limits [{:.1}, {:.1}] deg",
-                    j.name,
-                    angles[k].to_degrees(),
-                    j.min_rad.to_degrees(),
-                    j.max_rad.to_degrees()
-                ));
-            } else if rates[k].abs() > robot.velocity_limit_radps {
-                bad = Some(format!(
-                    "{} at {:.1} rad/s, over its limit {} rad/s",
-                    j.name, rates[k], robot.velocity_limit_radps
-                ));
-            }
-        }
-        if let Some(why) = bad {
-            ending = Ending::Safety(why);
-            break;
-        }
-        for (k, sensor) in robot.sensors.iter().enumerate() {
-            sensed[k] = sensor.value(sensor_turns(sensor, &s));
-        }
-        ctrl.set_reals(&angle_vrs, &angles)?;
-        ctrl.get_reals(&out_vrs, &mut outs)?;
-        let currents = [outs[0], outs[1], outs[2], outs[3]];
-        if !currents.iter().all(|c| c.is_finite()) {
-            ending = Ending::Safety(format!("the controller FMU gave non-finite currents {currents:?}"));
-            break;
-        }
-        index = index.wrapping_add(1);
-        link.send(&current_command(robot, session, index, currents, true).encode())?;
-        let compute = arrival.elapsed().as_secs_f64() * 1e6;
-        collector.cycle(last_arrival.map(|a| (arrival - a).as_secs_f64() * 1e6), compute);
-        last_arrival = Some(arrival);
-        misses_in_row = if compute > 1000.0 { misses_in_row + 1 } else { 0 };
-        ctrl.do_step(t, period)?;
-        {
-            row.clear();
-            row.push(board_ms as f64 * 1e-3);
-            row.extend_from_slice(&sensed);
-            let mut total = model.motor.standby_power;
-            for k in 0..4 {
-                let i = robot.joints[k].joint_current(iq[k]);
-                let p = actuation::electrical_power(&model.motor, i, rates[k]);
-                total += p;
-                row.extend([angles[k], rates[k], outs[4 + k], i, currents[k], p]);
-            }
-            row.extend([total, outs[8], outs[9], 0.0]);
-            recorder.row(&row)?;
-        }
-        if cycles % 100 == 99 {
-            observe(&recorder.memory);
-        }
-        t += period;
-        cycles += 1;
-        if misses_in_row >= robot.deadline_miss_burst {
-            ending = Ending::Safety(format!("{misses_in_row} deadlines missed in a row (loop over 1 ms)"));
-            break;
-        }
-    }
-
+    };
     if let Ending::Safety(why) = &ending {
         say(&format!(
             "SAFETY: {why}; safe mode (zero current, damping {} A/krpm), then disable",
             robot.safe_damping_a_per_krpm
         ));
+    }
+    // The safe mode ends every run that did not complete: a completed run has nothing to hold.
+    let mut send_failures = 0u64;
+    let mut first_failure = None;
+    let mut note = |r: std::io::Result<()>| {
+        if let Err(e) = r {
+            send_failures += 1;
+            first_failure.get_or_insert_with(|| e.to_string());
+        }
+    };
+    if matches!(ending, Ending::Safety(_)) {
         let until = Instant::now() + Duration::from_secs_f64(robot.safe_hold_s);
         while Instant::now() < until {
-            index = index.wrapping_add(1);
-            link.send(&safe_command(robot, session, index).encode())?;
-            board_ms += 1;
+            note(board.send(|s, i| safe_command(robot, s, i)));
+            last.board_ms += 1;
             row.clear();
-            row.push(board_ms as f64 * 1e-3);
-            row.extend_from_slice(&sensed);
+            row.push(last.board_ms as f64 * 1e-3);
+            row.extend_from_slice(&last.sensed);
             for k in 0..4 {
-                row.extend([angles[k], 0.0, outs[4 + k], 0.0, 0.0, 0.0]);
+                row.extend([last.angles[k], 0.0, last.outs[4 + k], 0.0, 0.0, 0.0]);
             }
-            row.extend([model.motor.standby_power, outs[8], outs[9], 1.0]);
-            recorder.row(&row)?;
-            let _ = link.recv(Duration::from_millis(1), &mut buf)?;
+            row.extend([model.motor.standby_power, last.outs[8], last.outs[9]]);
+            row.extend(last.bus);
+            row.push(1.0);
+            recorder.push(&row);
+            // A dead link answers at once: wait out the millisecond either way.
+            let tick = Instant::now() + Duration::from_millis(1);
+            let _ = link.recv(Duration::from_millis(1), &mut buf);
+            std::thread::sleep(tick.saturating_duration_since(Instant::now()));
         }
     }
     // Disable: mode 0, no current.
     for _ in 0..3 {
-        index = index.wrapping_add(1);
-        link.send(&current_command(robot, session, index, [0.0; 4], false).encode())?;
+        note(board.send(|s, i| current_command(robot, s, i, [0.0; 4], false)));
     }
-    recorder.finish()?;
-    observe(&recorder.memory);
-    let _ = ctrl.terminate();
-    Ok(BridgeRun { ending, stats: collector.finish(), recording: recorder.memory })
+    if let Some(e) = first_failure {
+        say(&format!(
+            "warning: {send_failures} safe-mode or disable commands could not be sent ({e}); the board's own \
+             20 ms command timeout leaves the motors limp"
+        ));
+    }
+    Ok((ending, collector.finish()))
+}
+
+/// Sends the enable command until every motor reports ready; the first sensor packet that says so.
+fn enable(board: &mut Board, robot: &Robot, buf: &mut [u8], timeout: Duration) -> Result<Sensor, String> {
+    let enable_started = Instant::now();
+    board.send(|s, i| current_command(robot, s, i, [0.0; 4], true)).map_err(|e| e.to_string())?;
+    loop {
+        if enable_started.elapsed() > timeout {
+            return Err(format!("the motors did not report ready within {:.1} s", timeout.as_secs_f64()));
+        }
+        if let Some(p) = board.link.recv(Duration::from_millis(5), buf).map_err(|e| e.to_string())?
+            && let Ok(Payload::Sensor(s)) = Payload::decode(p)
+            && s.session == board.session
+        {
+            board.send(|se, i| current_command(robot, se, i, [0.0; 4], true)).map_err(|e| e.to_string())?;
+            if ready(robot, &s) {
+                return Ok(*s);
+            }
+        }
+    }
+}
+
+/// What the safe mode's rows repeat: the last measured state.
+struct Last {
+    board_ms: u64,
+    sensed: Vec<f64>,
+    angles: [f64; 4],
+    outs: [f64; 10],
+    /// The power board's bus voltage, current, power and energy (NaN without one).
+    bus: [f64; 4],
+}
+
+/// The control loop's parts.
+struct Loop<'a> {
+    robot: &'a Robot,
+    model: &'a Model,
+    ctrl: &'a mut Slave,
+    angle_vrs: &'a [u32],
+    out_vrs: &'a [u32],
+    recorder: &'a mut Recorder,
+    row: &'a mut Row,
+}
+
+impl Loop<'_> {
+    /// The 1 kHz loop until `steps` cycles ran or something ended it; how it ended. Nothing in it
+    /// returns early: every failure becomes the ending, so that the caller's safe mode follows.
+    fn run(
+        &mut self,
+        board: &mut Board,
+        buf: &mut [u8],
+        steps: u64,
+        collector: &mut Collector,
+        last: &mut Last,
+        say: &mut dyn FnMut(&str),
+    ) -> Ending {
+        let robot = self.robot;
+        let session = board.session;
+        let period = 1e-3;
+        let mut last_arrival: Option<Instant> = None;
+        let mut last_sensor_index: Option<u16> = None;
+        let mut last_packet_time = Instant::now();
+        let mut misses_in_row = 0u32;
+        let mut wrong_session_seen = None;
+        let mut t = 0.0;
+        let mut angles = [0.0; 4];
+        let mut outs = [0.0; 10];
+        let mut cycles = 0u64;
+        // The board's millisecond of this packet; `last.board_ms` is the last recorded row's, so that
+        // the safe mode's rows follow the walk's without a gap.
+        let mut board_ms = last.board_ms;
+        // A power board that reads no voltage is not there: its columns stay NaN.
+        let mut power_board = robot.power_board;
+        let mut power_board_checked = false;
+        while cycles < steps {
+            if signals::stop_requested() {
+                return Ending::Safety("stopped by a signal (Ctrl-C / SIGINT or SIGTERM)".into());
+            }
+            if let Some(why) = self.recorder.failure() {
+                return Ending::Safety(format!("the recording failed: {why}"));
+            }
+            let wait = Duration::from_secs_f64(robot.sensor_timeout_s).saturating_sub(last_packet_time.elapsed());
+            let p = match board.link.recv(wait, buf) {
+                Ok(p) => p,
+                Err(e) => return Ending::Safety(format!("the link failed: {e}")),
+            };
+            let Some(p) = p else {
+                if last_packet_time.elapsed() >= Duration::from_secs_f64(robot.sensor_timeout_s) {
+                    let why = match wrong_session_seen {
+                        Some(s) => format!("sensor packets carry session {s}, expected {session}"),
+                        None => "no sensor packet".into(),
+                    };
+                    return Ending::Safety(format!("{why} for {:.0} ms", robot.sensor_timeout_s * 1e3));
+                }
+                continue;
+            };
+            let arrival = Instant::now();
+            let Ok(Payload::Sensor(s)) = Payload::decode(p) else { continue };
+            if s.session != session {
+                collector.stats.wrong_session_packets += 1;
+                wrong_session_seen = Some(s.session);
+                continue;
+            }
+            last_packet_time = arrival;
+            match last_sensor_index {
+                Some(prev) => {
+                    collector.stats.sensor_packets_lost += u64::from(s.index.wrapping_sub(prev).saturating_sub(1));
+                    // The board counts its milliseconds: the recording's time base, whatever was lost or late.
+                    board_ms += u64::from(s.index.wrapping_sub(prev));
+                }
+                // The board's count since its session became active (unwrapped from here on).
+                None => board_ms = u64::from(s.index),
+            }
+            last_sensor_index = Some(s.index);
+            if !power_board_checked {
+                power_board_checked = true;
+                if power_board && q::vbus_v(s.vbus) < 1.0 {
+                    power_board = false;
+                    say(&format!(
+                        "warning: robot.json says power_board, but the board reads {:.2} V: no bus power recorded",
+                        q::vbus_v(s.vbus)
+                    ));
+                }
+            }
+            collector.stats.commands_lost_reported = u64::from(s.packet_loss);
+            let MotorReadings { turns, krpm, iq, error } = read_motors(robot, &s);
+            if let Some((driver, code)) = error {
+                return Ending::Safety(format!("driver {driver} reports error code {code} ({})", error_meaning(code)));
+            }
+            let mut rates = [0.0; 4];
+            for (k, j) in robot.joints.iter().enumerate() {
+                angles[k] = j.joint_angle(turns[k]);
+                rates[k] = j.joint_rate(krpm[k]);
+                if !(j.min_rad..=j.max_rad).contains(&angles[k]) {
+                    return Ending::Safety(format!(
+                        "{} at {:.1} deg, outside its limits [{:.1}, {:.1}] deg",
+                        j.name,
+                        angles[k].to_degrees(),
+                        j.min_rad.to_degrees(),
+                        j.max_rad.to_degrees()
+                    ));
+                } else if rates[k].abs() > robot.velocity_limit_radps {
+                    return Ending::Safety(format!(
+                        "{} at {:.1} rad/s, over its limit {} rad/s",
+                        j.name, rates[k], robot.velocity_limit_radps
+                    ));
+                }
+            }
+            last.angles = angles;
+            if power_board {
+                let (v, i) = (q::vbus_v(s.vbus), q::bus_current_a(s.vshunt));
+                last.bus = [v, i, v * i, q::energy_j(s.energy)];
+            }
+            for (k, sensor) in robot.sensors.iter().enumerate() {
+                last.sensed[k] = sensor.value(sensor_turns(sensor, &s));
+            }
+            if let Err(e) = self.ctrl.set_reals(self.angle_vrs, &angles) {
+                return Ending::Safety(e.to_string());
+            }
+            if let Err(e) = self.ctrl.get_reals(self.out_vrs, &mut outs) {
+                return Ending::Safety(e.to_string());
+            }
+            let currents = [outs[0], outs[1], outs[2], outs[3]];
+            if !outs.iter().all(|c| c.is_finite()) {
+                return Ending::Safety(format!("the controller FMU gave non-finite outputs (currents {currents:?})"));
+            }
+            last.outs = outs;
+            if let Err(e) = board.send(|se, i| current_command(robot, se, i, currents, true)) {
+                return Ending::Safety(format!("the link failed: {e}"));
+            }
+            let compute = arrival.elapsed().as_secs_f64() * 1e6;
+            collector.cycle(last_arrival.map(|a| (arrival - a).as_secs_f64() * 1e6), compute);
+            last_arrival = Some(arrival);
+            misses_in_row = if compute > 1000.0 { misses_in_row + 1 } else { 0 };
+            // The row of this cycle, before the step that may fail: the recording has every cycle
+            // whose command was sent.
+            let row = &mut *self.row;
+            row.clear();
+            row.push(board_ms as f64 * 1e-3);
+            row.extend_from_slice(&last.sensed);
+            let mut total = self.model.motor.standby_power;
+            for k in 0..4 {
+                let i = robot.joints[k].joint_current(iq[k]);
+                let p = actuation::electrical_power(&self.model.motor, i, rates[k]);
+                total += p;
+                row.extend([angles[k], rates[k], outs[4 + k], i, currents[k], p]);
+            }
+            row.extend([total, outs[8], outs[9]]);
+            row.extend(last.bus);
+            row.push(0.0);
+            self.recorder.push(row);
+            last.board_ms = board_ms;
+            if let Err(e) = self.ctrl.do_step(t, period) {
+                return Ending::Safety(e.to_string());
+            }
+            t += period;
+            cycles += 1;
+            if misses_in_row >= robot.deadline_miss_burst {
+                return Ending::Safety(format!("{misses_in_row} deadlines missed in a row (loop over 1 ms)"));
+            }
+        }
+        Ending::Completed
+    }
 }

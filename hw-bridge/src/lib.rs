@@ -11,6 +11,7 @@ pub mod bridge;
 pub mod frame;
 pub mod link;
 pub mod protocol;
+pub mod recorder;
 pub mod robot;
 pub mod signals;
 pub mod stats;

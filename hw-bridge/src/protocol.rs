@@ -69,6 +69,31 @@ pub mod q {
     pub fn i_sat_a(raw: i8) -> f64 {
         raw as f64 / 8.0
     }
+
+    /// The power board's bus voltage: 3.125 mV per bit, unsigned.
+    pub const VBUS_V_PER_LSB: f64 = 3.125e-3;
+    /// Its bus current: the shunt voltage at 5 uV per bit across 4 mOhm, so 1.25 mA per bit, signed.
+    pub const VSHUNT_A_PER_LSB: f64 = 5e-6 / 4e-3;
+    pub fn vbus(v: f64) -> u16 {
+        to_fixed(v / VBUS_V_PER_LSB, 0, 0.0, u16::MAX as f64) as u16
+    }
+    pub fn vbus_v(raw: u16) -> f64 {
+        raw as f64 * VBUS_V_PER_LSB
+    }
+    pub fn vshunt(a: f64) -> i16 {
+        to_fixed(a / VSHUNT_A_PER_LSB, 0, i16::MIN as f64, i16::MAX as f64) as i16
+    }
+    pub fn bus_current_a(raw: i16) -> f64 {
+        raw as f64 * VSHUNT_A_PER_LSB
+    }
+    /// The energy count: the power board's running sum of `vbus x vshunt` (raw) times the elapsed
+    /// seconds, a float; the SDK multiplies it by both bit sizes to get joules.
+    pub fn energy(j: f64) -> f32 {
+        (j / (VBUS_V_PER_LSB * VSHUNT_A_PER_LSB)) as f32
+    }
+    pub fn energy_j(raw: f32) -> f64 {
+        raw as f64 * VBUS_V_PER_LSB * VSHUNT_A_PER_LSB
+    }
 }
 
 /// Driver command mode bits.

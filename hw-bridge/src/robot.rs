@@ -168,6 +168,15 @@ pub struct Robot {
     pub driver_timeout_ms: u8,
     /// Time allowed for the handshake and for the motors to report ready, s.
     pub startup_timeout_s: f64,
+    /// The master board has a power board (bus voltage, current and energy in every sensor packet).
+    /// Without one, or when it reads no voltage, the recording's bus columns are NaN and the cost
+    /// of transport comes from the motor equation.
+    #[serde(default = "yes")]
+    pub power_board: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// The joint names in the controller FMU's motor order.
@@ -225,6 +234,7 @@ impl Robot {
             deadline_miss_burst: 5,
             driver_timeout_ms: 5,
             startup_timeout_s: 3.0,
+            power_board: true,
         }
     }
 

@@ -37,6 +37,14 @@ pub struct LoopStats {
     /// Commands the board reports it did not get (its packet_loss counter, last value).
     pub commands_lost_reported: u64,
     pub wrong_session_packets: u64,
+    /// Rows the recorder's ring had no room for (the writer fell behind; never waited for).
+    pub ring_overflow_rows: u64,
+    /// Complete rows in the CSV file.
+    pub rows_in_file: u64,
+    /// Why the CSV file stopped taking rows, if it did.
+    pub recording_error: Option<String>,
+    /// How the run ended: `completed` or `safe stop: REASON`.
+    pub ending: String,
 }
 
 /// Collects samples during the loop.

@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 
 use ecowalker_model::controller::ControllerOutput;
 use ecowalker_model::simulate::start_plant;
-use ecowalker_model::{Config, Inputs, Recording};
+use ecowalker_model::{Config, Inputs, Recording, actuation};
 
 use crate::link::Link;
 use crate::protocol::{self, Ack, Command, DriverSensor, Payload, Sensor, mode, q, status};
@@ -68,9 +68,32 @@ impl Lcg {
     }
 }
 
+/// The firmware's count of lost commands: gaps in `command_index` only (a command that arrives
+/// late is not lost; the one-slot mailbox simply holds it for the next tick).
+#[derive(Default)]
+struct LossCount {
+    last_index: Option<u16>,
+    /// The sensor packet's `packet_loss` (wraps as the firmware's u16 does).
+    lost: u16,
+}
+
+impl LossCount {
+    fn saw(&mut self, index: u16) {
+        if let Some(prev) = self.last_index {
+            let step = index.wrapping_sub(prev);
+            // A step within half the index range forward; anything else (a repeat, a reordering)
+            // loses nothing.
+            if (1..0x8000).contains(&step) {
+                self.lost = self.lost.wrapping_add(step - 1);
+            }
+        }
+        self.last_index = Some(index);
+    }
+}
+
 /// The commands of `session` that arrive until `deadline` (lost ones dropped by `drop`): the newest,
-/// or with `first_only` the first (the answer to this millisecond's packet); and whether the PC
-/// disabled every driver (the session is over).
+/// or with `first_only` the first (the answer to this millisecond's packet); whether the PC
+/// disabled every driver (the session is over); and how many arrived.
 fn receive(
     link: &Link,
     buf: &mut [u8],
@@ -78,21 +101,34 @@ fn receive(
     deadline: Instant,
     first_only: bool,
     drop: &mut dyn FnMut() -> bool,
-) -> std::io::Result<(Option<Command>, bool)> {
-    let (mut newest, mut disabled) = (None, false);
+    loss: &mut LossCount,
+) -> std::io::Result<(Option<Command>, bool, u64)> {
+    let (mut newest, mut disabled, mut n) = (None, false, 0);
     while let Some(p) = link.recv(deadline.saturating_duration_since(Instant::now()), buf)? {
         if let Ok(Payload::Command(c)) = Payload::decode(p)
             && c.session == session
             && !drop()
         {
             disabled |= c.drivers.iter().all(|d| d.mode == 0);
+            loss.saw(c.index);
             newest = Some(*c);
+            n += 1;
             if first_only {
                 break;
             }
         }
     }
-    Ok((newest, disabled))
+    Ok((newest, disabled, n))
+}
+
+/// A command that asks every joint's motor for zero current with on-board damping only: the
+/// bridge's safe mode.
+fn is_safe(robot: &Robot, c: &Command) -> bool {
+    robot.joints.iter().all(|j| {
+        let d = &c.drivers[j.driver];
+        let m = j.motor;
+        d.mode & mode::ENABLE_SYSTEM != 0 && d.iq_ref[m] == 0 && d.kp[m] == 0 && d.kd[m] != 0
+    })
 }
 
 fn sleep_until(t: Instant) {
@@ -133,13 +169,21 @@ pub fn run(
     let mut recording = Recording::simulated();
     // Allocated now: growing it mid-walk (page faults in locked memory) would stall the 1 kHz loop.
     recording.reserve((duration_s * 1000.0).ceil() as usize + 16);
-    let (mut sensor_index, mut packet_loss, mut enabled_ticks) = (0u16, 0u16, [0u32; 4]);
+    let (mut sensor_index, mut enabled_ticks) = (0u16, [0u32; 4]);
+    let mut loss = LossCount::default();
+    // Commands that missed their millisecond's 0.9 ms window and were used at the next tick: the
+    // virtual robot's own statistic (the firmware does not count them).
+    let mut late_commands = 0u64;
     let mut last_command = Instant::now();
     let mut active_since: Option<Instant> = None;
     let mut error_since: Option<Instant> = None;
     let mut next_tick = Instant::now();
     let mut t_active = 0.0;
     let mut released = false;
+    let mut safe_seen = false;
+    let motor = ecowalker_model::Model::from_config(config).motor;
+    // The power board's energy count (raw vbus x vshunt x s).
+    let mut energy_count = 0.0f64;
     // How late a tick started against the 1 ms schedule at worst, and when: a stall of this process
     // (the machine's, not the bridge's) shows here.
     let mut worst_late = (Duration::ZERO, 0.0);
@@ -194,7 +238,9 @@ pub fn run(
                 let stopped = faults.stop_sending_at_s.is_some_and(|s| t_active >= s);
                 // Late answers to the previous packet are applied now, never queued behind.
                 if !stopped {
-                    let (newest, disabled) = receive(link, &mut buf, session, Instant::now(), false, &mut drop)?;
+                    let (newest, disabled, n) =
+                        receive(link, &mut buf, session, Instant::now(), false, &mut drop, &mut loss)?;
+                    late_commands += n;
                     if disabled && board == Board::Active {
                         log.push(format!("drivers disabled by the PC at t = {t_active:.3} s: session over"));
                         break;
@@ -209,9 +255,8 @@ pub fn run(
                 let mut sensor = Sensor {
                     session,
                     index: sensor_index,
-                    packet_loss,
+                    packet_loss: loss.lost,
                     last_command_index: command.index,
-                    vbus: 24 * 64,
                     ..Default::default()
                 };
                 if faults.wrong_session_at_s.is_some_and(|s| t_active >= s) {
@@ -262,6 +307,18 @@ pub fn run(
                     ds.iq[m] = q::current(i);
                     ds.timestamp = sensor_index;
                 }
+                // The power board: the bus feeds the four motors' electrical power and the
+                // standby; its energy count sums the raw readings over the board's milliseconds.
+                let power = motor.standby_power
+                    + currents
+                        .iter()
+                        .zip(&joint_rates)
+                        .map(|(&i, &w)| actuation::electrical_power(&motor, i, w))
+                        .sum::<f64>();
+                sensor.vbus = q::vbus(config.motor.bus_voltage_v);
+                sensor.vshunt = q::vshunt(power / config.motor.bus_voltage_v);
+                energy_count += f64::from(sensor.vbus) * f64::from(sensor.vshunt) * 1e-3;
+                sensor.energy = energy_count as f32;
                 // The encoder-only channels (ankles, boom): read whether or not a motor is enabled.
                 for (k, sm) in robot.sensors.iter().enumerate() {
                     let (value, rate) = match sm.name {
@@ -282,9 +339,8 @@ pub fn run(
                 }
                 // The command for this millisecond.
                 let deadline = tick + Duration::from_micros(900);
-                let mut got = false;
                 if !stopped {
-                    let (answer, disabled) = receive(link, &mut buf, session, deadline, true, &mut drop)?;
+                    let (answer, disabled, _) = receive(link, &mut buf, session, deadline, true, &mut drop, &mut loss)?;
                     if disabled && board == Board::Active {
                         log.push(format!("drivers disabled by the PC at t = {t_active:.3} s: session over"));
                         break;
@@ -292,11 +348,11 @@ pub fn run(
                     if let Some(c) = answer {
                         command = c;
                         last_command = Instant::now();
-                        got = true;
                     }
                 }
-                if !got {
-                    packet_loss = packet_loss.wrapping_add(1);
+                if !safe_seen && board == Board::Active && is_safe(robot, &command) {
+                    safe_seen = true;
+                    log.push(format!("safe mode commanded (zero current, on-board damping) at t = {t_active:.3} s"));
                 }
                 if board == Board::Active && last_command.elapsed() > Duration::from_millis(20) {
                     board = Board::Error;
@@ -336,6 +392,33 @@ pub fn run(
     if active_since.is_some() {
         let (late, at) = worst_late;
         log.push(format!("worst tick start {:.1} ms late, at t = {at:.3} s", late.as_secs_f64() * 1e3));
+        log.push(format!(
+            "{late_commands} commands arrived after their millisecond (used at the next tick); {} lost by their index",
+            loss.lost
+        ));
     }
     Ok(VirtualRun { recording, log })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::LossCount;
+
+    /// Only gaps in the command index are losses: every index seen, however late, loses nothing.
+    #[test]
+    fn lost_commands_are_gaps_in_the_index() {
+        let mut l = LossCount::default();
+        for i in 0..1000u16 {
+            l.saw(i);
+        }
+        assert_eq!(l.lost, 0);
+        l.saw(1003); // 1000, 1001, 1002 never came
+        assert_eq!(l.lost, 3);
+        l.saw(1003); // a repeat
+        l.saw(1001); // a reordered straggler
+        assert_eq!(l.lost, 3);
+        let mut w = LossCount { last_index: Some(u16::MAX), lost: 0 };
+        w.saw(1); // wraps: 0 is missing
+        assert_eq!(w.lost, 1);
+    }
 }

@@ -110,6 +110,29 @@ fn fixed_point_scales_and_clamps() {
     }
 }
 
+/// The power board as the board's SDK reads it: `vbus` 3.125 mV per bit, `vshunt` 5 uV per bit
+/// across 4 mOhm (1.25 mA per bit), `energy` times 3.125e-3 x 1.25e-3 in joules.
+#[test]
+fn power_board_readings_use_the_sdks_scalings() {
+    assert_eq!(q::vbus(24.0), 7680, "24 V is 7680 bits of 3.125 mV");
+    assert_eq!(q::vbus_v(7680), 24.0);
+    assert!((q::vbus_v(24 * 64) - 4.8).abs() < 1e-12, "the old stand-in's 24 * 64 reads as 4.8 V");
+    assert_eq!(q::vshunt(1.0), 800, "1 A is 800 bits of 1.25 mA");
+    assert_eq!(q::vshunt(-0.5), -400, "regeneration is a negative current");
+    assert_eq!(q::bus_current_a(800), 1.0);
+    assert_eq!(q::vbus(-1.0), 0, "no negative voltage");
+    assert_eq!(q::vshunt(100.0), i16::MAX, "clamped, not wrapped");
+    // 24 V and 1 A for 10 s are 240 J; the board counts 7680 x 800 x 10 s.
+    assert_eq!(q::energy(240.0), 7680.0 * 800.0 * 10.0);
+    assert!((q::energy_j(7680.0 * 800.0 * 10.0) - 240.0).abs() < 1e-9);
+    // Decoded from a sensor packet at the SDK's offsets.
+    let s = Sensor { vbus: q::vbus(23.9), vshunt: q::vshunt(0.62), energy: q::energy(12.5), ..Default::default() };
+    let d = Sensor::decode(&s.encode()).unwrap();
+    assert!((q::vbus_v(d.vbus) - 23.9).abs() <= 0.5 * q::VBUS_V_PER_LSB);
+    assert!((q::bus_current_a(d.vshunt) - 0.62).abs() <= 0.5 * q::VSHUNT_A_PER_LSB);
+    assert!((q::energy_j(d.energy) - 12.5).abs() < 1e-5);
+}
+
 #[test]
 fn payloads_round_trip_and_are_told_apart_by_length() {
     let init = Init { version: 4, session: 99 };

@@ -19,6 +19,12 @@ pub mod channels {
     pub const BELT: &str = "belt_speed_mps";
     pub const TOTAL_POWER: &str = "total_electrical_power_w";
     pub const MECHANICAL_ENERGY: &str = "mechanical_energy_j";
+    /// The power board's measurements (bridge recordings of a board with one): bus voltage,
+    /// current, their product, and the board's energy count.
+    pub const BUS_VOLTAGE: &str = "bus_voltage_v";
+    pub const BUS_CURRENT: &str = "bus_current_a";
+    pub const BUS_POWER: &str = "bus_power_w";
+    pub const BUS_ENERGY: &str = "bus_energy_j";
 
     pub fn angle(side: Side, joint: Joint) -> String {
         format!("{}_{}_angle_rad", side.name(), joint.name())

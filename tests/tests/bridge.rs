@@ -199,17 +199,45 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     // as a simulated walk is, and says what the robot's ground truth says.
     let own = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "5"]);
     let truth_summary = analyze_summary(&truth, &["--transient", "5"]);
-    // (CoT: the bridge's power comes from the measured current and rate, quantised by the packets.)
-    for (key, tolerance) in [("speed_mps", 0.002), ("cot_total", 0.005), ("ankle_power_amplification", 0.005)] {
-        let (a, b) = (own[key].as_f64().unwrap(), truth_summary[key].as_f64().unwrap());
+    // (The motor-equation CoT: the bridge's comes from the measured current and rate, quantised by
+    // the packets.)
+    let motor_cot = own["analysis"]["motor_equation"]["cot_total"].as_f64().unwrap();
+    for (key, a, tolerance) in [
+        ("speed_mps", own["speed_mps"].as_f64().unwrap(), 0.002),
+        ("cot_total", motor_cot, 0.005),
+        ("ankle_power_amplification", own["ankle_power_amplification"].as_f64().unwrap(), 0.005),
+    ] {
+        let b = truth_summary[key].as_f64().unwrap();
         eprintln!("{key}: bridge recording {a:.4}, robot's truth {b:.4} ({:+.2} %)", 100.0 * (a - b) / b);
         assert!((a - b).abs() / b.abs() < tolerance, "{key}: bridge {a} vs truth {b}");
     }
+    // The power board: the bridge's CoT is the measured bus power's. Removing the negative values of
+    // the bus (the whole robot regenerating) removes less than removing each motor's: the bus figure
+    // is the lower, by a few percent.
+    assert_eq!(own["analysis"]["power_source"], "bus", "{own}");
+    let bus_cot = own["cot_total"].as_f64().unwrap();
+    eprintln!("CoT from the bus power {bus_cot:.4}, from the motor equation {motor_cot:.4}");
+    assert!(bus_cot < motor_cot && bus_cot > 0.9 * motor_cot, "bus CoT {bus_cot} vs motor equation {motor_cot}");
     // The bridge's recording has every cycle and its statistics beside it.
     let (names, rows) = read_csv(&rec);
     assert!(rows.len() >= 20_000, "{} rows", rows.len());
     assert!(names.contains(&"left_knee_angle_rad".to_string()));
+    // Row by row, the bus carries the four motors' electrical power and the standby, as the
+    // bridge's own motor-equation total says, to the packets' resolution (1.25 mA x 24 V = 30 mW
+    // per bit of the shunt, plus the motors' current and rate bits).
+    let at = |n: &str| names.iter().position(|c| c == n).unwrap();
+    let (bus, total, volts) = (at("bus_power_w"), at("total_electrical_power_w"), at("bus_voltage_v"));
+    let worst = rows.iter().map(|r| (r[bus] - r[total]).abs()).fold(0.0, f64::max);
+    eprintln!("bus power against the motor-equation total: worst {worst:.3} W");
+    assert!(worst < 0.1, "bus power differs from the motors' by {worst} W");
+    assert!(rows.iter().all(|r| r[volts] == 24.0), "the bus reads 24 V");
     let stats = read_json(&rec.with_extension("stats.json"));
+    // Nothing was dropped: no command is missing from the board's index count, however late some
+    // arrived (the robot's own count of late ones is in its log).
+    assert_eq!(stats["commands_lost_reported"], 0, "{stats}");
+    assert_eq!(stats["ending"], "completed", "{stats}");
+    assert_eq!(stats["ring_overflow_rows"], 0, "{stats}");
+    eprintln!("{}", text(&robot).lines().filter(|l| l.contains("arrived after")).collect::<String>());
     // The loop's own time per cycle: median well below 1 ms and 99 % of cycles inside it (the
     // maximum is printed: hypervisor stalls can exceed 1 ms on this virtual machine).
     let compute = &stats["compute"];
@@ -226,17 +254,59 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
 fn faulty(retry: Option<&str>, tag: &str, fault: &[&str]) -> (Output, PathBuf, String, tempfile::TempDir) {
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge.csv");
+    let (out, robot) = faulty_bridge(retry, tag, fault, &rec, &[], |_| {});
+    (out, rec, robot, dir)
+}
+
+/// As `faulty`, with the recording at `rec`, `bridge_args` added to the bridge's and `during` run
+/// on the link 1.5 s into the bridge's walk (a fault from outside both programs).
+fn faulty_bridge(
+    retry: Option<&str>,
+    tag: &str,
+    fault: &[&str],
+    rec: &Path,
+    bridge_args: &[&str],
+    during: impl Fn(&Link),
+) -> (Output, String) {
     let mut args = vec!["--duration", "6"];
     for f in fault {
         args.extend(["--fault", f]);
     }
-    let bridge =
-        |link: &Link| link.bridge(&["--duration", "4", "--record", rec.to_str().unwrap()]).wait_with_output().unwrap();
+    let bridge = |link: &Link| {
+        let mut all = vec!["--duration", "4", "--record", rec.to_str().unwrap()];
+        all.extend(bridge_args);
+        let child = link.bridge(&all);
+        std::thread::sleep(Duration::from_millis(1500));
+        during(link);
+        child.wait_with_output().unwrap()
+    };
     let (bridge, robot) = match retry {
-        Some(what) => retry_stalls(what, tag, &args, &rec, bridge),
+        Some(what) => retry_stalls(what, tag, &args, rec, bridge),
         None => session(tag, &args, bridge),
     };
-    (bridge, rec, text(&robot), dir)
+    (bridge, text(&robot))
+}
+
+/// The robot was sent the safe command (zero current, damping), then the disable, in that order.
+fn assert_robot_saw_safe_then_disable(what: &str, robot: &str) {
+    let safe = robot.find("safe mode commanded");
+    let disabled = robot.find("drivers disabled by the PC");
+    assert!(
+        matches!((safe, disabled), (Some(s), Some(d)) if s < d),
+        "{what}: the robot must get the safe command, then the disable: {robot}"
+    );
+}
+
+/// The rows of the bridge's recording are consecutive milliseconds, the walk's (`safe_mode` 0) then
+/// the safe mode's (1), and how many of the walk's there are.
+fn walk_rows(what: &str, rec: &Path) -> usize {
+    let (names, rows) = read_csv(rec);
+    let safe = names.iter().position(|n| n == "safe_mode").unwrap();
+    let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    assert!(t.windows(2).all(|w| (w[1] - w[0] - 1e-3).abs() < 1e-9), "{what}: rows must be consecutive milliseconds");
+    let walking = rows.iter().take_while(|r| r[safe] == 0.0).count();
+    assert!(rows[walking..].iter().all(|r| r[safe] == 1.0), "{what}: after the walk only safe-mode rows");
+    walking
 }
 
 fn assert_safe_stop(what: &str, out: &Output, rec: &Path, needle: &str) {
@@ -257,8 +327,9 @@ fn a_silent_robot_latches_the_safety() {
 #[test]
 fn a_wrong_session_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty(Some("wrong session"), "i", &["wrong-session=1.5"]);
+    let (out, rec, robot, _d) = faulty(Some("wrong session"), "i", &["wrong-session=1.5"]);
     assert_safe_stop("wrong session", &out, &rec, "sensor packets carry session");
+    assert_robot_saw_safe_then_disable("wrong session", &robot);
 }
 
 #[test]
@@ -272,8 +343,9 @@ fn a_wrong_version_is_refused_at_the_handshake() {
 #[test]
 fn a_driver_error_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty(Some("driver error"), "d", &["driver-error=1.5"]);
+    let (out, rec, robot, _d) = faulty(Some("driver error"), "d", &["driver-error=1.5"]);
     assert_safe_stop("driver error", &out, &rec, "driver 0 reports error code 3 (temperature)");
+    assert_robot_saw_safe_then_disable("driver error", &robot);
 }
 
 #[test]
@@ -303,8 +375,10 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
 #[test]
 fn a_joint_past_its_limit_latches_the_safety() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let (out, rec, _, _d) = faulty(Some("joint limit"), "l", &["joint-past-limit=1.5"]);
+    let (out, rec, robot, _d) = faulty(Some("joint limit"), "l", &["joint-past-limit=1.5"]);
     assert_safe_stop("joint limit", &out, &rec, "outside its limits");
+    assert_robot_saw_safe_then_disable("joint limit", &robot);
+    walk_rows("joint limit", &rec);
     assert!(text(&out).contains("left_knee at 20"), "{}", text(&out));
 }
 
@@ -318,7 +392,8 @@ fn random_packet_loss_is_survived_and_counted() {
     let reported = stats["commands_lost_reported"].as_u64().unwrap();
     eprintln!("5 % loss: {lost} sensor packets lost, board reports {reported} commands lost");
     assert!((100..400).contains(&lost), "about 5 % of 4000 sensor packets should be lost, got {lost}");
-    assert!(reported >= 100, "the board should report lost commands, got {reported}");
+    // The board counts gaps in the command index (the firmware's rule): the 5 % the link drops.
+    assert!((100..400).contains(&reported), "about 5 % of 4000 commands should be lost, got {reported}");
 }
 
 #[test]
@@ -370,4 +445,93 @@ fn bad_bridge_input_is_refused_with_a_message() {
     assert!(e.contains("polarty"), "{e}");
     let e = run(&["virtual-robot", "--iface", "lo", "--fault", "meteor"]);
     assert!(e.contains("meteor"), "{e}");
+}
+
+#[test]
+fn an_fmu_error_mid_walk_ends_in_the_safe_mode() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bridge.csv");
+    let args = ["--fmu-set", "fault.step_error_at_s=1.5"];
+    let (out, robot) = faulty_bridge(Some("FMU error"), "e", &[], &rec, &args, |_| {});
+    assert_safe_stop("FMU error", &out, &rec, "fault injected");
+    assert!(text(&out).contains("doStep failed"), "{}", text(&out));
+    assert_robot_saw_safe_then_disable("FMU error", &robot);
+    // Every cycle up to the failing step: the step from 1.499 s is the 1500th (1501st if the
+    // summed time rounds below 1.5 s).
+    let walking = walk_rows("FMU error", &rec);
+    assert!((1500..=1501).contains(&walking), "{walking} rows of walking");
+}
+
+#[test]
+fn a_non_finite_fmu_output_ends_in_the_safe_mode() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bridge.csv");
+    let args = ["--fmu-set", "fault.non_finite_at_s=1.5"];
+    let (out, robot) = faulty_bridge(Some("non-finite output"), "n", &[], &rec, &args, |_| {});
+    assert_safe_stop("non-finite output", &out, &rec, "non-finite outputs");
+    assert_robot_saw_safe_then_disable("non-finite output", &robot);
+    // The NaN sample is at 1.5 s: it is never sent, nor recorded as a walking row.
+    let walking = walk_rows("non-finite output", &rec);
+    assert!((1500..=1501).contains(&walking), "{walking} rows of walking");
+}
+
+/// A tmpfs of `kb` kilobytes mounted on a new directory, unmounted on drop.
+struct SmallDisk(tempfile::TempDir);
+
+impl SmallDisk {
+    fn new(kb: u32) -> SmallDisk {
+        let dir = tempfile::tempdir().unwrap();
+        let out = Command::new("mount")
+            .args(["-t", "tmpfs", "-o", &format!("size={kb}k"), "tmpfs"])
+            .arg(dir.path())
+            .output()
+            .expect("mount");
+        assert!(out.status.success(), "mount a tmpfs: {}", String::from_utf8_lossy(&out.stderr));
+        SmallDisk(dir)
+    }
+}
+
+impl Drop for SmallDisk {
+    fn drop(&mut self) {
+        let _ = Command::new("umount").arg(self.0.path()).status();
+    }
+}
+
+#[test]
+fn a_full_disk_mid_walk_ends_in_the_safe_mode_with_every_row_that_fit() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let disk = SmallDisk::new(400);
+    let rec = disk.0.path().join("bridge.csv");
+    let (out, robot) = faulty_bridge(Some("disk full"), "full", &[], &rec, &[], |_| {});
+    assert_eq!(out.status.code(), Some(3), "disk full: expected the safety exit code 3: {}", text(&out));
+    assert!(text(&out).contains("the recording failed"), "{}", text(&out));
+    assert!(text(&out).contains("No space left on device"), "{}", text(&out));
+    assert_robot_saw_safe_then_disable("disk full", &robot);
+    // The file is cut back to its last complete row: it parses, its rows are consecutive, and it
+    // holds what 400 kB hold (the walk is 4 s: far more than fits).
+    let content = std::fs::read_to_string(&rec).unwrap();
+    assert!(content.ends_with('\n'), "the CSV ends with a complete row");
+    let walking = walk_rows("disk full", &rec);
+    eprintln!("disk full: {walking} rows in 400 kB, {} bytes", content.len());
+    assert!(walking > 300 && content.len() > 300_000, "{walking} rows, {} bytes", content.len());
+}
+
+#[test]
+fn the_link_going_down_mid_walk_ends_in_the_safe_mode() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let rec = dir.path().join("bridge.csv");
+    // The veth pair deleted 1.5 s into the walk: neither side can send any more.
+    let (out, robot) = faulty_bridge(None, "down", &[], &rec, &[], |link| ip(&["-n", &link.a, "link", "del", "va"]));
+    assert_eq!(out.status.code(), Some(3), "link down: expected the safety exit code 3: {}", text(&out));
+    let t = text(&out);
+    assert!(t.contains("the link failed") || t.contains("no sensor packet for 20 ms"), "{t}");
+    // The safe command cannot reach a board behind a dead link: the bridge says so (the board's
+    // own 20 ms timeout limps its motors).
+    assert!(t.contains("could not be sent"), "{t}");
+    eprintln!("link down: bridge: {}\nrobot: {robot}", t.lines().filter(|l| l.contains("SAFETY")).collect::<String>());
+    let walking = walk_rows("link down", &rec);
+    assert!((1000..=1700).contains(&walking), "{walking} rows of walking before the link went down at about 1.5 s");
 }

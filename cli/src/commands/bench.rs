@@ -60,14 +60,13 @@ pub fn run(args: Args) -> Result<()> {
         report(name, wall);
     }
     if let Some(dir) = &args.fmu_dir {
-        // The FMUs are set to a paper configuration by index: other values would be a silent mismatch.
-        let index = ecowalker_fmu::parameters::configuration_index(&config.name)
-            .filter(|_| ecowalker_model::presets::preset(&config.name).is_ok_and(|p| p == config))
-            .ok_or_else(|| anyhow::anyhow!("--fmu-dir needs an unmodified paper configuration (gas-sol, sol, gas)"))?;
+        // Both FMUs get the configuration key by key (checked by reading back).
+        let index = crate::config_arg::fmu_index(&config);
         for standard in ["fmi2", "fmi3"] {
             for (i, record) in [false, true].into_iter().enumerate() {
                 let spec = ecowalker_fmu_host::cosim::CosimSpec {
                     configuration: index,
+                    config: config.clone(),
                     duration_s: walked,
                     step_s: 1.0 / config.controller.rate_hz,
                     fall_height_m: config.protocol.fall_hip_height_m,

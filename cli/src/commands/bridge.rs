@@ -9,6 +9,8 @@ use ecowalker_hw_bridge::link::Link;
 use ecowalker_hw_bridge::robot::Robot;
 use ecowalker_hw_bridge::virtual_robot::{self, Faults};
 use ecowalker_model::Config;
+
+use crate::config_arg::ConfigArgs;
 use ecowalker_model::controller::ControllerSettings;
 use ecowalker_viewer::{Destination, LiveRun};
 
@@ -25,9 +27,14 @@ pub struct BridgeArgs {
     /// Wiring, calibration and limits (default: EcoWalker's, see `ecowalker bridge-robot`).
     #[arg(long)]
     robot: Option<PathBuf>,
-    /// Paper configuration the controller FMU runs (its CPG and PD values).
-    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
-    config: String,
+    /// The configuration whose controller section the FMU runs (its CPG and PD values), set on the
+    /// FMU key by key and read back; the power figures of the recording use its motor section.
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// Set a further parameter of the controller FMU, e.g. --fmu-set fault.step_error_at_s=2
+    /// (repeatable; read back and checked).
+    #[arg(long = "fmu-set", value_name = "NAME=VALUE")]
+    fmu_sets: Vec<String>,
     /// Control duration, s.
     #[arg(long, default_value_t = 120.0)]
     duration: f64,
@@ -48,9 +55,10 @@ pub struct VirtualArgs {
     /// Network interface to answer on.
     #[arg(long)]
     iface: String,
-    /// Paper configuration of the simulated robot.
-    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
-    config: String,
+    /// The configuration of the simulated robot (a paper configuration or a file, as `simulate`).
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// Wiring, calibration and limits (default: EcoWalker's, see `ecowalker bridge-robot`).
     #[arg(long)]
     robot: Option<PathBuf>,
     /// Active-control duration, s.
@@ -67,14 +75,22 @@ pub struct VirtualArgs {
 
 #[derive(clap::Args)]
 pub struct RobotArgs {
-    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
-    config: String,
+    /// The configuration whose start pose the description holds.
+    #[command(flatten)]
+    config: ConfigArgs,
 }
 
-fn config_and_index(name: &str) -> Result<(Config, i32)> {
-    let config = ecowalker_model::presets::preset(name)?;
-    let index = ecowalker_fmu::parameters::configuration_index(name).expect("clap checked the name");
-    Ok((config, index))
+/// `NAME=VALUE` pairs of `--fmu-set`.
+fn parse_fmu_sets(list: &[String]) -> Result<Vec<(String, f64)>> {
+    list.iter()
+        .map(|item| {
+            let (name, value) =
+                item.split_once('=').with_context(|| format!("--fmu-set {item}: expected NAME=VALUE"))?;
+            let value: f64 =
+                value.trim().parse().with_context(|| format!("--fmu-set {item}: {value:?} is not a number"))?;
+            Ok((name.trim().to_string(), value))
+        })
+        .collect()
 }
 
 /// EcoWalker's default robot description, started in the configuration's start pose.
@@ -98,7 +114,7 @@ fn load_robot(path: &Option<PathBuf>, config: &Config) -> Result<Robot> {
 }
 
 pub fn robot_json(a: RobotArgs) -> Result<()> {
-    let (config, _) = config_and_index(&a.config)?;
+    let config = a.config.load()?;
     println!("{}", serde_json::to_string_pretty(&default_robot(&config))?);
     Ok(())
 }
@@ -107,7 +123,9 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
     if !(a.duration.is_finite() && a.duration > 0.0) {
         bail!("--duration must be a positive number of seconds, got {}", a.duration);
     }
-    let (config, index) = config_and_index(&a.config)?;
+    let config = a.config.load()?;
+    let index = crate::config_arg::fmu_index(&config);
+    let fmu_parameters = parse_fmu_sets(&a.fmu_sets)?;
     let robot = load_robot(&a.robot, &config)?;
     let link = Link::open(&a.iface)?;
     let destination = match (&a.rrd, &a.rerun) {
@@ -149,6 +167,7 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
         robot,
         duration_s: a.duration,
         record: a.record.clone(),
+        fmu_parameters,
     };
     let mut handed = 0;
     let run = bridge::run(&link, &spec, &mut |m| eprintln!("bridge: {m}"), &mut |rec| {
@@ -169,20 +188,11 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
     }
     let run = run?;
     if let Some(path) = &a.rrd {
-        let color = ecowalker_viewer::style::run_color(&spec.config.name, 0);
-        let stride = ecowalker_viewer::series::stride_for(1000.0, ecowalker_viewer::series::DEFAULT_RATE_HZ);
-        let mut live = LiveRun::start(&Destination::Save(path.clone()), &name, color, stride)?;
-        live.push(&run.recording)?;
-        // With the ankle and boom sensors the recording has a gait to draw; without, only series.
-        let model = ecowalker_model::Model::from_config(&spec.config);
-        // The protocol's transient, but at most a quarter of a short run.
-        let transient = spec.config.protocol.transient_s.min(0.25e-3 * run.recording.len() as f64);
-        let analysis = ecowalker_model::analysis::analyze(&run.recording, &model, transient);
-        if let Err(e) = &analysis {
-            eprintln!("bridge: no gait figures in {}: {e}", path.display());
+        // After the run: a failure here is reported, and never hides how the run ended.
+        match write_rrd(path, &name, &spec.config, &run.recording) {
+            Ok(()) => eprintln!("bridge: rerun recording {}", path.display()),
+            Err(e) => eprintln!("bridge: the rerun recording {} could not be written: {e:#}", path.display()),
         }
-        live.finish_series(analysis.as_ref().ok())?;
-        eprintln!("bridge: rerun recording {}", path.display());
     }
     let s = &run.stats;
     eprintln!(
@@ -199,10 +209,20 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
         s.commands_lost_reported,
         s.wrong_session_packets
     );
+    if s.ring_overflow_rows > 0 {
+        eprintln!("bridge: the recorder fell behind and dropped {} rows", s.ring_overflow_rows);
+    }
     if let Some(path) = &a.record {
+        if let Some(e) = &s.recording_error {
+            eprintln!("bridge: the recording {} holds only the first {} rows: {e}", path.display(), s.rows_in_file);
+        }
         let stats = path.with_extension("stats.json");
-        write_json(&stats, &run.stats)?;
-        eprintln!("bridge: recording {}, statistics {}", path.display(), stats.display());
+        // The statistics say how the run ended; failing to write them (the disk that ended the run
+        // is full) never hides that ending.
+        match write_json(&stats, &run.stats) {
+            Ok(()) => eprintln!("bridge: recording {}, statistics {}", path.display(), stats.display()),
+            Err(e) => eprintln!("bridge: recording {}; the statistics could not be written: {e:#}", path.display()),
+        }
     }
     match run.ending {
         Ending::Completed => Ok(()),
@@ -211,6 +231,29 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
             std::process::exit(3);
         }
     }
+}
+
+/// The run's `.rrd`: its time series and, when the sensors give a gait, its figures.
+fn write_rrd(
+    path: &std::path::Path,
+    name: &str,
+    config: &Config,
+    recording: &ecowalker_model::Recording,
+) -> Result<()> {
+    let color = ecowalker_viewer::style::run_color(&config.name, 0);
+    let stride = ecowalker_viewer::series::stride_for(1000.0, ecowalker_viewer::series::DEFAULT_RATE_HZ);
+    let mut live = LiveRun::start(&Destination::Save(path.to_path_buf()), name, color, stride)?;
+    live.push(recording)?;
+    // With the ankle and boom sensors the recording has a gait to draw; without, only series.
+    let model = ecowalker_model::Model::from_config(config);
+    // The protocol's transient, but at most a quarter of a short run.
+    let transient = config.protocol.transient_s.min(0.25e-3 * recording.len() as f64);
+    let analysis = ecowalker_model::analysis::analyze(recording, &model, transient);
+    if let Err(e) = &analysis {
+        eprintln!("bridge: no gait figures in {}: {e}", path.display());
+    }
+    live.finish_series(analysis.as_ref().ok())?;
+    Ok(())
 }
 
 fn parse_faults(list: &[String]) -> Result<Faults> {
@@ -234,7 +277,7 @@ fn parse_faults(list: &[String]) -> Result<Faults> {
 }
 
 pub fn run_virtual(a: VirtualArgs) -> Result<()> {
-    let (config, _) = config_and_index(&a.config)?;
+    let config = a.config.load()?;
     let robot = load_robot(&a.robot, &config)?;
     let faults = parse_faults(&a.faults)?;
     let link = Link::open(&a.iface)?;

@@ -7,7 +7,6 @@ use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
 use ecowalker_fmu::description::{Standard, model_description};
 use ecowalker_fmu::package;
-use ecowalker_fmu::parameters::configuration_index;
 use ecowalker_fmu_host::cosim;
 use ecowalker_model::simulate::Outcome;
 
@@ -50,9 +49,9 @@ pub struct CosimArgs {
     /// The controller FMU.
     #[arg(long, default_value = "target/fmu/fmi2/EcoWalkerController.fmu")]
     controller: PathBuf,
-    /// Paper configuration both FMUs are set to.
-    #[arg(long, default_value = "gas-sol", value_parser = ["gas-sol", "sol", "gas"])]
-    config: String,
+    /// The configuration both FMUs are set to, key by key (each read back and checked).
+    #[command(flatten)]
+    config: crate::config_arg::ConfigArgs,
     /// Walk duration, s.
     #[arg(long, default_value_t = 120.0)]
     duration: f64,
@@ -129,10 +128,11 @@ fn cosim(a: CosimArgs) -> Result<()> {
     if !(a.step.is_finite() && a.step > 0.0 && a.step <= a.duration) {
         bail!("--step must be positive and at most the duration, got {}", a.step);
     }
-    let config = ecowalker_model::presets::preset(&a.config)?;
-    let index = configuration_index(&a.config).expect("clap checked the name");
+    let config = a.config.load()?;
+    let index = crate::config_arg::fmu_index(&config);
     let spec = cosim::CosimSpec {
         configuration: index,
+        config: config.clone(),
         duration_s: a.duration,
         step_s: a.step,
         fall_height_m: config.protocol.fall_hip_height_m,

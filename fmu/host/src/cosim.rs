@@ -9,7 +9,11 @@ use std::time::Instant;
 use ecowalker_model::Recording;
 use ecowalker_model::recording::channels;
 
+use crate::configure;
 use crate::slave::{HostError, Slave};
+
+/// The configuration sections the plant FMU must expose key by key.
+const PLANT_SECTIONS: [&str; 6] = ["body", "springs", "stops", "contact", "motor", "controller"];
 
 /// How a co-simulated walk ended and what it recorded.
 pub struct CosimRun {
@@ -22,8 +26,11 @@ pub struct CosimRun {
 
 /// What the loop is asked to do.
 pub struct CosimSpec {
-    /// Paper configuration index of both FMUs (1 = gas-sol, 2 = sol, 3 = gas).
+    /// Paper configuration index of both FMUs (1 = gas-sol, 2 = sol, 3 = gas): the one the
+    /// parameters start from.
     pub configuration: i32,
+    /// The configuration both FMUs are set to, key by key (a paper preset or a user's file).
+    pub config: ecowalker_model::Config,
     pub duration_s: f64,
     pub step_s: f64,
     pub fall_height_m: f64,
@@ -46,8 +53,8 @@ pub fn run(
 ) -> Result<CosimRun, HostError> {
     let mut p = Slave::load(plant, "plant")?;
     let mut c = Slave::load(controller, "controller")?;
-    p.set_integer("configuration", spec.configuration)?;
-    c.set_integer("configuration", spec.configuration)?;
+    let p_set = configure::set_configuration(&mut p, &spec.config, spec.configuration, &PLANT_SECTIONS)?;
+    let c_set = configure::set_configuration(&mut c, &spec.config, spec.configuration, &["controller"])?;
     // Connect by name: every controller input from the plant output of that name, every plant
     // input the controller outputs from it.
     let angle_names = c.names("input");
@@ -71,11 +78,17 @@ pub fn run(
         }
     }
     let z_vr = p.vr(channels::TRUNK_Z)?;
+    // The treadmill's belt is an input of the plant that no controller drives: the configuration's.
+    if let Ok(belt) = p.vr(channels::BELT) {
+        p.set_reals(&[belt], &[spec.config.protocol.belt_speed_mps])?;
+    }
 
     let steps = (spec.duration_s / spec.step_s).round() as u64;
     let stop = steps as f64 * spec.step_s;
     p.initialize(0.0, Some(stop))?;
     c.initialize(0.0, Some(stop))?;
+    p_set.verify(&mut p)?;
+    c_set.verify(&mut c)?;
     let mut recording = Recording::with_columns(if spec.record { names.clone() } else { Vec::new() });
     if spec.record {
         recording.reserve(steps as usize);

@@ -10,6 +10,8 @@ use fmi::schema::MajorVersion;
 use fmi::schema::traits::FmiModelDescription;
 use fmi::traits::FmiImport;
 
+use crate::fmu_log;
+
 /// What went wrong talking to an FMU.
 #[derive(Debug, thiserror::Error)]
 pub enum HostError {
@@ -17,7 +19,9 @@ pub enum HostError {
     Load { path: String, message: String },
     #[error("{fmu}: no variable called `{name}`")]
     UnknownVariable { fmu: String, name: String },
-    #[error("{fmu}: {call} failed: {message} (the FMU's log says why)")]
+    #[error("{fmu} FMU: {message}")]
+    Configuration { fmu: String, message: String },
+    #[error("{fmu}: {call} failed: {message}")]
     Call { fmu: String, call: &'static str, message: String },
 }
 
@@ -49,6 +53,7 @@ fn load_err(path: &Path, e: impl std::fmt::Display) -> HostError {
 impl Slave {
     /// Loads `path` and instantiates it for co-simulation as `label`.
     pub fn load(path: &Path, label: &str) -> Result<Self, HostError> {
+        fmu_log::install();
         let md = fmi::import::peek_descr_path(path).map_err(|e| load_err(path, e))?;
         let version = md.major_version().map_err(|e| load_err(path, e))?;
         let (inner, vars): (Inner, Vec<Var>) = match version {
@@ -109,7 +114,16 @@ impl Slave {
     }
 
     fn call<T, E: std::fmt::Debug>(&self, call: &'static str, r: Result<T, E>) -> Result<T, HostError> {
-        r.map_err(|e| HostError::Call { fmu: self.label.clone(), call, message: format!("{e:?}") })
+        r.map_err(|e| {
+            // The FMU's own words, where it logged any.
+            let said = fmu_log::take();
+            let message = if said.is_empty() {
+                format!("{e:?} (the FMU logged nothing)")
+            } else {
+                format!("{e:?}: {}", said.join("; "))
+            };
+            HostError::Call { fmu: self.label.clone(), call, message }
+        })
     }
 
     pub fn set_integer(&mut self, name: &str, value: i32) -> Result<(), HostError> {
@@ -137,6 +151,32 @@ impl Slave {
             Inner::V3 { instance, .. } => instance.get_float64(vrs, values).map(|_| ()).map_err(|e| format!("{e:?}")),
         };
         self.call("get real", r)
+    }
+
+    pub fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), HostError> {
+        let r = match &mut self.inner {
+            Inner::V2 { instance, .. } => {
+                let v: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
+                instance.set_boolean(vrs, &v).map(|_| ()).map_err(|e| format!("{e:?}"))
+            }
+            Inner::V3 { instance, .. } => instance.set_boolean(vrs, values).map(|_| ()).map_err(|e| format!("{e:?}")),
+        };
+        self.call("set boolean", r)
+    }
+
+    pub fn get_booleans(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), HostError> {
+        let r = match &mut self.inner {
+            Inner::V2 { instance, .. } => {
+                let mut v = vec![0i32; values.len()];
+                let r = instance.get_boolean(vrs, &mut v).map(|_| ()).map_err(|e| format!("{e:?}"));
+                for (o, i) in values.iter_mut().zip(&v) {
+                    *o = *i != 0;
+                }
+                r
+            }
+            Inner::V3 { instance, .. } => instance.get_boolean(vrs, values).map(|_| ()).map_err(|e| format!("{e:?}")),
+        };
+        self.call("get boolean", r)
     }
 
     /// Setup, enter and exit initialisation (parameters must be set before).

@@ -48,11 +48,18 @@ const LANDING_RISE_S: f64 = 0.02;
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Summary {
     pub speed_mps: f64,
+    /// Cost of transport of the mean positive power including standby (`power_source`'s).
     pub cot_total: f64,
+    /// ... of the mean positive power less the standby.
     pub cot_net: f64,
+    /// Where `cot_total`, `cot_net` and `mean_power_w` come from.
+    pub power_source: PowerSource,
+    /// The motor-equation figures (each motor's electrical power from its current and rate), also
+    /// when a measured bus power is the headline.
+    pub motor_equation: MotorEquation,
     /// Push-off peak over |storage peak| of the pooled averaged ankle power (the paper's Fig. 3).
     pub ankle_power_amplification: f64,
-    /// Mean total positive electrical power including standby, W.
+    /// Mean total positive electrical power including standby (`power_source`'s), W.
     pub mean_power_w: f64,
     /// Mean positive electrical power of the four motors, W.
     pub mean_motor_power_w: f64,
@@ -86,6 +93,26 @@ pub struct Summary {
     pub symmetry_index_percent: Symmetry,
     /// Start and end of the analysed window, s.
     pub window_s: [f64; 2],
+}
+
+/// Where a summary's power figures come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PowerSource {
+    /// Each motor's `N kt i q' + 1.5 R i^2`, its negative values removed, plus the standby.
+    #[default]
+    MotorEquation,
+    /// The power board's measured bus power, its negative values removed.
+    Bus,
+}
+
+/// The cost of transport from the motor equation (docs/model.md).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct MotorEquation {
+    /// Mean of the four motors' positive electrical power plus the standby, W.
+    pub mean_power_w: f64,
+    pub cot_total: f64,
+    pub cot_net: f64,
 }
 
 /// One leg's figures, over its own cycles.
@@ -291,7 +318,19 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
             p[a..b].iter().map(|v| v.max(0.0)).sum::<f64>() / (b - a) as f64;
     }
     let motor_power: f64 = motor.iter().flatten().sum();
-    let total_power = motor_power + model.motor.standby_power;
+    let motor_equation_power = motor_power + model.motor.standby_power;
+    // A measured bus power (the paper's "all actuators and motor drivers") is the headline when
+    // the recording has it: its negative values (the whole robot regenerating) removed.
+    // A bus column with any non-finite value in the window (no power board, or one that read no
+    // voltage) is no measurement.
+    let bus_power = rec
+        .get(channels::BUS_POWER)
+        .ok()
+        .map(|c| &c[first..][a..b])
+        .filter(|w| w.iter().all(|v| v.is_finite()))
+        .map(|w| w.iter().map(|v| v.max(0.0)).sum::<f64>() / w.len() as f64);
+    let total_power = bus_power.unwrap_or(motor_equation_power);
+    let net_power = bus_power.map_or(motor_power, |p| p - model.motor.standby_power);
 
     let leg_curves = [curves_of(&[&legs[0]], t), curves_of(&[&legs[1]], t)];
     let leg_summary = |s: usize| {
@@ -341,7 +380,13 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let summary = Summary {
         speed_mps: speed,
         cot_total: cot(total_power),
-        cot_net: cot(motor_power),
+        cot_net: cot(net_power),
+        power_source: if bus_power.is_some() { PowerSource::Bus } else { PowerSource::MotorEquation },
+        motor_equation: MotorEquation {
+            mean_power_w: motor_equation_power,
+            cot_total: cot(motor_equation_power),
+            cot_net: cot(motor_power),
+        },
         ankle_power_amplification: f.ankle_power_amplification,
         mean_power_w: total_power,
         mean_motor_power_w: motor_power,

@@ -227,6 +227,26 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
             assert_eq!(run.col(name), native_csv.col(name), "{standard}: {name} differs from simulate");
         }
     }
+    // The Rust importer (`fmu cosim --config FILE`) sets the file on both FMUs key by key.
+    for standard in ["fmi2", "fmi3"] {
+        let out = dir.path().join(format!("cosim-{standard}.csv"));
+        let d = fmu_dir().join(standard);
+        run_ok(
+            ecowalker()
+                .args(["fmu", "cosim", "--duration", "20", "--config"])
+                .arg(&tuned)
+                .arg("--plant")
+                .arg(d.join("EcoWalkerPlant.fmu"))
+                .arg("--controller")
+                .arg(d.join("EcoWalkerController.fmu"))
+                .arg("--out")
+                .arg(&out),
+        );
+        let run = Csv::read(&out);
+        for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
+            assert_eq!(run.col(name), native_csv.col(name), "fmu cosim {standard}: {name} differs from simulate");
+        }
+    }
     // And it is not the preset's walk: the tuned CPG is much faster.
     let x = native_csv.col("trunk_x_m");
     assert!(x[x.len() - 1] > 15.0, "the tuned walk covers {} m in 20 s", x[x.len() - 1]);

@@ -1,0 +1,109 @@
+//! A configuration (a paper preset or a user's file) set on an FMU as its parameters: `configuration`
+//! first (the paper configuration the others start from), then every configuration key the FMU
+//! exposes (`section.field`); after initialisation (FMI 2.0 allows no reads before) each is read back
+//! and compared bit for bit. A key of a section the FMU must hold that it lacks, refuses or changes
+//! is an error: the FMU would not run that configuration.
+
+use ecowalker_model::Config;
+use serde_json::Value;
+
+use crate::slave::{HostError, Slave};
+
+/// What was set, to be read back once the FMU is initialised ([`Settings::verify`]).
+#[derive(Debug, Default)]
+pub struct Settings {
+    reals: Vec<(String, u32, f64)>,
+    bools: Vec<(String, u32, bool)>,
+}
+
+/// Sets `config` on `slave`: `configuration` = `index`, then every key of `config` that `slave` has
+/// as a parameter. Every key of `required` sections must be a parameter of `slave`.
+pub fn set_configuration(
+    slave: &mut Slave,
+    config: &Config,
+    index: i32,
+    required: &[&str],
+) -> Result<Settings, HostError> {
+    slave.set_integer("configuration", index)?;
+    let json = serde_json::to_value(config).map_err(|e| mismatch(slave, format!("configuration: {e}")))?;
+    let Value::Object(sections) = json else { return Err(mismatch(slave, "configuration is not an object".into())) };
+    let (mut reals, mut bools) = (Vec::new(), Vec::new());
+    for (section, fields) in &sections {
+        let Value::Object(fields) = fields else { continue };
+        for (field, value) in fields {
+            let key = format!("{section}.{field}");
+            let vr = match slave.var(&key) {
+                Ok(v) if v.causality == "parameter" => v.vr,
+                _ if required.contains(&section.as_str()) => {
+                    return Err(mismatch(slave, format!("no parameter `{key}`: it cannot run this configuration")));
+                }
+                _ => continue,
+            };
+            match value {
+                Value::Bool(b) => bools.push((key, vr, *b)),
+                Value::Number(n) => reals.push((key, vr, n.as_f64().unwrap_or(f64::NAN))),
+                _ => {}
+            }
+        }
+    }
+    let vrs: Vec<u32> = reals.iter().map(|r| r.1).collect();
+    let values: Vec<f64> = reals.iter().map(|r| r.2).collect();
+    slave.set_reals(&vrs, &values)?;
+    let vrs: Vec<u32> = bools.iter().map(|b| b.1).collect();
+    let values: Vec<bool> = bools.iter().map(|b| b.2).collect();
+    slave.set_booleans(&vrs, &values)?;
+    Ok(Settings { reals, bools })
+}
+
+impl Settings {
+    /// Adds real parameters `(name, value)`, set now by name.
+    pub fn set_named_reals(&mut self, slave: &mut Slave, parameters: &[(String, f64)]) -> Result<(), HostError> {
+        let mut reals = Vec::with_capacity(parameters.len());
+        for (name, value) in parameters {
+            let v = slave.var(name)?;
+            if v.causality != "parameter" {
+                return Err(mismatch(slave, format!("`{name}` is not a parameter")));
+            }
+            reals.push((name.clone(), v.vr, *value));
+        }
+        let vrs: Vec<u32> = reals.iter().map(|r| r.1).collect();
+        let values: Vec<f64> = reals.iter().map(|r| r.2).collect();
+        slave.set_reals(&vrs, &values)?;
+        self.reals.extend(reals);
+        Ok(())
+    }
+
+    /// How many parameters were set.
+    pub fn len(&self) -> usize {
+        self.reals.len() + self.bools.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Reads every parameter back (after initialisation) and compares it with what was set.
+    pub fn verify(&self, slave: &mut Slave) -> Result<(), HostError> {
+        let vrs: Vec<u32> = self.reals.iter().map(|r| r.1).collect();
+        let mut back = vec![0.0; vrs.len()];
+        slave.get_reals(&vrs, &mut back)?;
+        for ((key, _, want), got) in self.reals.iter().zip(&back) {
+            if want.to_bits() != got.to_bits() {
+                return Err(mismatch(slave, format!("holds {key} = {got} after being set to {want}")));
+            }
+        }
+        let vrs: Vec<u32> = self.bools.iter().map(|b| b.1).collect();
+        let mut back = vec![false; vrs.len()];
+        slave.get_booleans(&vrs, &mut back)?;
+        for ((key, _, want), got) in self.bools.iter().zip(&back) {
+            if want != got {
+                return Err(mismatch(slave, format!("holds {key} = {got} after being set to {want}")));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn mismatch(slave: &Slave, message: String) -> HostError {
+    HostError::Configuration { fmu: slave.label.clone(), message }
+}
