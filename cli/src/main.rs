@@ -35,6 +35,13 @@ enum Command {
     /// Package the plant and the controller as FMI 2.0 / 3.0 co-simulation FMUs and an SSP system.
     Fmu(commands::fmu::Args),
     /// Run the controller FMU on the robot through the ODRI master board (raw Ethernet).
+    ///
+    /// Tested against the virtual robot only (`ecowalker virtual-robot`), never on hardware yet. For a
+    /// first run on the robot: lift it so the feet swing free, set a low current_limit_a (about 1 A)
+    /// in robot.json, hold it in the start pose that `ecowalker bridge-robot` prints (the zero-pose
+    /// calibration reads every offset there), run a few seconds with --rerun and check that every
+    /// joint follows its reference with the right sign; docs/hw-bridge.md lists the steps. Every
+    /// failure ends in the safe mode (zero current with damping, then disable) and exit code 3.
     Bridge(commands::bridge::BridgeArgs),
     /// Answer as the robot's master board, over the plant model (to try the bridge without hardware).
     VirtualRobot(commands::bridge::VirtualArgs),

@@ -1,11 +1,12 @@
 //! The bridge: the controller FMU drives the robot through the master board. Handshake (init, ack,
 //! session, version), enable the drivers, wait until the motors report ready, calibrate, then at the
 //! board's 1 kHz: sensor packet → joint angles → controller FMU → currents (clamped) → command packet
-//! (current mode: on-board gains zero, saturation set). A safety that latches on a joint outside its
-//! limits, a joint too fast, a driver error, no sensor packet for `sensor_timeout_s`, a non-finite FMU
-//! output, a burst of missed deadlines or a stop signal: it switches to the safe mode (zero current,
-//! on-board damping) for `safe_hold_s`, then disables the drivers, and says why.
-
+//! (current mode: on-board gains zero, saturation set) → one row into the recorder's ring. A safety
+//! that latches on a joint outside its limits, a joint too fast, a driver error, no sensor packet for
+//! `sensor_timeout_s`, a non-finite FMU output, a failed FMU call, link or recording, a burst of missed
+//! deadlines or a stop signal. The loop returns its ending instead of an error, so that every way out
+//! after the first enable passes through the safe mode (zero current, on-board damping) for
+//! `safe_hold_s`, then the disable, and says why.
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 

@@ -4,8 +4,9 @@
 //!
 //! Files: [`protocol`] (payload layouts and fixed-point scalings), [`frame`] (Ethernet framing),
 //! [`link`] (the raw socket: the crate's only `unsafe`, with [`signals`]), [`robot`] (robot.json: wiring,
-//! calibration, limits), [`bridge`] (handshake, control loop, latching safety), [`stats`] (loop
-//! statistics), [`virtual_robot`] (the board's state machine over the plant).
+//! calibration, limits), [`bridge`] (handshake, control loop, latching safety, the safe mode on every
+//! way out), [`recorder`] (the lock-free ring and the writer thread off the real-time loop),
+//! [`stats`] (loop statistics), [`virtual_robot`] (the board's state machine over the plant).
 
 pub mod bridge;
 pub mod frame;

@@ -445,6 +445,13 @@ fn bad_bridge_input_is_refused_with_a_message() {
     assert!(e.contains("polarty"), "{e}");
     let e = run(&["virtual-robot", "--iface", "lo", "--fault", "meteor"]);
     assert!(e.contains("meteor"), "{e}");
+    // A parameter the controller FMU does not have, before anything is sent.
+    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--fmu-set", "controller.hip_gain_typo=1"]);
+    assert!(e.contains("controller.hip_gain_typo"), "{e}");
+    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--fmu-set", "fault.step_error_at_s"]);
+    assert!(e.contains("NAME=VALUE"), "{e}");
+    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--config", "/nonexistent/tuned.json"]);
+    assert!(e.contains("/nonexistent/tuned.json"), "{e}");
 }
 
 #[test]
@@ -534,4 +541,37 @@ fn the_link_going_down_mid_walk_ends_in_the_safe_mode() {
     eprintln!("link down: bridge: {}\nrobot: {robot}", t.lines().filter(|l| l.contains("SAFETY")).collect::<String>());
     let walking = walk_rows("link down", &rec);
     assert!((1000..=1700).contains(&walking), "{walking} rows of walking before the link went down at about 1.5 s");
+}
+
+/// A configuration file (a tuned controller) runs on the robot as in `simulate`: the bridge sets its
+/// controller section on the FMU key by key, the virtual robot simulates its body.
+#[test]
+fn a_configuration_file_runs_through_the_bridge_as_in_simulate() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    // The committed result of `ecowalker tune --config sol --objective speed`.
+    let tuned = Path::new(env!("CARGO_MANIFEST_DIR")).join("../sweeps/tuned/tuned-sol-speed.json");
+    let tuned = tuned.to_str().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let (truth, rec) = (dir.path().join("truth.csv"), dir.path().join("bridge.csv"));
+    let robot_args = ["--duration", "25", "--config", tuned, "--record", truth.to_str().unwrap()];
+    let (bridge, robot) = retry_stalls("tuned walk", "t", &robot_args, &rec, |link| {
+        link.bridge(&["--duration", "20", "--config", tuned, "--record", rec.to_str().unwrap()])
+            .wait_with_output()
+            .unwrap()
+    });
+    assert!(bridge.status.success(), "bridge: {}\nrobot: {}", text(&bridge), text(&robot));
+    let native = dir.path().join("native.csv");
+    run_ok(ecowalker().args(["simulate", "--duration", "20", "--config", tuned, "--out"]).arg(&native));
+    let (v, v0) = (speed(&truth), speed(&native));
+    let preset = speed(&native_preset(dir.path()));
+    eprintln!("tuned through the bridge {v:.4} m/s, simulate {v0:.4} m/s, the preset sol {preset:.4} m/s");
+    assert!((v - v0).abs() / v0 < 0.05, "speed through the bridge {v} vs simulate {v0}");
+    // And it is the tuned walk, not the preset's.
+    assert!(v > 1.2 * preset, "the tuned walk {v} m/s should be much faster than sol's {preset} m/s");
+}
+
+fn native_preset(dir: &Path) -> PathBuf {
+    let out = dir.join("sol.csv");
+    run_ok(ecowalker().args(["simulate", "--duration", "20", "--config", "sol", "--out"]).arg(&out));
+    out
 }
