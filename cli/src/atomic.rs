@@ -19,3 +19,13 @@ pub fn write_file(path: &Path, write: impl FnOnce(&File) -> Result<()>) -> Resul
     tmp.persist(path).with_context(|| format!("cannot create {}", path.display()))?;
     Ok(())
 }
+
+/// Refuses, as bad input, an output path whose directory does not exist: before a long run, not
+/// after it.
+pub fn check_output(path: &Path) -> Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(crate::bad_input!("cannot write {}: no directory {}", path.display(), dir.display()));
+    }
+    Ok(())
+}

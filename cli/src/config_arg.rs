@@ -29,8 +29,8 @@ impl ConfigArgs {
         let base = if presets::preset_json(&name).is_some() {
             presets::preset(&name)?
         } else if name.ends_with(".json") || Path::new(&name).exists() {
-            let text =
-                std::fs::read_to_string(&name).with_context(|| format!("cannot read configuration file {name}"))?;
+            let text = std::fs::read_to_string(&name)
+                .map_err(|e| crate::bad_input!("cannot read configuration file {name}: {e}"))?;
             presets::from_json_str(&text).with_context(|| format!("in configuration file {name}"))?
         } else {
             return Err(ecowalker_model::ConfigError::UnknownPreset(name).into());

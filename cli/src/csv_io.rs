@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use ecowalker_model::Recording;
 
 /// Writes `rec` to `path` atomically.
@@ -32,14 +32,19 @@ pub fn write(rec: &Recording, path: &Path) -> Result<()> {
 
 /// Reads a recording; every field must be a number.
 pub fn read(path: &Path) -> Result<Recording> {
+    // Whatever is wrong with a recording the user gave is bad input.
+    read_any(path).map_err(|e| crate::bad_input!("{e:#}"))
+}
+
+fn read_any(path: &Path) -> Result<Recording> {
     let mut r = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_path(path)
-        .with_context(|| format!("cannot open recording {}", path.display()))?;
+        .map_err(|e| crate::bad_input!("cannot open recording {}: {e}", path.display()))?;
     let names: Vec<String> =
         r.headers().with_context(|| format!("{}: no header", path.display()))?.iter().map(String::from).collect();
     if names.is_empty() || names.iter().all(|n| n.is_empty()) {
-        bail!("{}: empty header", path.display());
+        return Err(crate::bad_input!("{}: empty header", path.display()));
     }
     let mut rec = Recording::with_columns(names);
     for (row, record) in r.records().enumerate() {
@@ -52,7 +57,7 @@ pub fn read(path: &Path) -> Result<Recording> {
         }
     }
     if rec.is_empty() {
-        bail!("{}: no samples", path.display());
+        return Err(crate::bad_input!("{}: no samples", path.display()));
     }
     Ok(rec)
 }

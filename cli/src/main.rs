@@ -5,6 +5,7 @@ mod atomic;
 mod commands;
 mod config_arg;
 mod csv_io;
+mod exit;
 mod report;
 mod table;
 
@@ -14,7 +15,14 @@ use clap::{Parser, Subcommand};
 
 /// EcoWalker: simulate the spring-tendon biped, analyse walks, benchmark the model, package it as FMUs.
 #[derive(Parser)]
-#[command(name = "ecowalker", version, about, long_about = None)]
+#[command(
+    name = "ecowalker",
+    version,
+    about,
+    long_about = None,
+    after_help = "Exit codes: 0 success (a walk that falls is a result, not a failure), 1 a runtime failure, \
+                  2 bad input (arguments, files, configurations), 3 the bridge stopped the robot safely."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -74,9 +82,6 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }
+        Err(e) => exit::report(&e),
     }
 }

@@ -56,6 +56,9 @@ pub enum Error {
     Spec(#[from] SpecError),
     #[error(transparent)]
     Store(#[from] StoreError),
+    /// The caller's request cannot be met (an option out of range, a metric that does not exist).
+    #[error("{0}")]
+    Input(String),
     #[error("{0}")]
     Other(String),
 }

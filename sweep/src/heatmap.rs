@@ -28,10 +28,10 @@ pub struct Map {
 /// The maps of `metrics` from a grid sweep's rows (x = the grid's second axis, y = its first).
 pub fn maps(sweep: &Sweep, table: &Table, metrics: &[String]) -> Result<Vec<Map>, Error> {
     let Design::Grid(axes) = &sweep.design else {
-        return Err(Error::Other("a map needs a grid sweep (this spec is a sample)".into()));
+        return Err(Error::Input("a map needs a grid sweep (this spec is a sample)".into()));
     };
     if axes.len() != 2 {
-        return Err(Error::Other(format!("a map needs a grid of two parameters, this one has {}", axes.len())));
+        return Err(Error::Input(format!("a map needs a grid of two parameters, this one has {}", axes.len())));
     }
     let (ny, nx) = (axes[0].len(), axes[1].len());
     let id_col = table.column(POINT_ID).ok_or_else(|| Error::Other("no point_id column".into()))?;
@@ -40,7 +40,7 @@ pub fn maps(sweep: &Sweep, table: &Table, metrics: &[String]) -> Result<Vec<Map>
     for metric in metrics {
         if !METRICS.iter().any(|(m, _)| m == metric) {
             let known: Vec<&str> = METRICS.iter().map(|(m, _)| *m).collect();
-            return Err(Error::Other(format!("unknown metric `{metric}`; known: {}", known.join(", "))));
+            return Err(Error::Input(format!("unknown metric `{metric}`; known: {}", known.join(", "))));
         }
         let col = table.column(metric).ok_or_else(|| Error::Other(format!("no column {metric}")))?;
         let mut values = vec![vec![None; nx]; ny];
@@ -128,7 +128,7 @@ type DrawResult<T> = Result<T, Box<dyn std::error::Error>>;
 /// Draws the maps side by side into a PNG.
 pub fn draw_png(maps: &[Map], title: &str, path: &Path) -> Result<(), Error> {
     if maps.is_empty() {
-        return Err(Error::Other("no metric to draw".into()));
+        return Err(Error::Input("no metric to draw".into()));
     }
     register_font()?;
     draw(maps, title, path).map_err(|e| Error::Other(e.to_string()))

@@ -30,7 +30,7 @@ fn path(p: &std::path::Path) -> Result<String, Error> {
 
 fn token(name: &str, value: &str) -> Result<(), Error> {
     if value.is_empty() || value.chars().any(|c| c.is_whitespace() || c == '#' || c == '\'' || c == '"') {
-        return Err(Error::Other(format!("--{name} `{value}` cannot go into an #SBATCH line")));
+        return Err(Error::Input(format!("--{name} `{value}` cannot go into an #SBATCH line")));
     }
     Ok(())
 }
@@ -38,10 +38,10 @@ fn token(name: &str, value: &str) -> Result<(), Error> {
 /// The script's text. The logs folder must exist before `sbatch` (Slurm does not create it).
 pub fn script(o: &ScriptOptions) -> Result<String, Error> {
     if o.shards == 0 {
-        return Err(Error::Other("a Slurm array needs at least one shard".into()));
+        return Err(Error::Input("a Slurm array needs at least one shard".into()));
     }
     if o.cpus_per_task == 0 {
-        return Err(Error::Other("--cpus-per-task must be at least 1".into()));
+        return Err(Error::Input("--cpus-per-task must be at least 1".into()));
     }
     token("time", &o.time)?;
     token("job-name", &o.job_name)?;

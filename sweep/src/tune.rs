@@ -240,7 +240,7 @@ fn log_columns() -> Vec<(String, Kind)> {
 /// Runs the tuning of `base` (its CPG values are the first mean).
 pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Generation)) -> Result<Tuning, Error> {
     if o.starts == 0 || o.evals < o.starts {
-        return Err(Error::Other(format!(
+        return Err(Error::Input(format!(
             "--evals ({}) must allow at least one candidate of {} starts",
             o.evals, o.starts
         )));
@@ -249,7 +249,7 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
     let mut short = base.clone();
     short.protocol.duration_s = o.duration_s;
     short.protocol.transient_s = o.transient_s;
-    short.validate().map_err(|e| Error::Other(format!("the tuning protocol: {e}")))?;
+    short.validate().map_err(|e| Error::Input(format!("the tuning protocol: {e}")))?;
     let start_sets = starts(base, o.starts, o.seed);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(o.threads)
@@ -345,7 +345,7 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
         lambda *= 2;
     }
     if best.is_empty() {
-        return Err(Error::Other(format!("--evals {} is too small for one generation", o.evals)));
+        return Err(Error::Input(format!("--evals {} is too small for one generation", o.evals)));
     }
 
     // The finalists (best distinct candidates) and the paper's values, full protocol, same starts.

@@ -336,7 +336,8 @@ fn a_wrong_session_latches_the_safety() {
 fn a_wrong_version_is_refused_at_the_handshake() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let (out, _, _, _d) = faulty(None, "v", &["wrong-version"]);
-    assert_eq!(out.status.code(), Some(2), "{}", text(&out));
+    // A runtime failure (exit code 1): the board answered, with the wrong protocol; nothing moved.
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out));
     assert!(text(&out).contains("speaks protocol v3"), "{}", text(&out));
 }
 

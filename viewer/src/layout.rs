@@ -99,7 +99,7 @@ pub fn send(rec: &RecordingStream, first: Option<&str>) -> Result<(), ViewerErro
     if let Some(f) = first
         && !TABS.iter().any(|t| t.eq_ignore_ascii_case(f))
     {
-        return Err(ViewerError::Io(format!("no tab `{f}` (tabs: {})", TABS.join(", "))));
+        return Err(ViewerError::Input(format!("no tab `{f}` (tabs: {})", TABS.join(", "))));
     }
     blueprint(first).send(rec, BlueprintActivation::default())?;
     Ok(())

@@ -37,6 +37,9 @@ pub enum ViewerError {
     Unreachable { url: String, why: String },
     #[error("{0}")]
     Io(String),
+    /// The caller asked for something that does not exist (a tab, an output directory).
+    #[error("{0}")]
+    Input(String),
 }
 
 /// One run to show.

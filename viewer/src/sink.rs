@@ -37,7 +37,7 @@ impl Output {
             Destination::Save(path) => {
                 let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
                 if !dir.is_dir() {
-                    return Err(ViewerError::Io(format!("no directory {} for {}", dir.display(), path.display())));
+                    return Err(ViewerError::Input(format!("no directory {} for {}", dir.display(), path.display())));
                 }
                 let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
                 let tmp = dir.join(format!(".{name}.partial-{}", std::process::id()));

@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
-use ecowalker_hw_bridge::bridge::{self, BridgeSpec, Ending};
+use anyhow::{Context, Result};
+use ecowalker_hw_bridge::bridge::{self, BridgeError, BridgeSpec, Ending};
 use ecowalker_hw_bridge::link::Link;
 use ecowalker_hw_bridge::robot::Robot;
 use ecowalker_hw_bridge::virtual_robot::{self, Faults};
@@ -104,13 +104,35 @@ fn default_robot(config: &Config) -> Robot {
 fn load_robot(path: &Option<PathBuf>, config: &Config) -> Result<Robot> {
     let robot = match path {
         Some(p) => {
-            let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+            let text = std::fs::read_to_string(p).map_err(|e| crate::bad_input!("cannot read {}: {e}", p.display()))?;
             serde_json::from_str(&text).with_context(|| format!("{} is not a robot description", p.display()))?
         }
         None => default_robot(config),
     };
-    robot.validate().map_err(|e| anyhow::anyhow!("robot description: {e}"))?;
+    robot.validate().map_err(|e| crate::bad_input!("robot description: {e}"))?;
     Ok(robot)
+}
+
+/// The raw link on `iface`; an interface that does not exist is bad input.
+fn open_link(iface: &str) -> Result<Link> {
+    if !std::path::Path::new("/sys/class/net").join(iface).exists() {
+        return Err(crate::bad_input!("no network interface {iface} (see `ip link`)"));
+    }
+    Ok(Link::open(iface)?)
+}
+
+/// Bridge errors before anything moved: those of the user's files and arguments are bad input.
+fn classify(e: BridgeError) -> anyhow::Error {
+    use ecowalker_fmu_host::HostError;
+    match e {
+        BridgeError::Robot(m) => crate::bad_input!("robot description: {m}"),
+        BridgeError::Fmu(
+            h @ (HostError::Load { .. } | HostError::UnknownVariable { .. } | HostError::Configuration { .. }),
+        ) => {
+            crate::bad_input!("controller FMU: {h}")
+        }
+        other => other.into(),
+    }
 }
 
 pub fn robot_json(a: RobotArgs) -> Result<()> {
@@ -121,13 +143,13 @@ pub fn robot_json(a: RobotArgs) -> Result<()> {
 
 pub fn run_bridge(a: BridgeArgs) -> Result<()> {
     if !(a.duration.is_finite() && a.duration > 0.0) {
-        bail!("--duration must be a positive number of seconds, got {}", a.duration);
+        return Err(crate::bad_input!("--duration must be a positive number of seconds, got {}", a.duration));
     }
     let config = a.config.load()?;
     let index = crate::config_arg::fmu_index(&config);
     let fmu_parameters = parse_fmu_sets(&a.fmu_sets)?;
     let robot = load_robot(&a.robot, &config)?;
-    let link = Link::open(&a.iface)?;
+    let link = open_link(&a.iface)?;
     let destination = match (&a.rrd, &a.rerun) {
         (Some(path), _) => Some(Destination::Save(path.clone())),
         (None, Some(url)) => Some(Destination::Connect(url.clone())),
@@ -186,7 +208,7 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
             Err(_) => eprintln!("bridge: the viewer thread failed"),
         }
     }
-    let run = run?;
+    let run = run.map_err(classify)?;
     if let Some(path) = &a.rrd {
         // After the run: a failure here is reported, and never hides how the run ended.
         match write_rrd(path, &name, &spec.config, &run.recording) {
@@ -226,10 +248,7 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
     }
     match run.ending {
         Ending::Completed => Ok(()),
-        Ending::Safety(why) => {
-            eprintln!("bridge: stopped safely: {why}");
-            std::process::exit(3);
-        }
+        Ending::Safety(why) => Err(crate::exit::SafetyStop(why).into()),
     }
 }
 
@@ -268,9 +287,11 @@ fn parse_faults(list: &[String]) -> Result<Faults> {
             "driver-error" => f.driver_error_at_s = Some(num()?),
             "joint-past-limit" => f.joint_past_limit_at_s = Some(num()?),
             "drop" => f.drop_fraction = num()?,
-            _ => bail!(
-                "unknown --fault {item} (stop-sending=S, wrong-session=S, wrong-version, driver-error=S, joint-past-limit=S, drop=F)"
-            ),
+            _ => {
+                return Err(crate::bad_input!(
+                    "unknown --fault {item} (stop-sending=S, wrong-session=S, wrong-version, driver-error=S, joint-past-limit=S, drop=F)"
+                ));
+            }
         }
     }
     Ok(f)
@@ -280,7 +301,7 @@ pub fn run_virtual(a: VirtualArgs) -> Result<()> {
     let config = a.config.load()?;
     let robot = load_robot(&a.robot, &config)?;
     let faults = parse_faults(&a.faults)?;
-    let link = Link::open(&a.iface)?;
+    let link = open_link(&a.iface)?;
     eprintln!("virtual robot: {} on {}, waiting for the bridge", config.name, a.iface);
     let run = virtual_robot::run(&link, &config, &robot, a.duration, &faults)?;
     for line in &run.log {

@@ -108,7 +108,7 @@ pub fn run(args: Args) -> Result<()> {
             let standard = match fmi {
                 2 => Standard::Fmi2,
                 3 => Standard::Fmi3,
-                other => bail!("--fmi must be 2 or 3, got {other}"),
+                other => return Err(crate::bad_input!("--fmi must be 2 or 3, got {other}")),
             };
             let [plant, controller] = ecowalker_fmu::components();
             let c = match component {
@@ -123,10 +123,10 @@ pub fn run(args: Args) -> Result<()> {
 
 fn cosim(a: CosimArgs) -> Result<()> {
     if !(a.duration.is_finite() && a.duration > 0.0) {
-        bail!("--duration must be a positive number of seconds, got {}", a.duration);
+        return Err(crate::bad_input!("--duration must be a positive number of seconds, got {}", a.duration));
     }
     if !(a.step.is_finite() && a.step > 0.0 && a.step <= a.duration) {
-        bail!("--step must be positive and at most the duration, got {}", a.step);
+        return Err(crate::bad_input!("--step must be positive and at most the duration, got {}", a.step));
     }
     let config = a.config.load()?;
     let index = crate::config_arg::fmu_index(&config);

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use ecowalker_sweep::robustness::{self, CaseResult, Family, SetOptions};
 use serde::Serialize;
 
@@ -55,7 +55,7 @@ struct ConfigReport<'a> {
 
 pub fn run(a: Args) -> Result<()> {
     if a.configs.is_empty() {
-        bail!("--configs names no configuration");
+        return Err(crate::bad_input!("--configs names no configuration"));
     }
     let options = SetOptions { starts: a.starts, seed: a.seed, quick: a.quick };
     let mut bases = Vec::new();

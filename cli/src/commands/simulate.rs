@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use ecowalker_model::analysis;
 use ecowalker_model::simulate::{self, Outcome};
 use ecowalker_model::{Model, Recording};
@@ -46,14 +46,23 @@ pub fn run(args: Args) -> Result<()> {
     let mut config = args.config.load()?;
     if let Some(d) = args.duration {
         if !(d.is_finite() && d > 0.0) {
-            bail!("--duration must be a positive number of seconds, got {d}");
+            return Err(crate::bad_input!("--duration must be a positive number of seconds, got {d}"));
         }
         config.protocol.duration_s = d;
         config.validate()?;
     }
     let duration = config.protocol.duration_s;
+    let outputs = [
+        (!args.no_recording).then_some(&args.out),
+        args.summary_json.as_ref(),
+        args.curves_json.as_ref(),
+        args.rrd.as_ref(),
+    ];
+    for path in outputs.into_iter().flatten() {
+        crate::atomic::check_output(path)?;
+    }
     if !(args.series_rate_hz.is_finite() && args.series_rate_hz > 0.0) {
-        bail!("--series-rate-hz must be a positive number, got {}", args.series_rate_hz);
+        return Err(crate::bad_input!("--series-rate-hz must be a positive number, got {}", args.series_rate_hz));
     }
     let bar = report::seconds_bar(duration, format!("simulating {}", config.name));
     // A live viewer is checked before the walk starts, and gets the data as it is simulated.

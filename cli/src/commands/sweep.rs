@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use ecowalker_sweep::runner::{self, Progress, RunOptions};
 use ecowalker_sweep::{Shard, Spec, Sweep, slurm, store};
 
@@ -124,7 +124,7 @@ pub fn load(spec: &Path) -> Result<Sweep> {
 fn threads(asked: Option<usize>) -> Result<usize> {
     if let Some(n) = asked {
         if n == 0 {
-            bail!("--threads must be at least 1");
+            return Err(crate::bad_input!("--threads must be at least 1"));
         }
         return Ok(n);
     }
@@ -139,7 +139,7 @@ fn sweep(a: RunArgs) -> Result<()> {
     let sweep = load(&spec)?;
     let shard = a.shard.unwrap_or(Shard::ALL);
     if a.save_every == 0 {
-        bail!("--save-every must be at least 1");
+        return Err(crate::bad_input!("--save-every must be at least 1"));
     }
     let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(threads(a.threads)?, &program()) };
     eprintln!(
@@ -194,7 +194,7 @@ fn status(a: StatusArgs) -> Result<()> {
     let contents = store::scan(&a.out, &sweep)?;
     let missing: Vec<u64> = (0..sweep.len()).filter(|id| !contents.done.contains(id)).collect();
     let shards = match a.shards {
-        Some(0) => bail!("--shards must be at least 1"),
+        Some(0) => return Err(crate::bad_input!("--shards must be at least 1")),
         Some(n) => (0..n)
             .map(|index| {
                 let s = Shard { index, count: n };
@@ -248,7 +248,7 @@ fn ranges(ids: &[u64]) -> String {
 fn slurm_script(a: SlurmArgs) -> Result<()> {
     let _ = load(&a.spec)?; // a bad spec fails here, not in every array task
     if a.shards == 0 {
-        bail!("--shards must be at least 1");
+        return Err(crate::bad_input!("--shards must be at least 1"));
     }
     let exe = std::env::current_exe().context("cannot find this program's path")?;
     let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());

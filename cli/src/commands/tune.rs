@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use ecowalker_sweep::tune::{self, Generation, Objective, TuneOptions};
 
 use crate::config_arg::ConfigArgs;
@@ -66,7 +66,7 @@ struct SummaryJson<'a> {
 pub fn run(a: Args) -> Result<()> {
     let base = a.config.load()?;
     if !(a.duration.is_finite() && a.duration > 0.0 && a.transient >= 0.0 && a.transient < a.duration) {
-        bail!("--duration must be positive and --transient within [0, duration)");
+        return Err(crate::bad_input!("--duration must be positive and --transient within [0, duration)"));
     }
     let objective = match a.objective {
         ObjectiveArg::Speed => Objective::Speed,

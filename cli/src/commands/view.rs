@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use ecowalker_model::analysis::{self, Analysis};
 use ecowalker_model::{Config, Model, Recording};
 use ecowalker_viewer::{Destination, Output, RunView, style};
@@ -93,7 +93,7 @@ impl Loaded {
 /// Logs loaded runs to a destination, completing it only if everything was logged.
 pub fn show(runs: &[Loaded], destination: &Destination, options: &ecowalker_viewer::Options) -> Result<()> {
     if !(options.series_rate_hz.is_finite() && options.series_rate_hz > 0.0) {
-        bail!("--series-rate-hz must be a positive number, got {}", options.series_rate_hz);
+        return Err(crate::bad_input!("--series-rate-hz must be a positive number, got {}", options.series_rate_hz));
     }
     let out = Output::open(destination)?;
     let views: Vec<RunView> = runs.iter().enumerate().map(|(i, r)| r.view(i)).collect();
@@ -123,7 +123,7 @@ pub fn run(args: Args) -> Result<()> {
         runs.push(loaded);
     }
     if runs.is_empty() {
-        bail!("no recording given");
+        return Err(crate::bad_input!("no recording given"));
     }
     let destination = args.destination.destination();
     let started = std::time::Instant::now();

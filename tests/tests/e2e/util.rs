@@ -32,10 +32,18 @@ pub fn run_ok(cmd: &mut Command) -> String {
 }
 
 /// Runs a command that must fail; returns its standard error.
+/// Runs a command that must be refused as bad input (exit code 2); returns its standard error.
 pub fn run_err(cmd: &mut Command) -> String {
+    run_code(cmd, 2)
+}
+
+/// Runs a command that must fail with exit `code` (1 a runtime failure, 2 bad input, 3 a safety
+/// stop); returns its standard error.
+pub fn run_code(cmd: &mut Command, code: i32) -> String {
     let out = cmd.output().unwrap();
-    assert!(!out.status.success(), "expected a failure, got success: {}", String::from_utf8_lossy(&out.stdout));
-    String::from_utf8_lossy(&out.stderr).into_owned()
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(code), "{cmd:?}: expected exit code {code}: {err}");
+    err
 }
 
 /// The `rerun` program of the project's virtual environment (scripts/test-all.sh installs it).

@@ -57,17 +57,23 @@ fn bad_input_to_view_fails_cleanly() {
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
     let csv = d.join("walk.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "4"]).arg("--out").arg(&csv));
-    let e =
-        run_err(ecowalker().arg("view").arg(&csv).args(["--connect", &format!("rerun+http://127.0.0.1:{port}/proxy")]));
+    let e = crate::util::run_code(
+        ecowalker().arg("view").arg(&csv).args(["--connect", &format!("rerun+http://127.0.0.1:{port}/proxy")]),
+        1,
+    );
+    // (A runtime failure, exit code 1: the viewer is not there.)
     assert!(e.contains("cannot reach a Rerun viewer"), "{e}");
-    let e = run_err(ecowalker().args([
-        "simulate",
-        "--duration",
-        "2",
-        "--no-recording",
-        "--rerun",
-        &format!("rerun+http://127.0.0.1:{port}/proxy"),
-    ]));
+    let e = crate::util::run_code(
+        ecowalker().args([
+            "simulate",
+            "--duration",
+            "2",
+            "--no-recording",
+            "--rerun",
+            &format!("rerun+http://127.0.0.1:{port}/proxy"),
+        ]),
+        1,
+    );
     assert!(e.contains("cannot reach a Rerun viewer"), "{e}");
     // An unknown tab, and a save into a folder that does not exist.
     let e = run_err(ecowalker().arg("view").arg(&csv).args(["--tab", "Nope", "--save"]).arg(&rrd));

@@ -1,0 +1,69 @@
+//! The program's exit codes, one place: 0 success (a walk that falls is a result, not a failure),
+//! 1 a runtime failure, 2 bad input (arguments, files, configurations), 3 the bridge's safety stop.
+//! Commands mark bad input with [`bad_input!`] or by returning one of the libraries' input errors;
+//! everything else that fails is a runtime failure.
+
+use std::process::ExitCode;
+
+/// The user's input is wrong: exit code 2.
+#[derive(Debug)]
+pub struct BadInput(pub String);
+
+/// The bridge stopped the robot safely before the end: exit code 3.
+#[derive(Debug)]
+pub struct SafetyStop(pub String);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::fmt::Display for SafetyStop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "stopped safely: {}", self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+impl std::error::Error for SafetyStop {}
+
+/// `return Err(bad_input!("--duration must be positive, got {d}"))`.
+#[macro_export]
+macro_rules! bad_input {
+    ($($arg:tt)*) => {
+        anyhow::Error::new($crate::exit::BadInput(format!($($arg)*)))
+    };
+}
+
+/// The exit code of an error: the first classified cause in its chain.
+pub fn code(e: &anyhow::Error) -> u8 {
+    for cause in e.chain() {
+        if cause.is::<SafetyStop>() {
+            return 3;
+        }
+        if cause.is::<BadInput>()
+            || cause.is::<ecowalker_model::ConfigError>()
+            || cause.is::<ecowalker_sweep::SpecError>()
+            || cause
+                .downcast_ref::<ecowalker_sweep::Error>()
+                .is_some_and(|e| matches!(e, ecowalker_sweep::Error::Spec(_) | ecowalker_sweep::Error::Input(_)))
+            || cause
+                .downcast_ref::<ecowalker_viewer::ViewerError>()
+                .is_some_and(|e| matches!(e, ecowalker_viewer::ViewerError::Input(_)))
+            || cause
+                .downcast_ref::<ecowalker_model::AnalysisError>()
+                .is_some_and(|e| matches!(e, ecowalker_model::AnalysisError::MissingColumn(_)))
+            || cause.is::<serde_json::Error>()
+        {
+            return 2;
+        }
+    }
+    1
+}
+
+/// Reports `e` (with its causes) and returns its exit code.
+pub fn report(e: &anyhow::Error) -> ExitCode {
+    eprintln!("error: {e:#}");
+    ExitCode::from(code(e))
+}
