@@ -85,9 +85,9 @@ fn parse_fmu_sets(list: &[String]) -> Result<Vec<(String, f64)>> {
     list.iter()
         .map(|item| {
             let (name, value) =
-                item.split_once('=').with_context(|| format!("--fmu-set {item}: expected NAME=VALUE"))?;
+                item.split_once('=').ok_or_else(|| crate::bad_input!("--fmu-set {item}: expected NAME=VALUE"))?;
             let value: f64 =
-                value.trim().parse().with_context(|| format!("--fmu-set {item}: {value:?} is not a number"))?;
+                value.trim().parse().map_err(|_| crate::bad_input!("--fmu-set {item}: {value:?} is not a number"))?;
             Ok((name.trim().to_string(), value))
         })
         .collect()
@@ -279,7 +279,8 @@ fn parse_faults(list: &[String]) -> Result<Faults> {
     let mut f = Faults::default();
     for item in list {
         let (key, value) = item.split_once('=').unwrap_or((item.as_str(), ""));
-        let num = || -> Result<f64> { value.parse().with_context(|| format!("--fault {item}: expected a number")) };
+        let num =
+            || -> Result<f64> { value.parse().map_err(|_| crate::bad_input!("--fault {item}: expected a number")) };
         match key {
             "stop-sending" => f.stop_sending_at_s = Some(num()?),
             "wrong-session" => f.wrong_session_at_s = Some(num()?),
