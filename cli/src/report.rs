@@ -80,13 +80,22 @@ pub fn analyse(
     recording: &Recording,
     outcome: &Outcome,
     duration_s: f64,
+    transient_s: Option<f64>,
     summary_json: Option<&Path>,
 ) -> Result<Result<Analysis, AnalysisError>> {
     let model = Model::from_config(config);
-    let result = analysis::analyze(recording, &model, config.protocol.transient_s);
+    let transient =
+        transient_s.unwrap_or_else(|| analysis::default_transient_s(config.protocol.transient_s, recording));
+    if transient < config.protocol.transient_s && transient_s.is_none() {
+        eprintln!(
+            "a short walk: the analysis leaves out its first {transient:.2} s (a quarter), not the protocol's {} s",
+            config.protocol.transient_s
+        );
+    }
+    let result = analysis::analyze(recording, &model, transient);
     let (summary, error) = match &result {
         Ok(a) => {
-            table::print(&config.name, &a.summary);
+            table::print(config, &a.summary);
             (Some(&a.summary), None)
         }
         Err(e) => {
@@ -95,7 +104,7 @@ pub fn analyse(
         }
     };
     if let Some(path) = summary_json {
-        write_json(path, &table::summary_json(&config.name, outcome, duration_s, summary, error))?;
+        write_json(path, &table::summary_json(config, outcome, duration_s, summary, error))?;
     }
     Ok(result)
 }

@@ -3,6 +3,7 @@
 use ecowalker_model::analysis::{PowerSource, Summary};
 use ecowalker_model::paper::{self, PaperResults};
 use ecowalker_model::simulate::Outcome;
+use ecowalker_model::{Config, presets};
 use serde::Serialize;
 
 /// The JSON summary written by `simulate` and `analyze`; metrics are null when no gait was found.
@@ -46,7 +47,7 @@ impl From<PaperResults> for PaperJson {
 }
 
 pub fn summary_json<'a>(
-    config: &'a str,
+    config: &'a Config,
     outcome: &Outcome,
     duration_s: f64,
     summary: Option<&'a Summary>,
@@ -57,7 +58,7 @@ pub fn summary_json<'a>(
         Outcome::Fell { t, .. } | Outcome::Diverged { t, .. } => Some(t),
     };
     SummaryJson {
-        config,
+        config: &config.name,
         outcome: outcome.name(),
         fell: outcome.fell(),
         fall_time_s,
@@ -70,18 +71,36 @@ pub fn summary_json<'a>(
         cycles: summary.map_or(0, |s| s.cycles),
         analysis: summary,
         analysis_error: error,
-        paper: paper::results(config).map(PaperJson::from),
+        paper: paper_for(config).map(PaperJson::from),
     }
+}
+
+/// The paper's results for `config` only when it is the paper's configuration unchanged (but for
+/// the walk's duration and transient): a modified, tuned or calibrated one is not what the paper
+/// measured.
+pub fn paper_for(config: &Config) -> Option<PaperResults> {
+    let preset = presets::preset(&config.name).ok()?;
+    // How long it walks and what is analysed do not change the robot.
+    let mut same = config.clone();
+    same.protocol.duration_s = preset.protocol.duration_s;
+    same.protocol.transient_s = preset.protocol.transient_s;
+    (same == preset).then(|| paper::results(&config.name)).flatten()
 }
 
 /// Prints the analysis beside the paper's Table IV values for `config`: the paper's figures from both
 /// legs' cycles pooled, then each leg's and their symmetry index, then the swing clearance.
-pub fn print(config: &str, s: &Summary) {
-    let p = paper::results(config);
+pub fn print(config: &Config, s: &Summary) {
+    let p = paper_for(config);
+    let modified = p.is_none() && paper::results(&config.name).is_some();
+    let config = config.name.as_str();
     let paper = |f: fn(&PaperResults) -> f64, digits: usize| {
         p.as_ref().map_or("-".to_string(), |p| format!("{:.*}", digits, f(p)))
     };
-    println!("{:<38} {:>10} {:>10}", format!("EcoWalker {config}"), "simulated", "paper");
+    let title = if modified { format!("EcoWalker {config} (modified)") } else { format!("EcoWalker {config}") };
+    println!("{title:<38} {:>10} {:>10}", "simulated", if p.is_some() { "paper" } else { "" });
+    if modified {
+        println!("(not the paper's {config} as it is: its Table IV values are not comparable and not shown)");
+    }
     println!("{:-<60}", "");
     let row = |name: &str, v: f64, digits: usize, pv: String| println!("{name:<38} {v:>10.digits$} {pv:>10}");
     row("ankle power amplification [-]", s.ankle_power_amplification, 2, paper(|p| p.ankle_power_amplification, 2));

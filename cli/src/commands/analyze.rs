@@ -17,7 +17,8 @@ pub struct Args {
     pub recording: PathBuf,
     #[command(flatten)]
     pub config: ConfigArgs,
-    /// Start-up transient to skip, s (default: the configuration's, 20 s).
+    /// Start-up transient to skip, s (default: the configuration's, 20 s, but at most a quarter of a
+    /// shorter recording).
     #[arg(long)]
     pub transient: Option<f64>,
     /// JSON summary to write.
@@ -33,7 +34,7 @@ pub fn run(args: Args) -> Result<()> {
     let config = args.config.load_or(sidecar.exists().then_some(sidecar.as_path()))?;
     let rec = csv_io::read(&args.recording)?;
     let model = Model::from_config(&config);
-    let transient = args.transient.unwrap_or(config.protocol.transient_s);
+    let transient = args.transient.unwrap_or_else(|| analysis::default_transient_s(config.protocol.transient_s, &rec));
     let a = analysis::analyze(&rec, &model, transient)
         .with_context(|| format!("analysing {}", args.recording.display()))?;
     // A recording shows a fall as the hip below the fall height.
@@ -44,10 +45,10 @@ pub fn run(args: Args) -> Result<()> {
         Some(i) => Outcome::Fell { t: t[i], hip_height: z.map_or(f64::NAN, |z| z[i]) },
         None => Outcome::Walked,
     };
-    table::print(&config.name, &a.summary);
+    table::print(&config, &a.summary);
     if let Some(path) = &args.summary_json {
         let duration = t[t.len() - 1] - t[0];
-        write_json(path, &table::summary_json(&config.name, &outcome, duration, Some(&a.summary), None))?;
+        write_json(path, &table::summary_json(&config, &outcome, duration, Some(&a.summary), None))?;
     }
     if let Some(path) = &args.curves_json {
         write_json(path, &a.curves)?;

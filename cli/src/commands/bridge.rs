@@ -265,8 +265,7 @@ fn write_rrd(
     live.push(recording)?;
     // With the ankle and boom sensors the recording has a gait to draw; without, only series.
     let model = ecowalker_model::Model::from_config(config);
-    // The protocol's transient, but at most a quarter of a short run.
-    let transient = config.protocol.transient_s.min(0.25e-3 * recording.len() as f64);
+    let transient = ecowalker_model::analysis::default_transient_s(config.protocol.transient_s, recording);
     let analysis = ecowalker_model::analysis::analyze(recording, &model, transient);
     if let Err(e) = &analysis {
         eprintln!("bridge: no gait figures in {}: {e}", path.display());

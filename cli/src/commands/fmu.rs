@@ -158,6 +158,7 @@ fn cosim(a: CosimArgs) -> Result<()> {
         None => Outcome::Walked,
     };
     // No gait is a result, reported in the table and the JSON, not an error.
-    let _gait = crate::report::analyse(&config, &run.recording, &outcome, run.simulated_s, a.summary_json.as_deref())?;
+    let _gait =
+        crate::report::analyse(&config, &run.recording, &outcome, run.simulated_s, None, a.summary_json.as_deref())?;
     Ok(())
 }

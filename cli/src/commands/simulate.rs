@@ -19,6 +19,10 @@ pub struct Args {
     /// Walk duration in seconds (default: the configuration's protocol, 120 s).
     #[arg(long, allow_hyphen_values = true)]
     pub duration: Option<f64>,
+    /// Start-up transient left out of the analysis, s (default: the configuration's, 20 s, but at
+    /// most a quarter of a shorter walk).
+    #[arg(long)]
+    pub transient: Option<f64>,
     /// Recording to write (CSV, SI units in the column names).
     #[arg(long, default_value = "run.csv")]
     pub out: PathBuf,
@@ -116,7 +120,14 @@ pub fn run(args: Args) -> Result<()> {
     if !args.no_recording {
         report::write_recording(&walk.recording, &config, &args.out)?;
     }
-    let result = report::analyse(&config, &walk.recording, &walk.outcome, duration, args.summary_json.as_deref())?;
+    let result = report::analyse(
+        &config,
+        &walk.recording,
+        &walk.outcome,
+        duration,
+        args.transient,
+        args.summary_json.as_deref(),
+    )?;
     if let (Some(path), Ok(a)) = (&args.curves_json, &result) {
         write_json(path, &a.curves)?;
     }

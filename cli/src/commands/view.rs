@@ -17,7 +17,8 @@ pub struct Args {
     pub recordings: Vec<PathBuf>,
     #[command(flatten)]
     pub config: ConfigArgs,
-    /// Start-up transient left out of the cycle analysis, s (default: the configuration's).
+    /// Start-up transient left out of the cycle analysis, s (default: the configuration's, but at
+    /// most a quarter of a shorter recording).
     #[arg(long)]
     pub transient: Option<f64>,
     #[command(flatten)]
@@ -115,7 +116,8 @@ pub fn run(args: Args) -> Result<()> {
             name = format!("{name}_{}", runs.len() + 1);
         }
         ecowalker_model::analysis::check_columns(&recording).with_context(|| format!("{}", path.display()))?;
-        let transient = args.transient.unwrap_or(config.protocol.transient_s);
+        let transient =
+            args.transient.unwrap_or_else(|| analysis::default_transient_s(config.protocol.transient_s, &recording));
         let loaded = Loaded::new(name, config, recording, transient);
         if let Err(e) = &loaded.analysis {
             eprintln!("{}: {e} (showing the time series only)", path.display());

@@ -224,13 +224,24 @@ fn figures_of(curves: &Curves, toe_off_percent: f64) -> figures::CycleFigures {
 }
 
 /// Analyses a recording with the robot described by `model`, skipping the first `transient_s`.
+/// The shortest window the analysis takes after the transient, s.
+pub const MIN_WINDOW_S: f64 = 3.0;
+
+/// The start-up transient to leave out when none is asked for: the protocol's (20 s of the paper's
+/// 120 s) when it leaves the analysis its shortest window, else a quarter of the recording, so that
+/// a short walk is still analysed.
+pub fn default_transient_s(protocol_transient_s: f64, rec: &Recording) -> f64 {
+    let recorded = rec.get(channels::TIME).ok().filter(|t| t.len() > 1).map_or(0.0, |t| t[t.len() - 1] - t[0]);
+    if recorded - protocol_transient_s >= MIN_WINDOW_S { protocol_transient_s } else { 0.25 * recorded }
+}
+
 pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analysis, AnalysisError> {
     check_columns(rec)?;
     let rec = resample::to_uniform(rec, GRID_HZ)?;
     let time = rec.get(channels::TIME)?;
     let start = time[0] + transient_s;
     let first = time.partition_point(|&t| t < start);
-    if time.len() - first < 3 * GRID_HZ as usize {
+    if time.len() - first < (MIN_WINDOW_S * GRID_HZ) as usize {
         return Err(AnalysisError::TooShort(format!(
             "{:.2} s after the {transient_s} s transient; at least 3 s are needed",
             time[time.len() - 1] - start

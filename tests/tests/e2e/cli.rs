@@ -156,3 +156,37 @@ fn the_quick_robustness_set_walks() {
         }
     }
 }
+
+/// The paper's Table IV stands beside the paper's configuration only (a walk's duration and
+/// transient do not change the robot); a modified one says so and shows none. A short walk is
+/// analysed after a quarter of it instead of the protocol's 20 s.
+#[test]
+fn the_paper_column_stands_only_beside_the_paper_configuration() {
+    let dir = tempfile::tempdir().unwrap();
+    let walk = |name: &str, extra: &[&str]| {
+        let json = dir.path().join(format!("{name}.json"));
+        let out = ecowalker()
+            .args(["simulate", "--duration", "12", "--no-recording"])
+            .args(extra)
+            .arg("--summary-json")
+            .arg(&json)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        (String::from_utf8_lossy(&out.stdout).into_owned(), summary, String::from_utf8_lossy(&out.stderr).into_owned())
+    };
+    let (table, summary, said) = walk("paper", &[]);
+    assert_eq!(summary["paper"]["ankle_power_amplification"], 2.73, "{summary}");
+    assert!(table.contains("2.73") && !table.contains("modified"), "{table}");
+    // 12 s: the analysis leaves out a quarter of the walk, and says so.
+    assert!(said.contains("leaves out its first 3.00 s"), "{said}");
+    assert!(summary["analysis"]["window_s"][0].as_f64().unwrap() >= 3.0, "{summary}");
+    let (table, summary, _) = walk("modified", &["--set", "springs.k_sol_n_per_mm=2"]);
+    assert!(summary["paper"].is_null(), "{summary}");
+    assert!(table.contains("gas-sol (modified)") && !table.contains("2.73"), "{table}");
+    // An explicit transient is kept.
+    let (_, summary, said) = walk("transient", &["--transient", "6"]);
+    assert!(!said.contains("leaves out"), "{said}");
+    assert!(summary["analysis"]["window_s"][0].as_f64().unwrap() >= 6.0, "{summary}");
+}
