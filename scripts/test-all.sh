@@ -16,14 +16,7 @@ done
 # Debian packages: libclang-dev (the `fmi` crate's bindgen), libtbb12 (ecospy's engine), iproute2
 # (network namespaces for the bridge tests, which run as root), slurm-wlm and munge (the one-node
 # Slurm of the sweep tests, brought up by scripts/slurm-up.sh).
-need_debs=(libclang-dev libtbb12 iproute2 slurm-wlm munge)
-if ((${#need_debs[@]})); then
-  missing=()
-  for p in "${need_debs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
-  if ((${#missing[@]})); then
-    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
-  fi
-fi
+scripts/install-debs.sh libclang-dev libtbb12 iproute2 slurm-wlm munge
 
 # Python tools (pinned) in a project-local virtual environment; the tests find them in .venv/bin.
 if [[ ! -x .venv/bin/python ]]; then

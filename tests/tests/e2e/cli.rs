@@ -190,3 +190,33 @@ fn the_paper_column_stands_only_beside_the_paper_configuration() {
     assert!(!said.contains("leaves out"), "{said}");
     assert!(summary["analysis"]["window_s"][0].as_f64().unwrap() >= 6.0, "{summary}");
 }
+
+/// The README's first command on a machine without libclang (here: `dpkg` says libclang-dev is
+/// not installed) installs it before building, then runs the main job; `apt-get` and `cargo` are
+/// stand-ins that record what they were asked.
+#[test]
+fn the_first_command_installs_libclang_on_a_machine_without_it() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let bin = dir.path().join("bin");
+    std::fs::create_dir(&bin).unwrap();
+    let log = dir.path().join("calls.log");
+    let stub = |name: &str, body: &str| {
+        let p = bin.join(name);
+        std::fs::write(&p, format!("#!/bin/sh\n{body}\n")).unwrap();
+        std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o755)).unwrap();
+    };
+    stub("dpkg", "[ \"$2\" = libclang-dev ] && exit 1; exec /usr/bin/dpkg \"$@\"");
+    stub("apt-get", &format!("echo apt-get \"$@\" >> {}", log.display()));
+    stub("cargo", &format!("echo cargo \"$@\" >> {}", log.display()));
+    stub("sudo", "exec \"$@\"");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/simulate.sh");
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap());
+    let out = std::process::Command::new(&script).args(["--rrd", "run.rrd"]).env("PATH", path).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let calls = std::fs::read_to_string(&log).unwrap();
+    let lines: Vec<&str> = calls.lines().collect();
+    assert_eq!(lines.len(), 3, "{calls}");
+    assert!(lines[1].starts_with("apt-get install") && lines[1].ends_with("libclang-dev"), "{calls}");
+    assert_eq!(lines[2], "cargo run --release -p ecowalker -- simulate --rrd run.rrd", "{calls}");
+}
