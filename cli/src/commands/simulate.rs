@@ -23,10 +23,12 @@ pub struct Args {
     /// most a quarter of a shorter walk).
     #[arg(long)]
     pub transient: Option<f64>,
-    /// Recording to write (CSV, SI units in the column names).
-    #[arg(long, default_value = "run.csv")]
-    pub out: PathBuf,
-    /// Do not write the recording.
+    /// Recording to write (CSV, SI units in the column names; about 1 MB per simulated second, so
+    /// none unless asked for). An existing file is replaced.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Record only what the analysis reads (the default without --out, --rrd or --rerun; kept for
+    /// scripts that say so).
     #[arg(long, conflicts_with = "out")]
     pub no_recording: bool,
     /// JSON summary to write.
@@ -56,12 +58,7 @@ pub fn run(args: Args) -> Result<()> {
         config.validate()?;
     }
     let duration = config.protocol.duration_s;
-    let outputs = [
-        (!args.no_recording).then_some(&args.out),
-        args.summary_json.as_ref(),
-        args.curves_json.as_ref(),
-        args.rrd.as_ref(),
-    ];
+    let outputs = [args.out.as_ref(), args.summary_json.as_ref(), args.curves_json.as_ref(), args.rrd.as_ref()];
     for path in outputs.into_iter().flatten() {
         crate::atomic::check_output(path)?;
     }
@@ -83,7 +80,7 @@ pub fn run(args: Args) -> Result<()> {
     let started = std::time::Instant::now();
     // Without a CSV or a view, only the columns the analysis reads are recorded (the same analysis,
     // tested; a fifth of the channels).
-    let lean = args.no_recording && args.rrd.is_none() && live.is_none();
+    let lean = args.out.is_none() && args.rrd.is_none() && live.is_none();
     let recording = if lean { Recording::with_columns(analysis::read_columns()) } else { Recording::simulated() };
     let walk = simulate::run_into(&config, duration, recording, &mut |rec, t| {
         bar.set_position(t as u64);
@@ -117,8 +114,8 @@ pub fn run(args: Args) -> Result<()> {
         Outcome::Diverged { t, error } => eprintln!("DIVERGED at t = {t:.3} s: {error}"),
     }
 
-    if !args.no_recording {
-        report::write_recording(&walk.recording, &config, &args.out)?;
+    if let Some(out) = &args.out {
+        report::write_recording(&walk.recording, &config, out)?;
     }
     let result = report::analyse(
         &config,
