@@ -11,10 +11,15 @@ pub enum ConfigError {
     Json(String),
     #[error("configuration key `{path}`: {message}")]
     Field { path: String, message: String },
-    #[error("unknown configuration key `{0}`")]
+    #[error("unknown configuration key `{0}`{hint}", hint = did_you_mean(.0))]
     UnknownKey(String),
     #[error("{}", format_ranges(.0))]
     OutOfRange(Vec<(String, String)>),
+}
+
+/// " (did you mean `KEY`?)" for the configuration key nearest to `key`, if one is near.
+fn did_you_mean(key: &str) -> String {
+    crate::presets::nearest_key(key).map_or(String::new(), |k| format!(" (did you mean `{k}`?)"))
 }
 
 fn format_ranges(errors: &[(String, String)]) -> String {

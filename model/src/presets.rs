@@ -59,6 +59,35 @@ pub fn apply_overrides(config: &Config, sets: &[String]) -> Result<Config, Confi
     apply_values(config, &values)
 }
 
+/// Every key of a configuration, as `section.field` paths.
+pub fn key_paths() -> Vec<String> {
+    let mut out = Vec::new();
+    if let Ok(Value::Object(sections)) = preset("gas-sol").map(|c| serde_json::to_value(c).unwrap_or(Value::Null)) {
+        for (section, fields) in sections {
+            match fields {
+                Value::Object(fields) => out.extend(fields.keys().map(|f| format!("{section}.{f}"))),
+                _ => out.push(section),
+            }
+        }
+    }
+    out
+}
+
+/// The configuration key most like `key` (a misspelling, a missing section), if one is close.
+pub fn nearest_key(key: &str) -> Option<String> {
+    let field = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
+    key_paths()
+        .into_iter()
+        .map(|k| {
+            // The whole path, or the field alone (for a key given without its section).
+            let score = strsim::jaro_winkler(key, &k).max(strsim::jaro_winkler(&field(key), &field(&k)) - 0.02);
+            (score, k)
+        })
+        .filter(|(score, _)| *score > 0.85)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, k)| k)
+}
+
 /// Sets `section.key` paths to JSON values, then validates; an unknown path is an error that names it.
 pub fn apply_values(config: &Config, values: &[(String, Value)]) -> Result<Config, ConfigError> {
     let mut value = serde_json::to_value(config).map_err(|e| ConfigError::Json(e.to_string()))?;
@@ -105,6 +134,18 @@ fn merge(base: &mut Value, over: Value, prefix: &str) -> Result<(), ConfigError>
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_misspelled_key_is_answered_with_the_nearest_one() {
+        let base = preset("gas-sol").unwrap();
+        let e = apply_overrides(&base, &["springs.k_sol_n_per_m=4".into()]).unwrap_err().to_string();
+        assert!(e.contains("did you mean `springs.k_sol_n_per_mm`?"), "{e}");
+        assert_eq!(nearest_key("k_gas_n_per_mm").as_deref(), Some("springs.k_gas_n_per_mm"));
+        assert_eq!(nearest_key("controller.hip_kp").as_deref(), Some("controller.hip_kp_a_per_rad"));
+        // Nothing near: no guess.
+        assert_eq!(nearest_key("motor.foo"), None);
+        assert_eq!(nearest_key("weather.rain_mm"), None);
+    }
+
     use super::*;
 
     #[test]
