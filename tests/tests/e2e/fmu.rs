@@ -64,25 +64,22 @@ fn analyze(csv: &Path) -> serde_json::Value {
     analyze_summary(csv, &["--config", "gas-sol"])
 }
 
-/// The acceptance: speed and cost of transport within 0.5 % of native, joint angles within
-/// 0.1 deg over the first 10 s.
+/// A Gauss-Seidel master (docs/fmu.md) reproduces `simulate` bit for bit: every column both
+/// recordings have, over the whole 120 s, and so the summary's figures.
 fn assert_reproduces_native(what: &str, csv: &Path) {
     let (native_csv, native_json) = native();
-    let summary = analyze(csv);
-    for key in ["speed_mps", "cot_total", "cot_net"] {
-        let (a, b) = (summary[key].as_f64().unwrap(), native_json[key].as_f64().unwrap());
-        let rel = (a - b).abs() / b.abs();
-        eprintln!("{what}: {key} {a} vs native {b} ({:.4} %)", 100.0 * rel);
-        assert!(rel < 0.005, "{what}: {key} {a} differs from native {b} by {:.3} %", 100.0 * rel);
-    }
     let run = Csv::read(csv);
-    let rows = 10_000;
-    for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad")) {
-        let (a, b) = (run.col(name), native_csv.col(name));
-        assert!(a.len() >= rows && b.len() >= rows, "{what}: {name} shorter than 10 s");
-        let worst = a[..rows].iter().zip(&b[..rows]).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max).to_degrees();
-        assert!(worst < 0.1, "{what}: {name} differs from native by {worst} deg in the first 10 s");
+    let mut compared = 0;
+    for name in native_csv.names.iter().filter(|n| run.columns.contains_key(*n)) {
+        assert_eq!(run.col(name), native_csv.col(name), "{what}: {name} differs from simulate");
+        compared += 1;
     }
+    assert!(compared >= 20 && run.col("time_s").len() == 120_000, "{what}: {compared} columns compared");
+    let summary = analyze(csv);
+    for key in ["speed_mps", "cot_total", "cot_net", "ankle_power_amplification"] {
+        assert_eq!(summary[key], native_json[key], "{what}: {key}");
+    }
+    eprintln!("{what}: {compared} columns equal simulate's bit for bit over 120 s");
 }
 
 fn columns_of_native() -> String {
