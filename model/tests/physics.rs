@@ -68,13 +68,19 @@ fn swing_energy_drift(dt: f64) -> (f64, f64) {
 #[test]
 fn frictionless_undamped_swinging_legs_conserve_energy() {
     // BDF2 (no stiff terms act here): its numerical damping is the drift, and it shrinks with the
-    // step, faster than first order (0.1 ms -> 0.025 ms: 5.5e-5 J -> 4.3e-6 J).
+    // step, faster than first order (measured December 2026: 4.2e-5 J at 0.1 ms, 1.2e-6 J at
+    // 0.025 ms, of a 0.75 J swing; the test prints them).
     let (coarse, scale) = swing_energy_drift(1e-4);
     let (fine, _) = swing_energy_drift(2.5e-5);
     println!("energy drift over 10 s: {coarse:.3e} J at dt 0.1 ms, {fine:.3e} J at 0.025 ms (scale {scale:.2} J)");
-    assert!(fine / scale < 0.005, "drift {fine} J at 0.025 ms");
-    // The drift is the integrator's, not the model's: it shrinks with the step.
-    assert!(fine < coarse / 2.0, "drift does not converge: {coarse} -> {fine}");
+    // A tenth of a millijoule at 0.1 ms, ten microjoules at 0.025 ms: about 3 and 10 times the
+    // measured drift (a change of the model's energy bookkeeping shows at once).
+    const COARSE_J: f64 = 1e-4;
+    const FINE_J: f64 = 1e-5;
+    assert!(coarse < COARSE_J && fine < FINE_J, "drift {coarse} J at 0.1 ms, {fine} J at 0.025 ms");
+    // The drift is the integrator's, not the model's: it shrinks with the step as a second-order
+    // method's at least (16 times for a step 4 times shorter; measured 36).
+    assert!(fine < coarse / 16.0, "drift does not converge at second order: {coarse} -> {fine}");
 }
 
 #[test]
@@ -89,7 +95,10 @@ fn legs_alone_conserve_energy_without_gravity() {
     }
     println!("kinetic energy {e0:.4} J, worst drift over 10 s {worst:.3e} J");
     assert!(e0 > 0.01);
-    assert!(worst / e0 < 1e-3, "drift {worst} of {e0}");
+    // Measured 7.9e-9 J of 0.21 J (December 2026, 1 ms steps of 0.5 ms physics): a bound of about
+    // 25 times that.
+    const RELATIVE: f64 = 1e-6;
+    assert!(worst / e0 < RELATIVE, "drift {worst} of {e0}");
 }
 
 #[test]

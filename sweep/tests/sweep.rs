@@ -54,8 +54,12 @@ fn same_spec_same_results_whatever_the_threads() {
     // Rows are sorted by id and the points vary: not nine copies of one walk.
     let ids: Vec<i64> = ta.rows.iter().map(|r| if let Cell::Int(i) = r[0] { i } else { -1 }).collect();
     assert_eq!(ids, (0..9).collect::<Vec<_>>());
-    let speed = ta.column("simulated_s").unwrap();
-    assert!(ta.rows.iter().all(|r| r[speed].as_f64().unwrap() > 0.0));
+    // Each point walked its own walk: nine different speeds (a copy of one walk would repeat one).
+    let x = ta.column("speed_mps").unwrap();
+    let mut values: Vec<u64> = ta.rows.iter().filter_map(|r| r[x].as_f64()).map(f64::to_bits).collect();
+    values.sort_unstable();
+    values.dedup();
+    assert_eq!(values.len(), 9, "{} distinct results of {}", values.len(), ta.columns[x].0);
     let k_sol = ta.column("ankle.sol_fraction").unwrap();
     assert_eq!(ta.rows[4][k_sol].as_f64(), Some(0.6));
 }
