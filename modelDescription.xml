@@ -597,20 +597,20 @@
       <Unknown index="111" dependencies=""/>
       <Unknown index="112" dependencies=""/>
       <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies="89 90 91 92 93"/>
-      <Unknown index="115" dependencies="89 90 91 92 93"/>
-      <Unknown index="116" dependencies="89 90 91 92 93"/>
-      <Unknown index="117" dependencies="89 90 91 92 93"/>
-      <Unknown index="118" dependencies="89 90 91 92 93"/>
-      <Unknown index="119" dependencies="89 90 91 92 93"/>
-      <Unknown index="120" dependencies="89 90 91 92 93"/>
-      <Unknown index="121" dependencies="89 90 91 92 93"/>
-      <Unknown index="122" dependencies="89 90 91 92 93"/>
-      <Unknown index="123" dependencies="89 90 91 92 93"/>
-      <Unknown index="124" dependencies="89 90 91 92 93"/>
-      <Unknown index="125" dependencies="89 90 91 92 93"/>
-      <Unknown index="126" dependencies="89 90 91 92 93"/>
-      <Unknown index="127" dependencies=""/>
+      <Unknown index="114" dependencies="89"/>
+      <Unknown index="115" dependencies="89"/>
+      <Unknown index="116" dependencies="89"/>
+      <Unknown index="117" dependencies="90"/>
+      <Unknown index="118" dependencies="90"/>
+      <Unknown index="119" dependencies="90"/>
+      <Unknown index="120" dependencies="91"/>
+      <Unknown index="121" dependencies="91"/>
+      <Unknown index="122" dependencies="91"/>
+      <Unknown index="123" dependencies="92"/>
+      <Unknown index="124" dependencies="92"/>
+      <Unknown index="125" dependencies="92"/>
+      <Unknown index="126" dependencies="89 90 91 92"/>
+      <Unknown index="127" dependencies="93"/>
       <Unknown index="128" dependencies=""/>
       <Unknown index="129" dependencies=""/>
       <Unknown index="130" dependencies=""/>
@@ -627,7 +627,7 @@
       <Unknown index="141" dependencies=""/>
       <Unknown index="142" dependencies=""/>
       <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
+      <Unknown index="144" dependencies="93"/>
       <Unknown index="145" dependencies=""/>
       <Unknown index="146" dependencies=""/>
       <Unknown index="147" dependencies=""/>

@@ -79,17 +79,22 @@ impl Table {
         for &(side, joint) in &MOTORS {
             let mut v = Variable::real(current_command(side, joint), 0, Causality::Output, Some("A"))
                 .describe(format!("{} {} motor current command of the PD law", side.name(), joint.name()));
-            v.feedthrough = true;
+            v.depends_on = (0..4).map(|m| FIRST_INPUT_VR + m).collect();
             out(&mut variables, v);
         }
+        // Setting the angles at a sample instant takes the sample: the references and phases change
+        // to it (the oscillators step with their coupling), whatever the angles' values.
+        let angles: Vec<u32> = (0..4).map(|m| FIRST_INPUT_VR + m).collect();
         for &(side, joint) in &MOTORS {
-            let v = Variable::real(channels::reference(side, joint), 0, Causality::Output, Some("rad"))
+            let mut v = Variable::real(channels::reference(side, joint), 0, Causality::Output, Some("rad"))
                 .describe(format!("{} {} reference angle of the CPG", side.name(), joint.name()));
+            v.depends_on = angles.clone();
             out(&mut variables, v);
         }
         for side in Side::BOTH {
-            let v = Variable::real(channels::cpg_phase(side), 0, Causality::Output, Some("rad"))
+            let mut v = Variable::real(channels::cpg_phase(side), 0, Causality::Output, Some("rad"))
                 .describe(format!("{} oscillator phase, in [0, 2 pi)", side.name()));
+            v.depends_on = angles.clone();
             out(&mut variables, v);
         }
         let component = Component::new(

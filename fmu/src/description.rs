@@ -280,16 +280,21 @@ fn write_structure(w: &mut Writer<Vec<u8>>, c: &Component, standard: Standard) -
         Standard::Fmi2 => (i + 1).to_string(),
         Standard::Fmi3 => v.vr.to_string(),
     };
-    let inputs: Vec<String> = c
+    // Each input's reference in this standard, by value reference.
+    let inputs: Vec<(u32, String)> = c
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Input)
-        .map(|(i, v)| reference(i, v))
+        .map(|(i, v)| (v.vr, reference(i, v)))
         .collect();
     let outputs: Vec<(usize, &Variable)> =
         c.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
-    let deps = |v: &Variable| if v.feedthrough { inputs.join(" ") } else { String::new() };
+    let deps = |v: &Variable| {
+        let refs: Vec<&str> =
+            inputs.iter().filter(|(vr, _)| v.depends_on.contains(vr)).map(|(_, r)| r.as_str()).collect();
+        refs.join(" ")
+    };
     match standard {
         Standard::Fmi2 => {
             w.create_element("Outputs").write_inner_content(|w| {

@@ -21,7 +21,7 @@ pub fn rows(params: &[Param]) -> Vec<Variable> {
         start: Some(1.0),
         min: Some(1.0),
         max: Some(3.0),
-        feedthrough: false,
+        depends_on: Vec::new(),
     }];
     let defaults = ParamValues::default();
     for (i, p) in params.iter().enumerate() {

@@ -204,8 +204,14 @@ impl Table {
         for (i, (name, out, what)) in output_rows().into_iter().enumerate() {
             let unit = units::of_channel(&name);
             let mut v = Variable::real(name, FIRST_OUTPUT_VR + i as u32, Causality::Output, unit).describe(what);
-            // The achieved current (and what follows from it) is the saturated command: direct feedthrough.
-            v.feedthrough = matches!(out, Out::Current(_) | Out::Torque(_) | Out::Power(_) | Out::TotalPower);
+            // The achieved current (and what follows from it) is the saturated command of that motor;
+            // the friction of a foot on the ground acts against its slip over the belt.
+            v.depends_on = match out {
+                Out::Current(m) | Out::Torque(m) | Out::Power(m) => vec![FIRST_INPUT_VR + m as u32],
+                Out::TotalPower => (0..4).map(|m| FIRST_INPUT_VR + m).collect(),
+                Out::GrfX(_) => vec![FIRST_INPUT_VR + 4],
+                _ => Vec::new(),
+            };
             variables.push(v);
             outputs.push(out);
         }

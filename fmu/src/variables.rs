@@ -44,8 +44,9 @@ pub struct Variable {
     /// Bounds declared in the description (integers only; reals are checked by the configuration).
     pub min: Option<f64>,
     pub max: Option<f64>,
-    /// An output that depends directly on the inputs (the controller's sample).
-    pub feedthrough: bool,
+    /// The inputs (by value reference) that an output depends on directly: a change of one of them
+    /// changes the output at once, without a step (declared in the description's `dependencies`).
+    pub depends_on: Vec<u32>,
 }
 
 impl Variable {
@@ -60,7 +61,7 @@ impl Variable {
             start: None,
             min: None,
             max: None,
-            feedthrough: false,
+            depends_on: Vec::new(),
         }
     }
 

@@ -7,6 +7,8 @@ usage: fmu_checks.py state|bad-calls|instances FMU_DIR
              and leaves the host running
   instances  several instances in one process at once do not share state
   steps      variable communication steps (plant sub-stepping, controller samples inside a step)
+  dependencies  each output's declared dependencies equal what a scan finds: mid-walk, right after a
+             step, each input alone is set and the outputs that move are its dependants
 Exits non-zero with a message on the first failed check.
 """
 import math
@@ -297,9 +299,82 @@ def check_bad_calls(d):
         q.free()
 
 
+def declared_dependencies(fmu):
+    """{output name: set of input names} as the model description declares them."""
+    by_index = {i + 1: v for i, v in enumerate(fmu.md.modelVariables)}
+    by_vr = {v.valueReference: v for v in fmu.md.modelVariables}
+    out = {}
+    for u in fmu.md.outputs:
+        deps = u.dependencies or []
+        names = set()
+        for d in deps:
+            # fmpy resolves dependencies to variables; older versions give indices.
+            v = d if hasattr(d, "name") else (by_vr.get(d) if fmu.fmi3 else by_index.get(d))
+            names.add(v.name)
+        out[u.variable.name] = names
+    return out
+
+
+def scan(fmu, inputs, outputs, base, prepare):
+    """{output: set of inputs} found by moving each input alone right after a step."""
+    found = {o: set() for o in outputs}
+    for name in inputs:
+        prepare()
+        fmu.set(inputs, [base[i] for i in inputs])
+        fmu.step()
+        before = fmu.get(outputs)
+        value = base[name]
+        fmu.set([name], [value + (0.05 if abs(value) < 1 else 0.05 * abs(value))])
+        after = fmu.get(outputs)
+        for o, a, b in zip(outputs, before, after):
+            if a != b:
+                found[o].add(name)
+    return found
+
+
+def check_dependencies(d):
+    for v in ("fmi2", "fmi3"):
+        plant = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "plant")
+        ctrl = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "controller")
+        plant.init()
+        ctrl.init()
+        found = {}
+        # Mid-walk, at four instants of one cycle (each foot in stance at one of them at least).
+        for until in (12.0, 12.25, 12.5, 12.75):
+            loop(plant, ctrl, until)
+            state_p, state_c = plant.get_state(), ctrl.get_state()
+            t0 = plant.t
+            for fmu, state, inputs, base in (
+                (plant, state_p, CURRENTS + ["belt_speed_mps"],
+                 dict(zip(CURRENTS, ctrl.get(CURRENTS)), belt_speed_mps=0.3)),
+                (ctrl, state_c, ANGLES, dict(zip(ANGLES, plant.get(ANGLES)))),
+            ):
+                outputs = [u.variable.name for u in fmu.md.outputs]
+
+                def prepare(fmu=fmu, state=state):
+                    fmu.set_state(state)
+                    fmu.t = t0
+
+                for o, ins in scan(fmu, inputs, outputs, base, prepare).items():
+                    found.setdefault((fmu.md.modelName, o), set()).update(ins)
+                prepare()
+            plant.set(CURRENTS, [0.0] * 4)
+            plant.set(["belt_speed_mps"], [0.0])
+        for fmu in (plant, ctrl):
+            declared = declared_dependencies(fmu)
+            outputs = [u.variable.name for u in fmu.md.outputs]
+            mine = {o: found[(fmu.md.modelName, o)] for o in outputs}
+            wrong = {o: (sorted(declared[o]), sorted(mine[o])) for o in outputs if declared[o] != mine[o]}
+            if wrong:
+                fail(f"{v} {fmu.md.modelName}: declared dependencies differ from the scan (declared, found): {wrong}")
+            moved = sum(1 for o in outputs if mine[o])
+            print(f"ok  {v} {fmu.md.modelName}: {len(outputs)} outputs, {moved} depend on inputs, as declared")
+
+
 def main():
     mode, d = sys.argv[1], sys.argv[2]
-    {"state": check_state, "bad-calls": check_bad_calls, "instances": check_instances, "steps": check_steps}[mode](d)
+    {"state": check_state, "bad-calls": check_bad_calls, "instances": check_instances, "steps": check_steps,
+     "dependencies": check_dependencies}[mode](d)
 
 
 if __name__ == "__main__":

@@ -334,6 +334,14 @@ fn checks(mode: &str) {
     );
 }
 
+/// Every output's declared dependencies (FMI 2.0 and 3.0, plant and controller) are what a scan
+/// finds: mid-walk, right after a step, each input is moved alone and the outputs that change are
+/// its dependants.
+#[test]
+fn declared_dependencies_are_the_real_ones() {
+    checks("dependencies");
+}
+
 #[test]
 fn saved_and_serialised_states_restore_exactly() {
     checks("state");
