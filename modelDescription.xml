@@ -95,265 +95,265 @@
       <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="body.ankle_height_m" valueReference="1000" description="Ankle axis above the sole (derived: foot height 1 unit = 27.5 mm). Source: derived." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0275"/>
+      <Real unit="m" start="0.0275" min="0" max="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="body.ankle_to_toe_joint_m" valueReference="1001" description="Ankle to toe joint along the sole: the 72 mm rear foot (the derived 96 mm foot less the paper&apos;s 24 mm toe) less the heel&apos;s lever (assumed, calibrated). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.024"/>
+      <Real unit="m" start="0.024" min="0.001" max="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_friction_x_ns_per_m" valueReference="1002" description="Viscous friction of the boom&apos;s fore-aft slider (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_friction_z_ns_per_m" valueReference="1003" description="Viscous friction of the boom&apos;s vertical guide (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_mass_x_kg" valueReference="1004" description="Boom mass that moves with the trunk fore-aft (assumed; its weight is taken as counterbalanced). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="kg" start="2.5498"/>
+      <Real unit="kg" start="2.5498" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_mass_z_kg" valueReference="1005" description="Boom mass that moves with the trunk up-down (assumed; weight counterbalanced). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="kg" start="0"/>
+      <Real unit="kg" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.foot_mass_kg" valueReference="1006" description="Foot mass including the toe segment, each leg (derived: 1 foot unit). Source: derived." causality="parameter" variability="fixed">
-      <Real unit="kg" start="0.0784"/>
+      <Real unit="kg" start="0.0784" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="body.gravity_mps2" valueReference="1007" description="Gravitational acceleration (paper: 9.81). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" start="9.81" min="0" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="body.gyration_ratio" valueReference="1008" description="Radius of gyration about the centre of mass, as a fraction of segment length (assumed uniform rod: 1/sqrt(12)). Source: assumed." causality="parameter" variability="fixed">
-      <Real start="0.2887"/>
+      <Real start="0.2887" min="0.01" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="body.heel_behind_ankle_m" valueReference="1009" description="Heel contact point behind the ankle, along the sole: the paper&apos;s l_heel = 48 mm read as the heel&apos;s lever (assumed, calibrated between 24 and 48 mm; docs/calibration.md). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.048"/>
+      <Real unit="m" start="0.048" min="0" max="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="body.shank_com_fraction" valueReference="1010" description="Shank centre of mass as a fraction of its length from the knee (assumed, calibrated; 0.5 = uniform). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.45644"/>
+      <Real start="0.45644" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="body.shank_length_m" valueReference="1011" description="Knee to ankle (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.16"/>
+      <Real unit="m" start="0.16" min="0.01" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="body.shank_mass_kg" valueReference="1012" description="Shank mass, each leg (derived: 1.76 foot units; minus 0.085 kg without one tendon set, assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="kg" start="0.138"/>
+      <Real unit="kg" start="0.138" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="body.thigh_com_fraction" valueReference="1013" description="Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the knee motor of a SOLO-style leg sits near the hip, which moves it up). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.26726"/>
+      <Real start="0.26726" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="body.thigh_length_m" valueReference="1014" description="Hip to knee (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.16"/>
+      <Real unit="m" start="0.16" min="0.01" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="body.thigh_mass_kg" valueReference="1015" description="Thigh mass, each leg (derived: 6.68 foot units; carries the knee motor). Source: derived." causality="parameter" variability="fixed">
-      <Real unit="kg" start="0.524"/>
+      <Real unit="kg" start="0.524" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="body.toe_length_m" valueReference="1016" description="Toe joint to toe tip (paper: l_toe). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.024"/>
+      <Real unit="m" start="0.024" min="0.001" max="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="body.toe_mass_fraction" valueReference="1017" description="Share of the foot mass in the toe segment (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.2853"/>
+      <Real start="0.2853" min="0.01" max="0.99"/>
     </ScalarVariable>
     <ScalarVariable name="body.trunk_length_m" valueReference="1018" description="Trunk length, hip to top (derived: 5.09 foot heights). Drawing only: trunk rotation is locked. Source: derived." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.14"/>
+      <Real unit="m" start="0.14" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="body.trunk_mass_kg" valueReference="1019" description="Trunk mass (derived: 9.42 foot units of 0.07845 kg). Source: derived." causality="parameter" variability="fixed">
-      <Real unit="kg" start="0.739"/>
+      <Real unit="kg" start="0.739" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="body.trunk_pitch_deg" valueReference="1020" description="Pitch at which the boom locks the trunk, positive leaning forward (assumed; the hip angle is measured against the trunk axis, so this rotates the whole leg pattern). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="deg" start="-2.4765"/>
+      <Real unit="deg" start="-2.4765" min="-45" max="45"/>
     </ScalarVariable>
     <ScalarVariable name="springs.gas_rest_ankle_deg" valueReference="1021" description="Ankle angle at which GAS is at rest with the knee at `gas_rest_knee_deg` (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="-22"/>
+      <Real unit="deg" start="-22" min="-90" max="90"/>
     </ScalarVariable>
     <ScalarVariable name="springs.gas_rest_knee_deg" valueReference="1022" description="Knee angle at which GAS is at rest with the ankle at `gas_rest_ankle_deg` (assumed, calibrated; 0 = straight knee). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="deg" start="5.716"/>
+      <Real unit="deg" start="5.716" min="-10" max="150"/>
     </ScalarVariable>
     <ScalarVariable name="springs.k_gas_n_per_mm" valueReference="1023" description="Gastrocnemius spring stiffness (paper, Table II). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="N/mm" start="1.4"/>
+      <Real unit="N/mm" start="1.4" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="springs.k_sol_n_per_mm" valueReference="1024" description="Soleus spring stiffness (paper, Table II). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="N/mm" start="4.5"/>
+      <Real unit="N/mm" start="4.5" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="springs.k_toe_nmm_per_deg" valueReference="1025" description="Rotational toe spring stiffness (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="N.mm/deg" start="8.04"/>
+      <Real unit="N.mm/deg" start="8.04" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="springs.k_toe_tendon_n_per_mm" valueReference="1026" description="Toe tendon stiffness (paper: 60 N/mm, no spring). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="N/mm" start="60"/>
+      <Real unit="N/mm" start="60" min="0" max="10000"/>
     </ScalarVariable>
     <ScalarVariable name="springs.k_vas_n_per_mm" valueReference="1027" description="Vasti spring stiffness (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="N/mm" start="2.16"/>
+      <Real unit="N/mm" start="2.16" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="springs.r_gas_ankle_m" valueReference="1028" description="GAS pulley radius at the ankle (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.013"/>
+      <Real unit="m" start="0.013" min="0" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="springs.r_gas_knee_m" valueReference="1029" description="GAS pulley radius at the knee (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.013"/>
+      <Real unit="m" start="0.013" min="0" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="springs.r_sol_m" valueReference="1030" description="SOL pulley radius at the ankle (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.013"/>
+      <Real unit="m" start="0.013" min="0" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="springs.r_vas_m" valueReference="1031" description="VAS pulley radius (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.012"/>
+      <Real unit="m" start="0.012" min="0" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="springs.sol_rest_ankle_deg" valueReference="1032" description="Ankle angle from which SOL is stretched (paper: max plantarflexion). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="-22"/>
+      <Real unit="deg" start="-22" min="-90" max="90"/>
     </ScalarVariable>
     <ScalarVariable name="springs.toe_spring_rest_deg" valueReference="1033" description="Toe angle from which the toe spring is loaded (paper: 15 deg). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="15"/>
+      <Real unit="deg" start="15" min="-45" max="90"/>
     </ScalarVariable>
     <ScalarVariable name="springs.toe_tendon_r_ankle_m" valueReference="1034" description="Toe tendon effective radius at the ankle, which it crosses on the way from thigh to toe (assumed; dorsiflexion slackens it, so it lifts the foot in swing). 0 = routed through the axis. Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.01018"/>
+      <Real unit="m" start="0.01018" min="0" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="springs.toe_tendon_r_knee_m" valueReference="1035" description="Toe tendon effective radius at the knee (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.012"/>
+      <Real unit="m" start="0.012" min="0" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="springs.toe_tendon_r_toe_m" valueReference="1036" description="Toe tendon effective radius at the toe joint (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.012"/>
+      <Real unit="m" start="0.012" min="0" max="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="springs.toe_tendon_slack_knee_deg" valueReference="1037" description="Knee flexion beyond which the toe tendon tightens with toe and ankle at 0 (paper: 20 deg). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="20"/>
+      <Real unit="deg" start="20" min="-10" max="150"/>
     </ScalarVariable>
     <ScalarVariable name="springs.vas_rest_knee_deg" valueReference="1038" description="Knee angle from which VAS is stretched (paper: 0, straight). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="0"/>
+      <Real unit="deg" start="0" min="-10" max="150"/>
     </ScalarVariable>
     <ScalarVariable name="stops.actuated_joint_damping_nms_per_rad" valueReference="1039" description="Viscous joint friction of the hip and knee, joint side, including the transmission (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.04163"/>
+      <Real unit="N.m.s/rad" start="0.04163" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="stops.ankle_damping_nms_per_rad" valueReference="1040" description="Viscous joint friction of the passive ankle, with the bearing and the tendons&apos; sliding (assumed, calibrated; it damps the unloaded foot&apos;s swing ringing). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.0061417"/>
+      <Real unit="N.m.s/rad" start="0.0061417" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="stops.ankle_max_deg" valueReference="1041" description="Maximum dorsiflexion (paper: +15). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="15"/>
+      <Real unit="deg" start="15" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.ankle_min_deg" valueReference="1042" description="Maximum plantarflexion (paper: -22). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="-22"/>
+      <Real unit="deg" start="-22" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.damping_nms_per_rad" valueReference="1043" description="Stop damping, active only while the stop is penetrated, never pulling (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.2"/>
+      <Real unit="N.m.s/rad" start="0.2" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="stops.hip_max_deg" valueReference="1044" description="Hip flexion limit (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="60"/>
+      <Real unit="deg" start="60" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.hip_min_deg" valueReference="1045" description="Hip extension limit (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="-45"/>
+      <Real unit="deg" start="-45" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.knee_max_deg" valueReference="1046" description="Knee flexion limit (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="110"/>
+      <Real unit="deg" start="110" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.knee_min_deg" valueReference="1047" description="Knee limit at full extension (assumed: straight). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="0"/>
+      <Real unit="deg" start="0" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.stiffness_nm_per_rad" valueReference="1048" description="Stop stiffness (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="446.55"/>
+      <Real unit="N.m/rad" start="446.55" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="stops.toe_damping_nms_per_rad" valueReference="1049" description="Viscous joint friction of the passive toe (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.001"/>
+      <Real unit="N.m.s/rad" start="0.001" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="stops.toe_max_deg" valueReference="1050" description="Toe upper limit (paper: 45). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="45"/>
+      <Real unit="deg" start="45" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.toe_min_deg" valueReference="1051" description="Toe lower limit, in line with the foot (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="0"/>
+      <Real unit="deg" start="0" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="contact.damping_ns_per_m" valueReference="1052" description="Normal damping per contact point; the normal force is clipped at zero so it never pulls (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="175.53"/>
+      <Real unit="N.s/m" start="175.53" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="contact.friction_coefficient" valueReference="1053" description="Coulomb friction coefficient sole-belt (assumed: a rubber sole on a treadmill belt, 0.8; the model walks from 0.5 to 1.2, `ecowalker robustness`). Source: assumed." causality="parameter" variability="fixed">
-      <Real start="0.8"/>
+      <Real start="0.8" min="0" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="contact.friction_regularisation_mps" valueReference="1054" description="Slip speed at which regularised friction reaches 71 % of its Coulomb value (assumed). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.01"/>
+      <Real unit="m/s" start="0.01" min="1e-6" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="contact.stiffness_n_per_m" valueReference="1055" description="Normal stiffness per contact point: sole and belt compliance (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N/m" start="15000"/>
+      <Real unit="N/m" start="15000" min="1" max="100000000"/>
     </ScalarVariable>
     <ScalarVariable name="motor.back_emf_limit" valueReference="1056" description="Limit the current by the voltage left over after back-EMF (derived from kt and the bus voltage). Source: derived." causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="motor.bus_voltage_v" valueReference="1057" description="Bus voltage (ODRI). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="V" start="24"/>
+      <Real unit="V" start="24" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="motor.current_limit_a" valueReference="1058" description="Current saturation of the driver (ODRI default). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="A" start="8"/>
+      <Real unit="A" start="8" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="motor.gear_ratio" valueReference="1059" description="Belt transmission ratio (paper). Source: paper." causality="parameter" variability="fixed">
-      <Real start="9"/>
+      <Real start="9" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="motor.phase_resistance_ohm" valueReference="1060" description="Phase resistance (ODRI). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="Ohm" start="0.2326"/>
+      <Real unit="Ohm" start="0.2326" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="motor.rotor_inertia_kgm2" valueReference="1061" description="Rotor inertia, motor side; reflected to the joint times gear_ratio squared (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.000003133"/>
+      <Real unit="kg.m2" start="3.133e-6" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="motor.standby_power_w" valueReference="1062" description="Standby power of the drivers and master board (paper: about 9 W). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="W" start="9"/>
+      <Real unit="W" start="9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="motor.torque_constant_nm_per_a" valueReference="1063" description="Motor torque constant, motor side (paper / ODRI). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="N.m/A" start="0.025"/>
+      <Real unit="N.m/A" start="0.025" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <ScalarVariable name="controller.coupling_per_s" valueReference="1064" description="Coupling constant alpha_dyn of the oscillator network, 1/s (paper: 5). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="1/s" start="5"/>
+      <Real unit="1/s" start="5" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="controller.encoder_counts_per_joint_rev" valueReference="1065" description="Encoder counts per joint revolution used to quantise measured angles (0 = ideal; SOLO: 20000 x 9). Source: protocol." causality="parameter" variability="fixed">
-      <Real start="180000"/>
+      <Real start="180000" min="0" max="1000000000"/>
     </ScalarVariable>
     <ScalarVariable name="controller.frequency_hz" valueReference="1066" description="Gait frequency f (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="Hz" start="1"/>
+      <Real unit="Hz" start="1" min="0.01" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="controller.hip_amplitude_deg" valueReference="1067" description="Hip amplitude (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="30"/>
+      <Real unit="deg" start="30" min="0" max="90"/>
     </ScalarVariable>
     <ScalarVariable name="controller.hip_duty_factor" valueReference="1068" description="Hip duty factor D_hip (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.65"/>
+      <Real start="0.65" min="0.01" max="0.99"/>
     </ScalarVariable>
     <ScalarVariable name="controller.hip_kd_as_per_rad" valueReference="1069" description="Hip PD derivative gain (paper: 0.2; unit assumed A s/rad). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="A.s/rad" start="0.2"/>
+      <Real unit="A.s/rad" start="0.2" min="0" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="controller.hip_kp_a_per_rad" valueReference="1070" description="Hip PD proportional gain (paper: 30; unit assumed A/rad). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="A/rad" start="30"/>
+      <Real unit="A/rad" start="30" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="controller.hip_offset_deg" valueReference="1071" description="Hip offset (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="5"/>
+      <Real unit="deg" start="5" min="-90" max="90"/>
     </ScalarVariable>
     <ScalarVariable name="controller.hip_swing_steady" valueReference="1072" description="Hip swing steady phi_hip, fraction of a cycle (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.05"/>
+      <Real start="0.05" min="0" max="0.98"/>
     </ScalarVariable>
     <ScalarVariable name="controller.knee_amplitude_deg" valueReference="1073" description="Knee amplitude (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="70"/>
+      <Real unit="deg" start="70" min="0" max="150"/>
     </ScalarVariable>
     <ScalarVariable name="controller.knee_duty_factor" valueReference="1074" description="Knee duty factor D_knee (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.65"/>
+      <Real start="0.65" min="0" max="0.99"/>
     </ScalarVariable>
     <ScalarVariable name="controller.knee_kd_as_per_rad" valueReference="1075" description="Knee PD derivative gain (paper: 0.2). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="A.s/rad" start="0.2"/>
+      <Real unit="A.s/rad" start="0.2" min="0" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="controller.knee_kp_a_per_rad" valueReference="1076" description="Knee PD proportional gain (paper: 15). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="A/rad" start="15"/>
+      <Real unit="A/rad" start="15" min="0" max="1000"/>
     </ScalarVariable>
     <ScalarVariable name="controller.knee_offset_deg" valueReference="1077" description="Knee offset (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="2"/>
+      <Real unit="deg" start="2" min="-30" max="150"/>
     </ScalarVariable>
     <ScalarVariable name="controller.left_initial_phase_cycles" valueReference="1078" description="Initial oscillator phase of the left leg, in cycles (assumed start state). Source: assumed." causality="parameter" variability="fixed">
-      <Real start="0"/>
+      <Real start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="controller.phase_difference_cycles" valueReference="1079" description="Desired phase difference between the legs, in cycles (paper: pi = 0.5 cycle). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.5"/>
+      <Real start="0.5" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="controller.rate_hz" valueReference="1080" description="Controller sampling rate (1 kHz, the master board&apos;s loop). Source: protocol." causality="parameter" variability="fixed">
-      <Real unit="Hz" start="1000"/>
+      <Real unit="Hz" start="1000" min="10" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="controller.right_initial_phase_cycles" valueReference="1081" description="Initial oscillator phase of the right leg, in cycles (assumed start state). Source: assumed." causality="parameter" variability="fixed">
-      <Real start="0.5"/>
+      <Real start="0.5" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="controller.startup_ramp_s" valueReference="1082" description="Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks started; from rest, full amplitudes make the robot trip in its first steps. Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="s" start="9.3293"/>
+      <Real unit="s" start="9.3293" min="0" max="10000"/>
     </ScalarVariable>
     <ScalarVariable name="protocol.initial_ankle_deg" valueReference="1083" description="Ankle angle at the start, both legs (assumed start state). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="0"/>
+      <Real unit="deg" start="0" min="-90" max="90"/>
     </ScalarVariable>
     <ScalarVariable name="protocol.initial_clearance_m" valueReference="1084" description="Height of the lowest contact point above the ground at the start. Source: protocol." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.001"/>
+      <Real unit="m" start="0.001" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="protocol.initial_speed_mps" valueReference="1085" description="Initial fore-aft trunk speed (assumed start state). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" start="0" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="protocol.physics_dt_s" valueReference="1086" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README). Source: protocol." causality="parameter" variability="fixed">
-      <Real unit="s" start="0.0005"/>
+      <Real unit="s" start="0.0005" min="1e-6" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="left_hip_current_command_a" valueReference="10" description="left hip motor current command (saturated by the motor model)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>

@@ -42,7 +42,14 @@ pub const LOG_CATEGORIES: [(&str, &str); 3] = [
 
 fn fmt(x: f64) -> String {
     // Rust's shortest round-trip form: the start value reads back to the same bits.
-    if x.is_finite() { format!("{x}") } else { "0".into() }
+    // (in exponent form when tiny or huge, so that a bound like the smallest positive number stays short).
+    if !x.is_finite() {
+        "0".into()
+    } else if x != 0.0 && !(1e-4..1e16).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 /// The XML text of `component`'s modelDescription.xml for `standard`.

@@ -232,6 +232,35 @@ mod tests {
         }
     }
 
+    /// Every real parameter declares its key's range, the start value lies in it, and the FMU
+    /// refuses a value just outside it (what an importer reading min/max expects).
+    #[test]
+    fn declared_ranges_are_what_the_fmu_accepts() {
+        let all = ["body", "springs", "stops", "contact", "motor", "controller", "protocol"];
+        let rows = crate::params_vars::rows(&table(&all, &[]));
+        let mut checked = 0;
+        for v in rows.iter().filter(|v| v.ty == crate::variables::VarType::Real) {
+            let p = table(&all, &[]).into_iter().find(|p| p.key == v.name).unwrap();
+            let lo = v.min.unwrap_or_else(|| panic!("{} declares no min", v.name));
+            let start = v.start.unwrap();
+            assert!(start >= lo && v.max.is_none_or(|hi| start <= hi), "{}: start {start} outside", v.name);
+            let mut values = ParamValues::default();
+            // (A positive key declares the smallest normal number: zero is refused.)
+            let below = match lo {
+                0.0 => -1e-9,
+                f64::MIN_POSITIVE => 0.0,
+                _ => lo - lo.abs() * 1e-6,
+            };
+            assert!(values.set(&p, below).is_err(), "{} = {below} (below min {lo}) accepted", v.name);
+            if let Some(hi) = v.max {
+                let above = hi + hi.abs().max(1.0) * 1e-6;
+                assert!(values.set(&p, above).is_err(), "{} = {above} (above max {hi}) accepted", v.name);
+            }
+            checked += 1;
+        }
+        assert!(checked > 80, "{checked} real parameters");
+    }
+
     #[test]
     fn overrides_win_over_the_configuration_in_any_order() {
         let params = table(&["springs"], &[]);

@@ -24,12 +24,18 @@ pub fn rows(params: &[Param]) -> Vec<Variable> {
         depends_on: Vec::new(),
     }];
     let defaults = ParamValues::default();
+    // Each key's range on its own, declared so that an importer knows what the FMU accepts.
+    let ranges: std::collections::HashMap<String, (f64, f64)> =
+        ecowalker_model::Config::ranges().into_iter().map(|(k, lo, hi)| (k, (lo, hi))).collect();
     for (i, p) in params.iter().enumerate() {
         let mut v = Variable::real(p.key.clone(), FIRST_PARAM_VR + i as u32, Causality::Parameter, p.unit)
             .describe(p.description.clone())
             .start(defaults.get(&p.key));
         if p.kind == ParamKind::Boolean {
             v.ty = VarType::Boolean;
+        } else if let Some(&(lo, hi)) = ranges.get(&p.key) {
+            v.min = Some(lo);
+            v.max = (hi < f64::MAX).then_some(hi);
         }
         out.push(v);
     }

@@ -41,7 +41,7 @@ pub struct Variable {
     pub description: String,
     /// Start value (parameters and inputs; booleans as 0/1).
     pub start: Option<f64>,
-    /// Bounds declared in the description (integers only; reals are checked by the configuration).
+    /// Bounds declared in the description (a real parameter's are its configuration key's range).
     pub min: Option<f64>,
     pub max: Option<f64>,
     /// The inputs (by value reference) that an output depends on directly: a change of one of them

@@ -263,6 +263,21 @@ impl Config {
     /// Checks every value against its physical range; the error names the key.
     pub fn validate(&self) -> Result<(), ConfigError> {
         let mut c = Checker::default();
+        self.check(&mut c);
+        c.finish()
+    }
+
+    /// Each key's accepted range on its own, `(key, min, max)` inclusive (a value that must be
+    /// positive has the smallest positive number as its minimum). Keys checked against each other
+    /// (a stop's min below its max, the hip's duty factor and steady part, the physics step dividing
+    /// the controller period) also have to pass [`Config::validate`].
+    pub fn ranges() -> Vec<(String, f64, f64)> {
+        let mut c = Checker::default();
+        crate::presets::preset("gas-sol").expect("the built-in configuration").check(&mut c);
+        c.ranges
+    }
+
+    fn check(&self, c: &mut Checker) {
         let b = &self.body;
         c.positive("body.trunk_mass_kg", b.trunk_mass_kg);
         c.positive("body.thigh_mass_kg", b.thigh_mass_kg);
@@ -398,28 +413,31 @@ impl Config {
                 );
             }
         }
-        c.finish()
     }
 }
 
-/// Collects range errors so that one message lists every bad key.
+/// Collects range errors so that one message lists every bad key, and every key's range.
 #[derive(Default)]
 struct Checker {
     errors: Vec<(String, String)>,
+    ranges: Vec<(String, f64, f64)>,
 }
 
 impl Checker {
     fn range(&mut self, key: &str, v: f64, lo: f64, hi: f64) {
+        self.ranges.push((key.to_string(), lo, hi));
         if !v.is_finite() || v < lo || v > hi {
             self.fail(key.to_string(), format!("{v} is outside [{lo}, {hi}]"));
         }
     }
     fn positive(&mut self, key: &str, v: f64) {
+        self.ranges.push((key.to_string(), f64::MIN_POSITIVE, f64::MAX));
         if !v.is_finite() || v <= 0.0 {
             self.fail(key.to_string(), format!("{v} must be positive and finite"));
         }
     }
     fn non_negative(&mut self, key: &str, v: f64) {
+        self.ranges.push((key.to_string(), 0.0, f64::MAX));
         if !v.is_finite() || v < 0.0 {
             self.fail(key.to_string(), format!("{v} must be zero or positive and finite"));
         }
