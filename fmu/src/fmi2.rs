@@ -286,7 +286,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     unsafe {
         call(c, "fmi2SerializedFMUstateSize", |i| match (ffi::snapshot(state), size.as_mut()) {
             (Some(s), Some(size)) => {
-                *size = Instance::serialize(s).len();
+                *size = Instance::serialize(s, 2).len();
                 Status::Ok
             }
             _ => i.fail("fmi2SerializedFMUstateSize", "null FMUstate or size pointer"),
@@ -307,7 +307,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             let Some(s) = ffi::snapshot(state) else {
                 return i.fail("fmi2SerializeFMUstate", "FMUstate is null");
             };
-            let data = Instance::serialize(s);
+            let data = Instance::serialize(s, 2);
             match array_mut(bytes.cast::<u8>(), size) {
                 Some(out) if out.len() >= data.len() => {
                     out[..data.len()].copy_from_slice(&data);
@@ -338,7 +338,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             if state.is_null() {
                 return i.fail("fmi2DeSerializeFMUstate", "FMUstate pointer is null");
             }
-            match i.deserialize(data) {
+            match i.deserialize(data, 2) {
                 Ok(s) => {
                     ffi::put_snapshot(state, s);
                     Status::Ok

@@ -463,7 +463,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     unsafe {
         call(instance, "fmi3SerializedFMUStateSize", |i| match (ffi::snapshot(FMUState), size.as_mut()) {
             (Some(s), Some(size)) => {
-                *size = Instance::serialize(s).len();
+                *size = Instance::serialize(s, 3).len();
                 Status::Ok
             }
             _ => i.fail("fmi3SerializedFMUStateSize", "null FMUState or size pointer"),
@@ -484,7 +484,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
             let Some(s) = ffi::snapshot(FMUState) else {
                 return i.fail("fmi3SerializeFMUState", "FMUState is null");
             };
-            let data = Instance::serialize(s);
+            let data = Instance::serialize(s, 3);
             match array_mut(serializedState, size) {
                 Some(out) if out.len() >= data.len() => {
                     out[..data.len()].copy_from_slice(&data);
@@ -515,7 +515,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
             if FMUState.is_null() {
                 return i.fail("fmi3DeserializeFMUState", "FMUState pointer is null");
             }
-            match i.deserialize(data) {
+            match i.deserialize(data, 3) {
                 Ok(s) => {
                     ffi::put_snapshot(FMUState, s);
                     Status::Ok

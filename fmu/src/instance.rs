@@ -66,7 +66,7 @@ pub struct Instance {
 }
 
 /// Serialised saved states begin with this, then the phase byte.
-const STATE_MAGIC: &[u8; 8] = b"EWFMUST1";
+const STATE_MAGIC: &[u8; 8] = b"EWFMUST2";
 
 impl Instance {
     pub fn new(name: String, core: Box<dyn Core>, logging_on: bool, log: LogSink) -> Self {
@@ -308,22 +308,48 @@ impl Instance {
         self.start_time = snapshot.start_time;
     }
 
-    /// `serializeFMUstate`: magic, phase, start time, the component's bytes.
-    pub fn serialize(snapshot: &Snapshot) -> Vec<u8> {
+    /// `serializeFMUstate`: magic, the FMI major version, the component's model identifier, phase,
+    /// start time, the component's bytes, and a CRC-32 of all of it.
+    pub fn serialize(snapshot: &Snapshot, fmi_version: u8) -> Vec<u8> {
         let mut out = STATE_MAGIC.to_vec();
+        out.push(fmi_version);
+        let id = snapshot.core.component().model_identifier.as_bytes();
+        out.push(id.len() as u8);
+        out.extend(id);
         out.push(snapshot.phase as u8);
         out.extend(snapshot.start_time.to_le_bytes());
         out.extend(snapshot.core.serialize());
+        let crc = crc32fast::hash(&out);
+        out.extend(crc.to_le_bytes());
         out
     }
 
-    /// `deSerializeFMUstate`: a saved state for this instance's component.
-    pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, String> {
-        let head = STATE_MAGIC.len() + 9;
-        if bytes.len() < head || &bytes[..STATE_MAGIC.len()] != STATE_MAGIC {
-            return Err("not an EcoWalker FMU state (bad header)".into());
+    /// `deSerializeFMUstate`: a saved state of this instance's component and FMI version, intact.
+    pub fn deserialize(&self, bytes: &[u8], fmi_version: u8) -> Result<Snapshot, String> {
+        let magic = STATE_MAGIC.len();
+        if bytes.len() < magic + 4 || &bytes[..magic] != STATE_MAGIC {
+            return Err("not an EcoWalker FMU state of this version (bad header)".into());
         }
-        let phase = match bytes[STATE_MAGIC.len()] {
+        let (body, crc) = bytes.split_at(bytes.len() - 4);
+        if crc32fast::hash(body).to_le_bytes() != crc {
+            return Err("saved state is corrupt (its checksum does not match)".into());
+        }
+        let version = body[magic];
+        if version != fmi_version {
+            return Err(format!("an FMI {version}.0 state cannot be restored by an FMI {fmi_version}.0 instance"));
+        }
+        let id_len = usize::from(*body.get(magic + 1).ok_or("saved state is truncated")?);
+        let id = body.get(magic + 2..magic + 2 + id_len).ok_or("saved state is truncated")?;
+        let mine = self.core.component().model_identifier;
+        if id != mine.as_bytes() {
+            return Err(format!("a state of {}, not of {mine}", String::from_utf8_lossy(id)));
+        }
+        let at = magic + 2 + id_len;
+        let head = at + 9;
+        if body.len() < head {
+            return Err("saved state is truncated".into());
+        }
+        let phase = match body[at] {
             0 => Phase::Instantiated,
             1 => Phase::Initialization,
             2 => Phase::Stepping,
@@ -331,9 +357,9 @@ impl Instance {
             4 => Phase::Error,
             p => return Err(format!("saved state has an unknown phase {p}")),
         };
-        let start_time = f64::from_le_bytes(bytes[STATE_MAGIC.len() + 1..head].try_into().expect("8 bytes"));
+        let start_time = f64::from_le_bytes(body[at + 1..head].try_into().expect("8 bytes"));
         let mut core = self.core.clone_box();
-        core.deserialize(&bytes[head..])?;
+        core.deserialize(&body[head..])?;
         Ok(Snapshot { core, phase, start_time })
     }
 }

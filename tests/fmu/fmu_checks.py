@@ -110,6 +110,23 @@ class Fmu:
         self.f.freeInstance()
 
 
+STATES = {}
+
+
+def expect_quiet_error(what, call):
+    """`call` must fail with the error status and log a message (not printed: called many times)."""
+    before = len(MESSAGES)
+    try:
+        call()
+    except Exception as e:
+        if "status 3" not in str(e):
+            fail(f"{what}: unexpected exception {e}")
+    else:
+        fail(f"{what}: the call succeeded")
+    if len(MESSAGES) == before:
+        fail(f"{what}: no message was logged")
+
+
 def expect_error(what, call, needle=None):
     """`call` must fail with the error status and log a message (containing `needle`)."""
     before = len(MESSAGES)
@@ -176,8 +193,26 @@ def check_state(d):
         if third != first:
             fail(f"{v}: the serialised state did not continue identically in a new instance")
         print(f"ok  {v}: serialised state ({len(bp)} + {len(bc)} bytes) continues identically in new instances")
+        # A state is checked: a byte flipped anywhere, another component's state, a shortened one.
+        refused = 0
+        for k in range(len(bp)):
+            bad = bytearray(bp)
+            bad[k] ^= 0x5A
+            expect_quiet_error(f"{v} plant state with byte {k} flipped", lambda: plant2.deserialize(bytes(bad)))
+            refused += 1
+        expect_error(f"{v} a controller's state into the plant", lambda: plant2.deserialize(bc), "not of EcoWalkerPlant")
+        expect_error(f"{v} a shortened state", lambda: plant2.deserialize(bp[:-9]), "corrupt")
+        print(f"ok  {v}: each of the {refused} one-byte corruptions of the plant's state is refused")
+        STATES[v] = (bp, bc)
         for f in (plant, ctrl, plant2, ctrl2):
             f.free()
+    # A state of one FMI version is refused by the other.
+    for v, other in (("fmi2", "fmi3"), ("fmi3", "fmi2")):
+        p = Fmu(os.path.join(d, other, "EcoWalkerPlant.fmu"), "plant3")
+        p.init()
+        expect_error(f"an {v} state into an {other} plant", lambda: p.deserialize(STATES[v][0]),
+                     f"cannot be restored by an FMI {other[-1]}.0 instance")
+        p.free()
 
 
 def check_instances(d):
