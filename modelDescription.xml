@@ -87,6 +87,7 @@
   <LogCategories>
     <Category name="logStatusError" description="Calls that failed, and why"/>
     <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logInitialization" description="What initialisation set up: the configuration, the parameters changed from it, the physics step or sample period (with debug logging on)"/>
     <Category name="logAll" description="Everything else (with debug logging on)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

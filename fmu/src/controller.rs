@@ -271,6 +271,19 @@ impl Core for ControllerCore {
         Ok(())
     }
 
+    fn setup(&self) -> String {
+        let rate = self.params.get("controller.rate_hz");
+        let faults: Vec<String> = FAULTS
+            .iter()
+            .zip(self.faults)
+            .filter(|(_, t)| *t >= 0.0)
+            .map(|((name, _), t)| format!("{name} = {t} s"))
+            .collect();
+        let faults =
+            if faults.is_empty() { String::new() } else { format!("; fault injection on: {}", faults.join(", ")) };
+        format!("{}; samples every {} s ({rate} Hz){faults}", self.params.describe(), 1.0 / rate)
+    }
+
     fn time(&self) -> f64 {
         self.time
     }

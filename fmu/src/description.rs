@@ -34,9 +34,13 @@ impl Standard {
 }
 
 /// Log categories the FMUs report under.
-pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ("logStatusError", "Calls that failed, and why"),
     ("logStatusWarning", "Warnings"),
+    (
+        "logInitialization",
+        "What initialisation set up: the configuration, the parameters changed from it, the physics step or sample period (with debug logging on)",
+    ),
     ("logAll", "Everything else (with debug logging on)"),
 ];
 

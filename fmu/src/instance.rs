@@ -36,6 +36,9 @@ pub trait Core {
     /// Builds the model from the parameters; called on entering initialisation and, after further
     /// parameter changes, again on leaving it.
     fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+    /// What initialisation set up (the configuration, the parameters changed from it, the step),
+    /// for the `logInitialization` category.
+    fn setup(&self) -> String;
     fn time(&self) -> f64;
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
     fn reset(&mut self);
@@ -149,6 +152,15 @@ impl Instance {
             return self.fail(function, &e);
         }
         self.phase = Phase::Stepping;
+        if self.logging_on {
+            let setup = format!(
+                "{function}: instance `{}` starts at t = {} s: {}",
+                self.name,
+                self.start_time,
+                self.core.setup()
+            );
+            (self.log)(Status::Ok, "logInitialization", &setup);
+        }
         Status::Ok
     }
 

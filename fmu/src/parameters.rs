@@ -160,6 +160,26 @@ impl ParamValues {
         Ok(())
     }
 
+    /// What these values are, for the log: the configuration and every parameter set away from it.
+    pub fn describe(&self) -> String {
+        let base = preset(self.configuration);
+        let mut defaults = BTreeMap::new();
+        flatten(&serde_json::to_value(&base).expect("a configuration serialises"), "", &mut defaults);
+        let changed: Vec<String> = self
+            .overrides()
+            .filter(|(k, v, _)| defaults.get(*k).is_none_or(|d| d.to_bits() != v.to_bits()))
+            .map(|(k, v, _)| {
+                format!("{k} = {v} (the configuration's {})", defaults.get(k).copied().unwrap_or(f64::NAN))
+            })
+            .collect();
+        let set = if changed.is_empty() {
+            "no parameter changed from it".to_string()
+        } else {
+            format!("{} parameter(s) changed from it: {}", changed.len(), changed.join(", "))
+        };
+        format!("configuration {} ({}); {set}", self.configuration, base.name)
+    }
+
     /// The effective configuration: the selected preset with the overrides, validated.
     pub fn config(&self) -> Result<Config, ConfigError> {
         presets::from_value(self.value()?)

@@ -349,6 +349,14 @@ impl Core for PlantCore {
         Ok(())
     }
 
+    fn setup(&self) -> String {
+        let dt = self.params.get("protocol.physics_dt_s");
+        format!(
+            "{}; physics step {dt} s (a communication step that is a whole number of them is taken as exactly that many; any other in equal sub-steps no longer than it)",
+            self.params.describe()
+        )
+    }
+
     fn time(&self) -> f64 {
         self.plant.as_ref().map_or(self.start_time, |(p, _)| p.state().t)
     }

@@ -7,6 +7,7 @@ usage: fmu_checks.py state|bad-calls|instances FMU_DIR
              and leaves the host running
   instances  several instances in one process at once do not share state
   steps      variable communication steps (plant sub-stepping, controller samples inside a step)
+  logging    with logging on, initialisation logs its set-up in its declared category
   dependencies  each output's declared dependencies equal what a scan finds: mid-walk, right after a
              step, each input alone is set and the outputs that move are its dependants
 Exits non-zero with a message on the first failed check.
@@ -25,12 +26,17 @@ from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 MESSAGES = []
 
 
+CATEGORIES = []
+
+
 def log2(env, name, status, category, message):
     MESSAGES.append((status, message.decode() if message else ""))
+    CATEGORIES.append(category.decode() if category else "")
 
 
 def log3(env, status, category, message):
     MESSAGES.append((status, message.decode() if message else ""))
+    CATEGORIES.append(category.decode() if category else "")
 
 
 def callbacks2():
@@ -54,7 +60,7 @@ def fail(msg):
 class Fmu:
     """One instance, FMI 2.0 or 3.0, with the calls the checks need."""
 
-    def __init__(self, path, name="instance", guid=None):
+    def __init__(self, path, name="instance", guid=None, logging=False):
         global CALLBACKS2
         self.md = read_model_description(path, validate=False)
         self.fmi3 = self.md.fmiVersion.startswith("3")
@@ -63,11 +69,11 @@ class Fmu:
         self.f = cls(guid=guid or self.md.guid, unzipDirectory=self.dir,
                      modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         if self.fmi3:
-            self.f.instantiate(logMessage=log3)
+            self.f.instantiate(loggingOn=logging, logMessage=log3)
         else:
             if CALLBACKS2 is None:
                 CALLBACKS2 = callbacks2()
-            self.f.instantiate(callbacks=CALLBACKS2)
+            self.f.instantiate(callbacks=CALLBACKS2, loggingOn=logging)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.t = 0.0
 
@@ -406,10 +412,44 @@ def check_dependencies(d):
             print(f"ok  {v} {fmu.md.modelName}: {len(outputs)} outputs, {moved} depend on inputs, as declared")
 
 
+def check_logging(d):
+    """With logging on, initialisation says what it set up, in its declared category."""
+    for v in ("fmi2", "fmi3"):
+        for component, sets, needles in (
+            ("EcoWalkerPlant", {"springs.k_sol_n_per_mm": 5.0},
+             ["configuration 2 (sol)", "springs.k_sol_n_per_mm = 5 (the configuration's 6.1)",
+              "physics step 0.0005 s"]),
+            ("EcoWalkerController", {"controller.hip_amplitude_deg": 25.0},
+             ["configuration 2 (sol)", "controller.hip_amplitude_deg = 25 (the configuration's 30)",
+              "samples every 0.001 s"]),
+        ):
+            f = Fmu(os.path.join(d, v, f"{component}.fmu"), "logged", logging=True)
+            declared = [c.name for c in f.md.logCategories]
+            if "logInitialization" not in declared:
+                fail(f"{v} {component}: logInitialization is not declared ({declared})")
+            f.set_int("configuration", 2)
+            f.set(list(sets), list(sets.values()))
+            before = len(MESSAGES)
+            f.init()
+            said = [(c, m) for c, (s, m) in zip(CATEGORIES[before:], MESSAGES[before:])]
+            setup = [m for c, m in said if c == "logInitialization"]
+            if len(setup) != 1 or not all(n in setup[0] for n in needles):
+                fail(f"{v} {component}: initialisation logged {said!r}, expected {needles!r}")
+            print(f"ok  {v} {component}: {setup[0]}")
+            f.free()
+        # Without logging on, nothing but errors is said.
+        f = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "quiet")
+        before = len(MESSAGES)
+        f.init()
+        if len(MESSAGES) != before:
+            fail(f"{v}: logging off, yet initialisation logged {MESSAGES[before:]!r}")
+        f.free()
+
+
 def main():
     mode, d = sys.argv[1], sys.argv[2]
     {"state": check_state, "bad-calls": check_bad_calls, "instances": check_instances, "steps": check_steps,
-     "dependencies": check_dependencies}[mode](d)
+     "dependencies": check_dependencies, "logging": check_logging}[mode](d)
 
 
 if __name__ == "__main__":

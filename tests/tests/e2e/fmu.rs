@@ -342,6 +342,13 @@ fn declared_dependencies_are_the_real_ones() {
     checks("dependencies");
 }
 
+/// With logging on, the FMUs say at initialisation what they set up (configuration, parameters
+/// changed from it, the step) in a declared category; with logging off, nothing.
+#[test]
+fn initialisation_is_logged_when_logging_is_on() {
+    checks("logging");
+}
+
 #[test]
 fn saved_and_serialised_states_restore_exactly() {
     checks("state");
