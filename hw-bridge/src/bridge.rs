@@ -476,7 +476,8 @@ impl Loop<'_> {
                 continue;
             };
             let arrival = Instant::now();
-            let Ok(Payload::Sensor(s)) = Payload::decode(p) else { continue };
+            // Decoded in place (no allocation in the loop); anything else than a sensor packet is skipped.
+            let Ok(s) = Sensor::decode(p) else { continue };
             if s.session != session {
                 collector.stats.wrong_session_packets += 1;
                 wrong_session_seen = Some(s.session);

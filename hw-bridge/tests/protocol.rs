@@ -153,7 +153,7 @@ fn frames_carry_the_payload_and_pad_to_64_bytes() {
     assert_eq!(&f[12..14], &[0x88, 0xB5]);
     assert_eq!(&f[14..16], &[4, 0]);
     assert_eq!(frame::payload(&f).unwrap(), &[4, 0, 5, 0]);
-    let mut other = f.clone();
+    let mut other = f.to_vec();
     other[13] = 0x00;
     assert!(frame::payload(&other).is_none(), "another EtherType is filtered out");
     let s = frame::build([0; 6], &Sensor::default().encode());
