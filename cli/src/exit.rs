@@ -42,24 +42,30 @@ pub fn code(e: &anyhow::Error) -> u8 {
         if cause.is::<SafetyStop>() {
             return 3;
         }
-        if cause.is::<BadInput>()
-            || cause.is::<ecowalker_model::ConfigError>()
-            || cause.is::<ecowalker_sweep::SpecError>()
-            || cause
-                .downcast_ref::<ecowalker_sweep::Error>()
-                .is_some_and(|e| matches!(e, ecowalker_sweep::Error::Spec(_) | ecowalker_sweep::Error::Input(_)))
-            || cause
-                .downcast_ref::<ecowalker_viewer::ViewerError>()
-                .is_some_and(|e| matches!(e, ecowalker_viewer::ViewerError::Input(_)))
-            || cause
-                .downcast_ref::<ecowalker_model::AnalysisError>()
-                .is_some_and(|e| matches!(e, ecowalker_model::AnalysisError::MissingColumn(_)))
-            || cause.is::<serde_json::Error>()
-        {
+        if is_input(cause) {
             return 2;
         }
     }
     1
+}
+
+/// The libraries' errors that are about the caller's input.
+fn is_input(cause: &(dyn std::error::Error + 'static)) -> bool {
+    use ecowalker_fmu_host::HostError;
+    use ecowalker_model::AnalysisError;
+    use ecowalker_sweep::Error as SweepError;
+    use ecowalker_viewer::ViewerError;
+    cause.is::<BadInput>()
+        || cause.is::<ecowalker_model::ConfigError>()
+        || cause.is::<ecowalker_sweep::SpecError>()
+        || cause.is::<serde_json::Error>()
+        || cause.downcast_ref::<SweepError>().is_some_and(|e| matches!(e, SweepError::Spec(_) | SweepError::Input(_)))
+        || cause.downcast_ref::<ViewerError>().is_some_and(|e| matches!(e, ViewerError::Input(_)))
+        || cause.downcast_ref::<AnalysisError>().is_some_and(|e| matches!(e, AnalysisError::MissingColumn(_)))
+        // The FMU file given, or a variable or configuration key it lacks.
+        || cause.downcast_ref::<HostError>().is_some_and(|e| {
+            matches!(e, HostError::Load { .. } | HostError::UnknownVariable { .. } | HostError::Configuration { .. })
+        })
 }
 
 /// Reports `e` (with its causes) and returns its exit code.

@@ -25,14 +25,26 @@ fn sol_and_gas_at_full_dorsiflexion_support_a_third_of_body_weight() {
         let p = passive::leg(&m, [0.0, m.springs.gas_rest_knee, deg(15.0), 0.0]);
         let by_hand = -(k_sol + k_gas) * 0.013 * 0.013 * deg(37.0);
         assert_relative_eq!(p.ankle_spring_torque, by_hand, max_relative = 1e-12);
-        // Supported weight at the foot's length (heel to toe tip, 96 mm): one third within 10 %.
-        let supported = -p.ankle_spring_torque / 0.096;
+        // The design rule's lever: the torque over a third of the weight. A lever about the ankle is
+        // measured from the ankle; in the assumed foot layout the toe tip is only
+        // ankle_to_toe_joint + toe_length = 48 mm ahead of it (the heel 48 mm behind), and there the
+        // springs would carry about two thirds of the weight. The lever the rule implies is instead the
+        // whole foot's length, heel to toe tip (96 mm, the paper's): the rule does not say where the
+        // ankle sits on the foot (docs/calibration.md), so this checks the paper's numbers against each
+        // other, not the layout.
         let third = mass * G / 3.0;
+        let lever = -p.ankle_spring_torque / third;
+        let foot = m.config.body.heel_behind_ankle_m + m.config.body.ankle_to_toe_joint_m + m.config.body.toe_length_m;
+        let toe_tip = m.config.body.ankle_to_toe_joint_m + m.config.body.toe_length_m;
         println!(
-            "{name}: {:.3} N m at +15 deg DF supports {supported:.2} N at 96 mm (1/3 BW = {third:.2} N)",
-            -by_hand
+            "{name}: {:.3} N m at +15 deg DF = 1/3 BW ({third:.2} N) at {:.1} mm; foot {:.0} mm, toe tip {:.0} mm ahead of the ankle",
+            -by_hand,
+            lever * 1e3,
+            foot * 1e3,
+            toe_tip * 1e3
         );
-        assert!((supported / third - 1.0).abs() < 0.10, "{name}: {supported} N vs {third} N");
+        assert!((lever / foot - 1.0).abs() < 0.10, "{name}: the rule's lever {lever} m vs the foot's {foot} m");
+        assert!(lever > 1.5 * toe_tip, "{name}: the rule's lever {lever} m is not the toe tip's {toe_tip} m");
     }
 }
 
@@ -75,8 +87,24 @@ fn vas_at_20_deg_knee_flexion() {
     let p = passive::leg(&m, [0.0, deg(20.0), deg(-22.0), 0.0]);
     let by_hand = -2.16e3 * 0.012 * 0.012 * deg(20.0);
     assert_relative_eq!(p.tau_springs[1], by_hand, max_relative = 1e-12);
-    // 10 % of body weight on a lever of torque / force: report it (the paper gives no lever).
-    println!("VAS at 20 deg: {:.4} N m = 10 % BW x {:.1} mm", -by_hand, -by_hand / (0.1 * 2.22 * G) * 1e3);
+    // The paper's rule (VAS supports 10 % of the weight at 20 deg): about the knee, a weight on the
+    // line from hip to ankle has the knee's distance from that line as its lever, l sin(10 deg) with
+    // equal thigh and shank (27.8 mm). There the spring carries 18 % of the weight, not 10 %: the
+    // rule's lever is 50 mm, which no point of the leg has at 20 deg; the paper's k and r are kept as
+    // they are, and this pins both numbers.
+    let l = m.config.body.thigh_length_m;
+    let lever_on_line = l * deg(10.0).sin();
+    let share_on_line = -by_hand / (2.22 * G * lever_on_line);
+    let rule_lever = -by_hand / (0.1 * 2.22 * G);
+    println!(
+        "VAS at 20 deg: {:.4} N m; on the hip-ankle line ({:.1} mm) {:.1} % BW; 10 % BW needs {:.1} mm",
+        -by_hand,
+        lever_on_line * 1e3,
+        100.0 * share_on_line,
+        rule_lever * 1e3
+    );
+    assert_relative_eq!(share_on_line, 0.18, max_relative = 0.02);
+    assert_relative_eq!(rule_lever, 0.050, max_relative = 0.02);
     // Straight knee: slack.
     assert_eq!(passive::leg(&m, [0.0, 0.0, deg(-22.0), 0.0]).forces.vas, 0.0);
 }

@@ -121,16 +121,11 @@ fn open_link(iface: &str) -> Result<Link> {
     Ok(Link::open(iface)?)
 }
 
-/// Bridge errors before anything moved: those of the user's files and arguments are bad input.
+/// Bridge errors before anything moved: a robot description that does not hold is bad input (the
+/// FMU's are classified with every command's, in `exit`).
 fn classify(e: BridgeError) -> anyhow::Error {
-    use ecowalker_fmu_host::HostError;
     match e {
         BridgeError::Robot(m) => crate::bad_input!("robot description: {m}"),
-        BridgeError::Fmu(
-            h @ (HostError::Load { .. } | HostError::UnknownVariable { .. } | HostError::Configuration { .. }),
-        ) => {
-            crate::bad_input!("controller FMU: {h}")
-        }
         other => other.into(),
     }
 }

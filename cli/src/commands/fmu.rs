@@ -94,6 +94,9 @@ pub fn run(args: Args) -> Result<()> {
     match args.command {
         FmuCommand::Build { out_dir, lib } => {
             let lib = match lib {
+                Some(l) if !l.is_file() => {
+                    return Err(crate::bad_input!("--lib {}: no such file (the FMU shared library)", l.display()));
+                }
                 Some(l) => l,
                 None => default_library()?,
             };

@@ -125,12 +125,29 @@ fn recording_with_missing_or_bad_columns_is_refused() {
 }
 
 #[test]
-fn failed_write_leaves_nothing_behind() {
+fn an_output_folder_that_does_not_exist_is_refused_before_the_walk() {
     let dir = tempfile::tempdir().unwrap();
     let target = dir.path().join("no-such-dir").join("run.csv");
     let e = run_err(ecowalker().args(["simulate", "--duration", "1", "--out"]).arg(&target));
     assert!(e.contains("no-such-dir"), "{e}");
-    assert!(!target.exists());
+    // Refused before simulating: no walk was reported.
+    assert!(!e.contains("simulated"), "{e}");
+}
+
+/// A write that fails at its end (the target's name is taken by a folder, so the finished file
+/// cannot be renamed into place) is a runtime failure that leaves nothing behind: no partial file,
+/// no temporary one.
+#[test]
+fn a_failed_write_leaves_nothing_behind() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("run.csv");
+    std::fs::create_dir(&target).unwrap();
+    std::fs::write(target.join("keep"), "x").unwrap();
+    let e = crate::util::run_code(ecowalker().args(["simulate", "--duration", "1", "--out"]).arg(&target), 1);
+    assert!(e.contains("run.csv"), "{e}");
+    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(left, vec![std::ffi::OsString::from("run.csv")], "left behind: {left:?}");
+    assert!(target.join("keep").exists(), "the folder in the way is untouched");
 }
 
 /// The quick subset of the robustness set (three friction coefficients from 0.5 to 1.2, three
