@@ -170,12 +170,18 @@ def loop(plant, ctrl, until):
     return rows
 
 
+def initialised_pair(d, v):
+    """The plant and the controller of standard `v`, instantiated and initialised."""
+    plant = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "plant")
+    ctrl = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "controller")
+    plant.init()
+    ctrl.init()
+    return plant, ctrl
+
+
 def check_state(d):
     for v in ("fmi2", "fmi3"):
-        plant = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "plant")
-        ctrl = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "controller")
-        plant.init()
-        ctrl.init()
+        plant, ctrl = initialised_pair(d, v)
         loop(plant, ctrl, 5.0)
         sp, sc = plant.get_state(), ctrl.get_state()
         bp, bc = plant.serialize(sp), ctrl.serialize(sc)
@@ -375,10 +381,7 @@ def scan(fmu, inputs, outputs, base, prepare):
 
 def check_dependencies(d):
     for v in ("fmi2", "fmi3"):
-        plant = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "plant")
-        ctrl = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "controller")
-        plant.init()
-        ctrl.init()
+        plant, ctrl = initialised_pair(d, v)
         found = {}
         # Mid-walk, at four instants of one cycle (each foot in stance at one of them at least).
         for until in (12.0, 12.25, 12.5, 12.75):
