@@ -18,7 +18,9 @@ use clap::{Parser, Subcommand};
 #[command(
     name = "ecowalker",
     version,
-    about,
+    about = "EcoWalker, the spring-tendon biped: simulate and analyse its walks as the paper does, view them in \
+             Rerun, package the model and its controller as FMUs, run the controller on the robot, sweep, tune and \
+             check the gait's robustness",
     long_about = None,
     after_help = "Exit codes: 0 success (a walk that falls is a result, not a failure), 1 a runtime failure, \
                   2 bad input (arguments, files, configurations), 3 the bridge stopped the robot safely."

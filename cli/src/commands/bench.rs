@@ -70,7 +70,7 @@ pub fn run(args: Args) -> Result<()> {
                     duration_s: walked,
                     step_s: 1.0 / config.controller.rate_hz,
                     fall_height_m: config.protocol.fall_hip_height_m,
-                    record,
+                    record: if record { ecowalker_model::recording::channels::all() } else { Vec::new() },
                 };
                 let plant = dir.join(standard).join("EcoWalkerPlant.fmu");
                 let controller = dir.join(standard).join("EcoWalkerController.fmu");

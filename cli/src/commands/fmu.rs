@@ -139,7 +139,12 @@ fn cosim(a: CosimArgs) -> Result<()> {
         duration_s: a.duration,
         step_s: a.step,
         fall_height_m: config.protocol.fall_hip_height_m,
-        record: !a.no_recording,
+        // Without a CSV, the columns the analysis reads: the summary is still written.
+        record: if a.no_recording {
+            ecowalker_model::analysis::read_columns()
+        } else {
+            ecowalker_model::recording::channels::all()
+        },
     };
     let bar = crate::report::seconds_bar(a.duration, format!("co-simulating {} through the FMUs", config.name));
     let run = cosim::run(&a.plant, &a.controller, &spec, &mut |t| bar.set_position(t as u64))?;
@@ -152,10 +157,9 @@ fn cosim(a: CosimArgs) -> Result<()> {
         run.simulated_s / run.wall_s,
         run.fell_at.map_or(String::new(), |t| format!(": FELL at t = {t:.3} s"))
     );
-    if a.no_recording {
-        return Ok(());
+    if !a.no_recording {
+        crate::report::write_recording(&run.recording, &config, &a.out)?;
     }
-    crate::report::write_recording(&run.recording, &config, &a.out)?;
     let outcome = match run.fell_at {
         Some(t) => Outcome::Fell { t, hip_height: f64::NAN },
         None => Outcome::Walked,

@@ -34,7 +34,8 @@ pub struct CosimSpec {
     pub duration_s: f64,
     pub step_s: f64,
     pub fall_height_m: f64,
-    pub record: bool,
+    /// The columns to record (of `channels::all()`; empty = none).
+    pub record: Vec<String>,
 }
 
 /// Where a recording column comes from.
@@ -64,7 +65,7 @@ pub fn run(
     let c_commands: Vec<u32> = command_names.iter().map(|n| c.vr(n)).collect::<Result<_, _>>()?;
     let p_commands: Vec<u32> = command_names.iter().map(|n| p.vr(n)).collect::<Result<_, _>>()?;
 
-    let names = channels::all();
+    let names = spec.record.clone();
     let (mut p_rec, mut c_rec, mut sources) = (Vec::new(), Vec::new(), Vec::new());
     for n in &names {
         if n == channels::TIME {
@@ -89,8 +90,9 @@ pub fn run(
     c.initialize(0.0, Some(stop))?;
     p_set.verify(&mut p)?;
     c_set.verify(&mut c)?;
-    let mut recording = Recording::with_columns(if spec.record { names.clone() } else { Vec::new() });
-    if spec.record {
+    let record = !names.is_empty();
+    let mut recording = Recording::with_columns(names.clone());
+    if record {
         recording.reserve(steps as usize);
     }
     let (mut angles, mut commands) = (vec![0.0; p_angles.len()], vec![0.0; c_commands.len()]);
@@ -105,7 +107,7 @@ pub fn run(
         c.set_reals(&c_angles, &angles)?;
         c.get_reals(&c_commands, &mut commands)?;
         p.set_reals(&p_commands, &commands)?;
-        if spec.record {
+        if record {
             p.get_reals(&p_rec, &mut pv)?;
             c.get_reals(&c_rec, &mut cv)?;
             for (column, s) in recording.columns.iter_mut().zip(&sources) {

@@ -379,3 +379,29 @@ fn cosim_refuses_bad_arguments_and_files() {
         crate::util::run_err(ecowalker().args(["fmu", "build", "--lib", "/nonexistent.so", "--out-dir", "/tmp/x"]));
     assert!(err.contains("/nonexistent.so"), "{err}");
 }
+
+/// `fmu cosim --no-recording` writes no CSV but still analyses the walk and writes its summary,
+/// the same as `simulate`'s (it records the columns the analysis reads).
+#[test]
+fn cosim_without_a_recording_still_writes_its_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = fmu_dir().join("fmi2");
+    let (cosim, native) = (dir.path().join("cosim.json"), dir.path().join("native.json"));
+    run_ok(
+        ecowalker()
+            .current_dir(dir.path())
+            .args(["fmu", "cosim", "--duration", "12", "--no-recording", "--plant"])
+            .arg(d.join("EcoWalkerPlant.fmu"))
+            .arg("--controller")
+            .arg(d.join("EcoWalkerController.fmu"))
+            .arg("--summary-json")
+            .arg(&cosim),
+    );
+    run_ok(ecowalker().args(["simulate", "--duration", "12", "--summary-json"]).arg(&native));
+    let (a, b) = (read_json(&cosim), read_json(&native));
+    for key in ["outcome", "speed_mps", "cot_total", "ankle_power_amplification", "cycles"] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    let files: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(files.len(), 2, "only the two summaries: {files:?}");
+}
