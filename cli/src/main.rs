@@ -8,6 +8,7 @@ mod csv_io;
 mod exit;
 mod report;
 mod table;
+mod threads;
 
 use std::process::ExitCode;
 

@@ -27,9 +27,8 @@ pub struct Args {
     /// Seed of the perturbed starts.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Worker threads (default: every core).
-    #[arg(long, default_value_t = 0)]
-    threads: usize,
+    #[command(flatten)]
+    threads: crate::threads::Threads,
     /// Print every case, not only those that do not walk.
     #[arg(long)]
     all_cases: bool,
@@ -75,7 +74,7 @@ pub fn run(a: Args) -> Result<()> {
             let mut p = progress.lock().expect("progress lock");
             p.update((offset + done) as u64, total as u64, || format!("walks ({})", base.name));
         };
-        all.push(robustness::run(base, cases, a.threads, &update).map_err(anyhow::Error::msg)?);
+        all.push(robustness::run(base, cases, a.threads.count()?, &update).map_err(anyhow::Error::msg)?);
         offset += cases.len();
     }
     progress.into_inner().expect("progress lock").finish();

@@ -37,9 +37,8 @@ struct RunArgs {
     /// Folder of the results (one Parquet file per shard).
     #[arg(long, default_value = "sweep-out")]
     out: PathBuf,
-    /// Worker threads (default: $SLURM_CPUS_PER_TASK, else every core).
-    #[arg(long)]
-    threads: Option<usize>,
+    #[command(flatten)]
+    threads: crate::threads::Threads,
     /// Save finished points after this many (or every 10 s): what an interruption can lose at most.
     #[arg(long, default_value_t = 64)]
     save_every: usize,
@@ -121,19 +120,6 @@ pub fn load(spec: &Path) -> Result<Sweep> {
     s.resolve(&dir).with_context(|| format!("in sweep spec {}", spec.display()))
 }
 
-fn threads(asked: Option<usize>) -> Result<usize> {
-    if let Some(n) = asked {
-        if n == 0 {
-            return Err(crate::bad_input!("--threads must be at least 1"));
-        }
-        return Ok(n);
-    }
-    match std::env::var("SLURM_CPUS_PER_TASK") {
-        Ok(v) => v.trim().parse().with_context(|| format!("SLURM_CPUS_PER_TASK={v} is not a whole number")),
-        Err(_) => Ok(0),
-    }
-}
-
 fn sweep(a: RunArgs) -> Result<()> {
     let spec = a.spec.expect("clap requires --spec");
     let sweep = load(&spec)?;
@@ -141,7 +127,7 @@ fn sweep(a: RunArgs) -> Result<()> {
     if a.save_every == 0 {
         return Err(crate::bad_input!("--save-every must be at least 1"));
     }
-    let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(threads(a.threads)?, &program()) };
+    let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(a.threads.count()?, &program()) };
     eprintln!(
         "sweep {}: {} points over {}, shard {}/{}, results in {}",
         sweep.name,

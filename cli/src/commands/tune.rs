@@ -29,9 +29,8 @@ pub struct Args {
     /// Transient removed from each candidate's walk, s.
     #[arg(long, default_value_t = 10.0)]
     transient: f64,
-    /// Worker threads (default: every core).
-    #[arg(long, default_value_t = 0)]
-    threads: usize,
+    #[command(flatten)]
+    threads: crate::threads::Threads,
     /// The tuned configuration (JSON that `simulate --config` accepts).
     #[arg(long)]
     out: PathBuf,
@@ -80,7 +79,7 @@ pub fn run(a: Args) -> Result<()> {
         duration_s: a.duration,
         transient_s: a.transient,
         sigma0: 0.15,
-        threads: a.threads,
+        threads: a.threads.count()?,
         program: crate::commands::sweep::program(),
     };
     let log_path = a.log.clone().unwrap_or_else(|| a.out.with_extension("log.parquet"));

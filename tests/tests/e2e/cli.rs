@@ -237,3 +237,17 @@ fn the_first_command_installs_libclang_on_a_machine_without_it() {
     assert!(lines[1].starts_with("apt-get install") && lines[1].ends_with("libclang-dev"), "{calls}");
     assert_eq!(lines[2], "cargo run --release -p ecowalker -- simulate --rrd run.rrd", "{calls}");
 }
+
+/// `--threads` means the same in every command that walks in parallel: at least 1.
+#[test]
+fn threads_is_refused_at_zero_everywhere() {
+    const SPEC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../sweeps/stiffness-map.json");
+    for args in [
+        &["robustness", "--quick", "--threads", "0"][..],
+        &["tune", "--config", "gas", "--objective", "cot", "--out", "/tmp/never.json", "--threads", "0"][..],
+        &["sweep", "--spec", SPEC, "--out", "/tmp/never-swept", "--threads", "0"][..],
+    ] {
+        let e = run_err(ecowalker().args(args));
+        assert!(e.contains("--threads must be at least 1"), "{args:?}: {e}");
+    }
+}
