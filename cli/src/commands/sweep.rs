@@ -46,8 +46,9 @@ struct RunArgs {
 
 #[derive(clap::Args)]
 struct StatusArgs {
+    /// The sweep spec (default: the one the sweep saved in --out).
     #[arg(long)]
-    spec: PathBuf,
+    spec: Option<PathBuf>,
     #[arg(long, default_value = "sweep-out")]
     out: PathBuf,
     /// Also say what is missing per shard of N.
@@ -86,8 +87,9 @@ struct SlurmArgs {
 
 #[derive(clap::Args)]
 struct MapArgs {
+    /// The sweep spec (default: the one the sweep saved in --out).
     #[arg(long)]
-    spec: PathBuf,
+    spec: Option<PathBuf>,
     #[arg(long, default_value = "sweep-out")]
     out: PathBuf,
     /// Metrics to draw, one panel each.
@@ -120,6 +122,38 @@ pub fn load(spec: &Path) -> Result<Sweep> {
     s.resolve(&dir).with_context(|| format!("in sweep spec {}", spec.display()))
 }
 
+/// The spec a sweep saves in its output folder, so that `status` and `map` need only the folder.
+// Hidden (as `.progress`), so that readers of the folder as a Parquet dataset skip it.
+const SAVED_SPEC: &str = ".sweep-spec.json";
+
+/// What is saved: the spec's text, and the folder its relative paths are read from.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct SavedSpec {
+    spec: String,
+    dir: PathBuf,
+}
+
+fn save_spec(spec: &Path, out: &Path) -> Result<()> {
+    let text = std::fs::read_to_string(spec).with_context(|| format!("reading {}", spec.display()))?;
+    let dir = std::path::absolute(spec.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")))?;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    crate::commands::simulate::write_json(&out.join(SAVED_SPEC), &SavedSpec { spec: text, dir })
+}
+
+/// `--spec`, or the spec saved in `out` by the sweep that wrote it.
+fn load_or_saved(spec: Option<&Path>, out: &Path) -> Result<Sweep> {
+    if let Some(spec) = spec {
+        return load(spec);
+    }
+    let path = out.join(SAVED_SPEC);
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        crate::bad_input!("no --spec, and no spec saved in {} ({}: {e})", out.display(), path.display())
+    })?;
+    let saved: SavedSpec = serde_json::from_str(&text).with_context(|| format!("in {}", path.display()))?;
+    let s = Spec::parse(&saved.spec).with_context(|| format!("in the spec saved in {}", path.display()))?;
+    s.resolve(&saved.dir).with_context(|| format!("in the spec saved in {}", path.display()))
+}
+
 fn sweep(a: RunArgs) -> Result<()> {
     let spec = a.spec.expect("clap requires --spec");
     let sweep = load(&spec)?;
@@ -128,6 +162,7 @@ fn sweep(a: RunArgs) -> Result<()> {
         return Err(crate::bad_input!("--save-every must be at least 1"));
     }
     let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(a.threads.count()?, &program()) };
+    save_spec(&spec, &a.out)?;
     eprintln!(
         "sweep {}: {} points over {}, shard {}/{}, results in {}",
         sweep.name,
@@ -176,7 +211,7 @@ struct ShardStatus {
 }
 
 fn status(a: StatusArgs) -> Result<()> {
-    let sweep = load(&a.spec)?;
+    let sweep = load_or_saved(a.spec.as_deref(), &a.out)?;
     let contents = store::scan(&a.out, &sweep)?;
     let missing: Vec<u64> = (0..sweep.len()).filter(|id| !contents.done.contains(id)).collect();
     let shards = match a.shards {
@@ -265,7 +300,7 @@ fn slurm_script(a: SlurmArgs) -> Result<()> {
 }
 
 fn map(a: MapArgs) -> Result<()> {
-    let sweep = load(&a.spec)?;
+    let sweep = load_or_saved(a.spec.as_deref(), &a.out)?;
     let table = store::read_all(&a.out, &sweep)?;
     let maps = ecowalker_sweep::heatmap::maps(&sweep, &table, &a.metrics)?;
     ecowalker_sweep::heatmap::draw_png(&maps, &sweep.name, &a.png)

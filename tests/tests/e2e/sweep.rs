@@ -128,6 +128,15 @@ fn an_interrupted_sweep_resumes_where_it_stopped() {
     assert_eq!(status(&[])["missing"], 0);
     let per_shard = status(&["--shards", "3"]);
     assert_eq!(per_shard["shards"].as_array().unwrap().len(), 3);
+    // The folder alone is enough: the sweep saved its spec there (the spec file may have moved).
+    let moved = dir.path().join("moved.json");
+    std::fs::rename(&spec, &moved).unwrap();
+    let o = ecowalker().args(["sweep", "status", "--json", "--out"]).arg(&out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let from_folder: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(from_folder["spec_hash"], per_shard["spec_hash"]);
+    assert_eq!(from_folder["missing"], 0);
+    std::fs::rename(&moved, &spec).unwrap();
 
     // The resumed folder holds what an uninterrupted run gives (all but the wall time).
     let whole = dir.path().join("whole");
