@@ -68,8 +68,15 @@ fn is_input(cause: &(dyn std::error::Error + 'static)) -> bool {
         })
 }
 
-/// Reports `e` (with its causes) and returns its exit code.
+/// Reports `e` (with its causes) and returns its exit code. A reader that closed the output early
+/// (`ecowalker config | head`) is no failure: nothing is said.
 pub fn report(e: &anyhow::Error) -> ExitCode {
+    let closed = |c: &(dyn std::error::Error + 'static)| {
+        c.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    };
+    if e.chain().any(closed) {
+        return ExitCode::SUCCESS;
+    }
     eprintln!("error: {e:#}");
     ExitCode::from(code(e))
 }

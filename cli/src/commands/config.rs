@@ -1,4 +1,7 @@
-//! `ecowalker config`: print a configuration.
+//! `ecowalker config`: print a configuration, as JSON or as a table of every key with its value,
+//! unit, meaning and source.
+
+use std::io::Write;
 
 use anyhow::Result;
 
@@ -8,10 +11,35 @@ use crate::config_arg::ConfigArgs;
 pub struct Args {
     #[command(flatten)]
     pub config: ConfigArgs,
+    /// Print a table instead of JSON: every key with its value, unit, meaning and source (paper,
+    /// derived or assumed; docs/parameters.md), and the range it must lie in.
+    #[arg(long)]
+    pub explain: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
     let c = args.config.load()?;
-    println!("{}", serde_json::to_string_pretty(&c)?);
+    // Written, not printed: a reader that stops early (`| head`) ends the output, never a panic.
+    let mut out = std::io::stdout().lock();
+    if !args.explain {
+        writeln!(out, "{}", serde_json::to_string_pretty(&c)?)?;
+        return Ok(());
+    }
+    let json = serde_json::to_value(&c)?;
+    let ranges: std::collections::HashMap<String, (f64, f64)> =
+        ecowalker_model::Config::ranges().into_iter().map(|(k, lo, hi)| (k, (lo, hi))).collect();
+    let sections = ["body", "springs", "stops", "contact", "motor", "controller", "protocol"];
+    writeln!(out, "configuration {}", c.name)?;
+    for p in ecowalker_fmu::parameters::table(&sections, &[]) {
+        let value = p.key.split('.').try_fold(&json, |v, part| v.get(part)).map_or("-".into(), |v| v.to_string());
+        let unit = p.unit.unwrap_or("");
+        let range = match ranges.get(&p.key) {
+            Some(&(lo, hi)) if hi < f64::MAX && lo > f64::MIN_POSITIVE => format!("[{lo}, {hi}]"),
+            Some(&(lo, _)) if lo == f64::MIN_POSITIVE => "> 0".to_string(),
+            Some(&(lo, _)) => format!(">= {lo}"),
+            None => String::new(),
+        };
+        writeln!(out, "{:<44} {:>12} {:<8} {:<14} {}", p.key, value, unit, range, p.description)?;
+    }
     Ok(())
 }

@@ -251,3 +251,31 @@ fn threads_is_refused_at_zero_everywhere() {
         assert!(e.contains("--threads must be at least 1"), "{args:?}: {e}");
     }
 }
+
+/// `config --explain`: every key with its value, unit, range, meaning and source; and a reader that
+/// stops early (`| head -1`) ends the output without a panic.
+#[test]
+fn config_explains_every_key_and_survives_a_closed_pipe() {
+    let out = ecowalker().args(["config", "--config", "sol", "--explain"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let json = ecowalker().args(["config", "--config", "sol"]).output().unwrap();
+    let config: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    let keys: usize = config.as_object().unwrap().values().filter_map(|v| v.as_object()).map(|o| o.len()).sum();
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), keys, "one row per key");
+    assert!(rows.iter().all(|r| r.contains("Source:")), "every key has its source");
+    let k_sol = rows.iter().find(|r| r.starts_with("springs.k_sol_n_per_mm")).unwrap();
+    assert!(k_sol.contains("6.1") && k_sol.contains("N/mm") && k_sol.contains("paper"), "{k_sol}");
+    // A closed pipe: the program ends quietly.
+    let mut child = ecowalker()
+        .args(["config", "--explain"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let done = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&done.stderr);
+    assert!(done.status.success() && !err.contains("panicked"), "{err}");
+}
