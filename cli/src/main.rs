@@ -65,6 +65,26 @@ enum Command {
     /// Walk each configuration's robustness set: friction 0.5-1.2, perturbed starts, each assumed
     /// parameter -10 %/+10 %, physics steps 0.25 / 1 ms.
     Robustness(commands::robustness::Args),
+    /// Print the shell completions of this program (bash, zsh, fish, elvish, powershell).
+    Completions {
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Write the manual pages of this program and of each command into a folder (man pages, roff).
+    Man {
+        #[arg(long, default_value = "target/man")]
+        out_dir: std::path::PathBuf,
+    },
+}
+
+/// The man pages of the program and every command, into `dir`.
+fn man_pages(dir: &std::path::Path) -> anyhow::Result<()> {
+    use anyhow::Context;
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    clap_mangen::generate_to(<Cli as clap::CommandFactory>::command(), dir)
+        .with_context(|| format!("writing the man pages into {}", dir.display()))?;
+    eprintln!("man pages in {} (read one with: man {}/ecowalker.1)", dir.display(), dir.display());
+    Ok(())
 }
 
 fn main() -> ExitCode {
@@ -82,6 +102,12 @@ fn main() -> ExitCode {
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Tune(a) => commands::tune::run(a),
         Command::Robustness(a) => commands::robustness::run(a),
+        Command::Completions { shell } => {
+            let mut cmd = <Cli as clap::CommandFactory>::command();
+            clap_complete::generate(shell, &mut cmd, "ecowalker", &mut std::io::stdout());
+            Ok(())
+        }
+        Command::Man { out_dir } => man_pages(&out_dir),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -279,3 +279,22 @@ fn config_explains_every_key_and_survives_a_closed_pipe() {
     let err = String::from_utf8_lossy(&done.stderr);
     assert!(done.status.success() && !err.contains("panicked"), "{err}");
 }
+
+/// Shell completions and man pages, generated from the same command-line definition.
+#[test]
+fn completions_and_man_pages_are_generated_from_the_commands() {
+    for shell in ["bash", "zsh", "fish"] {
+        let out = ecowalker().args(["completions", shell]).output().unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success() && text.contains("simulate") && text.contains("robustness"), "{shell}");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = ecowalker().args(["man", "--out-dir"]).arg(dir.path()).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for page in ["ecowalker.1", "ecowalker-simulate.1", "ecowalker-bridge.1", "ecowalker-sweep-map.1"] {
+        let text = std::fs::read_to_string(dir.path().join(page)).unwrap_or_else(|e| panic!("{page}: {e}"));
+        assert!(text.contains(".TH"), "{page} is not a man page");
+    }
+    let simulate = std::fs::read_to_string(dir.path().join("ecowalker-simulate.1")).unwrap();
+    assert!(simulate.contains("transient"), "the simulate page lists its options");
+}
