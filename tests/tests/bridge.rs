@@ -139,6 +139,7 @@ fn retry_stalls(
     loop {
         // A session that writes no statistics must not be judged by the last attempt's.
         let _ = std::fs::remove_file(&stats);
+        wait_for_a_quiet_machine(what);
         let steal_before = steal_ms();
         let (out, robot) = session(&format!("{tag}{attempt}"), robot_args, &bridge);
         let (bridge_text, robot_text) = (text(&out), text(&robot));
@@ -164,6 +165,26 @@ fn retry_stalls(
         );
         std::thread::sleep(Duration::from_secs(2));
         attempt += 1;
+    }
+}
+
+/// Waits (up to a minute) until the hypervisor gives this VM its CPUs back: less than 100 ms of
+/// steal time in a second, summed over the CPUs. A session started in a burst of steal (seen: 11.7 s
+/// of steal in a 25 s session) is starved whatever the code does; waiting spares the attempts.
+fn wait_for_a_quiet_machine(what: &str) {
+    let started = std::time::Instant::now();
+    let mut said = false;
+    while started.elapsed() < Duration::from_secs(60) {
+        let Some(before) = steal_ms() else { return };
+        std::thread::sleep(Duration::from_secs(1));
+        let Some(after) = steal_ms() else { return };
+        if after - before < 100 {
+            return;
+        }
+        if !said {
+            eprintln!("{what}: the hypervisor steals {} ms/s of CPU; waiting for a quieter machine", after - before);
+            said = true;
+        }
     }
 }
 
