@@ -147,10 +147,17 @@ fn retry_stalls(
             .ok()
             .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
             .and_then(|v| v["deadline_misses"].as_u64());
+        // Commands that missed their millisecond reach the plant a sample late: a quiet machine has
+        // 13-33 in a 20 s walk, a starved one over a thousand, and that latency changes the gait.
+        let late = robot_text.lines().find_map(|l| {
+            l.split("virtual robot: ").nth(1)?.split(" commands arrived after").next()?.parse::<u64>().ok()
+        });
         let why = if bridge_text.contains("no sensor packet for") || robot_text.contains("no command for 20 ms") {
             Some("a stall over 20 ms ended the session safely".to_string())
+        } else if let Some(n) = misses.filter(|&n| n > 10) {
+            Some(format!("the machine starved the loop ({n} missed deadlines)"))
         } else {
-            misses.filter(|&n| n > 10).map(|n| format!("the machine starved the loop ({n} missed deadlines)"))
+            late.filter(|&n| n > 200).map(|n| format!("the machine delayed {n} commands past their millisecond"))
         };
         let Some(why) = why.filter(|_| attempt < ATTEMPTS) else { return (out, robot) };
         let late = robot_text.lines().find(|l| l.contains("worst tick start")).unwrap_or("no tick report");
