@@ -43,12 +43,6 @@ impl ConfigArgs {
     }
 }
 
-/// The FMUs' `configuration` index to start a configuration's parameters from: its paper preset's,
-/// or gas-sol's for a file of its own (every key is then set on the FMU, so the start only saves work).
-pub fn fmu_index(config: &Config) -> i32 {
-    ecowalker_fmu::parameters::configuration_index(&config.name).unwrap_or(1)
-}
-
 /// Where `simulate` saves the configuration of a recording: `run.csv` -> `run.config.json`.
 pub fn sidecar(recording: &Path) -> std::path::PathBuf {
     recording.with_extension("config.json")

@@ -52,6 +52,7 @@ pub fn code(e: &anyhow::Error) -> u8 {
 /// The libraries' errors that are about the caller's input.
 fn is_input(cause: &(dyn std::error::Error + 'static)) -> bool {
     use ecowalker_fmu_host::HostError;
+    use ecowalker_hw_bridge::bridge::BridgeError;
     use ecowalker_model::AnalysisError;
     use ecowalker_sweep::Error as SweepError;
     use ecowalker_viewer::ViewerError;
@@ -60,6 +61,7 @@ fn is_input(cause: &(dyn std::error::Error + 'static)) -> bool {
         || cause.is::<ecowalker_sweep::SpecError>()
         || cause.is::<serde_json::Error>()
         || cause.downcast_ref::<SweepError>().is_some_and(|e| matches!(e, SweepError::Spec(_) | SweepError::Input(_)))
+        || cause.downcast_ref::<BridgeError>().is_some_and(|e| matches!(e, BridgeError::Robot(_)))
         || cause.downcast_ref::<ViewerError>().is_some_and(|e| matches!(e, ViewerError::Input(_)))
         || cause.downcast_ref::<AnalysisError>().is_some_and(|e| matches!(e, AnalysisError::MissingColumn(_)))
         // The FMU file given, or a variable or configuration key it lacks.

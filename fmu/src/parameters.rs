@@ -257,10 +257,11 @@ mod tests {
     #[test]
     fn declared_ranges_are_what_the_fmu_accepts() {
         let all = ["body", "springs", "stops", "contact", "motor", "controller", "protocol"];
-        let rows = crate::params_vars::rows(&table(&all, &[]));
+        let params = table(&all, &[]);
+        let rows = crate::params_vars::rows(&params);
         let mut checked = 0;
         for v in rows.iter().filter(|v| v.ty == crate::variables::VarType::Real) {
-            let p = table(&all, &[]).into_iter().find(|p| p.key == v.name).unwrap();
+            let p = params.iter().find(|p| p.key == v.name).unwrap();
             let lo = v.min.unwrap_or_else(|| panic!("{} declares no min", v.name));
             let start = v.start.unwrap();
             assert!(start >= lo && v.max.is_none_or(|hi| start <= hi), "{}: start {start} outside", v.name);
@@ -271,10 +272,10 @@ mod tests {
                 f64::MIN_POSITIVE => 0.0,
                 _ => lo - lo.abs() * 1e-6,
             };
-            assert!(values.set(&p, below).is_err(), "{} = {below} (below min {lo}) accepted", v.name);
+            assert!(values.set(p, below).is_err(), "{} = {below} (below min {lo}) accepted", v.name);
             if let Some(hi) = v.max {
                 let above = hi + hi.abs().max(1.0) * 1e-6;
-                assert!(values.set(&p, above).is_err(), "{} = {above} (above max {hi}) accepted", v.name);
+                assert!(values.set(p, above).is_err(), "{} = {above} (above max {hi}) accepted", v.name);
             }
             checked += 1;
         }

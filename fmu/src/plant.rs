@@ -100,10 +100,7 @@ pub struct Table {
     outputs: Vec<Out>,
 }
 
-/// The input names: the motors' current commands (motor order), then the belt speed.
-pub fn current_command(side: Side, joint: Joint) -> String {
-    format!("{}_{}_current_command_a", side.name(), joint.name())
-}
+pub use ecowalker_model::recording::channels::current_command;
 
 fn output_rows() -> Vec<(String, Out, String)> {
     let mut rows = vec![

@@ -31,8 +31,11 @@ pub enum BridgeError {
     Fmu(#[from] ecowalker_fmu_host::HostError),
     #[error("handshake: {0}")]
     Handshake(String),
-    #[error("{0}")]
+    /// robot.json does not hold (the caller's input).
+    #[error("robot description: {0}")]
     Robot(String),
+    #[error("{0}")]
+    Internal(String),
 }
 
 /// How the run ended.
@@ -47,9 +50,6 @@ pub enum Ending {
 /// What the bridge is asked to do.
 pub struct BridgeSpec {
     pub fmu: PathBuf,
-    /// Paper configuration index the controller FMU's parameters start from (1 = gas-sol, 2 = sol,
-    /// 3 = gas).
-    pub configuration: i32,
     /// The configuration: its controller section is set on the FMU key by key and read back.
     pub config: Config,
     pub robot: Robot,
@@ -77,7 +77,7 @@ fn recording_columns(robot: &Robot) -> Vec<String> {
         v.push(channels::velocity(side, joint));
         v.push(channels::reference(side, joint));
         v.push(channels::current(side, joint));
-        v.push(format!("{}_{}_current_command_a", side.name(), joint.name()));
+        v.push(channels::current_command(side, joint));
         v.push(channels::power(side, joint));
     }
     v.push(channels::TOTAL_POWER.into());
@@ -89,6 +89,33 @@ fn recording_columns(robot: &Robot) -> Vec<String> {
     );
     v.push("safe_mode".into());
     v
+}
+
+/// One recorded row, in the order of [`recording_columns`].
+struct RowValues<'a> {
+    t: f64,
+    sensed: &'a [f64],
+    /// Per motor: angle, rate, reference, measured current, commanded current, electrical power.
+    motors: [[f64; 6]; 4],
+    total_power: f64,
+    phases: [f64; 2],
+    bus: [f64; 4],
+    safe_mode: bool,
+}
+
+impl RowValues<'_> {
+    fn write(&self, row: &mut Row) {
+        row.clear();
+        row.push(self.t);
+        row.extend_from_slice(self.sensed);
+        for m in self.motors {
+            row.extend(m);
+        }
+        row.push(self.total_power);
+        row.extend(self.phases);
+        row.extend(self.bus);
+        row.push(f64::from(u8::from(self.safe_mode)));
+    }
 }
 
 fn session_now() -> u16 {
@@ -207,12 +234,12 @@ pub fn run(
     signals::install();
     let robot = &spec.robot;
     let mut ctrl = Slave::load(&spec.fmu, "controller")?;
-    let mut settings = configure::set_configuration(&mut ctrl, &spec.config, spec.configuration, &["controller"])?;
+    let mut settings = configure::set_configuration(&mut ctrl, &spec.config, &["controller"])?;
     settings.set_named_reals(&mut ctrl, &spec.fmu_parameters)?;
     let angle_vrs: Vec<u32> = MOTORS.iter().map(|&(s, j)| ctrl.vr(&channels::angle(s, j))).collect::<Result<_, _>>()?;
     let out_names: Vec<String> = MOTORS
         .iter()
-        .map(|&(s, j)| format!("{}_{}_current_command_a", s.name(), j.name()))
+        .map(|&(s, j)| channels::current_command(s, j))
         .chain(MOTORS.iter().map(|&(s, j)| channels::reference(s, j)))
         .chain(ecowalker_model::conventions::Side::BOTH.iter().map(|&s| channels::cpg_phase(s)))
         .collect();
@@ -233,7 +260,7 @@ pub fn run(
         }
         let walked = walk(link, spec, &mut ctrl, &angle_vrs, &out_vrs, &mut recorder, say);
         recorder.close();
-        let written = writer.join().map_err(|_| BridgeError::Robot("the recorder thread panicked".into()))?;
+        let written = writer.join().map_err(|_| BridgeError::Internal("the recorder thread panicked".into()))?;
         let _ = ctrl.terminate();
         let (ending, mut stats) = walked?;
         stats.ring_overflow_rows = recorder.overflow_rows;
@@ -353,15 +380,17 @@ fn walk(
         while Instant::now() < until {
             note(board.send(|s, i| safe_command(robot, s, i)));
             last.board_ms += 1;
-            row.clear();
-            row.push(last.board_ms as f64 * 1e-3);
-            row.extend_from_slice(&last.sensed);
-            for k in 0..4 {
-                row.extend([last.angles[k], 0.0, last.outs[4 + k], 0.0, 0.0, 0.0]);
+            RowValues {
+                t: last.board_ms as f64 * 1e-3,
+                sensed: &last.sensed,
+                // Zero current: no motor power, the references as they were.
+                motors: std::array::from_fn(|k| [last.angles[k], 0.0, last.outs[4 + k], 0.0, 0.0, 0.0]),
+                total_power: model.motor.standby_power,
+                phases: [last.outs[8], last.outs[9]],
+                bus: last.bus,
+                safe_mode: true,
             }
-            row.extend([model.motor.standby_power, last.outs[8], last.outs[9]]);
-            row.extend(last.bus);
-            row.push(1.0);
+            .write(&mut row);
             recorder.push(&row);
             // A dead link answers at once: wait out the millisecond either way.
             let tick = Instant::now() + Duration::from_millis(1);
@@ -556,21 +585,22 @@ impl Loop<'_> {
             misses_in_row = if compute > 1000.0 { misses_in_row + 1 } else { 0 };
             // The row of this cycle, before the step that may fail: the recording has every cycle
             // whose command was sent.
-            let row = &mut *self.row;
-            row.clear();
-            row.push(board_ms as f64 * 1e-3);
-            row.extend_from_slice(&last.sensed);
-            let mut total = self.model.motor.standby_power;
-            for k in 0..4 {
+            let motors: [[f64; 6]; 4] = std::array::from_fn(|k| {
                 let i = robot.joints[k].joint_current(iq[k]);
                 let p = actuation::electrical_power(&self.model.motor, i, rates[k]);
-                total += p;
-                row.extend([angles[k], rates[k], outs[4 + k], i, currents[k], p]);
+                [angles[k], rates[k], outs[4 + k], i, currents[k], p]
+            });
+            RowValues {
+                t: board_ms as f64 * 1e-3,
+                sensed: &last.sensed,
+                motors,
+                total_power: motors.iter().fold(self.model.motor.standby_power, |sum, m| sum + m[5]),
+                phases: [outs[8], outs[9]],
+                bus: last.bus,
+                safe_mode: false,
             }
-            row.extend([total, outs[8], outs[9]]);
-            row.extend(last.bus);
-            row.push(0.0);
-            self.recorder.push(row);
+            .write(self.row);
+            self.recorder.push(self.row);
             last.board_ms = board_ms;
             if let Err(e) = self.ctrl.do_step(t, period) {
                 return Ending::Safety(e.to_string());

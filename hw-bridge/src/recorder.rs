@@ -68,12 +68,17 @@ struct Shared {
     failure: Mutex<Option<String>>,
 }
 
+impl Shared {
+    fn failure(&self) -> Option<String> {
+        self.failure.lock().unwrap_or_else(|p| p.into_inner()).clone()
+    }
+}
+
 /// The loop's end of the recorder.
 pub struct Recorder {
     shared: Arc<Shared>,
     /// Rows the ring had no room for.
     pub overflow_rows: u64,
-    pub columns: usize,
 }
 
 /// What the writer did, when the recorder is closed.
@@ -138,7 +143,7 @@ pub fn create(
         memory,
         line: String::with_capacity(1 << 16),
     };
-    Ok((Recorder { shared, overflow_rows: 0, columns: columns.len() }, writer))
+    Ok((Recorder { shared, overflow_rows: 0 }, writer))
 }
 
 impl Recorder {
@@ -153,7 +158,7 @@ impl Recorder {
         if !self.shared.failed.load(Ordering::Acquire) {
             return None;
         }
-        self.shared.failure.lock().map(|f| f.clone()).unwrap_or_else(|e| e.into_inner().clone())
+        self.shared.failure()
     }
     /// No more rows: the writer drains the ring and stops.
     pub fn close(&self) {
@@ -189,7 +194,7 @@ impl Writer {
             }
         }
         observe(&self.memory);
-        let error = self.shared.failure.lock().map(|f| f.clone()).unwrap_or_else(|e| e.into_inner().clone());
+        let error = self.shared.failure();
         Written { recording: self.memory, rows_in_file: self.rows_in_file, error }
     }
 

@@ -181,7 +181,8 @@ pub fn run(
     let mut t_active = 0.0;
     let mut released = false;
     let mut safe_seen = false;
-    let motor = ecowalker_model::Model::from_config(config).motor;
+    // The plant's own motor model (the bus feeds what it simulates).
+    let motor = plant.model.motor.clone();
     // The power board's energy count (raw vbus x vshunt x s).
     let mut energy_count = 0.0f64;
     // How late a tick started against the 1 ms schedule at worst, and when: a stall of this process

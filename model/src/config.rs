@@ -272,9 +272,9 @@ impl Config {
     /// (a stop's min below its max, the hip's duty factor and steady part, the physics step dividing
     /// the controller period) also have to pass [`Config::validate`].
     pub fn ranges() -> Vec<(String, f64, f64)> {
-        let mut c = Checker::default();
+        let mut c = Checker { ranges: Some(Vec::new()), ..Checker::default() };
         crate::presets::preset("gas-sol").expect("the built-in configuration").check(&mut c);
-        c.ranges
+        c.ranges.unwrap_or_default()
     }
 
     fn check(&self, c: &mut Checker) {
@@ -416,28 +416,34 @@ impl Config {
     }
 }
 
-/// Collects range errors so that one message lists every bad key, and every key's range.
+/// Collects range errors so that one message lists every bad key, and, when asked for
+/// ([`Config::ranges`]; not on every validation), every key's range.
 #[derive(Default)]
 struct Checker {
     errors: Vec<(String, String)>,
-    ranges: Vec<(String, f64, f64)>,
+    ranges: Option<Vec<(String, f64, f64)>>,
 }
 
 impl Checker {
+    fn note_range(&mut self, key: &str, lo: f64, hi: f64) {
+        if let Some(r) = self.ranges.as_mut() {
+            r.push((key.to_string(), lo, hi));
+        }
+    }
     fn range(&mut self, key: &str, v: f64, lo: f64, hi: f64) {
-        self.ranges.push((key.to_string(), lo, hi));
+        self.note_range(key, lo, hi);
         if !v.is_finite() || v < lo || v > hi {
             self.fail(key.to_string(), format!("{v} is outside [{lo}, {hi}]"));
         }
     }
     fn positive(&mut self, key: &str, v: f64) {
-        self.ranges.push((key.to_string(), f64::MIN_POSITIVE, f64::MAX));
+        self.note_range(key, f64::MIN_POSITIVE, f64::MAX);
         if !v.is_finite() || v <= 0.0 {
             self.fail(key.to_string(), format!("{v} must be positive and finite"));
         }
     }
     fn non_negative(&mut self, key: &str, v: f64) {
-        self.ranges.push((key.to_string(), 0.0, f64::MAX));
+        self.note_range(key, 0.0, f64::MAX);
         if !v.is_finite() || v < 0.0 {
             self.fail(key.to_string(), format!("{v} must be zero or positive and finite"));
         }

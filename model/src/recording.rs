@@ -38,6 +38,10 @@ pub mod channels {
     pub fn current(side: Side, joint: Joint) -> String {
         format!("{}_{}_current_a", side.name(), joint.name())
     }
+    /// The controller's current command to a motor (the plant FMU's input, the bridge's command).
+    pub fn current_command(side: Side, joint: Joint) -> String {
+        format!("{}_{}_current_command_a", side.name(), joint.name())
+    }
     pub fn torque(side: Side, joint: Joint) -> String {
         format!("{}_{}_motor_torque_nm", side.name(), joint.name())
     }

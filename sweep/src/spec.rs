@@ -114,10 +114,16 @@ pub struct Sweep {
 impl Spec {
     /// Reads and parses a spec file; errors name the file and the key.
     pub fn read(path: &Path) -> Result<(Spec, std::path::PathBuf), SpecError> {
+        let (text, dir) = Spec::read_text(path)?;
+        Ok((Spec::parse(&text)?, dir))
+    }
+
+    /// A spec file's text and the folder its relative paths are read from.
+    pub fn read_text(path: &Path) -> Result<(String, std::path::PathBuf), SpecError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| SpecError::Io { path: path.display().to_string(), message: e.to_string() })?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        Ok((Spec::parse(&text)?, dir))
+        Ok((text, dir))
     }
 
     pub fn parse(text: &str) -> Result<Spec, SpecError> {

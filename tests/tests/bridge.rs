@@ -483,34 +483,32 @@ fn bad_bridge_input_is_refused_with_a_message() {
     assert!(e.contains("/nonexistent/tuned.json"), "{e}");
 }
 
-#[test]
-fn an_fmu_error_mid_walk_ends_in_the_safe_mode() {
+/// The controller FMU's fault `parameter` set to 1.5 s: the bridge must end in the safe mode saying
+/// `needle`, the robot get the safe command then the disable, and the recording hold every cycle up
+/// to the fault (the 1500th; the 1501st if the summed time rounds below 1.5 s). The bridge's output.
+fn an_fmu_fault_ends_safe(what: &str, tag: &str, parameter: &str, needle: &str) -> Output {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge.csv");
-    let args = ["--fmu-set", "fault.step_error_at_s=1.5"];
-    let (out, robot) = faulty_bridge(Some("FMU error"), "e", &[], &rec, &args, |_| {});
-    assert_safe_stop("FMU error", &out, &rec, "fault injected");
-    assert!(text(&out).contains("doStep failed"), "{}", text(&out));
-    assert_robot_saw_safe_then_disable("FMU error", &robot);
-    // Every cycle up to the failing step: the step from 1.499 s is the 1500th (1501st if the
-    // summed time rounds below 1.5 s).
-    let walking = walk_rows("FMU error", &rec);
-    assert!((1500..=1501).contains(&walking), "{walking} rows of walking");
+    let set = format!("{parameter}=1.5");
+    let (out, robot) = faulty_bridge(Some(what), tag, &[], &rec, &["--fmu-set", &set], |_| {});
+    assert_safe_stop(what, &out, &rec, needle);
+    assert_robot_saw_safe_then_disable(what, &robot);
+    let walking = walk_rows(what, &rec);
+    assert!((1500..=1501).contains(&walking), "{what}: {walking} rows of walking");
+    out
 }
 
 #[test]
+fn an_fmu_error_mid_walk_ends_in_the_safe_mode() {
+    let out = an_fmu_fault_ends_safe("FMU error", "e", "fault.step_error_at_s", "fault injected");
+    assert!(text(&out).contains("doStep failed"), "{}", text(&out));
+}
+
+/// The NaN sample at 1.5 s is never sent, nor recorded as a walking row.
+#[test]
 fn a_non_finite_fmu_output_ends_in_the_safe_mode() {
-    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
-    let dir = tempfile::tempdir().unwrap();
-    let rec = dir.path().join("bridge.csv");
-    let args = ["--fmu-set", "fault.non_finite_at_s=1.5"];
-    let (out, robot) = faulty_bridge(Some("non-finite output"), "n", &[], &rec, &args, |_| {});
-    assert_safe_stop("non-finite output", &out, &rec, "non-finite outputs");
-    assert_robot_saw_safe_then_disable("non-finite output", &robot);
-    // The NaN sample is at 1.5 s: it is never sent, nor recorded as a walking row.
-    let walking = walk_rows("non-finite output", &rec);
-    assert!((1500..=1501).contains(&walking), "{walking} rows of walking");
+    an_fmu_fault_ends_safe("non-finite output", "n", "fault.non_finite_at_s", "non-finite outputs");
 }
 
 /// A tmpfs of `kb` kilobytes mounted on a new directory, unmounted on drop.

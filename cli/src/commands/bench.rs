@@ -60,12 +60,9 @@ pub fn run(args: Args) -> Result<()> {
         report(name, wall);
     }
     if let Some(dir) = &args.fmu_dir {
-        // Both FMUs get the configuration key by key (checked by reading back).
-        let index = crate::config_arg::fmu_index(&config);
         for standard in ["fmi2", "fmi3"] {
             for (i, record) in [false, true].into_iter().enumerate() {
                 let spec = ecowalker_fmu_host::cosim::CosimSpec {
-                    configuration: index,
                     config: config.clone(),
                     duration_s: walked,
                     step_s: 1.0 / config.controller.rate_hz,

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use ecowalker_hw_bridge::bridge::{self, BridgeError, BridgeSpec, Ending};
+use ecowalker_hw_bridge::bridge::{self, BridgeSpec, Ending};
 use ecowalker_hw_bridge::link::Link;
 use ecowalker_hw_bridge::robot::Robot;
 use ecowalker_hw_bridge::virtual_robot::{self, Faults};
@@ -121,15 +121,6 @@ fn open_link(iface: &str) -> Result<Link> {
     Ok(Link::open(iface)?)
 }
 
-/// Bridge errors before anything moved: a robot description that does not hold is bad input (the
-/// FMU's are classified with every command's, in `exit`).
-fn classify(e: BridgeError) -> anyhow::Error {
-    match e {
-        BridgeError::Robot(m) => crate::bad_input!("robot description: {m}"),
-        other => other.into(),
-    }
-}
-
 pub fn robot_json(a: RobotArgs) -> Result<()> {
     let config = a.config.load()?;
     println!("{}", serde_json::to_string_pretty(&default_robot(&config))?);
@@ -141,7 +132,6 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
         return Err(crate::bad_input!("--duration must be a positive number of seconds, got {}", a.duration));
     }
     let config = a.config.load()?;
-    let index = crate::config_arg::fmu_index(&config);
     let fmu_parameters = parse_fmu_sets(&a.fmu_sets)?;
     let robot = load_robot(&a.robot, &config)?;
     let link = open_link(&a.iface)?;
@@ -177,15 +167,8 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
         }
         _ => None,
     };
-    let spec = BridgeSpec {
-        fmu: a.fmu,
-        configuration: index,
-        config,
-        robot,
-        duration_s: a.duration,
-        record: a.record.clone(),
-        fmu_parameters,
-    };
+    let spec =
+        BridgeSpec { fmu: a.fmu, config, robot, duration_s: a.duration, record: a.record.clone(), fmu_parameters };
     let mut handed = 0;
     let run = bridge::run(&link, &spec, &mut |m| eprintln!("bridge: {m}"), &mut |rec| {
         if viewer.is_some() && rec.len() > handed {
@@ -203,7 +186,7 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
             Err(_) => eprintln!("bridge: the viewer thread failed"),
         }
     }
-    let run = run.map_err(classify)?;
+    let run = run?;
     if let Some(path) = &a.rrd {
         // After the run: a failure here is reported, and never hides how the run ended.
         match write_rrd(path, &name, &spec.config, &run.recording) {

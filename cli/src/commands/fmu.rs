@@ -132,9 +132,7 @@ fn cosim(a: CosimArgs) -> Result<()> {
         return Err(crate::bad_input!("--step must be positive and at most the duration, got {}", a.step));
     }
     let config = a.config.load()?;
-    let index = crate::config_arg::fmu_index(&config);
     let spec = cosim::CosimSpec {
-        configuration: index,
         config: config.clone(),
         duration_s: a.duration,
         step_s: a.step,

@@ -118,26 +118,32 @@ pub fn program() -> String {
 }
 
 pub fn load(spec: &Path) -> Result<Sweep> {
-    let (s, dir) = Spec::read(spec)?;
-    s.resolve(&dir).with_context(|| format!("in sweep spec {}", spec.display()))
+    SpecText::read(spec)?.resolve(&format!("sweep spec {}", spec.display()))
 }
 
 /// The spec a sweep saves in its output folder, so that `status` and `map` need only the folder.
 // Hidden (as `.progress`), so that readers of the folder as a Parquet dataset skip it.
 const SAVED_SPEC: &str = ".sweep-spec.json";
 
-/// What is saved: the spec's text, and the folder its relative paths are read from.
+/// A spec's text and the folder its relative paths are read from: what a sweep saves.
 #[derive(serde::Serialize, serde::Deserialize)]
-struct SavedSpec {
+struct SpecText {
     spec: String,
     dir: PathBuf,
 }
 
-fn save_spec(spec: &Path, out: &Path) -> Result<()> {
-    let text = std::fs::read_to_string(spec).with_context(|| format!("reading {}", spec.display()))?;
-    let dir = std::path::absolute(spec.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")))?;
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    crate::commands::simulate::write_json(&out.join(SAVED_SPEC), &SavedSpec { spec: text, dir })
+impl SpecText {
+    fn read(path: &Path) -> Result<SpecText> {
+        let (spec, dir) = Spec::read_text(path)?;
+        // Absolute: the saved copy is read from another working directory too.
+        let dir = std::path::absolute(if dir.as_os_str().is_empty() { Path::new(".") } else { &dir })?;
+        Ok(SpecText { spec, dir })
+    }
+
+    fn resolve(&self, what: &str) -> Result<Sweep> {
+        let s = Spec::parse(&self.spec).with_context(|| format!("in {what}"))?;
+        s.resolve(&self.dir).with_context(|| format!("in {what}"))
+    }
 }
 
 /// `--spec`, or the spec saved in `out` by the sweep that wrote it.
@@ -149,20 +155,22 @@ fn load_or_saved(spec: Option<&Path>, out: &Path) -> Result<Sweep> {
     let text = std::fs::read_to_string(&path).map_err(|e| {
         crate::bad_input!("no --spec, and no spec saved in {} ({}: {e})", out.display(), path.display())
     })?;
-    let saved: SavedSpec = serde_json::from_str(&text).with_context(|| format!("in {}", path.display()))?;
-    let s = Spec::parse(&saved.spec).with_context(|| format!("in the spec saved in {}", path.display()))?;
-    s.resolve(&saved.dir).with_context(|| format!("in the spec saved in {}", path.display()))
+    let saved: SpecText = serde_json::from_str(&text).with_context(|| format!("in {}", path.display()))?;
+    saved.resolve(&format!("the spec saved in {}", path.display()))
 }
 
 fn sweep(a: RunArgs) -> Result<()> {
     let spec = a.spec.expect("clap requires --spec");
-    let sweep = load(&spec)?;
+    // Read once: resolved here, saved beside the results below.
+    let text = SpecText::read(&spec)?;
+    let sweep = text.resolve(&format!("sweep spec {}", spec.display()))?;
     let shard = a.shard.unwrap_or(Shard::ALL);
     if a.save_every == 0 {
         return Err(crate::bad_input!("--save-every must be at least 1"));
     }
     let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(a.threads.count()?, &program()) };
-    save_spec(&spec, &a.out)?;
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    crate::commands::simulate::write_json(&a.out.join(SAVED_SPEC), &text)?;
     eprintln!(
         "sweep {}: {} points over {}, shard {}/{}, results in {}",
         sweep.name,

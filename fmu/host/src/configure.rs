@@ -16,14 +16,13 @@ pub struct Settings {
     bools: Vec<(String, u32, bool)>,
 }
 
-/// Sets `config` on `slave`: `configuration` = `index`, then every key of `config` that `slave` has
-/// as a parameter. Every key of `required` sections must be a parameter of `slave`.
-pub fn set_configuration(
-    slave: &mut Slave,
-    config: &Config,
-    index: i32,
-    required: &[&str],
-) -> Result<Settings, HostError> {
+/// Sets `config` on `slave`: `configuration` (the paper configuration of `config`'s name, else
+/// gas-sol: every key is set next, so it only decides where the FMU starts from), then every key of
+/// `config` that `slave` has as a parameter. Every key of `required` sections must be a parameter
+/// of `slave`.
+pub fn set_configuration(slave: &mut Slave, config: &Config, required: &[&str]) -> Result<Settings, HostError> {
+    let index =
+        ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == config.name).map_or(1, |i| i as i32 + 1);
     slave.set_integer("configuration", index)?;
     let json = serde_json::to_value(config).map_err(|e| mismatch(slave, format!("configuration: {e}")))?;
     let Value::Object(sections) = json else { return Err(mismatch(slave, "configuration is not an object".into())) };
@@ -46,13 +45,18 @@ pub fn set_configuration(
             }
         }
     }
-    let vrs: Vec<u32> = reals.iter().map(|r| r.1).collect();
-    let values: Vec<f64> = reals.iter().map(|r| r.2).collect();
-    slave.set_reals(&vrs, &values)?;
+    set_reals(slave, &reals)?;
     let vrs: Vec<u32> = bools.iter().map(|b| b.1).collect();
     let values: Vec<bool> = bools.iter().map(|b| b.2).collect();
     slave.set_booleans(&vrs, &values)?;
     Ok(Settings { reals, bools })
+}
+
+/// Sets `(key, value reference, value)` rows.
+fn set_reals(slave: &mut Slave, reals: &[(String, u32, f64)]) -> Result<(), HostError> {
+    let vrs: Vec<u32> = reals.iter().map(|r| r.1).collect();
+    let values: Vec<f64> = reals.iter().map(|r| r.2).collect();
+    slave.set_reals(&vrs, &values)
 }
 
 impl Settings {
@@ -66,20 +70,9 @@ impl Settings {
             }
             reals.push((name.clone(), v.vr, *value));
         }
-        let vrs: Vec<u32> = reals.iter().map(|r| r.1).collect();
-        let values: Vec<f64> = reals.iter().map(|r| r.2).collect();
-        slave.set_reals(&vrs, &values)?;
+        set_reals(slave, &reals)?;
         self.reals.extend(reals);
         Ok(())
-    }
-
-    /// How many parameters were set.
-    pub fn len(&self) -> usize {
-        self.reals.len() + self.bools.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
     }
 
     /// Reads every parameter back (after initialisation) and compares it with what was set.

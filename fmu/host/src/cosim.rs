@@ -26,9 +26,6 @@ pub struct CosimRun {
 
 /// What the loop is asked to do.
 pub struct CosimSpec {
-    /// Paper configuration index of both FMUs (1 = gas-sol, 2 = sol, 3 = gas): the one the
-    /// parameters start from.
-    pub configuration: i32,
     /// The configuration both FMUs are set to, key by key (a paper preset or a user's file).
     pub config: ecowalker_model::Config,
     pub duration_s: f64,
@@ -54,8 +51,8 @@ pub fn run(
 ) -> Result<CosimRun, HostError> {
     let mut p = Slave::load(plant, "plant")?;
     let mut c = Slave::load(controller, "controller")?;
-    let p_set = configure::set_configuration(&mut p, &spec.config, spec.configuration, &PLANT_SECTIONS)?;
-    let c_set = configure::set_configuration(&mut c, &spec.config, spec.configuration, &["controller"])?;
+    let p_set = configure::set_configuration(&mut p, &spec.config, &PLANT_SECTIONS)?;
+    let c_set = configure::set_configuration(&mut c, &spec.config, &["controller"])?;
     // Connect by name: every controller input from the plant output of that name, every plant
     // input the controller outputs from it.
     let angle_names = c.names("input");
