@@ -15,8 +15,12 @@ done
 
 # Debian packages: libclang-dev (the `fmi` crate's bindgen), libtbb12 (ecospy's engine), iproute2
 # (network namespaces for the bridge tests, which run as root), slurm-wlm and munge (the one-node
-# Slurm of the sweep tests, brought up by scripts/slurm-up.sh).
-scripts/install-debs.sh libclang-dev libtbb12 iproute2 slurm-wlm munge
+# Slurm of the sweep tests, brought up by scripts/slurm-up.sh); for the FMUs' Windows and ARM
+# binaries (scripts/build-fmu-platforms.sh) Debian's Rust with its std sources and the two cross
+# linkers, and wine64 and qemu-user to run them in the tests.
+scripts/install-debs.sh libclang-dev libtbb12 iproute2 slurm-wlm munge \
+  rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-dev-arm64-cross \
+  wine64 qemu-user
 
 # Python tools (pinned) in a project-local virtual environment; the tests find them in .venv/bin.
 if [[ ! -x .venv/bin/python ]]; then
@@ -32,6 +36,8 @@ cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets -- -D warnings
 # The end-to-end tests run the `ecowalker` binary and package the FMU library: build both first.
 cargo build --release --workspace --bins --lib
+# The FMU library for Windows and Linux aarch64 (tests/tests/e2e/platforms.rs packages and runs them).
+scripts/build-fmu-platforms.sh >/dev/null
 # The one-node Slurm cluster the sweep tests submit to (munge, slurmctld, slurmd; idempotent).
 SLURM_CONF=$(scripts/slurm-up.sh)
 export SLURM_CONF

@@ -1,6 +1,8 @@
 //! `ecowalker`: the EcoWalker command-line program. A thin layer over the libraries: parse the
 //! arguments, run the command, map errors to a message and a non-zero exit code.
 
+#[macro_use]
+mod output; // first: its `outln!` and `out!` are for every module below
 mod atomic;
 mod commands;
 mod config_arg;
@@ -104,8 +106,10 @@ fn main() -> ExitCode {
         Command::Robustness(a) => commands::robustness::run(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
-            clap_complete::generate(shell, &mut cmd, "ecowalker", &mut std::io::stdout());
-            Ok(())
+            // Into memory first: the generators panic on a write error (a closed pipe).
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut cmd, "ecowalker", &mut script);
+            output::bytes(&script).map_err(anyhow::Error::from)
         }
         Command::Man { out_dir } => man_pages(&out_dir),
     };

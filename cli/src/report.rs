@@ -95,11 +95,11 @@ pub fn analyse(
     let result = analysis::analyze(recording, &model, transient);
     let (summary, error) = match &result {
         Ok(a) => {
-            table::print(config, &a.summary);
+            table::print(config, &a.summary)?;
             (Some(&a.summary), None)
         }
         Err(e) => {
-            println!("no gait to analyse: {e}");
+            outln!("no gait to analyse: {e}")?;
             (None, Some(e.to_string()))
         }
     };

@@ -89,7 +89,7 @@ pub fn paper_for(config: &Config) -> Option<PaperResults> {
 
 /// Prints the analysis beside the paper's Table IV values for `config`: the paper's figures from both
 /// legs' cycles pooled, then each leg's and their symmetry index, then the swing clearance.
-pub fn print(config: &Config, s: &Summary) {
+pub fn print(config: &Config, s: &Summary) -> std::io::Result<()> {
     let p = paper_for(config);
     let modified = p.is_none() && paper::results(&config.name).is_some();
     let config = config.name.as_str();
@@ -97,115 +97,116 @@ pub fn print(config: &Config, s: &Summary) {
         p.as_ref().map_or("-".to_string(), |p| format!("{:.*}", digits, f(p)))
     };
     let title = if modified { format!("EcoWalker {config} (modified)") } else { format!("EcoWalker {config}") };
-    println!("{title:<38} {:>10} {:>10}", "simulated", if p.is_some() { "paper" } else { "" });
+    outln!("{title:<38} {:>10} {:>10}", "simulated", if p.is_some() { "paper" } else { "" })?;
     if modified {
-        println!("(not the paper's {config} as it is: its Table IV values are not comparable and not shown)");
+        outln!("(not the paper's {config} as it is: its Table IV values are not comparable and not shown)")?;
     }
-    println!("{:-<60}", "");
-    let row = |name: &str, v: f64, digits: usize, pv: String| println!("{name:<38} {v:>10.digits$} {pv:>10}");
-    row("ankle power amplification [-]", s.ankle_power_amplification, 2, paper(|p| p.ankle_power_amplification, 2));
-    row("walking speed [m/s]", s.speed_mps, 3, paper(|p| p.speed_mps, 2));
-    row("total positive-power CoT [-]", s.cot_total, 2, paper(|p| p.cot_total, 2));
-    row("net positive-power CoT [-]", s.cot_net, 2, paper(|p| p.cot_net, 2));
-    row("total power [W]", s.mean_power_w, 1, paper(|p| p.total_power_w, 0));
-    row("motor power [W]", s.mean_motor_power_w, 1, "-".into());
+    outln!("{:-<60}", "")?;
+    let row = |name: &str, v: f64, digits: usize, pv: String| outln!("{name:<38} {v:>10.digits$} {pv:>10}");
+    row("ankle power amplification [-]", s.ankle_power_amplification, 2, paper(|p| p.ankle_power_amplification, 2))?;
+    row("walking speed [m/s]", s.speed_mps, 3, paper(|p| p.speed_mps, 2))?;
+    row("total positive-power CoT [-]", s.cot_total, 2, paper(|p| p.cot_total, 2))?;
+    row("net positive-power CoT [-]", s.cot_net, 2, paper(|p| p.cot_net, 2))?;
+    row("total power [W]", s.mean_power_w, 1, paper(|p| p.total_power_w, 0))?;
+    row("motor power [W]", s.mean_motor_power_w, 1, "-".into())?;
     if s.power_source == PowerSource::Bus {
         // The headline figures above are the power board's; the motor equation's beside them.
         let m = &s.motor_equation;
-        println!("  (CoT and total power above: the measured bus power)");
-        row("total CoT, motor equation [-]", m.cot_total, 2, "-".into());
-        row("net CoT, motor equation [-]", m.cot_net, 2, "-".into());
-        row("total power, motor equation [W]", m.mean_power_w, 1, "-".into());
+        outln!("  (CoT and total power above: the measured bus power)")?;
+        row("total CoT, motor equation [-]", m.cot_total, 2, "-".into())?;
+        row("net CoT, motor equation [-]", m.cot_net, 2, "-".into())?;
+        row("total power, motor equation [W]", m.mean_power_w, 1, "-".into())?;
     }
     row(
         "push-off ankle power peak [% cycle]",
         s.positive_ankle_power_peak_percent,
         0,
         paper(|p| p.positive_peak_percent, 1),
-    );
+    )?;
     row(
         "storage ankle power peak [% cycle]",
         s.negative_ankle_power_peak_percent,
         0,
         paper(|p| p.negative_peak_percent, 1),
-    );
-    row("push-off ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into());
-    row("storage ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into());
-    row("swing ankle power peak [W] (apart)", s.swing_ankle_power_peak_w, 2, "-".into());
-    row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into());
+    )?;
+    row("push-off ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into())?;
+    row("storage ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into())?;
+    row("swing ankle power peak [W] (apart)", s.swing_ankle_power_peak_w, 2, "-".into())?;
+    row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into())?;
     row(
         "knee flexion at push-off start [deg]",
         s.knee_at_push_off_start_deg,
         1,
         paper(|p| p.knee_at_push_off_start_deg, 0),
-    );
+    )?;
     row(
         "ankle DF as the knee flexes [deg]",
         s.ankle_at_knee_flexion_start_deg,
         1,
         paper(|p| p.ankle_at_knee_flexion_start_deg, 0),
-    );
-    row("stride time [s]", s.stride_time_s, 3, "1.00".into());
-    row("stride length [m]", s.stride_length_m, 3, "-".into());
-    row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into());
-    println!("{:<38} {:>10}", "cycles analysed", s.cycles);
-    println!("{:<38} {:>10}", "window [s]", format!("{:.1}-{:.1}", s.window_s[0], s.window_s[1]));
+    )?;
+    row("stride time [s]", s.stride_time_s, 3, "1.00".into())?;
+    row("stride length [m]", s.stride_length_m, 3, "-".into())?;
+    row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into())?;
+    outln!("{:<38} {:>10}", "cycles analysed", s.cycles)?;
+    outln!("{:<38} {:>10}", "window [s]", format!("{:.1}-{:.1}", s.window_s[0], s.window_s[1]))?;
 
     let [l, r] = &s.legs;
     let y = &s.symmetry_index_percent;
-    println!();
-    println!("{:<38} {:>10} {:>10} {:>10}", "each leg", "left", "right", "SI [%]");
-    println!("{:-<71}", "");
+    outln!()?;
+    outln!("{:<38} {:>10} {:>10} {:>10}", "each leg", "left", "right", "SI [%]")?;
+    outln!("{:-<71}", "")?;
     let leg = |name: &str, a: f64, b: f64, digits: usize, si: Option<f64>| {
         let si = si.map_or("-".to_string(), |v| format!("{v:+.1}"));
-        println!("{name:<38} {a:>10.digits$} {b:>10.digits$} {si:>10}");
+        outln!("{name:<38} {a:>10.digits$} {b:>10.digits$} {si:>10}")
     };
-    leg("hip motor power [W]", l.hip_motor_power_w, r.hip_motor_power_w, 2, Some(y.hip_motor_power));
-    leg("knee motor power [W]", l.knee_motor_power_w, r.knee_motor_power_w, 2, Some(y.knee_motor_power));
+    leg("hip motor power [W]", l.hip_motor_power_w, r.hip_motor_power_w, 2, Some(y.hip_motor_power))?;
+    leg("knee motor power [W]", l.knee_motor_power_w, r.knee_motor_power_w, 2, Some(y.knee_motor_power))?;
     leg(
         "ankle power amplification [-]",
         l.figures.ankle_power_amplification,
         r.figures.ankle_power_amplification,
         2,
         Some(y.ankle_power_amplification),
-    );
+    )?;
     leg(
         "push-off ankle power peak [W]",
         l.figures.positive_ankle_power_peak_w,
         r.figures.positive_ankle_power_peak_w,
         2,
         Some(y.positive_ankle_power_peak),
-    );
+    )?;
     leg(
         "storage ankle power peak [W]",
         l.figures.negative_ankle_power_peak_w,
         r.figures.negative_ankle_power_peak_w,
         2,
         None,
-    );
-    leg("swing ankle power peak [W]", l.figures.swing_ankle_power_peak_w, r.figures.swing_ankle_power_peak_w, 2, None);
-    leg("toe-off [% cycle]", l.toe_off_percent, r.toe_off_percent, 1, Some(y.toe_off));
-    leg("stride time [s]", l.stride_time_s, r.stride_time_s, 3, Some(y.stride_time));
+    )?;
+    leg("swing ankle power peak [W]", l.figures.swing_ankle_power_peak_w, r.figures.swing_ankle_power_peak_w, 2, None)?;
+    leg("toe-off [% cycle]", l.toe_off_percent, r.toe_off_percent, 1, Some(y.toe_off))?;
+    leg("stride time [s]", l.stride_time_s, r.stride_time_s, 3, Some(y.stride_time))?;
     leg(
         "knee flexion at push-off start [deg]",
         l.figures.knee_at_push_off_start_deg,
         r.figures.knee_at_push_off_start_deg,
         1,
         None,
-    );
+    )?;
     if let (Some(a), Some(b)) = (&l.swing_clearance, &r.swing_clearance) {
-        let count = |name: &str, x: usize, y: usize| println!("{name:<38} {x:>10} {y:>10}");
-        count("swing-foot ground contacts", a.contacts, b.contacts);
-        leg("largest swing-foot force [N]", a.max_force_n, b.max_force_n, 2, None);
-        count("landing bounces", a.landing_bounces, b.landing_bounces);
+        let count = |name: &str, x: usize, y: usize| outln!("{name:<38} {x:>10} {y:>10}");
+        count("swing-foot ground contacts", a.contacts, b.contacts)?;
+        leg("largest swing-foot force [N]", a.max_force_n, b.max_force_n, 2, None)?;
+        count("landing bounces", a.landing_bounces, b.landing_bounces)?;
         if let (Some(at), Some(bt), Some(ah), Some(bh)) =
             (a.min_toe_height_mm(), b.min_toe_height_mm(), a.min_heel_height_mm, b.min_heel_height_mm)
         {
-            leg("lowest toe in swing [mm]", at, bt, 2, None);
-            leg("lowest heel in swing [mm]", ah, bh, 2, None);
+            leg("lowest toe in swing [mm]", at, bt, 2, None)?;
+            leg("lowest heel in swing [mm]", ah, bh, 2, None)?;
         }
         if let (Some(a), Some(b)) = (a.min_mid_swing_toe_height_mm, b.min_mid_swing_toe_height_mm) {
-            leg("lowest toe in mid-swing [mm]", a, b, 1, None);
+            leg("lowest toe in mid-swing [mm]", a, b, 1, None)?;
         }
     }
+    Ok(())
 }

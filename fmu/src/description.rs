@@ -23,14 +23,6 @@ impl Standard {
             Standard::Fmi3 => "fmi3",
         }
     }
-
-    /// The binaries folder of this platform inside an FMU.
-    pub fn platform_dir(self) -> &'static str {
-        match self {
-            Standard::Fmi2 => "linux64",
-            Standard::Fmi3 => "x86_64-linux",
-        }
-    }
 }
 
 /// Log categories the FMUs report under.

@@ -5,7 +5,8 @@
 //! Files: [`variables`] (the table every description and dispatch comes from), [`parameters`] (the
 //! configuration as parameters), [`plant`] and [`controller`] (the two components), [`instance`]
 //! (FMI's state machine, once for both standards), [`fmi2`] / [`fmi3`] (the C ABIs), [`description`]
-//! (modelDescription.xml), [`package`] (the .fmu and .ssp archives).
+//! (modelDescription.xml), [`platform`] (the binaries' platforms), [`package`] (the .fmu and .ssp
+//! archives).
 
 pub mod controller;
 pub mod description;
@@ -17,6 +18,7 @@ pub mod package;
 pub mod parameters;
 mod params_vars;
 pub mod plant;
+pub mod platform;
 mod state_bytes;
 pub mod units;
 pub mod variables;

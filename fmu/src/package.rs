@@ -1,5 +1,5 @@
-//! The archives: one `.fmu` per component and standard (modelDescription.xml + the shared library
-//! under the standard's platform folder), and `EcoWalker.ssp`, the SSP 1.0 system that wires the
+//! The archives: one `.fmu` per component and standard (one modelDescription.xml + the shared
+//! library of every platform given, each under its platform folder), and `EcoWalker.ssp`, the SSP 1.0 system that wires the
 //! controller to the plant. Archives are reproducible (fixed timestamps) and written to a temporary
 //! name, then renamed, so a failed build never leaves a partial file.
 
@@ -12,6 +12,7 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 use crate::description::{Standard, model_description};
+use crate::platform::Platform;
 use crate::variables::{Causality, Component};
 use crate::{controller, plant};
 
@@ -22,6 +23,12 @@ pub enum PackageError {
         "cannot read the FMU shared library {path}: {source} (build it with `cargo build --release -p ecowalker-fmu`)"
     )]
     Library { path: PathBuf, source: std::io::Error },
+    #[error("{path} is not a shared library for {platform} (its header says {found})")]
+    WrongPlatform { path: PathBuf, platform: &'static str, found: String },
+    #[error("two libraries given for {0}")]
+    DuplicatePlatform(&'static str),
+    #[error("no library given: an FMU needs at least one platform's binary")]
+    NoLibrary,
     #[error("cannot write {path}: {source}")]
     Write { path: PathBuf, source: std::io::Error },
     #[error("zip: {0}")]
@@ -35,14 +42,39 @@ fn options(executable: bool) -> SimpleFileOptions {
         .unix_permissions(if executable { 0o755 } else { 0o644 })
 }
 
-/// The bytes of `component`'s `.fmu` for `standard`, carrying `library` (the cdylib's bytes).
-pub fn fmu_bytes(component: &Component, standard: Standard, library: &[u8]) -> Result<Vec<u8>, PackageError> {
+/// A platform's build of the FMU library (the cdylib's bytes).
+pub struct Library {
+    pub platform: Platform,
+    pub bytes: Vec<u8>,
+}
+
+impl Library {
+    /// Reads a library file and checks that it is built for `platform`.
+    pub fn read(platform: Platform, path: &Path) -> Result<Library, PackageError> {
+        let bytes = std::fs::read(path).map_err(|source| PackageError::Library { path: path.to_path_buf(), source })?;
+        match Platform::of_library(&bytes) {
+            Some(p) if p == platform => Ok(Library { platform, bytes }),
+            other => Err(PackageError::WrongPlatform {
+                path: path.to_path_buf(),
+                platform: platform.name(),
+                found: other.map_or("neither an ELF nor a PE library of ours".into(), |p| p.name().to_string()),
+            }),
+        }
+    }
+}
+
+/// The bytes of `component`'s `.fmu` for `standard`, carrying each of `libraries` that the standard
+/// has a platform folder for.
+pub fn fmu_bytes(component: &Component, standard: Standard, libraries: &[Library]) -> Result<Vec<u8>, PackageError> {
     let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
     zip.start_file("modelDescription.xml", options(false))?;
     zip.write_all(model_description(component, standard).as_bytes()).expect("in memory");
-    let lib = format!("binaries/{}/{}.so", standard.platform_dir(), component.model_identifier);
-    zip.start_file(lib, options(true))?;
-    zip.write_all(library).expect("in memory");
+    for library in libraries {
+        let Some(dir) = library.platform.dir(standard) else { continue };
+        let lib = format!("binaries/{dir}/{}.{}", component.model_identifier, library.platform.extension());
+        zip.start_file(lib, options(true))?;
+        zip.write_all(&library.bytes).expect("in memory");
+    }
     zip.start_file("documentation/index.html", options(false))?;
     zip.write_all(documentation(component).as_bytes()).expect("in memory");
     Ok(zip.finish()?.into_inner())
@@ -182,9 +214,20 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PackageError> {
     std::fs::rename(&tmp, path).map_err(err)
 }
 
-/// Writes the four FMUs and the SSP under `out_dir`; returns the paths written.
-pub fn build_all(library: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
-    let lib = std::fs::read(library).map_err(|source| PackageError::Library { path: library.to_path_buf(), source })?;
+/// Writes the four FMUs and the SSP under `out_dir`, each carrying the libraries given (one per
+/// platform); returns the paths written.
+pub fn build_all(libraries: &[(Platform, PathBuf)], out_dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
+    if libraries.is_empty() {
+        return Err(PackageError::NoLibrary);
+    }
+    let mut lib: Vec<Library> = Vec::new();
+    for (platform, path) in libraries {
+        if lib.iter().any(|l| l.platform == *platform) {
+            return Err(PackageError::DuplicatePlatform(platform.name()));
+        }
+        lib.push(Library::read(*platform, path)?);
+    }
+    lib.sort_by_key(|l| l.platform);
     let mut written = Vec::new();
     let mut fmi2 = Vec::new();
     for component in crate::components() {

@@ -5,8 +5,7 @@
 
 use nalgebra::{Matrix2, Matrix2x4, Matrix4, Vector2, Vector4};
 
-use crate::conventions::NQ;
-use crate::dynamics::VecN;
+use crate::conventions::{NQ, VecN};
 
 /// `now + w (now - before)`: a quantity extrapolated one step ahead when this step is `w` times as
 /// long as the previous one. `w = 1` is computed as `2 now - before`, what every step of a constant

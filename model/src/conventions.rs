@@ -14,6 +14,8 @@
 
 /// Number of generalised coordinates: trunk x, z, and per leg hip, knee, ankle, toe.
 pub const NQ: usize = 10;
+/// A vector over the generalised coordinates (positions, velocities, forces), in the order above.
+pub type VecN = nalgebra::SVector<f64, NQ>;
 /// Index of the trunk's fore-aft position (hip joint), m.
 pub const X: usize = 0;
 /// Index of the trunk's height (hip joint above the ground), m.

@@ -19,17 +19,15 @@
 //! contact points' kinematics here (the contact forces at this state are kept for outputs). Motor
 //! torques are added by the integrator because they depend on the inputs, not on the state alone.
 
-use nalgebra::{Matrix2x4, Matrix4, SVector, Vector4};
+use nalgebra::{Matrix2x4, Matrix4, Vector4};
 
 use crate::block::BlockArrow;
 use crate::contact::{self, ContactForce};
-use crate::conventions::{NQ, Side, X, Z};
+use crate::conventions::{NQ, Side, VecN, X, Z};
 use crate::kinematics::{self, LegKinematics, V2, joint_columns, perp};
 use crate::model::Model;
 use crate::passive::{self, PassiveLeg};
 use crate::state::State;
-
-pub type VecN = SVector<f64, NQ>;
 
 /// Everything that depends on the state alone, evaluated once per step and reused for outputs.
 #[derive(Debug, Clone, Default)]

@@ -24,7 +24,8 @@
 
 use crate::block::{Arrow, BlockArrow, ahead};
 use crate::contact;
-use crate::dynamics::{Evaluated, VecN};
+use crate::conventions::VecN;
+use crate::dynamics::Evaluated;
 use crate::error::StepError;
 use crate::kinematics::Site;
 use crate::model::Model;

@@ -3,8 +3,8 @@
 //! motor currents at the same point).
 
 use crate::actuation;
-use crate::conventions::{MOTORS, Side, X, Z, q_index};
-use crate::dynamics::{self, Evaluated, VecN};
+use crate::conventions::{MOTORS, Side, VecN, X, Z, q_index};
+use crate::dynamics::{self, Evaluated};
 use crate::error::StepError;
 use crate::integrator;
 use crate::kinematics::{self, V2};

@@ -2,8 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::conventions::Side;
-use crate::dynamics::VecN;
+use crate::conventions::{Side, VecN};
 
 /// Time, generalised positions and velocities (see [`crate::conventions`] for their order and signs),
 /// and the step that led here (the two-step integrator's memory).

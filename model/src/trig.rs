@@ -1,4 +1,4 @@
-//! Sine and cosine for the kinematics, inlined.
+//! Sine and cosine for the kinematics and the CPG, inlined.
 //!
 //! A physics step takes eight (four segment directions per leg); as calls, the system's or `libm`'s,
 //! they cost about a tenth of the step. This is `libm`'s method (fdlibm's) without its general
@@ -6,7 +6,9 @@
 //! is exact for the angles of a leg, checked below 1e6 rad; larger or non-finite `x` go to
 //! `libm::sincos`), then fdlibm's minimax kernels on `|r| <= pi/4` (the coefficients of its
 //! `__kernel_sin` and `__kernel_cos`, Sun Microsystems, freely redistributable, as in the `libm`
-//! crate; given here by their bits). Plain arithmetic: the same bits on every platform.
+//! crate; given here by their bits). Plain arithmetic: the same bits on every platform (the platform's
+//! libm differs in last bits between glibc and Windows' C runtime, which the FMUs' binaries for
+//! both must not).
 
 const INV_PIO2: f64 = f64::from_bits(0x3FE45F306DC9C883); // 0.6366197723675814
 const PIO2_1: f64 = f64::from_bits(0x3FF921FB54400000); // 1.5707963267341256

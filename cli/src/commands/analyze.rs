@@ -45,7 +45,7 @@ pub fn run(args: Args) -> Result<()> {
         Some(i) => Outcome::Fell { t: t[i], hip_height: z.map_or(f64::NAN, |z| z[i]) },
         None => Outcome::Walked,
     };
-    table::print(&config, &a.summary);
+    table::print(&config, &a.summary)?;
     if let Some(path) = &args.summary_json {
         let duration = t[t.len() - 1] - t[0];
         write_json(path, &table::summary_json(&config, &outcome, duration, Some(&a.summary), None))?;

@@ -33,21 +33,21 @@ fn best(repeat: usize, mut f: impl FnMut() -> f64) -> f64 {
 pub fn run(args: Args) -> Result<()> {
     let config = args.config.load()?;
     let d = args.duration;
-    println!("benchmark: {} , {d} s simulated, best of {}, one core", config.name, args.repeat);
-    println!("physics step {} s, controller {} Hz", config.protocol.physics_dt_s, config.controller.rate_hz);
+    outln!("benchmark: {} , {d} s simulated, best of {}, one core", config.name, args.repeat)?;
+    outln!("physics step {} s, controller {} Hz", config.protocol.physics_dt_s, config.controller.rate_hz)?;
 
     // The closed loop, with and without the recording; also records the currents for the plant alone.
     let reference = simulate::run(&config, d, true, &mut |_, _| {});
     let walked = reference.simulated_s;
-    println!("walk: {} after {walked:.1} s", reference.outcome.name());
+    outln!("walk: {} after {walked:.1} s", reference.outcome.name())?;
     let dt = config.protocol.physics_dt_s;
     let report = |name: &str, wall: f64| {
-        println!(
+        outln!(
             "{name:<25} {:>10.0} steps/s  {:>7.0}x real time  ({:.3} s wall)",
             walked / dt / wall,
             walked / wall,
             wall
-        );
+        )
     };
     let mut native = [0.0; 2];
     for (i, (name, record)) in [("closed loop:", false), ("closed loop + recording:", true)].into_iter().enumerate() {
@@ -57,7 +57,7 @@ pub fn run(args: Args) -> Result<()> {
             t.elapsed().as_secs_f64()
         });
         native[i] = wall;
-        report(name, wall);
+        report(name, wall)?;
     }
     if let Some(dir) = &args.fmu_dir {
         for standard in ["fmi2", "fmi3"] {
@@ -85,8 +85,8 @@ pub fn run(args: Args) -> Result<()> {
                     return Err(e.into());
                 }
                 let name = format!("FMUs {standard}{}:", if record { " + rec." } else { "" });
-                report(&name, wall);
-                println!("{:<25} {:>10.2}x the native loop's wall time", "", wall / native[i]);
+                report(&name, wall)?;
+                outln!("{:<25} {:>10.2}x the native loop's wall time", "", wall / native[i])?;
             }
         }
     }
@@ -110,6 +110,6 @@ pub fn run(args: Args) -> Result<()> {
         }
         t.elapsed().as_secs_f64()
     });
-    report("plant alone:", wall);
+    report("plant alone:", wall)?;
     Ok(())
 }

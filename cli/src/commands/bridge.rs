@@ -123,7 +123,7 @@ fn open_link(iface: &str) -> Result<Link> {
 
 pub fn robot_json(a: RobotArgs) -> Result<()> {
     let config = a.config.load()?;
-    println!("{}", serde_json::to_string_pretty(&default_robot(&config))?);
+    outln!("{}", serde_json::to_string_pretty(&default_robot(&config))?)?;
     Ok(())
 }
 

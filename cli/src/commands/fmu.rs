@@ -7,6 +7,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
 use ecowalker_fmu::description::{Standard, model_description};
 use ecowalker_fmu::package;
+use ecowalker_fmu::platform::Platform;
 use ecowalker_fmu_host::cosim;
 use ecowalker_model::simulate::Outcome;
 
@@ -19,14 +20,23 @@ pub struct Args {
 #[derive(Subcommand)]
 pub enum FmuCommand {
     /// Write fmi2/ and fmi3/ EcoWalkerPlant.fmu and EcoWalkerController.fmu, and EcoWalker.ssp.
+    ///
+    /// Each FMU carries this machine's library and every --platform-lib given, under one
+    /// modelDescription.xml; scripts/build-fmu-platforms.sh builds the Windows and ARM libraries
+    /// and prints the --platform-lib arguments.
     Build {
         /// Output directory.
         #[arg(long, default_value = "target/fmu")]
         out_dir: PathBuf,
-        /// The FMU shared library to package (default: libecowalker_fmu.so next to this program,
+        /// This machine's FMU shared library (default: libecowalker_fmu.so next to this program,
         /// which `cargo build --release` makes).
         #[arg(long)]
         lib: Option<PathBuf>,
+        /// Another platform's library, as PLATFORM=PATH (x86_64-windows, aarch64-linux; or
+        /// x86_64-linux in place of --lib). Repeatable. FMI 2.0 has no ARM platform: its FMUs
+        /// carry the x86-64 ones only.
+        #[arg(long = "platform-lib", value_name = "PLATFORM=PATH", value_parser = parse_platform_lib)]
+        platform_libs: Vec<(Platform, PathBuf)>,
     },
     /// Co-simulate a controller FMU and a plant FMU (FMI 2.0 or 3.0) with the Rust `fmi` importer:
     /// the closed loop of `simulate`, through the FMUs; writes the same recording, table and summary.
@@ -75,6 +85,17 @@ pub enum Which {
     Controller,
 }
 
+fn parse_platform_lib(arg: &str) -> Result<(Platform, PathBuf), String> {
+    let names = || Platform::ALL.map(Platform::name).join(", ");
+    let (name, path) = arg.split_once('=').ok_or_else(|| format!("expected PLATFORM=PATH (platforms: {})", names()))?;
+    let platform = Platform::parse(name).ok_or_else(|| format!("unknown platform {name} (platforms: {})", names()))?;
+    let path = PathBuf::from(path);
+    if !path.is_file() {
+        return Err(format!("{}: no such file", path.display()));
+    }
+    Ok((platform, path))
+}
+
 fn default_library() -> Result<PathBuf> {
     let exe = std::env::current_exe().context("cannot locate this program")?;
     let dir = exe.parent().context("program has no directory")?;
@@ -92,17 +113,34 @@ fn default_library() -> Result<PathBuf> {
 
 pub fn run(args: Args) -> Result<()> {
     match args.command {
-        FmuCommand::Build { out_dir, lib } => {
-            let lib = match lib {
+        FmuCommand::Build { out_dir, lib, mut platform_libs } => {
+            let host = Platform::host().context("this machine's platform has no FMU binary folder")?;
+            let host_given = platform_libs.iter().any(|(p, _)| *p == host);
+            match lib {
+                Some(_) if host_given => {
+                    return Err(crate::bad_input!(
+                        "--lib and --platform-lib {}=... both give this machine's library",
+                        host.name()
+                    ));
+                }
                 Some(l) if !l.is_file() => {
                     return Err(crate::bad_input!("--lib {}: no such file (the FMU shared library)", l.display()));
                 }
-                Some(l) => l,
-                None => default_library()?,
-            };
-            let written = package::build_all(&lib, &out_dir)?;
+                Some(l) => platform_libs.push((host, l)),
+                None if !host_given => platform_libs.push((host, default_library()?)),
+                None => {}
+            }
+            let written = package::build_all(&platform_libs, &out_dir).map_err(|e| match e {
+                package::PackageError::WrongPlatform { .. } | package::PackageError::DuplicatePlatform(_) => {
+                    crate::bad_input!("{e}")
+                }
+                e => e.into(),
+            })?;
+            let mut platforms: Vec<&str> = platform_libs.iter().map(|(p, _)| p.name()).collect();
+            platforms.sort();
+            outln!("platforms: {}", platforms.join(", "))?;
             for path in written {
-                println!("wrote {}", path.display());
+                outln!("wrote {}", path.display())?;
             }
             Ok(())
         }
@@ -118,7 +156,7 @@ pub fn run(args: Args) -> Result<()> {
                 Which::Plant => plant,
                 Which::Controller => controller,
             };
-            print!("{}", model_description(&c, standard));
+            out!("{}", model_description(&c, standard))?;
             Ok(())
         }
     }

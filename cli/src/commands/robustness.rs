@@ -79,17 +79,17 @@ pub fn run(a: Args) -> Result<()> {
     }
     progress.into_inner().expect("progress lock").finish();
 
-    println!("{:<10} {:<32} {:>8}", "config", "family", "walk");
-    println!("{:-<52}", "");
+    outln!("{:<10} {:<32} {:>8}", "config", "family", "walk")?;
+    outln!("{:-<52}", "")?;
     for ((base, _), results) in bases.iter().zip(&all) {
         for family in Family::ALL {
             let (ok, n) = robustness::tally(results, family);
-            println!("{:<10} {:<32} {:>8}", base.name, family.name(), format!("{ok}/{n}"));
+            outln!("{:<10} {:<32} {:>8}", base.name, family.name(), format!("{ok}/{n}"))?;
         }
         let ok = results.iter().filter(|r| r.walks).count();
-        println!("{:<10} {:<32} {:>8}", base.name, "all", format!("{ok}/{}", results.len()));
+        outln!("{:<10} {:<32} {:>8}", base.name, "all", format!("{ok}/{}", results.len()))?;
     }
-    println!();
+    outln!()?;
     let show = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |v| format!("{v:.d$}"));
     let header = format!(
         "{:<10} {:<60} {:>9} {:>7} {:>6} {:>6} {:>8} {:>9}",
@@ -99,15 +99,15 @@ pub fn run(a: Args) -> Result<()> {
     for ((base, _), results) in bases.iter().zip(&all) {
         for r in results.iter().filter(|r| a.all_cases || !r.walks) {
             if !printed_header {
-                println!("{}", if a.all_cases { "every case:" } else { "cases that do not walk:" });
-                println!("{header}");
+                outln!("{}", if a.all_cases { "every case:" } else { "cases that do not walk:" })?;
+                outln!("{header}")?;
                 printed_header = true;
             }
             let outcome = match r.fall_time_s {
                 Some(t) => format!("{} {t:.0}s", r.outcome),
                 None => r.outcome.to_string(),
             };
-            println!(
+            outln!(
                 "{:<10} {:<60} {:>9} {:>7} {:>6} {:>6} {:>8} {:>9}",
                 base.name,
                 r.case.label,
@@ -117,11 +117,11 @@ pub fn run(a: Args) -> Result<()> {
                 show(r.ankle_power_amplification, 2),
                 r.swing_contacts.map_or("-".into(), |n| n.to_string()),
                 show(r.min_mid_swing_toe_height_mm, 1),
-            );
+            )?;
         }
     }
     if !printed_header {
-        println!("every case walks");
+        outln!("every case walks")?;
     }
     let walks: usize = all.iter().flatten().filter(|r| r.walks).count();
     eprintln!("{walks} of {total} walk; {:.0} s", started.elapsed().as_secs_f64());

@@ -192,8 +192,8 @@ fn sweep(a: RunArgs) -> Result<()> {
         p.computed, report.wall_s, p.already_done, p.walked, p.fell, p.other
     );
     match &report.file {
-        Some(f) => println!("{}", f.display()),
-        None => println!("nothing was missing in shard {}/{}", shard.index, shard.count),
+        Some(f) => outln!("{}", f.display())?,
+        None => outln!("nothing was missing in shard {}/{}", shard.index, shard.count)?,
     }
     Ok(())
 }
@@ -245,16 +245,16 @@ fn status(a: StatusArgs) -> Result<()> {
         shards,
     };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
         return Ok(());
     }
-    println!("sweep {} ({} points, spec {})", report.sweep, report.points, &report.spec_hash[..12]);
-    println!("done {} / {}, missing {}", report.done, report.points, report.missing);
+    outln!("sweep {} ({} points, spec {})", report.sweep, report.points, &report.spec_hash[..12])?;
+    outln!("done {} / {}, missing {}", report.done, report.points, report.missing)?;
     if !missing.is_empty() {
-        println!("missing ids: {}", ranges(&missing));
+        outln!("missing ids: {}", ranges(&missing))?;
     }
     for s in &report.shards {
-        println!("  shard {:>7}: {:>6} points, {:>6} done, {:>6} missing", s.shard, s.points, s.done, s.missing);
+        outln!("  shard {:>7}: {:>6} points, {:>6} done, {:>6} missing", s.shard, s.points, s.done, s.missing)?;
     }
     Ok(())
 }
@@ -302,7 +302,7 @@ fn slurm_script(a: SlurmArgs) -> Result<()> {
             })?;
             eprintln!("wrote {} (submit it with: sbatch {})", path.display(), path.display());
         }
-        None => print!("{script}"),
+        None => out!("{script}")?,
     }
     Ok(())
 }

@@ -115,22 +115,22 @@ pub fn run(a: Args) -> Result<()> {
     };
     crate::commands::simulate::write_json(&summary_path, &summary)?;
 
-    println!("{:<34} {:>10} {:>10}", format!("{} ({})", base.name, objective.name()), "paper", "tuned");
-    println!("{:-<56}", "");
+    outln!("{:<34} {:>10} {:>10}", format!("{} ({})", base.name, objective.name()), "paper", "tuned")?;
+    outln!("{:-<56}", "")?;
     for ((key, p), (_, t)) in result.paper.parameters.iter().zip(&result.tuned.parameters) {
-        println!("{:<34} {p:>10.4} {t:>10.4}", key.trim_start_matches("controller."));
+        outln!("{:<34} {p:>10.4} {t:>10.4}", key.trim_start_matches("controller."))?;
     }
     let show = |v: Option<f64>| v.map_or("fell".to_string(), |v| format!("{v:.4}"));
     for (k, (p, t)) in result.paper.per_start.iter().zip(&result.tuned.per_start).enumerate() {
-        println!("{:<34} {:>10} {:>10}", format!("{} start {k}", objective.name()), show(*p), show(*t));
+        outln!("{:<34} {:>10} {:>10}", format!("{} start {k}", objective.name()), show(*p), show(*t))?;
     }
-    println!(
+    outln!(
         "{:<34} {:>10} {:>10}",
         format!("mean {}", objective.name()),
         show(result.paper.mean),
         show(result.tuned.mean)
-    );
-    println!("{:<34} {:>10} {:>10}", "falls", result.paper.falls, result.tuned.falls);
+    )?;
+    outln!("{:<34} {:>10} {:>10}", "falls", result.paper.falls, result.tuned.falls)?;
     eprintln!(
         "{} walks in {:.0} s ({} restarts); {}; wrote {}, {}, {}",
         result.evals_used,

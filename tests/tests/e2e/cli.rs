@@ -280,6 +280,29 @@ fn config_explains_every_key_and_survives_a_closed_pipe() {
     assert!(done.status.success() && !err.contains("panicked"), "{err}");
 }
 
+/// Every command that prints to standard output ends quietly (exit 0, no panic) when its reader has
+/// gone, as `| head` does: the table of `simulate`, a description, completions.
+#[test]
+fn a_closed_pipe_ends_every_printing_command_quietly() {
+    let runs: [&[&str]; 3] = [
+        &["simulate", "--duration", "4", "--transient", "1"],
+        &["fmu", "description", "--component", "controller"],
+        &["completions", "bash"],
+    ];
+    for args in runs {
+        let mut child = ecowalker()
+            .args(args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let done = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&done.stderr);
+        assert!(done.status.success() && !err.contains("panicked"), "{args:?}: {:?} {err}", done.status);
+    }
+}
+
 /// Shell completions and man pages, generated from the same command-line definition.
 #[test]
 fn completions_and_man_pages_are_generated_from_the_commands() {

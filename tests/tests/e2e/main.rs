@@ -2,6 +2,7 @@
 
 mod cli;
 mod fmu;
+mod platforms;
 mod sweep;
 mod util;
 mod viewer;
