@@ -67,6 +67,9 @@ enum Command {
     /// Walk each configuration's robustness set: friction 0.5-1.2, perturbed starts, each assumed
     /// parameter -10 %/+10 %, physics steps 0.25 / 1 ms.
     Robustness(commands::robustness::Args),
+    /// Print the README's Results table (the three paper configurations' walks beside the paper's
+    /// Table IV) as Markdown; --check FILE fails when FILE's copy is stale, --update FILE rewrites it.
+    Figures(commands::figures::Args),
     /// Print the shell completions of this program (bash, zsh, fish, elvish, powershell).
     Completions {
         #[arg(value_enum)]
@@ -104,6 +107,7 @@ fn main() -> ExitCode {
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Tune(a) => commands::tune::run(a),
         Command::Robustness(a) => commands::robustness::run(a),
+        Command::Figures(a) => commands::figures::run(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             // Into memory first: the generators panic on a write error (a closed pipe).

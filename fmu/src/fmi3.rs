@@ -35,6 +35,19 @@ unsafe fn unsupported(c: fmi3Instance, function: &str, why: &str) -> fmi3Status 
     unsafe { call(c, function, |i| i.fail(function, why)) }
 }
 
+/// An export of the standard that this FMU does not support: it logs why and returns the error
+/// status, and is checked at compile time against the header's typedef like every other export.
+macro_rules! unsupported_export {
+    ($name:ident: $typedef:ident, $why:expr $(; $($arg:ident: $ty:ty),* $(,)?)?) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(instance: fmi3Instance $($(, $arg: $ty)*)?) -> fmi3Status {
+            // SAFETY: FMI contract for `instance`; the other arguments are not read.
+            unsafe { unsupported(instance, stringify!($name), $why) }
+        }
+        const _: $typedef = Some($name);
+    };
+}
+
 const NO_ME: &str = "this FMU supports co-simulation only (no model exchange)";
 const NO_EVENTS: &str = "this FMU has no event mode, clocks or discrete states (hasEventMode = false)";
 
@@ -184,11 +197,7 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> f
     unsafe { call(instance, "fmi3ExitInitializationMode", |i| i.exit_initialization("fmi3ExitInitializationMode")) }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3EnterEventMode", NO_EVENTS) }
-}
+unsupported_export!(fmi3EnterEventMode: fmi3EnterEventModeTYPE, NO_EVENTS);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
@@ -356,63 +365,31 @@ pub unsafe extern "C" fn fmi3SetBinary(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetClock(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetClock: fmi3GetClockTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _values: *mut fmi3Clock,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetClock", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetClock(
-    instance: fmi3Instance,
+unsupported_export!(fmi3SetClock: fmi3SetClockTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _values: *const fmi3Clock,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3SetClock", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetNumberOfVariableDependencies: fmi3GetNumberOfVariableDependenciesTYPE, "dependencies are in modelDescription.xml (ModelStructure)";
     _valueReference: fmi3ValueReference,
     _nDependencies: *mut usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe {
-        unsupported(
-            instance,
-            "fmi3GetNumberOfVariableDependencies",
-            "dependencies are in modelDescription.xml (ModelStructure)",
-        )
-    }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetVariableDependencies(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetVariableDependencies: fmi3GetVariableDependenciesTYPE, "dependencies are in modelDescription.xml (ModelStructure)";
     _dependent: fmi3ValueReference,
     _elementIndicesOfDependent: *mut usize,
     _independents: *mut fmi3ValueReference,
     _elementIndicesOfIndependents: *mut usize,
     _dependencyKinds: *mut fmi3DependencyKind,
     _nDependencies: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe {
-        unsupported(
-            instance,
-            "fmi3GetVariableDependencies",
-            "dependencies are in modelDescription.xml (ModelStructure)",
-        )
-    }
-}
+);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
@@ -526,9 +503,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetDirectionalDerivative: fmi3GetDirectionalDerivativeTYPE, "directional derivatives are not provided";
     _unknowns: *const fmi3ValueReference,
     _nUnknowns: usize,
     _knowns: *const fmi3ValueReference,
@@ -537,14 +512,9 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     _nSeed: usize,
     _sensitivity: *mut fmi3Float64,
     _nSensitivity: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetDirectionalDerivative", "directional derivatives are not provided") }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetAdjointDerivative: fmi3GetAdjointDerivativeTYPE, "adjoint derivatives are not provided";
     _unknowns: *const fmi3ValueReference,
     _nUnknowns: usize,
     _knowns: *const fmi3ValueReference,
@@ -553,246 +523,131 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     _nSeed: usize,
     _sensitivity: *mut fmi3Float64,
     _nSensitivity: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetAdjointDerivative", "adjoint derivatives are not provided") }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3EnterConfigurationMode", "this FMU has no structural parameters") }
-}
+unsupported_export!(fmi3EnterConfigurationMode: fmi3EnterConfigurationModeTYPE, "this FMU has no structural parameters");
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3ExitConfigurationMode", "this FMU has no structural parameters") }
-}
+unsupported_export!(fmi3ExitConfigurationMode: fmi3ExitConfigurationModeTYPE, "this FMU has no structural parameters");
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetIntervalDecimal: fmi3GetIntervalDecimalTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _intervals: *mut fmi3Float64,
     _qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetIntervalDecimal", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetIntervalFraction(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetIntervalFraction: fmi3GetIntervalFractionTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _counters: *mut fmi3UInt64,
     _resolutions: *mut fmi3UInt64,
     _qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetIntervalFraction", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetShiftDecimal(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetShiftDecimal: fmi3GetShiftDecimalTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _shifts: *mut fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetShiftDecimal", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetShiftFraction(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetShiftFraction: fmi3GetShiftFractionTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _counters: *mut fmi3UInt64,
     _resolutions: *mut fmi3UInt64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetShiftFraction", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-    instance: fmi3Instance,
+unsupported_export!(fmi3SetIntervalDecimal: fmi3SetIntervalDecimalTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _intervals: *const fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3SetIntervalDecimal", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetIntervalFraction(
-    instance: fmi3Instance,
+unsupported_export!(fmi3SetIntervalFraction: fmi3SetIntervalFractionTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _counters: *const fmi3UInt64,
     _resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3SetIntervalFraction", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetShiftDecimal(
-    instance: fmi3Instance,
+unsupported_export!(fmi3SetShiftDecimal: fmi3SetShiftDecimalTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _shifts: *const fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3SetShiftDecimal", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetShiftFraction(
-    instance: fmi3Instance,
+unsupported_export!(fmi3SetShiftFraction: fmi3SetShiftFractionTYPE, NO_EVENTS;
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _counters: *const fmi3UInt64,
     _resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3SetShiftFraction", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3EvaluateDiscreteStates", NO_EVENTS) }
-}
+unsupported_export!(fmi3EvaluateDiscreteStates: fmi3EvaluateDiscreteStatesTYPE, NO_EVENTS);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-    instance: fmi3Instance,
+unsupported_export!(fmi3UpdateDiscreteStates: fmi3UpdateDiscreteStatesTYPE, NO_EVENTS;
     _discreteStatesNeedUpdate: *mut fmi3Boolean,
     _terminateSimulation: *mut fmi3Boolean,
     _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
     _valuesOfContinuousStatesChanged: *mut fmi3Boolean,
     _nextEventTimeDefined: *mut fmi3Boolean,
     _nextEventTime: *mut fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3UpdateDiscreteStates", NO_EVENTS) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3EnterContinuousTimeMode", NO_ME) }
-}
+unsupported_export!(fmi3EnterContinuousTimeMode: fmi3EnterContinuousTimeModeTYPE, NO_ME);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-    instance: fmi3Instance,
+unsupported_export!(fmi3CompletedIntegratorStep: fmi3CompletedIntegratorStepTYPE, NO_ME;
     _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
     _enterEventMode: *mut fmi3Boolean,
     _terminateSimulation: *mut fmi3Boolean,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3CompletedIntegratorStep", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, _time: fmi3Float64) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3SetTime", NO_ME) }
-}
+unsupported_export!(fmi3SetTime: fmi3SetTimeTYPE, NO_ME;
+    _time: fmi3Float64,
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetContinuousStates(
-    instance: fmi3Instance,
+unsupported_export!(fmi3SetContinuousStates: fmi3SetContinuousStatesTYPE, NO_ME;
     _continuousStates: *const fmi3Float64,
     _nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3SetContinuousStates", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetContinuousStateDerivatives: fmi3GetContinuousStateDerivativesTYPE, NO_ME;
     _derivatives: *mut fmi3Float64,
     _nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetContinuousStateDerivatives", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetEventIndicators(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE, NO_ME;
     _eventIndicators: *mut fmi3Float64,
     _nEventIndicators: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetEventIndicators", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetContinuousStates(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE, NO_ME;
     _continuousStates: *mut fmi3Float64,
     _nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetContinuousStates", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetNominalsOfContinuousStates: fmi3GetNominalsOfContinuousStatesTYPE, NO_ME;
     _nominals: *mut fmi3Float64,
     _nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetNominalsOfContinuousStates", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE, NO_ME;
     _nEventIndicators: *mut usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetNumberOfEventIndicators", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetNumberOfContinuousStates: fmi3GetNumberOfContinuousStatesTYPE, NO_ME;
     _nContinuousStates: *mut usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetNumberOfContinuousStates", NO_ME) }
-}
+);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3EnterStepMode", NO_EVENTS) }
-}
+unsupported_export!(fmi3EnterStepMode: fmi3EnterStepModeTYPE, NO_EVENTS);
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-    instance: fmi3Instance,
+unsupported_export!(fmi3GetOutputDerivatives: fmi3GetOutputDerivativesTYPE, "output derivatives are not provided";
     _valueReferences: *const fmi3ValueReference,
     _nValueReferences: usize,
     _orders: *const fmi3Int32,
     _values: *mut fmi3Float64,
     _nValues: usize,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe { unsupported(instance, "fmi3GetOutputDerivatives", "output derivatives are not provided") }
-}
+);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3DoStep(
@@ -833,23 +688,13 @@ pub unsafe extern "C" fn fmi3DoStep(
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3ActivateModelPartition(
-    instance: fmi3Instance,
+unsupported_export!(fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE, "this FMU supports co-simulation only (no scheduled execution)";
     _clockReference: fmi3ValueReference,
     _activationTime: fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: FMI contract for `instance`.
-    unsafe {
-        unsupported(
-            instance,
-            "fmi3ActivateModelPartition",
-            "this FMU supports co-simulation only (no scheduled execution)",
-        )
-    }
-}
+);
 
-// Every export has exactly the signature of the standard's header.
+// Every export has exactly the signature of the standard's header (the unsupported ones are checked
+// where `unsupported_export!` writes them).
 const _: () = {
     let _: fmi3GetVersionTYPE = Some(fmi3GetVersion);
     let _: fmi3SetDebugLoggingTYPE = Some(fmi3SetDebugLogging);
@@ -859,7 +704,6 @@ const _: () = {
     let _: fmi3FreeInstanceTYPE = Some(fmi3FreeInstance);
     let _: fmi3EnterInitializationModeTYPE = Some(fmi3EnterInitializationMode);
     let _: fmi3ExitInitializationModeTYPE = Some(fmi3ExitInitializationMode);
-    let _: fmi3EnterEventModeTYPE = Some(fmi3EnterEventMode);
     let _: fmi3TerminateTYPE = Some(fmi3Terminate);
     let _: fmi3ResetTYPE = Some(fmi3Reset);
     let _: fmi3GetFloat32TYPE = Some(fmi3GetFloat32);
@@ -875,7 +719,6 @@ const _: () = {
     let _: fmi3GetBooleanTYPE = Some(fmi3GetBoolean);
     let _: fmi3GetStringTYPE = Some(fmi3GetString);
     let _: fmi3GetBinaryTYPE = Some(fmi3GetBinary);
-    let _: fmi3GetClockTYPE = Some(fmi3GetClock);
     let _: fmi3SetFloat32TYPE = Some(fmi3SetFloat32);
     let _: fmi3SetFloat64TYPE = Some(fmi3SetFloat64);
     let _: fmi3SetInt8TYPE = Some(fmi3SetInt8);
@@ -889,41 +732,11 @@ const _: () = {
     let _: fmi3SetBooleanTYPE = Some(fmi3SetBoolean);
     let _: fmi3SetStringTYPE = Some(fmi3SetString);
     let _: fmi3SetBinaryTYPE = Some(fmi3SetBinary);
-    let _: fmi3SetClockTYPE = Some(fmi3SetClock);
-    let _: fmi3GetNumberOfVariableDependenciesTYPE = Some(fmi3GetNumberOfVariableDependencies);
-    let _: fmi3GetVariableDependenciesTYPE = Some(fmi3GetVariableDependencies);
     let _: fmi3GetFMUStateTYPE = Some(fmi3GetFMUState);
     let _: fmi3SetFMUStateTYPE = Some(fmi3SetFMUState);
     let _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
     let _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
     let _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
     let _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
-    let _: fmi3GetDirectionalDerivativeTYPE = Some(fmi3GetDirectionalDerivative);
-    let _: fmi3GetAdjointDerivativeTYPE = Some(fmi3GetAdjointDerivative);
-    let _: fmi3EnterConfigurationModeTYPE = Some(fmi3EnterConfigurationMode);
-    let _: fmi3ExitConfigurationModeTYPE = Some(fmi3ExitConfigurationMode);
-    let _: fmi3GetIntervalDecimalTYPE = Some(fmi3GetIntervalDecimal);
-    let _: fmi3GetIntervalFractionTYPE = Some(fmi3GetIntervalFraction);
-    let _: fmi3GetShiftDecimalTYPE = Some(fmi3GetShiftDecimal);
-    let _: fmi3GetShiftFractionTYPE = Some(fmi3GetShiftFraction);
-    let _: fmi3SetIntervalDecimalTYPE = Some(fmi3SetIntervalDecimal);
-    let _: fmi3SetIntervalFractionTYPE = Some(fmi3SetIntervalFraction);
-    let _: fmi3SetShiftDecimalTYPE = Some(fmi3SetShiftDecimal);
-    let _: fmi3SetShiftFractionTYPE = Some(fmi3SetShiftFraction);
-    let _: fmi3EvaluateDiscreteStatesTYPE = Some(fmi3EvaluateDiscreteStates);
-    let _: fmi3UpdateDiscreteStatesTYPE = Some(fmi3UpdateDiscreteStates);
-    let _: fmi3EnterContinuousTimeModeTYPE = Some(fmi3EnterContinuousTimeMode);
-    let _: fmi3CompletedIntegratorStepTYPE = Some(fmi3CompletedIntegratorStep);
-    let _: fmi3SetTimeTYPE = Some(fmi3SetTime);
-    let _: fmi3SetContinuousStatesTYPE = Some(fmi3SetContinuousStates);
-    let _: fmi3GetContinuousStateDerivativesTYPE = Some(fmi3GetContinuousStateDerivatives);
-    let _: fmi3GetEventIndicatorsTYPE = Some(fmi3GetEventIndicators);
-    let _: fmi3GetContinuousStatesTYPE = Some(fmi3GetContinuousStates);
-    let _: fmi3GetNominalsOfContinuousStatesTYPE = Some(fmi3GetNominalsOfContinuousStates);
-    let _: fmi3GetNumberOfEventIndicatorsTYPE = Some(fmi3GetNumberOfEventIndicators);
-    let _: fmi3GetNumberOfContinuousStatesTYPE = Some(fmi3GetNumberOfContinuousStates);
-    let _: fmi3EnterStepModeTYPE = Some(fmi3EnterStepMode);
-    let _: fmi3GetOutputDerivativesTYPE = Some(fmi3GetOutputDerivatives);
     let _: fmi3DoStepTYPE = Some(fmi3DoStep);
-    let _: fmi3ActivateModelPartitionTYPE = Some(fmi3ActivateModelPartition);
 };

@@ -4,6 +4,7 @@ pub mod analyze;
 pub mod bench;
 pub mod bridge;
 pub mod config;
+pub mod figures;
 pub mod fmu;
 pub mod robustness;
 pub mod simulate;

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::util::{ecowalker, run_err};
+use crate::util::{ecowalker, run_err, run_ok};
 
 /// A short walk: 12 s with the first 5 s dropped.
 fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, serde_json::Value) {
@@ -320,4 +320,27 @@ fn completions_and_man_pages_are_generated_from_the_commands() {
     }
     let simulate = std::fs::read_to_string(dir.path().join("ecowalker-simulate.1")).unwrap();
     assert!(simulate.contains("transient"), "the simulate page lists its options");
+}
+
+/// The README's Results table is the model's: `figures --check` regenerates it (the three 120 s
+/// walks) and fails on any figure that moved past the digits shown; and it can fail: a table with
+/// one figure changed is refused.
+#[test]
+fn the_readme_results_table_is_not_stale() {
+    let readme = Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md");
+    let out = ecowalker().args(["figures", "--check"]).arg(&readme).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&readme).unwrap();
+    let speed = text.lines().find(|l| l.starts_with("| walking speed [m/s] |")).expect("a speed row");
+    let cell = speed.split('|').nth(2).unwrap().trim().to_string();
+    let moved = format!("{:.3}", cell.parse::<f64>().unwrap() + 0.001);
+    let stale = text.replacen(speed, &speed.replacen(&cell, &moved, 1), 1);
+    let dir = tempfile::tempdir().unwrap();
+    let copy = dir.path().join("README.md");
+    std::fs::write(&copy, stale).unwrap();
+    let err = crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 1);
+    assert!(err.contains("is stale") && err.contains(&moved), "{err}");
+    // --update repairs it.
+    run_ok(ecowalker().args(["figures", "--update"]).arg(&copy));
+    assert_eq!(std::fs::read_to_string(&copy).unwrap(), text);
 }

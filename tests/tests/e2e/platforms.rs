@@ -175,6 +175,21 @@ fn wine_prefix() -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join("wine-prefix")
 }
 
+/// Wine's own temporary directory (its server's socket), beside the prefix rather than in the
+/// suite's temporary directory, which must be empty when the suite ends.
+fn wine_tmp() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("wine-tmp")
+}
+
+/// Environment of every Wine program: the prefix, quiet, no Mono/Gecko installers, no display.
+fn wine_env(cmd: &mut Command) -> &mut Command {
+    cmd.env("WINEPREFIX", wine_prefix())
+        .env("TMPDIR", wine_tmp())
+        .env("WINEDEBUG", "-all")
+        .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
+        .env_remove("DISPLAY")
+}
+
 /// Runs the importer of `r` for FMI `version` in `dir`; returns the recording's text.
 fn closed_loop(r: &Runner, version: &str, dir: &Path, wiring: &Path, stepping: &str) -> String {
     let standard = format!("fmi{version}");
@@ -202,12 +217,8 @@ fn closed_loop(r: &Runner, version: &str, dir: &Path, wiring: &Path, stepping: &
         .arg(version)
         .args(&libs)
         .arg(wiring.file_name().unwrap())
-        .args([DURATION_S, "0.001", stepping, &out])
-        .env("WINEPREFIX", wine_prefix())
-        .env("WINEDEBUG", "-all")
-        .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
-        .env_remove("DISPLAY");
-    run_ok(&mut cmd);
+        .args([DURATION_S, "0.001", stepping, &out]);
+    run_ok(wine_env(&mut cmd));
     std::fs::read_to_string(dir.join(&out)).unwrap()
 }
 
@@ -241,6 +252,7 @@ fn closed_loop_gives_the_same_bits_on_every_platform() {
         run_ok(&mut cc);
     }
     std::fs::create_dir_all(wine_prefix()).unwrap();
+    std::fs::create_dir_all(wine_tmp()).unwrap();
     for version in ["2", "3"] {
         let standard = format!("fmi{version}");
         let wiring = dir.join(format!("{standard}.wiring"));
@@ -312,4 +324,7 @@ fn closed_loop_gives_the_same_bits_on_every_platform() {
             }
         }
     }
+    // Wine's server outlives its programs by a few seconds: wait for it, so that no process of the
+    // test is left running.
+    run_ok(wine_env(&mut Command::new("wineserver")).arg("--wait"));
 }
