@@ -4,12 +4,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# A clean clone takes about 5.3 GB (target/ 4.1, .venv 1.2) and the suite up to 1 GB more in its
+# A clean clone takes about 7.2 GB (target/ 6.0 with target/cross 0.8 and Wine's prefix 0.7 under it,
+# .venv 1.2) and the suite up to 1 GB more in its
 # temporary files: say so at once when the disk is short, rather than as an error deep in a build.
 for where in . "${TMPDIR:-/tmp}"; do
   free_gb=$(df --output=avail -BG "$where" 2>/dev/null | tail -1 | tr -dc 0-9) || true
-  if [[ -n $free_gb ]] && ((free_gb < 7)); then
-    echo "test-all: warning: only ${free_gb} GB free for $where; a clean build and the suite need about 7 GB" >&2
+  if [[ -n $free_gb ]] && ((free_gb < 9)); then
+    echo "test-all: warning: only ${free_gb} GB free for $where; a clean build and the suite need about 8 GB" >&2
   fi
 done
 
