@@ -268,8 +268,13 @@ fn config_explains_every_key_and_survives_a_closed_pipe() {
     let k_sol = rows.iter().find(|r| r.starts_with("springs.k_sol_n_per_mm")).unwrap();
     assert!(k_sol.contains("6.1") && k_sol.contains("N/mm") && k_sol.contains("paper"), "{k_sol}");
     // A closed pipe: the program ends quietly.
+    assert_quiet_on_a_closed_pipe(&["config", "--explain"]);
+}
+
+/// Runs `ecowalker ARGS` with its output's reader gone at once: it must end with 0 and no panic.
+fn assert_quiet_on_a_closed_pipe(args: &[&str]) {
     let mut child = ecowalker()
-        .args(["config", "--explain"])
+        .args(args)
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -277,7 +282,7 @@ fn config_explains_every_key_and_survives_a_closed_pipe() {
     drop(child.stdout.take());
     let done = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&done.stderr);
-    assert!(done.status.success() && !err.contains("panicked"), "{err}");
+    assert!(done.status.success() && !err.contains("panicked"), "{args:?}: {:?} {err}", done.status);
 }
 
 /// Every command that prints to standard output ends quietly (exit 0, no panic) when its reader has
@@ -290,16 +295,7 @@ fn a_closed_pipe_ends_every_printing_command_quietly() {
         &["completions", "bash"],
     ];
     for args in runs {
-        let mut child = ecowalker()
-            .args(args)
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .unwrap();
-        drop(child.stdout.take());
-        let done = child.wait_with_output().unwrap();
-        let err = String::from_utf8_lossy(&done.stderr);
-        assert!(done.status.success() && !err.contains("panicked"), "{args:?}: {:?} {err}", done.status);
+        assert_quiet_on_a_closed_pipe(args);
     }
 }
 
