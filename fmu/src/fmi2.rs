@@ -14,6 +14,7 @@ use fmi_sys::fmi2::*;
 
 use crate::ffi::{self, array, array_mut, text, with_instance};
 use crate::instance::{Instance, Status};
+use crate::state_calls;
 
 fn status(s: Status) -> fmi2Status {
     match s {
@@ -239,41 +240,20 @@ pub unsafe extern "C" fn fmi2SetString(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: FMI contract: `state` points to the importer's state slot.
-    unsafe {
-        call(c, "fmi2GetFMUstate", |i| {
-            if state.is_null() {
-                return i.fail("fmi2GetFMUstate", "FMUstate pointer is null");
-            }
-            ffi::put_snapshot(state, i.snapshot());
-            Status::Ok
-        })
-    }
+    // SAFETY: FMI contract for `c` and the pointers (see state_calls).
+    unsafe { call(c, "fmi2GetFMUstate", |i| state_calls::get(i, "fmi2GetFMUstate", state)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: FMI contract: `state` is one of this FMU's saved states.
-    unsafe {
-        call(c, "fmi2SetFMUstate", |i| match ffi::snapshot(state) {
-            Some(s) => {
-                i.restore(s);
-                Status::Ok
-            }
-            None => i.fail("fmi2SetFMUstate", "FMUstate is null"),
-        })
-    }
+    // SAFETY: FMI contract for `c` and the pointers (see state_calls).
+    unsafe { call(c, "fmi2SetFMUstate", |i| state_calls::set(i, "fmi2SetFMUstate", state)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: FMI contract: `state` points to a slot holding null or one of our saved states.
-    unsafe {
-        call(c, "fmi2FreeFMUstate", |_| {
-            ffi::free_snapshot(state);
-            Status::Ok
-        })
-    }
+    // SAFETY: FMI contract for `c` and the pointers (see state_calls).
+    unsafe { call(c, "fmi2FreeFMUstate", |_| state_calls::free(state)) }
 }
 
 #[unsafe(no_mangle)]
@@ -282,15 +262,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    // SAFETY: FMI contract: `state` is ours, `size` writable.
+    // SAFETY: FMI contract for `c` and the pointers (see state_calls).
     unsafe {
-        call(c, "fmi2SerializedFMUstateSize", |i| match (ffi::snapshot(state), size.as_mut()) {
-            (Some(s), Some(size)) => {
-                *size = Instance::serialize(s, 2).len();
-                Status::Ok
-            }
-            _ => i.fail("fmi2SerializedFMUstateSize", "null FMUstate or size pointer"),
-        })
+        call(c, "fmi2SerializedFMUstateSize", |i| state_calls::size(i, "fmi2SerializedFMUstateSize", state, size, 2))
     }
 }
 
@@ -301,23 +275,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    // SAFETY: FMI contract: `state` is ours, `bytes` holds `size` writable bytes.
+    // SAFETY: FMI contract for `c` and the pointers (see state_calls).
     unsafe {
         call(c, "fmi2SerializeFMUstate", |i| {
-            let Some(s) = ffi::snapshot(state) else {
-                return i.fail("fmi2SerializeFMUstate", "FMUstate is null");
-            };
-            let data = Instance::serialize(s, 2);
-            match array_mut(bytes.cast::<u8>(), size) {
-                Some(out) if out.len() >= data.len() => {
-                    out[..data.len()].copy_from_slice(&data);
-                    Status::Ok
-                }
-                _ => i.fail(
-                    "fmi2SerializeFMUstate",
-                    &format!("buffer of {size} bytes is null or smaller than {}", data.len()),
-                ),
-            }
+            state_calls::serialize(i, "fmi2SerializeFMUstate", state, bytes.cast(), size, 2)
         })
     }
 }
@@ -329,22 +290,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    // SAFETY: FMI contract: `bytes` holds `size` bytes, `state` is a writable slot.
+    // SAFETY: FMI contract for `c` and the pointers (see state_calls).
     unsafe {
         call(c, "fmi2DeSerializeFMUstate", |i| {
-            let Some(data) = array(bytes.cast::<u8>(), size) else {
-                return i.fail("fmi2DeSerializeFMUstate", "serialized state is null");
-            };
-            if state.is_null() {
-                return i.fail("fmi2DeSerializeFMUstate", "FMUstate pointer is null");
-            }
-            match i.deserialize(data, 2) {
-                Ok(s) => {
-                    ffi::put_snapshot(state, s);
-                    Status::Ok
-                }
-                Err(e) => i.fail("fmi2DeSerializeFMUstate", &e),
-            }
+            state_calls::deserialize(i, "fmi2DeSerializeFMUstate", bytes.cast(), size, state, 2)
         })
     }
 }

@@ -14,6 +14,7 @@ use fmi_sys::fmi3::*;
 
 use crate::ffi::{self, array, array_mut, text, with_instance};
 use crate::instance::{Instance, Status};
+use crate::state_calls;
 
 fn status(s: Status) -> fmi3Status {
     match s {
@@ -393,41 +394,20 @@ unsupported_export!(fmi3GetVariableDependencies: fmi3GetVariableDependenciesTYPE
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    // SAFETY: FMI contract: `FMUState` points to the importer's state slot.
-    unsafe {
-        call(instance, "fmi3GetFMUState", |i| {
-            if FMUState.is_null() {
-                return i.fail("fmi3GetFMUState", "FMUState pointer is null");
-            }
-            ffi::put_snapshot(FMUState, i.snapshot());
-            Status::Ok
-        })
-    }
+    // SAFETY: FMI contract for `instance` and the pointers (see state_calls).
+    unsafe { call(instance, "fmi3GetFMUState", |i| state_calls::get(i, "fmi3GetFMUState", FMUState)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    // SAFETY: FMI contract: `FMUState` is one of this FMU's saved states.
-    unsafe {
-        call(instance, "fmi3SetFMUState", |i| match ffi::snapshot(FMUState) {
-            Some(s) => {
-                i.restore(s);
-                Status::Ok
-            }
-            None => i.fail("fmi3SetFMUState", "FMUState is null"),
-        })
-    }
+    // SAFETY: FMI contract for `instance` and the pointers (see state_calls).
+    unsafe { call(instance, "fmi3SetFMUState", |i| state_calls::set(i, "fmi3SetFMUState", FMUState)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    // SAFETY: FMI contract: a slot holding null or one of our saved states.
-    unsafe {
-        call(instance, "fmi3FreeFMUState", |_| {
-            ffi::free_snapshot(FMUState);
-            Status::Ok
-        })
-    }
+    // SAFETY: FMI contract for `instance` and the pointers (see state_calls).
+    unsafe { call(instance, "fmi3FreeFMUState", |_| state_calls::free(FMUState)) }
 }
 
 #[unsafe(no_mangle)]
@@ -436,14 +416,10 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    // SAFETY: FMI contract: `FMUState` is ours, `size` writable.
+    // SAFETY: FMI contract for `instance` and the pointers (see state_calls).
     unsafe {
-        call(instance, "fmi3SerializedFMUStateSize", |i| match (ffi::snapshot(FMUState), size.as_mut()) {
-            (Some(s), Some(size)) => {
-                *size = Instance::serialize(s, 3).len();
-                Status::Ok
-            }
-            _ => i.fail("fmi3SerializedFMUStateSize", "null FMUState or size pointer"),
+        call(instance, "fmi3SerializedFMUStateSize", |i| {
+            state_calls::size(i, "fmi3SerializedFMUStateSize", FMUState, size, 3)
         })
     }
 }
@@ -455,23 +431,10 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    // SAFETY: FMI contract: `FMUState` is ours, `serializedState` holds `size` writable bytes.
+    // SAFETY: FMI contract for `instance` and the pointers (see state_calls).
     unsafe {
         call(instance, "fmi3SerializeFMUState", |i| {
-            let Some(s) = ffi::snapshot(FMUState) else {
-                return i.fail("fmi3SerializeFMUState", "FMUState is null");
-            };
-            let data = Instance::serialize(s, 3);
-            match array_mut(serializedState, size) {
-                Some(out) if out.len() >= data.len() => {
-                    out[..data.len()].copy_from_slice(&data);
-                    Status::Ok
-                }
-                _ => i.fail(
-                    "fmi3SerializeFMUState",
-                    &format!("buffer of {size} bytes is null or smaller than {}", data.len()),
-                ),
-            }
+            state_calls::serialize(i, "fmi3SerializeFMUState", FMUState, serializedState, size, 3)
         })
     }
 }
@@ -483,22 +446,10 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    // SAFETY: FMI contract: `serializedState` holds `size` bytes, `FMUState` is a writable slot.
+    // SAFETY: FMI contract for `instance` and the pointers (see state_calls).
     unsafe {
         call(instance, "fmi3DeserializeFMUState", |i| {
-            let Some(data) = array(serializedState, size) else {
-                return i.fail("fmi3DeserializeFMUState", "serialized state is null");
-            };
-            if FMUState.is_null() {
-                return i.fail("fmi3DeserializeFMUState", "FMUState pointer is null");
-            }
-            match i.deserialize(data, 3) {
-                Ok(s) => {
-                    ffi::put_snapshot(FMUState, s);
-                    Status::Ok
-                }
-                Err(e) => i.fail("fmi3DeserializeFMUState", &e),
-            }
+            state_calls::deserialize(i, "fmi3DeserializeFMUState", serializedState, size, FMUState, 3)
         })
     }
 }

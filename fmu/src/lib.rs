@@ -4,7 +4,8 @@
 //!
 //! Files: [`variables`] (the table every description and dispatch comes from), [`parameters`] (the
 //! configuration as parameters), [`plant`] and [`controller`] (the two components), [`instance`]
-//! (FMI's state machine, once for both standards), [`fmi2`] / [`fmi3`] (the C ABIs), [`description`]
+//! (FMI's state machine, once for both standards), `state_calls` (the FMU-state calls, likewise),
+//! [`fmi2`] / [`fmi3`] (the C ABIs), [`description`]
 //! (modelDescription.xml), [`platform`] (the binaries' platforms), [`package`] (the .fmu and .ssp
 //! archives).
 
@@ -20,6 +21,7 @@ mod params_vars;
 pub mod plant;
 pub mod platform;
 mod state_bytes;
+mod state_calls;
 pub mod units;
 pub mod variables;
 
