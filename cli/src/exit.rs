@@ -51,6 +51,7 @@ pub fn code(e: &anyhow::Error) -> u8 {
 
 /// The libraries' errors that are about the caller's input.
 fn is_input(cause: &(dyn std::error::Error + 'static)) -> bool {
+    use ecowalker_fmu::package::PackageError;
     use ecowalker_fmu_host::HostError;
     use ecowalker_hw_bridge::bridge::BridgeError;
     use ecowalker_model::AnalysisError;
@@ -64,6 +65,10 @@ fn is_input(cause: &(dyn std::error::Error + 'static)) -> bool {
         || cause.downcast_ref::<BridgeError>().is_some_and(|e| matches!(e, BridgeError::Robot(_)))
         || cause.downcast_ref::<ViewerError>().is_some_and(|e| matches!(e, ViewerError::Input(_)))
         || cause.downcast_ref::<AnalysisError>().is_some_and(|e| matches!(e, AnalysisError::MissingColumn(_)))
+        // A library packaged as another platform's, or two for one platform.
+        || cause.downcast_ref::<PackageError>().is_some_and(|e| {
+            matches!(e, PackageError::WrongPlatform { .. } | PackageError::DuplicatePlatform(_))
+        })
         // The FMU file given, or a variable or configuration key it lacks.
         || cause.downcast_ref::<HostError>().is_some_and(|e| {
             matches!(e, HostError::Load { .. } | HostError::UnknownVariable { .. } | HostError::Configuration { .. })

@@ -1,7 +1,7 @@
 //! The archives: one `.fmu` per component and standard (one modelDescription.xml + the shared
-//! library of every platform given, each under its platform folder), and `EcoWalker.ssp`, the SSP 1.0 system that wires the
-//! controller to the plant. Archives are reproducible (fixed timestamps) and written to a temporary
-//! name, then renamed, so a failed build never leaves a partial file.
+//! library of every platform given, each under its platform folder), and `EcoWalker.ssp`, the SSP
+//! 1.0 system that wires the controller to the plant. Archives are reproducible (fixed timestamps)
+//! and written to a temporary name, then renamed, so a failed build never leaves a partial file.
 
 use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};

@@ -130,12 +130,7 @@ pub fn run(args: Args) -> Result<()> {
                 None if !host_given => platform_libs.push((host, default_library()?)),
                 None => {}
             }
-            let written = package::build_all(&platform_libs, &out_dir).map_err(|e| match e {
-                package::PackageError::WrongPlatform { .. } | package::PackageError::DuplicatePlatform(_) => {
-                    crate::bad_input!("{e}")
-                }
-                e => e.into(),
-            })?;
+            let written = package::build_all(&platform_libs, &out_dir)?;
             let mut platforms: Vec<&str> = platform_libs.iter().map(|(p, _)| p.name()).collect();
             platforms.sort();
             outln!("platforms: {}", platforms.join(", "))?;

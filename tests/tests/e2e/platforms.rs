@@ -190,18 +190,25 @@ fn wine_env(cmd: &mut Command) -> &mut Command {
         .env_remove("DISPLAY")
 }
 
-/// Runs the importer of `r` for FMI `version` in `dir`; returns the recording's text.
+/// Unpacks both FMUs of `standard` into `dir`, as an importer does (every platform's binary).
+fn unpack(dir: &Path, standard: &str) {
+    for id in ["EcoWalkerPlant", "EcoWalkerController"] {
+        let into = dir.join(format!("{standard}-{id}"));
+        run_ok(Command::new(python()).args(["-m", "zipfile", "-e"]).arg(fmu(standard, id)).arg(&into));
+    }
+}
+
+/// Runs the importer of `r` for FMI `version` in `dir` (the FMUs unpacked there by `unpack`); returns the recording's text.
 fn closed_loop(r: &Runner, version: &str, dir: &Path, wiring: &Path, stepping: &str) -> String {
     let standard = format!("fmi{version}");
     let platform_dir = if version == "2" { r.fmi2_dir.unwrap() } else { r.platform };
     let mut libs = Vec::new();
     for id in ["EcoWalkerPlant", "EcoWalkerController"] {
-        // Unpacked as an importer does: the archive's own binary for this platform.
-        let into = dir.join(format!("{standard}-{id}"));
-        run_ok(Command::new(python()).args(["-m", "zipfile", "-e"]).arg(fmu(&standard, id)).arg(&into));
-        let lib = into.join("binaries").join(platform_dir).join(format!("{id}.{}", r.ext));
-        assert!(lib.is_file(), "{standard}/{id} has no {}", lib.display());
-        libs.push(lib.strip_prefix(dir).unwrap().to_path_buf());
+        // The archive's own binary for this platform, as `unpack` left it.
+        let lib =
+            Path::new(&format!("{standard}-{id}")).join("binaries").join(platform_dir).join(format!("{id}.{}", r.ext));
+        assert!(dir.join(&lib).is_file(), "{standard}/{id} has no {}", lib.display());
+        libs.push(lib);
     }
     let out = format!("{standard}-{stepping}-{}.csv", r.platform);
     let mut cmd = match r.launcher.split_first() {
@@ -255,6 +262,7 @@ fn closed_loop_gives_the_same_bits_on_every_platform() {
     std::fs::create_dir_all(wine_tmp()).unwrap();
     for version in ["2", "3"] {
         let standard = format!("fmi{version}");
+        unpack(&dir, &standard);
         let wiring = dir.join(format!("{standard}.wiring"));
         run_ok(
             Command::new(python())
