@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{1356c323-f4af-a094-db8c-f36e9daaa96f}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{f4b7b382-1161-95b9-a7fd-fe1ea82623f1}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. It starts in the pose of its start.* parameters (by default the configuration&apos;s documented start)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EcoWalkerPlant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -28,12 +28,6 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
-    </Unit>
-    <Unit name="Hz">
-      <BaseUnit s="-1"/>
-    </Unit>
-    <Unit name="1/s">
-      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -76,12 +70,6 @@
     </Unit>
     <Unit name="N.m/A">
       <BaseUnit kg="1" m="2" s="-2" A="-1"/>
-    </Unit>
-    <Unit name="A/rad">
-      <BaseUnit A="1" rad="-1"/>
-    </Unit>
-    <Unit name="A.s/rad">
-      <BaseUnit s="1" A="1" rad="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -287,74 +275,29 @@
     <ScalarVariable name="motor.torque_constant_nm_per_a" valueReference="1063" description="Motor torque constant, motor side (paper / ODRI). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.025" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="controller.coupling_per_s" valueReference="1064" description="Coupling constant alpha_dyn of the oscillator network, 1/s (paper: 5). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="1/s" start="5" min="0" max="1000"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.encoder_counts_per_joint_rev" valueReference="1065" description="Encoder counts per joint revolution used to quantise measured angles (0 = ideal; SOLO: 20000 x 9). Source: protocol." causality="parameter" variability="fixed">
-      <Real start="180000" min="0" max="1000000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.frequency_hz" valueReference="1066" description="Gait frequency f (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="Hz" start="1" min="0.01" max="20"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.hip_amplitude_deg" valueReference="1067" description="Hip amplitude (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="30" min="0" max="90"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.hip_duty_factor" valueReference="1068" description="Hip duty factor D_hip (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.65" min="0.01" max="0.99"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.hip_kd_as_per_rad" valueReference="1069" description="Hip PD derivative gain (paper: 0.2; unit assumed A s/rad). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="A.s/rad" start="0.2" min="0" max="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.hip_kp_a_per_rad" valueReference="1070" description="Hip PD proportional gain (paper: 30; unit assumed A/rad). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="A/rad" start="30" min="0" max="1000"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.hip_offset_deg" valueReference="1071" description="Hip offset (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="5" min="-90" max="90"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.hip_swing_steady" valueReference="1072" description="Hip swing steady phi_hip, fraction of a cycle (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.05" min="0" max="0.98"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.knee_amplitude_deg" valueReference="1073" description="Knee amplitude (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="70" min="0" max="150"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.knee_duty_factor" valueReference="1074" description="Knee duty factor D_knee (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.65" min="0" max="0.99"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.knee_kd_as_per_rad" valueReference="1075" description="Knee PD derivative gain (paper: 0.2). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="A.s/rad" start="0.2" min="0" max="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.knee_kp_a_per_rad" valueReference="1076" description="Knee PD proportional gain (paper: 15). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="A/rad" start="15" min="0" max="1000"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.knee_offset_deg" valueReference="1077" description="Knee offset (paper, Table III). Source: paper." causality="parameter" variability="fixed">
-      <Real unit="deg" start="2" min="-30" max="150"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.left_initial_phase_cycles" valueReference="1078" description="Initial oscillator phase of the left leg, in cycles (assumed start state). Source: assumed." causality="parameter" variability="fixed">
-      <Real start="0" min="0" max="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.phase_difference_cycles" valueReference="1079" description="Desired phase difference between the legs, in cycles (paper: pi = 0.5 cycle). Source: paper." causality="parameter" variability="fixed">
-      <Real start="0.5" min="-1" max="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.rate_hz" valueReference="1080" description="Controller sampling rate (1 kHz, the master board&apos;s loop). Source: protocol." causality="parameter" variability="fixed">
-      <Real unit="Hz" start="1000" min="10" max="100000"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.right_initial_phase_cycles" valueReference="1081" description="Initial oscillator phase of the right leg, in cycles (assumed start state). Source: assumed." causality="parameter" variability="fixed">
-      <Real start="0.5" min="0" max="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="controller.startup_ramp_s" valueReference="1082" description="Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks started; from rest, full amplitudes make the robot trip in its first steps. Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="s" start="9.3293" min="0" max="10000"/>
-    </ScalarVariable>
-    <ScalarVariable name="protocol.initial_ankle_deg" valueReference="1083" description="Ankle angle at the start, both legs (assumed start state). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.initial_ankle_deg" valueReference="1064" description="Ankle angle at the start, both legs (assumed start state). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="0" min="-90" max="90"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.initial_clearance_m" valueReference="1084" description="Height of the lowest contact point above the ground at the start. Source: protocol." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.initial_clearance_m" valueReference="1065" description="Height of the lowest contact point above the ground at the start. Source: protocol." causality="parameter" variability="fixed">
       <Real unit="m" start="0.001" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.initial_speed_mps" valueReference="1085" description="Initial fore-aft trunk speed (assumed start state). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.initial_speed_mps" valueReference="1066" description="Initial fore-aft trunk speed (assumed start state). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m/s" start="0" min="-10" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.physics_dt_s" valueReference="1086" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README). Source: protocol." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.physics_dt_s" valueReference="1067" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README). Source: protocol." causality="parameter" variability="fixed">
       <Real unit="s" start="0.0005" min="1e-6" max="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.left_hip_rad" valueReference="50" description="left hip angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.6108652381980153" min="-0.7853981633974483" max="1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.left_knee_rad" valueReference="51" description="left knee angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.03490658503988659" min="0" max="1.9198621771937625"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.right_hip_rad" valueReference="52" description="right hip angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="-0.3046528486648385" min="-0.7853981633974483" max="1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="start.right_knee_rad" valueReference="53" description="right knee angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.03490658503988659" min="0" max="1.9198621771937625"/>
     </ScalarVariable>
     <ScalarVariable name="left_hip_current_command_a" valueReference="10" description="left hip motor current command (saturated by the motor model)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
@@ -578,42 +521,57 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
+      <Unknown index="99" dependencies="74"/>
+      <Unknown index="100" dependencies="74"/>
+      <Unknown index="101" dependencies="74"/>
+      <Unknown index="102" dependencies="75"/>
+      <Unknown index="103" dependencies="75"/>
+      <Unknown index="104" dependencies="75"/>
+      <Unknown index="105" dependencies="76"/>
+      <Unknown index="106" dependencies="76"/>
+      <Unknown index="107" dependencies="76"/>
+      <Unknown index="108" dependencies="77"/>
+      <Unknown index="109" dependencies="77"/>
+      <Unknown index="110" dependencies="77"/>
+      <Unknown index="111" dependencies="74 75 76 77"/>
+      <Unknown index="112" dependencies="78"/>
       <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies="89"/>
-      <Unknown index="115" dependencies="89"/>
-      <Unknown index="116" dependencies="89"/>
-      <Unknown index="117" dependencies="90"/>
-      <Unknown index="118" dependencies="90"/>
-      <Unknown index="119" dependencies="90"/>
-      <Unknown index="120" dependencies="91"/>
-      <Unknown index="121" dependencies="91"/>
-      <Unknown index="122" dependencies="91"/>
-      <Unknown index="123" dependencies="92"/>
-      <Unknown index="124" dependencies="92"/>
-      <Unknown index="125" dependencies="92"/>
-      <Unknown index="126" dependencies="89 90 91 92"/>
-      <Unknown index="127" dependencies="93"/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
       <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
+      <Unknown index="129" dependencies="78"/>
       <Unknown index="130" dependencies=""/>
       <Unknown index="131" dependencies=""/>
       <Unknown index="132" dependencies=""/>
@@ -628,26 +586,26 @@
       <Unknown index="141" dependencies=""/>
       <Unknown index="142" dependencies=""/>
       <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies="93"/>
+      <Unknown index="144" dependencies=""/>
       <Unknown index="145" dependencies=""/>
       <Unknown index="146" dependencies=""/>
-      <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
-      <Unknown index="152" dependencies=""/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
-      <Unknown index="156" dependencies=""/>
-      <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies=""/>
-      <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies=""/>
-      <Unknown index="161" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
@@ -701,21 +659,6 @@
       <Unknown index="144"/>
       <Unknown index="145"/>
       <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

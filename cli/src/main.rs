@@ -3,10 +3,8 @@
 
 #[macro_use]
 mod output; // first: its `outln!` and `out!` are for every module below
-mod atomic;
 mod commands;
 mod config_arg;
-mod csv_io;
 mod exit;
 mod report;
 mod table;
@@ -67,8 +65,9 @@ enum Command {
     /// Walk each configuration's robustness set: friction 0.5-1.2, perturbed starts, each assumed
     /// parameter -10 %/+10 %, physics steps 0.25 / 1 ms.
     Robustness(commands::robustness::Args),
-    /// Print the README's Results table (the three paper configurations' walks beside the paper's
-    /// Table IV) as Markdown; --check FILE fails when FILE's copy is stale, --update FILE rewrites it.
+    /// Print a generated table of the README or the docs (results, Table IV's errors, robustness,
+    /// step, tuning, parameters) as Markdown; --check FILE fails when a table of FILE is stale,
+    /// --update FILE rewrites them.
     Figures(commands::figures::Args),
     /// Print the shell completions of this program (bash, zsh, fish, elvish, powershell).
     Completions {

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use ecowalker_model::AnalysisError;
 use ecowalker_model::analysis::{self, Analysis};
 use ecowalker_model::simulate::Outcome;
@@ -12,7 +12,7 @@ use ecowalker_model::{Config, Model, Recording};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::commands::simulate::write_json;
-use crate::{config_arg, csv_io, table};
+use crate::{config_arg, table};
 
 /// A progress bar over `len` units (`s`, `points`, `walks`); hidden when stderr is not a terminal.
 fn bar(len: u64, unit: &str, message: String) -> ProgressBar {
@@ -67,7 +67,7 @@ impl BatchProgress {
 /// Writes `recording` to `out` and the configuration beside it (so that `analyze` and `view` use
 /// the same robot).
 pub fn write_recording(recording: &Recording, config: &Config, out: &Path) -> Result<()> {
-    csv_io::write(recording, out).with_context(|| format!("writing {}", out.display()))?;
+    ecowalker_io::recording_csv::write(recording, out)?;
     let sidecar = config_arg::sidecar(out);
     write_json(&sidecar, config)?;
     eprintln!("recording: {} ({} samples), configuration: {}", out.display(), recording.len(), sidecar.display());

@@ -3,8 +3,8 @@
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
-use crate::units;
 use crate::variables::{Causality, Component, VarType, Variable};
+use ecowalker_model::units;
 
 /// The FMI standard an FMU follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -22,7 +22,6 @@ pub mod plant;
 pub mod platform;
 mod state_bytes;
 mod state_calls;
-pub mod units;
 pub mod variables;
 
 /// The variable tables of both components.

@@ -205,13 +205,10 @@ fn system_structure(plant: &Component, controller: &Component) -> String {
 }
 
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PackageError> {
-    let err = |source| PackageError::Write { path: path.to_path_buf(), source };
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(err)?;
+        std::fs::create_dir_all(dir).map_err(|source| PackageError::Write { path: dir.to_path_buf(), source })?;
     }
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, bytes).map_err(err)?;
-    std::fs::rename(&tmp, path).map_err(err)
+    ecowalker_io::atomic::write_bytes(path, bytes).map_err(|e| PackageError::Write { path: e.path, source: e.source })
 }
 
 /// Writes the four FMUs and the SSP under `out_dir`, each carrying the libraries given (one per

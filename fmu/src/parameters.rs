@@ -1,18 +1,15 @@
 //! The configuration as FMU parameters: every numeric or boolean key of a configuration section
 //! becomes one parameter named by its key (`springs.k_sol_n_per_mm`), with the unit its suffix
-//! names and the meaning and source that `docs/parameters.md` gives (that table is kept equal to the
-//! built-in configurations by a model test). An integer parameter `configuration` selects the paper
+//! names and the meaning and source of the model's parameter table (`parameter_docs`, from which
+//! docs/parameters.md is generated). An integer parameter `configuration` selects the paper
 //! configuration the others start from; a parameter set explicitly overrides it, whatever the order.
 
 use std::collections::BTreeMap;
 
-use ecowalker_model::{Config, ConfigError, presets};
+use ecowalker_model::{Config, ConfigError, parameter_docs, presets};
 use serde_json::Value;
 
-use crate::units;
-
-/// The documented parameter table, read at compile time.
-const PARAMETERS_DOC: &str = include_str!("../../docs/parameters.md");
+use ecowalker_model::units;
 
 /// Whether a parameter is a number or a switch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -49,16 +46,9 @@ pub fn table(sections: &[&str], excluded: &[&str]) -> Vec<Param> {
     out
 }
 
-/// "meaning (source: ...)" from docs/parameters.md.
+/// "meaning Source: ..." from the model's parameter table.
 fn documented(key: &str) -> String {
-    let quoted = format!("`{key}`");
-    PARAMETERS_DOC
-        .lines()
-        .filter(|l| l.starts_with("| `"))
-        .map(|l| l.split('|').map(str::trim).collect::<Vec<_>>())
-        .find(|cells| cells.get(1) == Some(&quoted.as_str()))
-        .map(|cells| format!("{} Source: {}.", cells[6], cells[5].replace('*', "")))
-        .unwrap_or_default()
+    parameter_docs::doc(key).map(|d| format!("{} Source: {}.", d.meaning, d.source_text())).unwrap_or_default()
 }
 
 /// The built-in configuration with FMU index `index` (1 = gas-sol, 2 = sol, 3 = gas).

@@ -1,7 +1,8 @@
 //! EcoWalkerPlant: the robot's physics as a co-simulation component. Inputs: the four motor
 //! current commands and the belt speed; outputs: every channel of a simulated recording that the
 //! plant computes (same names as `simulate`'s CSV columns, SI units); parameters: every physical
-//! value of the configuration. A communication step that is a whole number of physics steps (to a
+//! value of the configuration and the start pose of hips and knees (`start.*`, which default to
+//! the configuration's documented start). A communication step that is a whole number of physics steps (to a
 //! millionth of a step: a master's `t_(k+1) - t_k` rounding does not matter) is taken as that many
 //! steps of exactly `protocol.physics_dt_s`; any other in equal sub-steps no longer than it, with the
 //! variable-step BDF2 coefficients (`ecowalker_model::plant::Plant::substeps`).
@@ -10,7 +11,7 @@ use std::sync::Arc;
 
 use ecowalker_model::conventions::{Joint, MOTORS, Side, X, Z, q_index};
 use ecowalker_model::recording::channels;
-use ecowalker_model::simulate::start_plant;
+use ecowalker_model::simulate::{plant_in_pose, start_joints};
 use ecowalker_model::state::Previous;
 use ecowalker_model::{Inputs, Outputs, Plant, State};
 
@@ -18,13 +19,48 @@ use crate::instance::Core;
 use crate::parameters::{self, Param, ParamValues};
 use crate::params_vars;
 use crate::state_bytes::{Reader, Writer};
-use crate::units;
 use crate::variables::{Causality, Component, Variable};
+use ecowalker_model::units;
 
 pub const MODEL_IDENTIFIER: &str = "EcoWalkerPlant";
 const KIND: u8 = 1;
 const FIRST_INPUT_VR: u32 = 10;
 const FIRST_OUTPUT_VR: u32 = 100;
+/// Value reference of the first start-pose parameter.
+const FIRST_START_VR: u32 = 50;
+
+/// The joints whose start angle is a parameter (`start.left_hip_rad`, ...); the ankles' is
+/// `protocol.initial_ankle_deg`, the toes start at their stop.
+const START_JOINTS: [(Side, Joint); 4] =
+    [(Side::Left, Joint::Hip), (Side::Left, Joint::Knee), (Side::Right, Joint::Hip), (Side::Right, Joint::Knee)];
+
+fn start_key((side, joint): (Side, Joint)) -> String {
+    channels::start_angle(side, joint)
+}
+
+/// The start pose's parameters, rad; each one not set is the configuration's documented start
+/// (the CPG's reference at its initial phase, the pose `simulate` starts from).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct StartPose([Option<f64>; 4]);
+
+impl StartPose {
+    /// The pose, rad, per side (hip, knee, ankle, toe).
+    fn joints(&self, config: &ecowalker_model::Config) -> [[f64; 4]; 2] {
+        let mut joints = start_joints(config);
+        for (&(side, joint), set) in START_JOINTS.iter().zip(self.0) {
+            if let Some(angle) = set {
+                joints[side.index()][joint.index()] = angle;
+            }
+        }
+        joints
+    }
+
+    /// Start angle `i` of [`START_JOINTS`], rad.
+    fn get(&self, config: &ecowalker_model::Config, i: usize) -> f64 {
+        let (side, joint) = START_JOINTS[i];
+        self.0[i].unwrap_or_else(|| start_joints(config)[side.index()][joint.index()])
+    }
+}
 
 /// Protocol keys that describe a run, not the plant (the belt speed is an input here).
 /// (The command latency is the master's: a Jacobi master imposes it, a Gauss-Seidel one does not.)
@@ -176,11 +212,33 @@ fn output_rows() -> Vec<(String, Out, String)> {
 
 impl Table {
     pub fn new() -> Self {
-        let params = parameters::table(
-            &["body", "springs", "stops", "contact", "motor", "controller", "protocol"],
-            &NOT_PLANT_KEYS,
-        );
+        let params = parameters::table(&["body", "springs", "stops", "contact", "motor", "protocol"], &NOT_PLANT_KEYS);
         let mut variables = params_vars::rows(&params);
+        let preset = ParamValues::default().config().expect("the built-in configuration is valid");
+        let ranges = |joint: Joint| {
+            let s = &preset.stops;
+            match joint {
+                Joint::Hip => (s.hip_min_deg, s.hip_max_deg),
+                _ => (s.knee_min_deg, s.knee_max_deg),
+            }
+        };
+        for (i, &(side, joint)) in START_JOINTS.iter().enumerate() {
+            let mut v = Variable::real(
+                start_key((side, joint)),
+                FIRST_START_VR + i as u32,
+                Causality::Parameter,
+                Some("rad"),
+            )
+            .describe(format!(
+                "{} {} angle at the start (the paper's signs); by default the configuration's documented start pose, \
+                     the CPG's reference at its initial phase (as `ecowalker simulate` starts)",
+                side.name(),
+                joint.name()
+            ))
+            .start(StartPose::default().get(&preset, i));
+            (v.min, v.max) = (Some(ranges(joint).0.to_radians()), Some(ranges(joint).1.to_radians()));
+            variables.push(v);
+        }
         for (m, &(side, joint)) in MOTORS.iter().enumerate() {
             variables.push(
                 Variable::real(current_command(side, joint), FIRST_INPUT_VR + m as u32, Causality::Input, Some("A"))
@@ -214,7 +272,7 @@ impl Table {
         }
         let component = Component::new(
             MODEL_IDENTIFIER,
-            "EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. The controller.* parameters set only the documented start pose (hips and knees at the CPG references of the initial phases).",
+            "EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. It starts in the pose of its start.* parameters (by default the configuration's documented start).",
             variables,
             1e-3,
         );
@@ -233,9 +291,10 @@ impl Default for Table {
 pub struct PlantCore {
     table: Arc<Table>,
     params: ParamValues,
+    start: StartPose,
     inputs: Inputs,
-    /// The plant and the parameters it was built from (after `initialize`).
-    plant: Option<(Plant, ParamValues)>,
+    /// The plant and the parameters and start pose it was built from (after `initialize`).
+    plant: Option<(Plant, ParamValues, StartPose)>,
     start_time: f64,
     outputs: Option<Outputs>,
 }
@@ -245,6 +304,7 @@ impl PlantCore {
         PlantCore {
             table,
             params: ParamValues::default(),
+            start: StartPose::default(),
             inputs: Inputs::default(),
             plant: None,
             start_time: 0.0,
@@ -253,11 +313,12 @@ impl PlantCore {
     }
 
     fn plant(&mut self) -> Result<&mut Plant, String> {
-        self.plant.as_mut().map(|(p, _)| p).ok_or_else(|| "the plant is built on entering initialisation mode".into())
+        self.plant.as_mut().map(|(p, ..)| p).ok_or_else(|| "the plant is built on entering initialisation mode".into())
     }
 
-    fn build(params: &ParamValues, start_time: f64) -> Result<Plant, String> {
-        let mut plant = start_plant(&params.config().map_err(|e| e.to_string())?);
+    fn build(params: &ParamValues, start: &StartPose, start_time: f64) -> Result<Plant, String> {
+        let config = params.config().map_err(|e| e.to_string())?;
+        let mut plant = plant_in_pose(&config, start.joints(&config));
         plant.set_time(start_time);
         Ok(plant)
     }
@@ -274,6 +335,9 @@ impl Core for PlantCore {
         }
         if let Some(p) = params_vars::param(&self.table.params, vr) {
             return Ok(self.params.get(&p.key));
+        }
+        if let Some(i) = start_index(vr) {
+            return Ok(self.start.get(&self.params.config().map_err(|e| e.to_string())?, i));
         }
         if (FIRST_INPUT_VR..FIRST_INPUT_VR + 4).contains(&vr) {
             return Ok(self.inputs.currents[(vr - FIRST_INPUT_VR) as usize]);
@@ -301,6 +365,18 @@ impl Core for PlantCore {
             let p = p.clone();
             return self.params.set(&p, value);
         }
+        if let Some(i) = start_index(vr) {
+            let v = self.table.component.by_vr(vr).expect("a start parameter");
+            let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+            if !(value.is_finite() && (lo..=hi).contains(&value)) {
+                return Err(format!(
+                    "parameter {} must lie in [{lo}, {hi}] rad (the joint's stops), got {value}",
+                    v.name
+                ));
+            }
+            self.start.0[i] = Some(value);
+            return Ok(());
+        }
         let name = self.table.component.by_vr(vr).map_or("?", |v| v.name.as_str()).to_string();
         if !value.is_finite() {
             return Err(format!("input {name} must be finite, got {value}"));
@@ -311,7 +387,7 @@ impl Core for PlantCore {
             _ => return Err(format!("{name} cannot be set")),
         }
         let inputs = self.inputs;
-        if let Some((plant, _)) = self.plant.as_mut() {
+        if let Some((plant, ..)) = self.plant.as_mut() {
             plant.set_inputs(inputs);
         }
         self.outputs = None;
@@ -335,11 +411,12 @@ impl Core for PlantCore {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        let same = self.plant.as_ref().is_some_and(|(_, built)| *built == self.params) && self.start_time == start_time;
+        let same = self.plant.as_ref().is_some_and(|(_, built, pose)| *built == self.params && *pose == self.start)
+            && self.start_time == start_time;
         if !same {
-            let mut plant = Self::build(&self.params, start_time)?;
+            let mut plant = Self::build(&self.params, &self.start, start_time)?;
             plant.set_inputs(self.inputs);
-            self.plant = Some((plant, self.params.clone()));
+            self.plant = Some((plant, self.params.clone(), self.start));
             self.start_time = start_time;
             self.outputs = None;
         }
@@ -348,14 +425,20 @@ impl Core for PlantCore {
 
     fn setup(&self) -> String {
         let dt = self.params.get("protocol.physics_dt_s");
+        let set: Vec<String> = START_JOINTS
+            .iter()
+            .zip(self.start.0)
+            .filter_map(|(&j, v)| v.map(|v| format!("{} = {v} rad", start_key(j))))
+            .collect();
+        let pose = if set.is_empty() { "the documented start pose".to_string() } else { set.join(", ") };
         format!(
-            "{}; physics step {dt} s (a communication step that is a whole number of them is taken as exactly that many; any other in equal sub-steps no longer than it)",
+            "{}; starting from {pose}; physics step {dt} s (a communication step that is a whole number of them is taken as exactly that many; any other in equal sub-steps no longer than it)",
             self.params.describe()
         )
     }
 
     fn time(&self) -> f64 {
-        self.plant.as_ref().map_or(self.start_time, |(p, _)| p.state().t)
+        self.plant.as_ref().map_or(self.start_time, |(p, ..)| p.state().t)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
@@ -373,11 +456,14 @@ impl Core for PlantCore {
 
     fn serialize(&self) -> Vec<u8> {
         let mut w = Writer::default();
-        w.params(KIND, &self.params).f64(self.start_time).f64s(&self.inputs.currents).f64(self.inputs.belt_speed);
+        w.params(KIND, &self.params);
+        write_pose(&mut w, &self.start);
+        w.f64(self.start_time).f64s(&self.inputs.currents).f64(self.inputs.belt_speed);
         match &self.plant {
-            Some((plant, built)) => {
+            Some((plant, built, pose)) => {
                 w.u8(1);
                 w.params(KIND, built);
+                write_pose(&mut w, pose);
                 let s = plant.state();
                 w.f64(s.t).f64s(s.q.as_slice()).f64s(s.v.as_slice());
                 // The two-step integrator's memory: without it a restored run would differ.
@@ -400,11 +486,13 @@ impl Core for PlantCore {
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), String> {
         let mut r = Reader::new(bytes);
         let params = r.params(KIND)?;
+        let start = read_pose(&mut r)?;
         let start_time = r.f64()?;
         let inputs = Inputs { currents: r.f64s::<4>()?, belt_speed: r.f64()? };
         let plant = if r.u8()? == 1 {
             let built = r.params(KIND)?;
-            let mut plant = Self::build(&built, start_time)?;
+            let pose = read_pose(&mut r)?;
+            let mut plant = Self::build(&built, &pose, start_time)?;
             let mut state = plant.state().clone();
             state.t = r.f64()?;
             state.q.copy_from_slice(&r.f64s::<10>()?);
@@ -425,16 +513,91 @@ impl Core for PlantCore {
             }
             plant.set_state(state);
             plant.set_inputs(inputs);
-            Some((plant, built))
+            Some((plant, built, pose))
         } else {
             None
         };
         r.finish()?;
-        *self = PlantCore { table: self.table.clone(), params, inputs, plant, start_time, outputs: None };
+        *self = PlantCore { table: self.table.clone(), params, start, inputs, plant, start_time, outputs: None };
         Ok(())
     }
 
     fn clone_box(&self) -> Box<dyn Core> {
         Box::new(self.clone())
+    }
+}
+
+/// The start parameter behind `vr`, as an index into [`START_JOINTS`].
+fn start_index(vr: u32) -> Option<usize> {
+    vr.checked_sub(FIRST_START_VR).map(|i| i as usize).filter(|&i| i < START_JOINTS.len())
+}
+
+/// A start pose in a saved state: per joint, 0 (the documented start) or 1 and the angle.
+fn write_pose(w: &mut Writer, pose: &StartPose) {
+    for v in pose.0 {
+        match v {
+            Some(angle) => w.u8(1).f64(angle),
+            None => w.u8(0),
+        };
+    }
+}
+
+fn read_pose(r: &mut Reader) -> Result<StartPose, String> {
+    let mut pose = StartPose::default();
+    for slot in &mut pose.0 {
+        *slot = match r.u8()? {
+            0 => None,
+            1 => Some(r.f64()?),
+            _ => return Err("saved state has an invalid start pose".into()),
+        };
+    }
+    Ok(pose)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ecowalker_model::presets;
+
+    fn vr(core: &PlantCore, name: &str) -> u32 {
+        core.component().by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    }
+
+    /// The plant's own start angles: by default the configuration's documented start (the pose
+    /// `simulate` starts from, bit for bit), following `configuration`; set, the plant starts there.
+    #[test]
+    fn the_start_pose_is_the_plants_own_parameters() {
+        let mut core = PlantCore::new(Arc::new(Table::new()));
+        assert!(core.component().by_name("controller.left_initial_phase_cycles").is_none(), "no controller keys");
+        let hip = vr(&core, "start.left_hip_rad");
+        let knee = vr(&core, "start.right_knee_rad");
+        let gas_sol = start_joints(&presets::preset("gas-sol").unwrap());
+        assert_eq!(core.get_real(hip).unwrap().to_bits(), gas_sol[0][0].to_bits());
+        assert_eq!(core.get_real(knee).unwrap().to_bits(), gas_sol[1][1].to_bits());
+        // Follows the configuration while not set (SOL's hip offset is 2.5 deg, GAS+SOL's 5).
+        core.set_integer(params_vars::CONFIGURATION_VR, 2).unwrap();
+        let sol = start_joints(&presets::preset("sol").unwrap());
+        assert_eq!(core.get_real(hip).unwrap().to_bits(), sol[0][0].to_bits());
+        core.set_integer(params_vars::CONFIGURATION_VR, 1).unwrap();
+        // Left at its defaults, the plant starts as simulate's does.
+        core.initialize(0.0).unwrap();
+        let native = ecowalker_model::simulate::start_plant(&presets::preset("gas-sol").unwrap());
+        assert_eq!(core.plant().unwrap().state().q, native.state().q);
+        // Set, it starts there; out of the stops it is refused and the old value kept.
+        core.set_real(hip, 0.2).unwrap();
+        let e = core.set_real(hip, 2.0).unwrap_err();
+        assert!(e.contains("start.left_hip_rad") && e.contains("stops"), "{e}");
+        assert!(core.set_real(hip, f64::NAN).is_err());
+        assert_eq!(core.get_real(hip).unwrap(), 0.2);
+        let saved = core.serialize();
+        core.initialize(0.0).unwrap();
+        let angle = vr(&core, &channels::angle(Side::Left, Joint::Hip));
+        assert_eq!(core.get_real(angle).unwrap(), 0.2);
+        // A saved state carries the pose.
+        let mut restored = PlantCore::new(Arc::new(Table::new()));
+        restored.deserialize(&saved).unwrap();
+        assert_eq!(restored.get_real(hip).unwrap(), 0.2);
+        restored.initialize(0.0).unwrap();
+        assert_eq!(restored.plant().unwrap().state().q, core.plant().unwrap().state().q);
     }
 }

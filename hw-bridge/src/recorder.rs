@@ -13,6 +13,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use crossbeam_queue::ArrayQueue;
+use ecowalker_io::recording_csv;
 use ecowalker_model::Recording;
 
 /// The most columns a row can have (time, encoder-only sensors, six per motor, totals).
@@ -99,7 +100,7 @@ pub struct Writer {
     bytes_ok: u64,
     rows_in_file: u64,
     memory: Recording,
-    line: String,
+    line: Vec<u8>,
 }
 
 /// A recorder for rows of `columns`, with room for `ring_rows` rows in flight and `total_rows` in
@@ -120,7 +121,7 @@ pub fn create(
     let (file, bytes_ok) = match path {
         Some(p) => {
             let mut f = File::create(p).map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", p.display())))?;
-            let header = format!("{}\n", columns.join(","));
+            let header = recording_csv::header(columns);
             f.write_all(header.as_bytes())
                 .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", p.display())))?;
             (Some((f, p.display().to_string())), header.len() as u64)
@@ -135,14 +136,8 @@ pub fn create(
     });
     let mut memory = Recording::with_columns(columns.to_vec());
     memory.reserve(total_rows);
-    let writer = Writer {
-        shared: shared.clone(),
-        file,
-        bytes_ok,
-        rows_in_file: 0,
-        memory,
-        line: String::with_capacity(1 << 16),
-    };
+    let writer =
+        Writer { shared: shared.clone(), file, bytes_ok, rows_in_file: 0, memory, line: Vec::with_capacity(1 << 16) };
     Ok((Recorder { shared, overflow_rows: 0 }, writer))
 }
 
@@ -203,14 +198,7 @@ impl Writer {
             c.push(v);
         }
         if self.file.is_some() {
-            use std::fmt::Write as _;
-            for (k, v) in row.values().iter().enumerate() {
-                if k > 0 {
-                    self.line.push(',');
-                }
-                let _ = write!(self.line, "{v}");
-            }
-            self.line.push('\n');
+            recording_csv::append_row(&mut self.line, row.values().iter().copied());
         }
     }
 
@@ -218,8 +206,8 @@ impl Writer {
     /// (a full disk leaves a readable CSV) and the failure is flagged for the loop.
     fn write_batch(&mut self) {
         let Some((file, name)) = self.file.as_mut() else { return };
-        let rows = self.line.bytes().filter(|&b| b == b'\n').count() as u64;
-        match file.write_all(self.line.as_bytes()) {
+        let rows = self.line.iter().filter(|&&b| b == b'\n').count() as u64;
+        match file.write_all(&self.line) {
             Ok(()) => {
                 self.bytes_ok += self.line.len() as u64;
                 self.rows_in_file += rows;

@@ -20,6 +20,7 @@ pub mod integrator;
 pub mod kinematics;
 pub mod model;
 pub mod paper;
+pub mod parameter_docs;
 pub mod passive;
 pub mod plant;
 pub mod presets;
@@ -27,6 +28,7 @@ pub mod recording;
 pub mod simulate;
 pub mod state;
 pub mod trig;
+pub mod units;
 
 pub use config::Config;
 pub use error::{AnalysisError, ConfigError, StepError};

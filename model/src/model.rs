@@ -3,6 +3,7 @@
 
 use crate::config::Config;
 use crate::conventions::NQ;
+use crate::units;
 
 /// Per-leg segment data in SI.
 #[derive(Debug, Clone, PartialEq)]
@@ -172,21 +173,21 @@ impl Model {
         };
         let s = &c.springs;
         let springs = Springs {
-            k_sol: s.k_sol_n_per_mm * 1e3,
-            k_gas: s.k_gas_n_per_mm * 1e3,
+            k_sol: units::n_per_mm(s.k_sol_n_per_mm),
+            k_gas: units::n_per_mm(s.k_gas_n_per_mm),
             r_sol: s.r_sol_m,
             r_gas_ankle: s.r_gas_ankle_m,
             r_gas_knee: s.r_gas_knee_m,
             sol_rest_ankle: s.sol_rest_ankle_deg.to_radians(),
             gas_rest_ankle: s.gas_rest_ankle_deg.to_radians(),
             gas_rest_knee: s.gas_rest_knee_deg.to_radians(),
-            k_vas: s.k_vas_n_per_mm * 1e3,
+            k_vas: units::n_per_mm(s.k_vas_n_per_mm),
             r_vas: s.r_vas_m,
             vas_rest_knee: s.vas_rest_knee_deg.to_radians(),
             // N mm / deg -> N m / rad
-            k_toe: s.k_toe_nmm_per_deg * 1e-3 * 180.0 / std::f64::consts::PI,
+            k_toe: units::nmm_per_deg(s.k_toe_nmm_per_deg),
             toe_rest: s.toe_spring_rest_deg.to_radians(),
-            k_toe_tendon: s.k_toe_tendon_n_per_mm * 1e3,
+            k_toe_tendon: units::n_per_mm(s.k_toe_tendon_n_per_mm),
             toe_tendon_r_knee: s.toe_tendon_r_knee_m,
             toe_tendon_r_toe: s.toe_tendon_r_toe_m,
             toe_tendon_r_ankle: s.toe_tendon_r_ankle_m,

@@ -29,6 +29,11 @@ pub mod channels {
     pub fn angle(side: Side, joint: Joint) -> String {
         format!("{}_{}_angle_rad", side.name(), joint.name())
     }
+    /// The plant FMU's start angle parameter of a hip or knee (`start.left_hip_rad`; rad, so that
+    /// the pose `simulate` computes passes through a master exactly).
+    pub fn start_angle(side: Side, joint: Joint) -> String {
+        format!("start.{}_{}_rad", side.name(), joint.name())
+    }
     pub fn velocity(side: Side, joint: Joint) -> String {
         format!("{}_{}_velocity_radps", side.name(), joint.name())
     }

@@ -13,6 +13,15 @@ use crate::plant::{Inputs, Outputs, Plant, standing_state};
 use crate::recording::Recording;
 use crate::state::State;
 
+/// The names of the ways a walk ends, as every output writes them (summaries, sweep tables, logs).
+pub mod outcome_names {
+    pub const WALKED: &str = "walked";
+    pub const FELL: &str = "fell";
+    pub const DIVERGED: &str = "diverged";
+    /// Walked the whole protocol without falling, but the analysis found no gait.
+    pub const NO_GAIT: &str = "no_gait";
+}
+
 /// How a walk ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Outcome {
@@ -30,24 +39,29 @@ impl Outcome {
     }
     pub fn name(&self) -> &'static str {
         match self {
-            Outcome::Walked => "walked",
-            Outcome::Fell { .. } => "fell",
-            Outcome::Diverged { .. } => "diverged",
+            Outcome::Walked => outcome_names::WALKED,
+            Outcome::Fell { .. } => outcome_names::FELL,
+            Outcome::Diverged { .. } => outcome_names::DIVERGED,
         }
     }
 }
 
-/// The documented start state: hips and knees at the CPG's references for its initial phases,
-/// ankles at `initial_ankle_deg`, toes at 0, the lowest contact point `initial_clearance_m` above the
-/// ground, at rest but for `initial_speed_mps` forward.
-pub fn start_state(model: &Model, settings: &ControllerSettings) -> State {
-    let p = &model.config.protocol;
-    let ankle = p.initial_ankle_deg.to_radians();
-    let joints = Side::BOTH.map(|side| {
+/// The documented start pose, rad, per side (hip, knee, ankle, toe): hips and knees at the CPG's
+/// references for its initial phases, ankles at `initial_ankle_deg`, toes at 0.
+pub fn start_joints(config: &Config) -> [[f64; 4]; 2] {
+    let settings = ControllerSettings::from_config(&config.controller);
+    let ankle = config.protocol.initial_ankle_deg.to_radians();
+    Side::BOTH.map(|side| {
         let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
         [hip, knee, ankle, 0.0]
-    });
-    standing_state(model, joints, p.initial_clearance_m, p.initial_speed_mps)
+    })
+}
+
+/// The documented start state: the start pose ([`start_joints`]), the lowest contact point
+/// `initial_clearance_m` above the ground, at rest but for `initial_speed_mps` forward.
+pub fn start_state(model: &Model) -> State {
+    let p = &model.config.protocol;
+    standing_state(model, start_joints(&model.config), p.initial_clearance_m, p.initial_speed_mps)
 }
 
 /// A running closed-loop simulation.
@@ -64,11 +78,17 @@ pub struct Simulation {
 /// The plant of `config` in its documented start state, the belt at the protocol's speed (the
 /// plant of `simulate`, of the plant FMU and of the virtual robot).
 pub fn start_plant(config: &Config) -> Plant {
+    plant_in_pose(config, start_joints(config))
+}
+
+/// The plant of `config` standing in `joints` (rad, per side: hip, knee, ankle, toe), placed and
+/// pushed as the documented start state is, the belt at the protocol's speed.
+pub fn plant_in_pose(config: &Config, joints: [[f64; 4]; 2]) -> Plant {
     let model = Model::from_config(config);
-    let settings = ControllerSettings::from_config(&config.controller);
-    let state = start_state(&model, &settings);
+    let p = &config.protocol;
+    let state = standing_state(&model, joints, p.initial_clearance_m, p.initial_speed_mps);
     let mut plant = Plant::new(model, state);
-    plant.set_inputs(Inputs { currents: [0.0; 4], belt_speed: config.protocol.belt_speed_mps });
+    plant.set_inputs(Inputs { currents: [0.0; 4], belt_speed: p.belt_speed_mps });
     plant
 }
 

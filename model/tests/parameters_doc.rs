@@ -1,49 +1,39 @@
-//! docs/parameters.md lists every configuration key with the built-in configurations' values.
+//! The parameter table in code (`parameter_docs`) documents every configuration key, once, and no
+//! key the configuration does not have. (docs/parameters.md is generated from it; a test of the
+//! `ecowalker` crate fails when the committed file is stale.)
 
+use ecowalker_model::parameter_docs::{self, PARAMETERS};
 use ecowalker_model::presets;
-use serde_json::Value;
 
-fn leaves(v: &Value, prefix: &str, out: &mut Vec<(String, Value)>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                let p = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
-                leaves(x, &p, out);
-            }
-        }
-        _ => out.push((prefix.to_string(), v.clone())),
+#[test]
+fn every_configuration_key_is_documented_once() {
+    for name in presets::PRESET_NAMES {
+        let config = serde_json::to_value(presets::preset(name).unwrap()).unwrap();
+        let keys: Vec<String> = parameter_docs::leaves(&config).into_iter().map(|(k, _)| k).collect();
+        let mut documented: Vec<&str> = PARAMETERS.iter().map(|d| d.key).collect();
+        let missing: Vec<&String> = keys.iter().filter(|k| !documented.contains(&k.as_str())).collect();
+        assert!(missing.is_empty(), "{name}: undocumented keys {missing:?}");
+        let extra: Vec<&&str> = documented.iter().filter(|d| !keys.iter().any(|k| k == *d)).collect();
+        assert!(extra.is_empty(), "documented keys the configuration does not have: {extra:?}");
+        documented.sort();
+        let n = documented.len();
+        documented.dedup();
+        assert_eq!(documented.len(), n, "a key documented twice");
+    }
+    for d in PARAMETERS {
+        assert!(d.meaning.ends_with('.') && d.meaning.len() > 10, "{}: meaning `{}`", d.key, d.meaning);
     }
 }
 
 #[test]
-fn every_parameter_is_documented_with_its_values() {
-    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/parameters.md")).unwrap();
-    let rows: Vec<Vec<String>> = doc
-        .lines()
-        .filter(|l| l.starts_with("| `"))
-        .map(|l| l.split('|').map(|c| c.trim().trim_matches('`').to_string()).collect())
-        .collect();
-    let presets: Vec<Value> =
-        presets::PRESET_NAMES.iter().map(|n| serde_json::from_str(presets::preset_json(n).unwrap()).unwrap()).collect();
-    let mut keys = Vec::new();
-    leaves(&presets[0], "", &mut keys);
-    let mut missing = Vec::new();
-    for (key, _) in keys.iter().filter(|(k, _)| k != "name") {
-        let Some(row) = rows.iter().find(|r| r[1] == *key) else {
-            missing.push(key.clone());
-            continue;
-        };
-        for (i, p) in presets.iter().enumerate() {
-            let value = key.split('.').fold(p, |v, part| &v[part]);
-            let documented: Value = serde_json::from_str(&row[2 + i]).unwrap();
-            assert!(
-                value.as_f64() == documented.as_f64() && value.as_bool() == documented.as_bool(),
-                "{key} in {}: docs say {documented}, configuration has {value}",
-                presets::PRESET_NAMES[i]
-            );
-        }
-        assert!(!row[5].is_empty() && !row[6].is_empty(), "{key}: no source or meaning");
-    }
-    assert!(missing.is_empty(), "undocumented parameters: {missing:?}");
-    assert_eq!(rows.len(), keys.len() - 1, "the table lists keys the configuration does not have");
+fn the_markdown_table_has_one_row_per_key_with_the_presets_values() {
+    let table = parameter_docs::markdown_table();
+    let row = table.lines().find(|l| l.starts_with("| `springs.k_sol_n_per_mm`")).unwrap();
+    // Table II: SOL stiffness 4.5 / 6.1 / 0 N/mm in GAS+SOL / SOL / GAS.
+    assert_eq!(
+        row,
+        "| `springs.k_sol_n_per_mm` | 4.5 | 6.1 | 0.0 | paper | Soleus spring stiffness (paper, Table II). |"
+    );
+    assert_eq!(table.lines().count(), PARAMETERS.len() + 2);
+    assert!(!table.contains("(undocumented)") && !table.contains("| - |"));
 }

@@ -78,6 +78,19 @@ fn all_three_configurations_walk_120_s_as_in_the_paper() {
         );
         assert_eq!(c.contacts, 0, "{name}: the swing foot touches the ground");
         assert!(c.swings >= 190, "{name}: both legs' swings");
+        // Both legs walk alike: every symmetry index within 1 % (SOL limped until December 2026,
+        // hips 2.0 and 5.7 W: an index of -96 %).
+        let si = &s.symmetry_index_percent;
+        let indices = [
+            si.hip_motor_power,
+            si.knee_motor_power,
+            si.positive_ankle_power_peak,
+            si.ankle_power_amplification,
+            si.stride_time,
+            si.toe_off,
+        ];
+        println!("{name}: symmetry indices {indices:.2?} %");
+        assert!(indices.iter().all(|i| i.abs() < 1.0), "{name}: the legs differ: {indices:?} %");
     }
     // Table IV's orderings (the paper's central findings).
     assert!(sol.speed_mps >= gs.speed_mps && gs.speed_mps > gas.speed_mps, "speed SOL >= GAS+SOL > GAS");

@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use ecowalker_model::analysis::{self, Summary};
-use ecowalker_model::simulate::{self, Outcome};
+use ecowalker_model::simulate::{self, Outcome, outcome_names};
 use ecowalker_model::{Config, Model, Recording};
 
 /// How a point ended. A fall or divergence is a result, never an error.
@@ -20,10 +20,10 @@ pub enum PointOutcome {
 impl PointOutcome {
     pub fn name(self) -> &'static str {
         match self {
-            PointOutcome::Walked => "walked",
-            PointOutcome::Fell => "fell",
-            PointOutcome::Diverged => "diverged",
-            PointOutcome::NoGait => "no_gait",
+            PointOutcome::Walked => outcome_names::WALKED,
+            PointOutcome::Fell => outcome_names::FELL,
+            PointOutcome::Diverged => outcome_names::DIVERGED,
+            PointOutcome::NoGait => outcome_names::NO_GAIT,
         }
     }
 }

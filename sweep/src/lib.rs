@@ -7,6 +7,7 @@
 //! configuration's robustness set (friction, perturbed starts, assumed parameters, physics steps).
 
 pub mod cmaes;
+pub mod convergence;
 pub mod derived;
 pub mod design;
 pub mod error;

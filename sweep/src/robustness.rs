@@ -14,7 +14,7 @@ use ecowalker_model::presets;
 
 use crate::evaluate::{PointOutcome, evaluate};
 
-/// The assumed physical parameters (docs/parameters.md's *assumed* values, without the start state,
+/// The assumed physical parameters (the parameter table's *assumed* values, without the start state,
 /// which (b) perturbs, and without the PD gains, whose values are the paper's and only their unit is
 /// assumed). A test keeps this list equal to the document's.
 pub const ASSUMED_PARAMETERS: [&str; 32] = [
@@ -105,6 +105,26 @@ fn number(x: f64) -> String {
     format!("{x:?}")
 }
 
+/// Start `k` (from 0) of seed `seed` perturbed from `base`'s: both CPG phases by up to +-0.1 cycle,
+/// a push of up to +-0.2 m/s, both ankles by up to +-5 deg (uniform), rounded so that the listed
+/// start is the one walked. The overrides, as (key, value). `ecowalker tune` draws its perturbed
+/// starts from here too, with its own seed.
+pub fn perturbed_start(base: &Config, seed: u64, k: usize) -> [(&'static str, f64); 4] {
+    let (c, p) = (&base.controller, &base.protocol);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (0x9e37_79b9_7f4a_7c15u64.wrapping_mul(k as u64 + 1)));
+    let left = c.left_initial_phase_cycles + rng.random_range(-0.1..0.1);
+    let right = c.right_initial_phase_cycles + rng.random_range(-0.1..0.1);
+    let speed = p.initial_speed_mps + rng.random_range(-0.2..0.2);
+    let ankle = p.initial_ankle_deg + rng.random_range(-5.0..5.0);
+    let r = |x: f64, d: i32| (x * 10f64.powi(d)).round() / 10f64.powi(d);
+    [
+        ("controller.left_initial_phase_cycles", r(left.rem_euclid(1.0), 4)),
+        ("controller.right_initial_phase_cycles", r(right.rem_euclid(1.0), 4)),
+        ("protocol.initial_speed_mps", r(speed, 4)),
+        ("protocol.initial_ankle_deg", r(ankle, 3)),
+    ]
+}
+
 /// The cases of `base`'s set. Parameters whose value is 0 are not moved (-10 % of 0 is 0), and a
 /// key missing from the configuration is an error.
 pub fn cases(base: &Config, o: &SetOptions) -> Result<Vec<Case>, String> {
@@ -118,27 +138,13 @@ pub fn cases(base: &Config, o: &SetOptions) -> Result<Vec<Case>, String> {
             sets: vec![format!("contact.friction_coefficient={}", number(mu))],
         });
     }
-    let c = &base.controller;
-    let p = &base.protocol;
     for k in 0..if o.quick { o.starts.min(3) } else { o.starts } {
-        let mut rng = ChaCha8Rng::seed_from_u64(o.seed ^ (0x9e37_79b9_7f4a_7c15u64.wrapping_mul(k as u64 + 1)));
-        let left = c.left_initial_phase_cycles + rng.random_range(-0.1..0.1);
-        let right = c.right_initial_phase_cycles + rng.random_range(-0.1..0.1);
-        let speed = p.initial_speed_mps + rng.random_range(-0.2..0.2);
-        let ankle = p.initial_ankle_deg + rng.random_range(-5.0..5.0);
-        // Rounded so that the listed start is the one walked.
-        let r = |x: f64, d: i32| (x * 10f64.powi(d)).round() / 10f64.powi(d);
-        let (left, right, speed, ankle) =
-            (r(left.rem_euclid(1.0), 4), r(right.rem_euclid(1.0), 4), r(speed, 4), r(ankle, 3));
+        let start = perturbed_start(base, o.seed, k);
+        let [(_, left), (_, right), (_, speed), (_, ankle)] = start;
         out.push(Case {
             family: Family::Start,
             label: format!("phases {left:.4}/{right:.4} cycles, push {speed:+.4} m/s, ankles {ankle:+.3} deg"),
-            sets: vec![
-                format!("controller.left_initial_phase_cycles={}", number(left)),
-                format!("controller.right_initial_phase_cycles={}", number(right)),
-                format!("protocol.initial_speed_mps={}", number(speed)),
-                format!("protocol.initial_ankle_deg={}", number(ankle)),
-            ],
+            sets: start.iter().map(|(key, v)| format!("{key}={}", number(*v))).collect(),
         });
     }
     let values = serde_json::to_value(base).map_err(|e| e.to_string())?;
@@ -245,17 +251,13 @@ pub fn tally(results: &[CaseResult], family: Family) -> (usize, usize) {
 mod tests {
     use super::*;
 
-    /// The list is docs/parameters.md's assumed values, less the start state and the PD gains.
+    /// The list is the parameter table's assumed values, less the start state and the PD gains.
     #[test]
     fn the_assumed_parameters_are_the_documents() {
-        let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/parameters.md")).unwrap();
-        let mut documented: Vec<String> = doc
-            .lines()
-            .filter(|l| l.starts_with("| `"))
-            .filter_map(|l| {
-                let cells: Vec<&str> = l.split('|').map(str::trim).collect();
-                cells[5].starts_with("assumed").then(|| cells[1].trim_matches('`').to_string())
-            })
+        let mut documented: Vec<String> = ecowalker_model::parameter_docs::PARAMETERS
+            .iter()
+            .filter(|d| d.source == ecowalker_model::parameter_docs::Source::Assumed)
+            .map(|d| d.key.to_string())
             .filter(|k| !k.contains("initial_") && !k.contains("_kp_") && !k.contains("_kd_"))
             .collect();
         let mut listed: Vec<String> = ASSUMED_PARAMETERS.iter().map(|s| s.to_string()).collect();

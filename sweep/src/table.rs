@@ -85,15 +85,9 @@ impl Table {
 
     /// Writes the table to `path` (temporary file, then rename).
     pub fn write(&self, path: &Path) -> Result<(), StoreError> {
-        // A leading dot: readers of the folder (pyarrow, polars globs) skip the unfinished file.
-        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        let tmp = path.with_file_name(format!(".{name}.tmp"));
-        let result =
-            self.write_to(&tmp).and_then(|()| std::fs::rename(&tmp, path).map_err(|e| StoreError::io(path, e)));
-        if result.is_err() {
-            let _ = std::fs::remove_file(&tmp);
-        }
-        result
+        let partial = ecowalker_io::atomic::PartialFile::reserve(path);
+        self.write_to(partial.path())?;
+        partial.commit().map_err(|e| StoreError::io(path, e.source))
     }
 
     fn write_to(&self, path: &Path) -> Result<(), StoreError> {

@@ -9,8 +9,6 @@ use std::time::Instant;
 
 use ecowalker_model::{Config, presets};
 use nalgebra::DVector;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::Serialize;
 use serde_json::Value;
@@ -85,6 +83,8 @@ impl Objective {
         let Some(e) = e else { return fall };
         match (e.outcome, self.metric(e)) {
             (PointOutcome::Walked, Some(m)) if m.is_finite() => match self {
+                // Walking backwards is not this robot's gait: scored as no gait.
+                Objective::Speed if m <= 0.0 => base,
                 Objective::Speed => -m,
                 Objective::Cot => m.min(base),
             },
@@ -135,7 +135,7 @@ const FINALISTS: usize = 3;
 #[derive(Debug, Clone, Serialize)]
 pub struct Check {
     pub parameters: Vec<(String, f64)>,
-    /// Objective per start (None: fell or no gait).
+    /// Objective per start (None: fell, no gait, or walked backwards).
     pub per_start: Vec<Option<f64>>,
     pub outcomes: Vec<String>,
     pub falls: usize,
@@ -167,25 +167,20 @@ pub struct Tuning {
     pub wall_s: f64,
 }
 
-/// The start states: the documented one, then seeded perturbations of phase, speed and ankle.
+/// The start states: the documented one, then seeded perturbations drawn as the robustness set's
+/// perturbed starts are (`robustness::perturbed_start`: phases +-0.1 cycle, a push of +-0.2 m/s,
+/// ankles +-5 deg), so that a tuned gait is one that walks from the starts the robustness check
+/// walks it from (with its own seed, so that check stays a held-out one).
 pub fn starts(base: &Config, count: usize, seed: u64) -> Vec<Vec<(String, Value)>> {
     (0..count)
         .map(|k| {
             if k == 0 {
                 return Vec::new();
             }
-            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (0x9e37_79b9_7f4a_7c15u64.wrapping_mul(k as u64)));
-            let c = &base.controller;
-            let p = &base.protocol;
-            let left = (c.left_initial_phase_cycles + rng.random_range(-0.05..0.05)).rem_euclid(1.0);
-            let split = c.right_initial_phase_cycles - c.left_initial_phase_cycles + rng.random_range(-0.03..0.03);
-            let right = (left + split).rem_euclid(1.0);
-            vec![
-                ("controller.left_initial_phase_cycles".into(), number(left)),
-                ("controller.right_initial_phase_cycles".into(), number(right)),
-                ("protocol.initial_speed_mps".into(), number(p.initial_speed_mps + rng.random_range(0.0..0.1))),
-                ("protocol.initial_ankle_deg".into(), number(p.initial_ankle_deg + rng.random_range(-3.0..3.0))),
-            ]
+            crate::robustness::perturbed_start(base, seed, k - 1)
+                .iter()
+                .map(|(key, v)| (key.to_string(), number(*v)))
+                .collect()
         })
         .collect()
 }
@@ -358,7 +353,11 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
         let walks = walks.into_iter().collect::<Result<Vec<_>, _>>()?;
         let per_start: Vec<Option<f64>> = walks
             .iter()
-            .map(|e| if e.outcome == PointOutcome::Walked { o.objective.metric(e) } else { None })
+            // A walk backwards is no gait of this robot's, as in the search's score.
+            .map(|e| {
+                let forward = e.summary.as_ref().is_some_and(|s| s.speed_mps > 0.0);
+                if e.outcome == PointOutcome::Walked && forward { o.objective.metric(e) } else { None }
+            })
             .collect();
         let falls = walks.iter().filter(|e| matches!(e.outcome, PointOutcome::Fell | PointOutcome::Diverged)).count();
         let mean =

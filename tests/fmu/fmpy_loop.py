@@ -3,11 +3,13 @@ FMI master): 1 ms communication steps; at each step the plant's angles go to the
 controller's current commands (read after its inputs are set: its sample) go to the plant, then
 both step. Writes a CSV with the columns of `ecowalker simulate` (so `ecowalker analyze` reads it).
 
-usage: fmpy_loop.py PLANT.fmu CONTROLLER.fmu DURATION_S OUT.csv [--configuration N] [--config-json F]
+usage: fmpy_loop.py PLANT.fmu CONTROLLER.fmu DURATION_S OUT.csv [--configuration N]
+                    [--plant-parameters F] [--controller-parameters F]
                     [--stepping constant|grid] [--restart-at T]
 
---config-json: a whole configuration file (as `ecowalker tune` writes): every key that is a parameter
-of an FMU (`section.key`) is set on it before initialisation, as any importer would.
+--plant-parameters, --controller-parameters: JSON files of parameter name: value (what
+`ecowalker fmu parameters --config FILE --component plant|controller` prints for a configuration
+file), each set on its FMU before initialisation, as any importer would.
 --stepping: `constant` passes the step h to every doStep; `grid` passes (k+1) h - k h, the difference of
 the master's grid times, as masters that keep time as start + k h do (it differs from h in its last
 bits on most steps).
@@ -50,26 +52,23 @@ class Slave:
         else:
             self.fmu.setInteger([self.vr[name]], [value])
 
-    def set_parameters(self, config):
-        """Sets every parameter of this FMU that `config` (nested sections) names; returns how many."""
-        n = 0
-        for section, values in config.items():
-            if not isinstance(values, dict):
-                continue
-            for key, value in values.items():
-                v = self.var.get(f"{section}.{key}")
-                if v is None or v.causality != "parameter":
-                    continue
-                if v.type in ("Real", "Float64"):
-                    self.set([v.valueReference], [float(value)])
-                elif v.type in ("Integer", "Int32"):
-                    self.set_int(v.name, int(value))
-                elif v.type == "Boolean":
-                    self.fmu.setBoolean([v.valueReference], [bool(value)])
-                else:
-                    sys.exit(f"{v.name}: parameter of type {v.type} not handled")
-                n += 1
-        return n
+    def set_parameters(self, values):
+        """Sets every parameter `values` (name: value) names; `configuration` first, as the FMU
+        wants it (the others then override it). Returns how many."""
+        for name in sorted(values, key=lambda n: n != "configuration"):
+            v = self.var.get(name)
+            if v is None or v.causality != "parameter":
+                sys.exit(f"{self.name}: no parameter {name}")
+            value = values[name]
+            if v.type in ("Real", "Float64"):
+                self.set([v.valueReference], [float(value)])
+            elif v.type in ("Integer", "Int32"):
+                self.set_int(v.name, int(value))
+            elif v.type == "Boolean":
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+            else:
+                sys.exit(f"{v.name}: parameter of type {v.type} not handled")
+        return len(values)
 
     def get(self, vrs):
         return self.fmu.getFloat64(vrs) if self.fmi3 else self.fmu.getReal(vrs)
@@ -127,7 +126,8 @@ def main():
     ap.add_argument("duration", type=float)
     ap.add_argument("out")
     ap.add_argument("--configuration", type=int, default=1)
-    ap.add_argument("--config-json", help="a whole configuration file whose keys set the FMUs' parameters")
+    ap.add_argument("--plant-parameters", help="JSON of the plant's parameters (name: value)")
+    ap.add_argument("--controller-parameters", help="JSON of the controller's parameters (name: value)")
     ap.add_argument("--columns", help="comma-separated recording columns (default: every plant and controller output)")
     ap.add_argument("--stepping", choices=["constant", "grid"], default="constant")
     ap.add_argument("--restart-at", type=float, help="serialise both states at this time and go on in new instances")
@@ -136,12 +136,11 @@ def main():
     ctrl = Slave(a.controller, "controller")
     for s in (plant, ctrl):
         s.set_int("configuration", a.configuration)
-    if a.config_json:
-        with open(a.config_json) as f:
-            config = json.load(f)
-        counts = [s.set_parameters(config) for s in (plant, ctrl)]
-        print(f"parameters set from {a.config_json}: plant {counts[0]}, controller {counts[1]}", file=sys.stderr)
-        assert counts[1] > 0, "no controller parameter in the file"
+    for s, path in ((plant, a.plant_parameters), (ctrl, a.controller_parameters)):
+        if path:
+            with open(path) as f:
+                n = s.set_parameters(json.load(f))
+            print(f"{s.name}: {n} parameters set from {path}", file=sys.stderr)
     # Connect by name, checking units.
     c_in = ctrl.inputs()
     p_in = plant.inputs()

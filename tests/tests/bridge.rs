@@ -93,12 +93,11 @@ fn text(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// A recording's column names and its rows.
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let t = std::fs::read_to_string(path).unwrap();
-    let mut lines = t.lines();
-    let names = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
-    (names, rows)
+    let rec = ecowalker_io::recording_csv::read(path).unwrap_or_else(|e| panic!("{e}"));
+    let rows = (0..rec.len()).map(|i| rec.columns.iter().map(|c| c[i]).collect()).collect();
+    (rec.names, rows)
 }
 
 /// Walking speed after the first 10 s: the start-up (4.8 s ramp, then the gait settling) differs

@@ -17,11 +17,12 @@ fn figure(name: &str, figure: &str) -> ContainerLike {
     Spatial2DView::new(name).with_origin(format!("/figures/{figure}")).into()
 }
 
-/// The tabs, in order; the first is the one the viewer opens with.
-pub const TABS: [&str; 5] = ["Joints", "Motors & forces", "Ankle power", "Gait cycle", "Robot"];
+/// The tabs, in order; the first is the one the viewer opens with: the gait cycle, as the paper's
+/// figures show a walk.
+pub const TABS: [&str; 5] = ["Gait cycle", "Ankle power", "Joints", "Motors & forces", "Robot"];
 
-/// The layout: Joints, Motors & forces, Ankle power, Gait cycle (Figs. 2-4), Robot; `first` (one of
-/// [`TABS`], case-insensitive) moves that tab to the front, where the viewer opens.
+/// The layout: Gait cycle (Figs. 2 and 4), Ankle power (Fig. 3), Joints, Motors & forces, Robot;
+/// `first` (one of [`TABS`], case-insensitive) moves that tab to the front, where the viewer opens.
 pub fn blueprint(first: Option<&str>) -> Blueprint {
     let mut joint_views = Vec::new();
     for joint in Joint::ALL {
@@ -86,7 +87,7 @@ pub fn blueprint(first: Option<&str>) -> Blueprint {
     ])
     .with_column_shares([3.0, 2.0])
     .with_name("Robot");
-    let mut tabs: Vec<ContainerLike> = vec![joints.into(), motors.into(), ankle.into(), cycle.into(), robot.into()];
+    let mut tabs: Vec<ContainerLike> = vec![cycle.into(), ankle.into(), joints.into(), motors.into(), robot.into()];
     if let Some(i) = first.and_then(|f| TABS.iter().position(|t| t.eq_ignore_ascii_case(f))) {
         let tab = tabs.remove(i);
         tabs.insert(0, tab);

@@ -2,9 +2,10 @@
 //! viewer spawned for it.
 
 use std::net::{TcpStream, ToSocketAddrs};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
+use ecowalker_io::atomic::PartialFile;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 
 use crate::ViewerError;
@@ -27,7 +28,7 @@ pub enum Destination {
 /// destination leaves nothing behind.
 pub struct Output {
     stream: Option<RecordingStream>,
-    file: Option<(PathBuf, PathBuf)>,
+    file: Option<PartialFile>,
 }
 
 impl Output {
@@ -35,14 +36,13 @@ impl Output {
         let builder = RecordingStreamBuilder::new(APP_ID).enabled(true);
         Ok(match dest {
             Destination::Save(path) => {
-                let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+                let dir = ecowalker_io::atomic::directory_of(path);
                 if !dir.is_dir() {
                     return Err(ViewerError::Input(format!("no directory {} for {}", dir.display(), path.display())));
                 }
-                let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                let tmp = dir.join(format!(".{name}.partial-{}", std::process::id()));
-                let stream = builder.save(&tmp)?;
-                Output { stream: Some(stream), file: Some((tmp, path.clone())) }
+                let partial = PartialFile::reserve(path);
+                let stream = builder.save(partial.path())?;
+                Output { stream: Some(stream), file: Some(partial) }
             }
             Destination::Connect(url) => {
                 check_reachable(url)?;
@@ -62,9 +62,8 @@ impl Output {
         let stream = self.stream.take().expect("finished once");
         stream.flush_blocking().map_err(|e| ViewerError::Io(format!("flushing the recording: {e}")))?;
         drop(stream);
-        if let Some((tmp, path)) = self.file.take() {
-            std::fs::rename(&tmp, &path)
-                .map_err(|e| ViewerError::Io(format!("cannot create {}: {e}", path.display())))?;
+        if let Some(partial) = self.file.take() {
+            partial.commit().map_err(|e| ViewerError::Io(e.to_string()))?;
         }
         Ok(())
     }
@@ -72,10 +71,9 @@ impl Output {
 
 impl Drop for Output {
     fn drop(&mut self) {
+        // The stream closes its file before the unfinished file is removed.
         drop(self.stream.take());
-        if let Some((tmp, _)) = self.file.take() {
-            let _ = std::fs::remove_file(tmp);
-        }
+        drop(self.file.take());
     }
 }
 

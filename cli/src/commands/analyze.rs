@@ -9,7 +9,7 @@ use ecowalker_model::{Model, analysis};
 
 use crate::commands::simulate::write_json;
 use crate::config_arg::ConfigArgs;
-use crate::{csv_io, table};
+use crate::table;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -32,7 +32,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let sidecar = crate::config_arg::sidecar(&args.recording);
     let config = args.config.load_or(sidecar.exists().then_some(sidecar.as_path()))?;
-    let rec = csv_io::read(&args.recording)?;
+    let rec = ecowalker_io::recording_csv::read(&args.recording)?;
     let model = Model::from_config(&config);
     let transient = args.transient.unwrap_or_else(|| analysis::default_transient_s(config.protocol.transient_s, &rec));
     let a = analysis::analyze(&rec, &model, transient)

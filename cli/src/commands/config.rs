@@ -28,18 +28,26 @@ pub fn run(args: Args) -> Result<()> {
     let json = serde_json::to_value(&c)?;
     let ranges: std::collections::HashMap<String, (f64, f64)> =
         ecowalker_model::Config::ranges().into_iter().map(|(k, lo, hi)| (k, (lo, hi))).collect();
-    let sections = ["body", "springs", "stops", "contact", "motor", "controller", "protocol"];
     writeln!(out, "configuration {}", c.name)?;
-    for p in ecowalker_fmu::parameters::table(&sections, &[]) {
+    for p in ecowalker_model::parameter_docs::PARAMETERS {
         let value = p.key.split('.').try_fold(&json, |v, part| v.get(part)).map_or("-".into(), |v| v.to_string());
-        let unit = p.unit.unwrap_or("");
-        let range = match ranges.get(&p.key) {
+        let unit = ecowalker_model::units::of_config_key(p.key).unwrap_or("");
+        let range = match ranges.get(p.key) {
             Some(&(lo, hi)) if hi < f64::MAX && lo > f64::MIN_POSITIVE => format!("[{lo}, {hi}]"),
             Some(&(lo, _)) if lo == f64::MIN_POSITIVE => "> 0".to_string(),
             Some(&(lo, _)) => format!(">= {lo}"),
             None => String::new(),
         };
-        writeln!(out, "{:<44} {:>12} {:<8} {:<14} {}", p.key, value, unit, range, p.description)?;
+        writeln!(
+            out,
+            "{:<44} {:>12} {:<8} {:<14} {} Source: {}.",
+            p.key,
+            value,
+            unit,
+            range,
+            p.meaning,
+            p.source_text()
+        )?;
     }
     Ok(())
 }

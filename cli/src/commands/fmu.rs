@@ -41,6 +41,18 @@ pub enum FmuCommand {
     /// Co-simulate a controller FMU and a plant FMU (FMI 2.0 or 3.0) with the Rust `fmi` importer:
     /// the closed loop of `simulate`, through the FMUs; writes the same recording, table and summary.
     Cosim(CosimArgs),
+    /// Print the parameter values that make an FMU run a configuration, as JSON (name: value).
+    ///
+    /// For a configuration file (a tuned one, say) in a tool of your own: `configuration`, every
+    /// configuration key the FMU has, and for the plant its start pose (`start.*`, the CPG's
+    /// references at the file's initial phases). Set them before initialisation and the loop is the
+    /// one `simulate --config FILE` walks.
+    Parameters {
+        #[command(flatten)]
+        config: crate::config_arg::ConfigArgs,
+        #[arg(long, value_enum, default_value_t = Which::Plant)]
+        component: Which,
+    },
     /// Print a component's modelDescription.xml (the root modelDescription.xml is the plant's FMI 2.0 one).
     Description {
         #[arg(long, value_enum, default_value_t = Which::Plant)]
@@ -140,6 +152,34 @@ pub fn run(args: Args) -> Result<()> {
             Ok(())
         }
         FmuCommand::Cosim(a) => cosim(a),
+        FmuCommand::Parameters { config, component } => {
+            let config = config.load()?;
+            let [plant, controller] = ecowalker_fmu::components();
+            let c = match component {
+                Which::Plant => plant,
+                Which::Controller => controller,
+            };
+            let index =
+                ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == config.name).map_or(1, |i| i + 1);
+            let json = serde_json::to_value(&config)?;
+            let start = ecowalker_fmu_host::configure::start_pose(&config);
+            let mut out = serde_json::Map::new();
+            for v in c.variables.iter().filter(|v| v.causality == ecowalker_fmu::variables::Causality::Parameter) {
+                let value = if v.name == "configuration" {
+                    Some(serde_json::Value::from(index))
+                } else if let Some((_, deg)) = start.iter().find(|(n, _)| *n == v.name) {
+                    Some(serde_json::Value::from(*deg))
+                } else {
+                    v.name.split('.').try_fold(&json, |node, part| node.get(part)).cloned()
+                };
+                // Fault injection and the like are no configuration's.
+                if let Some(value) = value {
+                    out.insert(v.name.clone(), value);
+                }
+            }
+            out!("{}", serde_json::to_string_pretty(&out)?)?;
+            Ok(())
+        }
         FmuCommand::Description { component, fmi } => {
             let standard = match fmi {
                 2 => Standard::Fmi2,

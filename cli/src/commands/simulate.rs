@@ -60,7 +60,11 @@ pub fn run(args: Args) -> Result<()> {
     let duration = config.protocol.duration_s;
     let outputs = [args.out.as_ref(), args.summary_json.as_ref(), args.curves_json.as_ref(), args.rrd.as_ref()];
     for path in outputs.into_iter().flatten() {
-        crate::atomic::check_output(path)?;
+        // Refused before a long walk, not after it.
+        let dir = ecowalker_io::atomic::directory_of(path);
+        if !dir.is_dir() {
+            return Err(crate::bad_input!("cannot write {}: no directory {}", path.display(), dir.display()));
+        }
     }
     if !(args.series_rate_hz.is_finite() && args.series_rate_hz > 0.0) {
         return Err(crate::bad_input!("--series-rate-hz must be a positive number, got {}", args.series_rate_hz));
@@ -148,7 +152,7 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-/// Writes JSON atomically (temporary file, then rename).
+/// Writes JSON whole or not at all.
 pub fn write_json(path: &std::path::Path, value: &impl serde::Serialize) -> Result<()> {
-    crate::atomic::write_file(path, |file| Ok(serde_json::to_writer_pretty(file, value)?))
+    Ok(ecowalker_io::atomic::write_with(path, |file| Ok(serde_json::to_writer_pretty(file, value)?))?)
 }

@@ -296,10 +296,7 @@ fn slurm_script(a: SlurmArgs) -> Result<()> {
     std::fs::create_dir_all(&a.logs).with_context(|| format!("creating {}", a.logs.display()))?;
     match &a.script {
         Some(path) => {
-            crate::atomic::write_file(path, |mut f| {
-                use std::io::Write;
-                Ok(f.write_all(script.as_bytes())?)
-            })?;
+            ecowalker_io::atomic::write_bytes(path, script.as_bytes())?;
             eprintln!("wrote {} (submit it with: sbatch {})", path.display(), path.display());
         }
         None => out!("{script}")?,

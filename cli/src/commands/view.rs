@@ -8,7 +8,6 @@ use ecowalker_model::{Config, Model, Recording};
 use ecowalker_viewer::{Destination, Output, RunView, style};
 
 use crate::config_arg::{ConfigArgs, sidecar};
-use crate::csv_io;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -41,7 +40,7 @@ pub struct DestinationArgs {
     /// of a 1 kHz recording, about 95 MB for 120 s). Cycle averages always use every sample.
     #[arg(long, default_value_t = ecowalker_viewer::series::DEFAULT_RATE_HZ)]
     pub series_rate_hz: f64,
-    /// The tab the viewer opens with: Joints, "Motors & forces", "Ankle power", "Gait cycle", Robot.
+    /// The tab the viewer opens with: "Gait cycle" (the default), "Ankle power", Joints, "Motors & forces", Robot.
     #[arg(long, value_name = "TAB")]
     pub tab: Option<String>,
 }
@@ -107,7 +106,7 @@ pub fn run(args: Args) -> Result<()> {
     // Everything is read and checked before a destination is opened: bad input leaves nothing behind.
     let mut runs = Vec::new();
     for path in &args.recordings {
-        let recording = csv_io::read(path)?;
+        let recording = ecowalker_io::recording_csv::read(path)?;
         let car = sidecar(path);
         let config = args.config.load_or(car.exists().then_some(car.as_path()))?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "run".into());

@@ -5,6 +5,8 @@
 //! is an error: the FMU would not run that configuration.
 
 use ecowalker_model::Config;
+use ecowalker_model::conventions::{Joint, Side};
+use ecowalker_model::recording::channels;
 use serde_json::Value;
 
 use crate::slave::{HostError, Slave};
@@ -95,6 +97,19 @@ impl Settings {
         }
         Ok(())
     }
+}
+
+/// The plant FMU's start angles for `config`: its documented start pose (the CPG's references at
+/// the controller's initial phases), rad, so that the plant starts where `simulate` does, exactly.
+pub fn start_pose(config: &Config) -> Vec<(String, f64)> {
+    let joints = ecowalker_model::simulate::start_joints(config);
+    let mut out = Vec::new();
+    for side in Side::BOTH {
+        for joint in [Joint::Hip, Joint::Knee] {
+            out.push((channels::start_angle(side, joint), joints[side.index()][joint.index()]));
+        }
+    }
+    out
 }
 
 fn mismatch(slave: &Slave, message: String) -> HostError {

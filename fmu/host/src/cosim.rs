@@ -12,8 +12,9 @@ use ecowalker_model::recording::channels;
 use crate::configure;
 use crate::slave::{HostError, Slave};
 
-/// The configuration sections the plant FMU must expose key by key.
-const PLANT_SECTIONS: [&str; 6] = ["body", "springs", "stops", "contact", "motor", "controller"];
+/// The configuration sections the plant FMU must expose key by key (its start pose is set from the
+/// controller section by [`configure::start_pose`]).
+const PLANT_SECTIONS: [&str; 5] = ["body", "springs", "stops", "contact", "motor"];
 
 /// How a co-simulated walk ended and what it recorded.
 pub struct CosimRun {
@@ -51,7 +52,8 @@ pub fn run(
 ) -> Result<CosimRun, HostError> {
     let mut p = Slave::load(plant, "plant")?;
     let mut c = Slave::load(controller, "controller")?;
-    let p_set = configure::set_configuration(&mut p, &spec.config, &PLANT_SECTIONS)?;
+    let mut p_set = configure::set_configuration(&mut p, &spec.config, &PLANT_SECTIONS)?;
+    p_set.set_named_reals(&mut p, &configure::start_pose(&spec.config))?;
     let c_set = configure::set_configuration(&mut c, &spec.config, &["controller"])?;
     // Connect by name: every controller input from the plant output of that name, every plant
     // input the controller outputs from it.

@@ -39,9 +39,9 @@ fn simulate_writes_recording_and_summary_and_analyze_agrees() {
     }
     assert_eq!(summary["fell"], false, "{summary}");
     assert!(summary["cycles"].as_u64().unwrap() >= 4, "{summary}");
-    let header = std::fs::read_to_string(&csv).unwrap().lines().next().unwrap().to_string();
+    let names = ecowalker_io::recording_csv::read(&csv).unwrap().names;
     for col in ["time_s", "left_knee_angle_rad", "right_ankle_power_paper_w", "left_grf_z_n", "left_sol_force_n"] {
-        assert!(header.split(',').any(|c| c == col), "no column {col}");
+        assert!(names.iter().any(|c| c == col), "no column {col}");
     }
     // The same analysis from the written file gives the same numbers.
     let json2 = dir.path().join("again.json");
@@ -318,19 +318,29 @@ fn completions_and_man_pages_are_generated_from_the_commands() {
     assert!(simulate.contains("transient"), "the simulate page lists its options");
 }
 
-/// The README's Results table is the model's: `figures --check` regenerates it (the three 120 s
-/// walks) and fails on any figure that moved past the digits shown; and it can fail: a table with
-/// one figure changed is refused.
+/// Every generated table of the README is the model's: `figures --check` regenerates them (the
+/// results and Table IV from the three 120 s walks, the robustness set, the step study, the tuned
+/// files walked) and fails on any figure that moved past the digits shown; and it can fail: a
+/// results table with one figure changed is refused, and `--update` restores it.
 #[test]
-fn the_readme_results_table_is_not_stale() {
+fn the_readmes_generated_tables_are_not_stale() {
     let readme = Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md");
     let out = ecowalker().args(["figures", "--check"]).arg(&readme).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = std::fs::read_to_string(&readme).unwrap();
-    let speed = text.lines().find(|l| l.starts_with("| walking speed [m/s] |")).expect("a speed row");
+    for table in ["results", "table-iv", "robustness", "step", "tuning"] {
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(&format!("the {table} table is up to date")), "{table} not checked: {err}");
+    }
+    // The results table alone, in a file of its own, with one figure moved by its last digit.
+    let begin = text.find("<!-- figures:results begin").unwrap();
+    let end_marker = "<!-- figures:results end -->";
+    let end = text.find(end_marker).unwrap() + end_marker.len();
+    let section = format!("{}\n", &text[begin..end]);
+    let speed = section.lines().find(|l| l.starts_with("| walking speed [m/s] |")).expect("a speed row");
     let cell = speed.split('|').nth(2).unwrap().trim().to_string();
     let moved = format!("{:.3}", cell.parse::<f64>().unwrap() + 0.001);
-    let stale = text.replacen(speed, &speed.replacen(&cell, &moved, 1), 1);
+    let stale = section.replacen(speed, &speed.replacen(&cell, &moved, 1), 1);
     let dir = tempfile::tempdir().unwrap();
     let copy = dir.path().join("README.md");
     std::fs::write(&copy, stale).unwrap();
@@ -338,5 +348,29 @@ fn the_readme_results_table_is_not_stale() {
     assert!(err.contains("is stale") && err.contains(&moved), "{err}");
     // --update repairs it.
     run_ok(ecowalker().args(["figures", "--update"]).arg(&copy));
+    assert_eq!(std::fs::read_to_string(&copy).unwrap(), section);
+}
+
+/// docs/parameters.md's table is generated from the model's parameter table: `figures --check`
+/// fails on a copy where one meaning was edited by hand, and `--update` restores it.
+#[test]
+fn the_parameter_table_in_the_docs_is_the_codes() {
+    let doc = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/parameters.md");
+    run_ok(ecowalker().args(["figures", "--check"]).arg(&doc));
+    let text = std::fs::read_to_string(&doc).unwrap();
+    let edited = text.replacen("Soleus spring stiffness", "SOL spring stiffness", 1);
+    assert_ne!(edited, text);
+    let dir = tempfile::tempdir().unwrap();
+    let copy = dir.path().join("parameters.md");
+    std::fs::write(&copy, &edited).unwrap();
+    let err = crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 1);
+    assert!(err.contains("parameters table") && err.contains("is stale"), "{err}");
+    run_ok(ecowalker().args(["figures", "--update"]).arg(&copy));
     assert_eq!(std::fs::read_to_string(&copy).unwrap(), text);
+    // A file without markers, or with an unknown table, is bad input.
+    std::fs::write(&copy, "no tables here\n").unwrap();
+    crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 2);
+    std::fs::write(&copy, "<!-- figures:nonsense begin -->\n<!-- figures:nonsense end -->\n").unwrap();
+    let err = crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 2);
+    assert!(err.contains("unknown generated table `nonsense`"), "{err}");
 }

@@ -42,17 +42,8 @@ struct Csv {
 
 impl Csv {
     fn read(path: &Path) -> Csv {
-        let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let mut lines = text.lines();
-        let names: Vec<String> =
-            lines.next().unwrap().split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
-        let mut columns: HashMap<String, Vec<f64>> = names.iter().map(|n| (n.clone(), Vec::new())).collect();
-        for line in lines {
-            for (name, cell) in names.iter().zip(line.split(',')) {
-                columns.get_mut(name).unwrap().push(cell.trim().parse().unwrap());
-            }
-        }
-        Csv { names, columns }
+        let rec = ecowalker_io::recording_csv::read(path).unwrap_or_else(|e| panic!("{e}"));
+        Csv { columns: rec.names.iter().cloned().zip(rec.columns).collect(), names: rec.names }
     }
     fn col(&self, name: &str) -> &[f64] {
         self.columns.get(name).unwrap_or_else(|| panic!("no column {name}"))
@@ -214,10 +205,29 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
     let native = dir.path().join("native.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "20", "--config"]).arg(&tuned).arg("--out").arg(&native));
     let native_csv = Csv::read(&native);
+    // The FMUs' parameters for the file, as a user of another tool gets them.
+    let parameters = |component: &str| {
+        let out = ecowalker().args(["fmu", "parameters", "--component", component, "--config"]).arg(&tuned).output();
+        let out = out.unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let path = dir.path().join(format!("{component}-parameters.json"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        path
+    };
+    let (plant_parameters, controller_parameters) = (parameters("plant"), parameters("controller"));
+    let set: serde_json::Value = serde_json::from_slice(&std::fs::read(&plant_parameters).unwrap()).unwrap();
+    assert!(set.get("start.left_hip_rad").is_some() && set.get("controller.frequency_hz").is_none(), "{set}");
     for standard in ["fmi2", "fmi3"] {
         let out = dir.path().join(format!("{standard}.csv"));
         let columns = native_csv.names.join(",");
-        let args = ["--config-json".as_ref(), tuned.as_os_str(), "--columns".as_ref(), columns.as_ref()];
+        let args = [
+            "--plant-parameters".as_ref(),
+            plant_parameters.as_os_str(),
+            "--controller-parameters".as_ref(),
+            controller_parameters.as_os_str(),
+            "--columns".as_ref(),
+            columns.as_ref(),
+        ];
         run_fmpy_loop(standard, "20", &out, &args);
         let run = Csv::read(&out);
         for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {

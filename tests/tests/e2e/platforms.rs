@@ -231,10 +231,10 @@ fn closed_loop(r: &Runner, version: &str, dir: &Path, wiring: &Path, stepping: &
 
 /// The recording's rows as numbers (header checked equal).
 fn rows(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
-    let rows = lines.map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap()).collect()).collect();
-    (header, rows)
+    let rec = ecowalker_io::recording_csv::read_from(text.as_bytes(), Path::new("the importer's output"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let rows = (0..rec.len()).map(|i| rec.columns.iter().map(|c| c[i]).collect()).collect();
+    (rec.names, rows)
 }
 
 /// The closed loop of plant and controller over 10 s, FMI 2.0 and 3.0, stepping with a constant step

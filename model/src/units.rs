@@ -1,5 +1,23 @@
-//! The units that appear in the variable tables, with their SI base-unit exponents for the
-//! `<UnitDefinitions>` of modelDescription.xml, and the unit of a configuration key from its suffix.
+//! Units, in one place: the conversions of the configuration's non-SI units (named in its keys:
+//! `_n_per_mm`, `_nmm_per_deg`, `_deg`) to SI, which the model applies once when it reads a
+//! configuration; every unit a key or a recording channel carries, with its SI base-unit exponents
+//! and factor (what an FMU's `<UnitDefinitions>` states); and the unit of a key or channel from its
+//! name's suffix.
+
+/// N/mm to N/m.
+pub const fn n_per_mm(v: f64) -> f64 {
+    v * 1e3
+}
+
+/// N mm/deg to N m/rad.
+pub const fn nmm_per_deg(v: f64) -> f64 {
+    v * 1e-3 * 180.0 / std::f64::consts::PI
+}
+
+/// deg to rad (`f64::to_radians`, the same product).
+pub const fn deg(v: f64) -> f64 {
+    v.to_radians()
+}
 
 /// A unit: name as written in the description, exponents of kg, m, s, A, rad, and the factor to SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,7 +42,7 @@ pub const UNITS: &[Unit] = &[
     u("s", 0, 0, 1, 0, 0, 1.0),
     u("A", 0, 0, 0, 1, 0, 1.0),
     u("rad", 0, 0, 0, 0, 1, 1.0),
-    u("deg", 0, 0, 0, 0, 1, std::f64::consts::PI / 180.0),
+    u("deg", 0, 0, 0, 0, 1, deg(1.0)),
     u("m/s", 0, 1, -1, 0, 0, 1.0),
     u("m/s2", 0, 1, -2, 0, 0, 1.0),
     u("rad/s", 0, 0, -1, 0, 1, 1.0),
@@ -38,11 +56,11 @@ pub const UNITS: &[Unit] = &[
     u("Ohm", 1, 2, -3, -2, 0, 1.0),
     u("kg.m2", 1, 2, 0, 0, 0, 1.0),
     u("N/m", 1, 0, -2, 0, 0, 1.0),
-    u("N/mm", 1, 0, -2, 0, 0, 1000.0),
+    u("N/mm", 1, 0, -2, 0, 0, n_per_mm(1.0)),
     u("N.s/m", 1, 0, -1, 0, 0, 1.0),
     u("N.m/rad", 1, 2, -2, 0, -1, 1.0),
     u("N.m.s/rad", 1, 2, -1, 0, -1, 1.0),
-    u("N.mm/deg", 1, 2, -2, 0, -1, 0.001 * 180.0 / std::f64::consts::PI),
+    u("N.mm/deg", 1, 2, -2, 0, -1, nmm_per_deg(1.0)),
     u("N.m/A", 1, 2, -2, -1, 0, 1.0),
     u("A/rad", 0, 0, 0, 1, -1, 1.0),
     u("A.s/rad", 0, 0, 1, 1, -1, 1.0),
