@@ -10,6 +10,7 @@ views in `rerun --screenshot-to`'s pictures, which are taken at once).
 
 import argparse
 import os
+import signal
 import subprocess
 import tempfile
 import time
@@ -36,12 +37,16 @@ def main() -> None:
             print(f"walking {c} (120 s)", flush=True)
             subprocess.run([exe, "simulate", "--config", c, "--out", out], check=True, stdout=subprocess.DEVNULL)
             runs.append(out)
-        for tab, name in TABS.items():
-            url = f"rerun+http://127.0.0.1:{a.port}/proxy"
+        for k, (tab, name) in enumerate(TABS.items()):
+            # A fresh viewer per tab, on a port of its own, in a process group of its own (the
+            # `rerun` wrapper starts the viewer as a child; the group takes both down).
+            port = a.port + k
+            url = f"rerun+http://127.0.0.1:{port}/proxy"
             viewer = subprocess.Popen(
-                [a.rerun, "--headless", "--window-size", "1600x1000", "--port", str(a.port), "--hide-welcome-screen"],
+                [a.rerun, "--headless", "--window-size", "1600x1000", "--port", str(port), "--hide-welcome-screen"],
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
+                start_new_session=True,
             )
             try:
                 time.sleep(4)
@@ -53,7 +58,7 @@ def main() -> None:
                 time.sleep(2)
                 print(f"{tab}: {path}", flush=True)
             finally:
-                viewer.terminate()
+                os.killpg(viewer.pid, signal.SIGTERM)
                 viewer.wait()
 
 
