@@ -1,20 +1,46 @@
-//! The blueprint: what a user sees, in tabs, sent from Rust.
+//! The layout: what a user sees, in tabs (sent by [`crate::blueprint`]).
 
 use ecowalker_model::conventions::{Joint, Side};
 use rerun::RecordingStream;
-use rerun::blueprint::{
-    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial2DView, Tabs, TextDocumentView,
-    TimeSeriesView, Vertical,
-};
+use rerun::blueprint::components::ContainerKind;
 
 use crate::ViewerError;
+use crate::blueprint::Node;
 
-fn series(name: &str, contents: &[String]) -> ContainerLike {
-    TimeSeriesView::new(name).with_contents(contents.iter().map(|c| format!("+ {c}/**"))).into()
+/// The window a time series shows: the last few gait cycles before the time cursor (the paper's
+/// gait runs at 1 Hz), so that each cycle's shape is seen, not 120 s of squeezed oscillation.
+pub const SERIES_WINDOW_S: f64 = 5.0;
+
+fn series(name: &str, contents: &[String]) -> Node {
+    Node::View {
+        class: "TimeSeries",
+        name: name.to_string(),
+        origin: "/".into(),
+        contents: contents.iter().map(|c| format!("+ {c}/**")).collect(),
+        window_s: Some(SERIES_WINDOW_S),
+    }
 }
 
-fn figure(name: &str, figure: &str) -> ContainerLike {
-    Spatial2DView::new(name).with_origin(format!("/figures/{figure}")).into()
+fn spatial(name: &str, origin: String) -> Node {
+    Node::View { class: "2D", name: name.to_string(), contents: vec!["$origin/**".into()], origin, window_s: None }
+}
+
+fn figure(name: &str, figure: &str) -> Node {
+    spatial(name, format!("/figures/{figure}"))
+}
+
+fn grid(name: &str, children: Vec<Node>, columns: u32) -> Node {
+    Node::Container {
+        kind: ContainerKind::Grid,
+        name: Some(name.to_string()),
+        children,
+        column_shares: None,
+        grid_columns: Some(columns),
+    }
+}
+
+fn horizontal(children: Vec<Node>) -> Node {
+    Node::Container { kind: ContainerKind::Horizontal, name: None, children, column_shares: None, grid_columns: None }
 }
 
 /// The tabs, in order; the first is the one the viewer opens with: the gait cycle, as the paper's
@@ -23,7 +49,7 @@ pub const TABS: [&str; 5] = ["Gait cycle", "Ankle power", "Joints", "Motors & fo
 
 /// The layout: Gait cycle (Figs. 2 and 4), Ankle power (Fig. 3), Joints, Motors & forces, Robot;
 /// `first` (one of [`TABS`], case-insensitive) moves that tab to the front, where the viewer opens.
-pub fn blueprint(first: Option<&str>) -> Blueprint {
+pub fn blueprint(first: Option<&str>) -> Node {
     let mut joint_views = Vec::new();
     for joint in Joint::ALL {
         for side in Side::BOTH {
@@ -35,7 +61,7 @@ pub fn blueprint(first: Option<&str>) -> Blueprint {
             joint_views.push(series(&format!("{s} {j} [deg] (CPG reference faint)"), &c));
         }
     }
-    let joints = Grid::new(joint_views).with_grid_columns(2).with_name("Joints");
+    let joints = grid("Joints", joint_views, 2);
     let mut motor_views = Vec::new();
     for side in Side::BOTH {
         let s = side.name();
@@ -59,40 +85,53 @@ pub fn blueprint(first: Option<&str>) -> Blueprint {
         motor_views.push(series(&format!("{s} ground reaction force [N]"), &[format!("/{s}/grf")]));
         motor_views.push(series(&format!("{s} spring forces [N]"), &[format!("/{s}/springs")]));
     }
-    let motors = Grid::new(motor_views).with_grid_columns(2).with_name("Motors & forces");
-    let ankle = Vertical::new([
-        Horizontal::new([
-            series("left ankle power [W] (spring-torque definition faint)", &["/left/ankle_power".into()]),
-            series("right ankle power [W]", &["/right/ankle_power".into()]),
-        ])
-        .into(),
-        Horizontal::new([
-            figure("ankle power over the gait cycle, mean ± SD, toe-off dashed (Fig. 3)", "ankle_power"),
+    let motors = grid("Motors & forces", motor_views, 2);
+    let ankle = Node::container(
+        ContainerKind::Vertical,
+        "Ankle power",
+        vec![
+            horizontal(vec![
+                series("left ankle power [W] (spring-torque definition faint)", &["/left/ankle_power".into()]),
+                series("right ankle power [W]", &["/right/ankle_power".into()]),
+            ]),
+            horizontal(vec![
+                figure("ankle power over the gait cycle, mean ± SD, toe-off dashed (Fig. 3)", "ankle_power"),
+                figure("knee vs ankle, touch-down ● to toe-off ▲ (Fig. 4)", "phase"),
+            ]),
+        ],
+    );
+    let cycle = grid(
+        "Gait cycle",
+        vec![
+            figure("hip angle over the gait cycle (Fig. 2)", "hip"),
+            figure("knee angle over the gait cycle (Fig. 2)", "knee"),
+            figure("ankle angle over the gait cycle (Fig. 2)", "ankle"),
             figure("knee vs ankle, touch-down ● to toe-off ▲ (Fig. 4)", "phase"),
-        ])
-        .into(),
-    ])
-    .with_name("Ankle power");
-    let cycle = Grid::new([
-        figure("hip angle over the gait cycle (Fig. 2)", "hip"),
-        figure("knee angle over the gait cycle (Fig. 2)", "knee"),
-        figure("ankle angle over the gait cycle (Fig. 2)", "ankle"),
-        figure("knee vs ankle, touch-down ● to toe-off ▲ (Fig. 4)", "phase"),
-    ])
-    .with_grid_columns(2)
-    .with_name("Gait cycle");
-    let robot = Horizontal::new([
-        Spatial2DView::new("robot (tendons blue slack to red loaded)").with_origin("/robot").into(),
-        TextDocumentView::new("summary").with_origin("/summary").into(),
-    ])
-    .with_column_shares([3.0, 2.0])
-    .with_name("Robot");
-    let mut tabs: Vec<ContainerLike> = vec![cycle.into(), ankle.into(), joints.into(), motors.into(), robot.into()];
+        ],
+        2,
+    );
+    let robot = Node::Container {
+        kind: ContainerKind::Horizontal,
+        name: Some("Robot".into()),
+        children: vec![
+            spatial("robot (tendons blue slack to red loaded)", "/robot".into()),
+            Node::View {
+                class: "TextDocument",
+                name: "summary".into(),
+                origin: "/summary".into(),
+                contents: vec!["$origin/**".into()],
+                window_s: None,
+            },
+        ],
+        column_shares: Some(vec![3.0, 2.0]),
+        grid_columns: None,
+    };
+    let mut tabs = vec![cycle, ankle, joints, motors, robot];
     if let Some(i) = first.and_then(|f| TABS.iter().position(|t| t.eq_ignore_ascii_case(f))) {
         let tab = tabs.remove(i);
         tabs.insert(0, tab);
     }
-    Blueprint::new(Tabs::new(tabs))
+    Node::Container { kind: ContainerKind::Tabs, name: None, children: tabs, column_shares: None, grid_columns: None }
 }
 
 /// Sends the blueprint, opening on tab `first` (default: the first of [`TABS`]).
@@ -102,6 +141,35 @@ pub fn send(rec: &RecordingStream, first: Option<&str>) -> Result<(), ViewerErro
     {
         return Err(ViewerError::Input(format!("no tab `{f}` (tabs: {})", TABS.join(", "))));
     }
-    blueprint(first).send(rec, BlueprintActivation::default())?;
-    Ok(())
+    crate::blueprint::send(rec, &blueprint(first))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The viewer opens on the gait cycle; every time series shows a window that follows the
+    /// cursor, no figure or picture does; and the blueprint logs.
+    #[test]
+    fn the_gait_cycle_opens_and_time_series_follow_the_cursor() {
+        let root = blueprint(None);
+        let Node::Container { kind: ContainerKind::Tabs, children, .. } = &root else { panic!("tabs at the root") };
+        let names: Vec<_> = children.iter().map(|c| c.name().unwrap()).collect();
+        assert_eq!(names, TABS);
+        assert_eq!(names[0], "Gait cycle");
+        let views = root.views();
+        let series: Vec<_> = views.iter().filter(|v| matches!(v, Node::View { class: "TimeSeries", .. })).collect();
+        assert!(series.len() >= 12, "{} time series", series.len());
+        for v in &views {
+            let Node::View { class, window_s, name, .. } = v else { unreachable!() };
+            // The classes' names in the viewer (those of the SDK's TimeSeriesView, Spatial2DView and
+            // TextDocumentView): another name shows as an unknown view.
+            assert!(["TimeSeries", "2D", "TextDocument"].contains(class), "{name}: class {class}");
+            assert_eq!(window_s.is_some(), *class == "TimeSeries", "{name}");
+        }
+        assert!(series.iter().all(|v| matches!(v, Node::View { window_s: Some(w), .. } if *w == SERIES_WINDOW_S)));
+        let moved = blueprint(Some("robot"));
+        assert_eq!(moved.views()[0].name(), Some("robot (tendons blue slack to red loaded)"));
+        assert!(crate::blueprint::messages(&root).unwrap().len() > 1);
+    }
 }

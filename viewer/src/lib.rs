@@ -6,6 +6,7 @@
 //! Entity paths and timelines are defined once in [`paths`]. Several runs overlay, each in its
 //! colour ([`style`]). The model knows nothing of Rerun; this crate only reads its types.
 
+pub mod blueprint;
 pub mod figures;
 pub mod layout;
 pub mod live;
