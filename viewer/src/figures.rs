@@ -110,8 +110,9 @@ pub fn log_axes(rec: &RecordingStream) -> Result<(), ViewerError> {
     )?;
     rec.log_static(
         format!("{}/labels", paths::figure_axes("phase")),
+        // The axis title a row below the tick labels, which it would otherwise cover.
         &rerun::Points2D::new([
-            pt(20.0 * k, -3.0 * k),
+            pt(20.0 * k, -8.0 * k),
             pt(0.0, 41.0 * k),
             pt(-20.0 * k, -3.0 * k),
             pt(10.0 * k, -3.0 * k),

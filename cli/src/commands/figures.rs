@@ -6,6 +6,7 @@
 mod results;
 mod robustness;
 mod step;
+mod stiffness_map;
 mod tuning;
 
 use std::path::{Path, PathBuf};
@@ -24,6 +25,9 @@ pub enum Table {
     Robustness,
     /// The three paper configurations at 1, 0.5, 0.25 and 0.125 ms physics steps (12 walks).
     Step,
+    /// The SOL-GAS stiffness map of sweeps/stiffness-map.json (beside the Markdown file) summarised
+    /// (441 walks).
+    StiffnessMap,
     /// Every configuration key with its values, source and meaning (docs/parameters.md).
     Parameters,
     /// The tuned configurations of sweeps/tuned/ (beside the Markdown file) walked now beside the
@@ -32,8 +36,15 @@ pub enum Table {
 }
 
 impl Table {
-    const ALL: [Table; 6] =
-        [Table::Results, Table::PaperErrors, Table::Robustness, Table::Step, Table::Parameters, Table::Tuning];
+    const ALL: [Table; 7] = [
+        Table::Results,
+        Table::PaperErrors,
+        Table::Robustness,
+        Table::Step,
+        Table::StiffnessMap,
+        Table::Parameters,
+        Table::Tuning,
+    ];
 
     fn name(self) -> &'static str {
         match self {
@@ -41,6 +52,7 @@ impl Table {
             Table::PaperErrors => "table-iv",
             Table::Robustness => "robustness",
             Table::Step => "step",
+            Table::StiffnessMap => "stiffness-map",
             Table::Parameters => "parameters",
             Table::Tuning => "tuning",
         }
@@ -53,6 +65,7 @@ impl Table {
             Table::PaperErrors => results::table_iv(),
             Table::Robustness => robustness::table(),
             Table::Step => step::table(),
+            Table::StiffnessMap => stiffness_map::table(dir),
             Table::Parameters => Ok(ecowalker_model::parameter_docs::markdown_table()),
             Table::Tuning => tuning::table(&dir.join("sweeps/tuned")),
         }

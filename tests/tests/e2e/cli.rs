@@ -328,7 +328,7 @@ fn the_readmes_generated_tables_are_not_stale() {
     let out = ecowalker().args(["figures", "--check"]).arg(&readme).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = std::fs::read_to_string(&readme).unwrap();
-    for table in ["results", "table-iv", "robustness", "step", "tuning"] {
+    for table in ["results", "table-iv", "robustness", "step", "stiffness-map", "tuning"] {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(&format!("the {table} table is up to date")), "{table} not checked: {err}");
     }
