@@ -55,10 +55,10 @@ impl StartPose {
         joints
     }
 
-    /// Start angle `i` of [`START_JOINTS`], rad.
-    fn get(&self, config: &ecowalker_model::Config, i: usize) -> f64 {
+    /// Start angle `i` of [`START_JOINTS`], rad, given the documented start pose `documented`.
+    fn get(&self, documented: &[[f64; 4]; 2], i: usize) -> f64 {
         let (side, joint) = START_JOINTS[i];
-        self.0[i].unwrap_or_else(|| start_joints(config)[side.index()][joint.index()])
+        self.0[i].unwrap_or(documented[side.index()][joint.index()])
     }
 }
 
@@ -235,7 +235,7 @@ impl Table {
                 side.name(),
                 joint.name()
             ))
-            .start(StartPose::default().get(&preset, i));
+            .start(StartPose::default().get(&start_joints(&preset), i));
             (v.min, v.max) = (Some(ranges(joint).0.to_radians()), Some(ranges(joint).1.to_radians()));
             variables.push(v);
         }
@@ -292,6 +292,9 @@ pub struct PlantCore {
     table: Arc<Table>,
     params: ParamValues,
     start: StartPose,
+    /// The configuration's documented start pose, computed when first read after the parameters
+    /// changed (importers read every parameter at every step; a configuration is not rebuilt each time).
+    documented_pose: Option<[[f64; 4]; 2]>,
     inputs: Inputs,
     /// The plant and the parameters and start pose it was built from (after `initialize`).
     plant: Option<(Plant, ParamValues, StartPose)>,
@@ -305,6 +308,7 @@ impl PlantCore {
             table,
             params: ParamValues::default(),
             start: StartPose::default(),
+            documented_pose: None,
             inputs: Inputs::default(),
             plant: None,
             start_time: 0.0,
@@ -337,7 +341,11 @@ impl Core for PlantCore {
             return Ok(self.params.get(&p.key));
         }
         if let Some(i) = start_index(vr) {
-            return Ok(self.start.get(&self.params.config().map_err(|e| e.to_string())?, i));
+            let documented = match self.documented_pose {
+                Some(pose) => pose,
+                None => *self.documented_pose.insert(start_joints(&self.params.config().map_err(|e| e.to_string())?)),
+            };
+            return Ok(self.start.get(&documented, i));
         }
         if (FIRST_INPUT_VR..FIRST_INPUT_VR + 4).contains(&vr) {
             return Ok(self.inputs.currents[(vr - FIRST_INPUT_VR) as usize]);
@@ -363,6 +371,7 @@ impl Core for PlantCore {
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         if let Some(p) = params_vars::param(&self.table.params, vr) {
             let p = p.clone();
+            self.documented_pose = None;
             return self.params.set(&p, value);
         }
         if let Some(i) = start_index(vr) {
@@ -399,6 +408,7 @@ impl Core for PlantCore {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        self.documented_pose = None;
         params_vars::set_integer(&mut self.params, vr, value)
     }
 
@@ -407,6 +417,7 @@ impl Core for PlantCore {
     }
 
     fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+        self.documented_pose = None;
         params_vars::set_boolean(&self.table.params, &mut self.params, vr, value)
     }
 
@@ -518,7 +529,16 @@ impl Core for PlantCore {
             None
         };
         r.finish()?;
-        *self = PlantCore { table: self.table.clone(), params, start, inputs, plant, start_time, outputs: None };
+        *self = PlantCore {
+            table: self.table.clone(),
+            params,
+            start,
+            documented_pose: None,
+            inputs,
+            plant,
+            start_time,
+            outputs: None,
+        };
         Ok(())
     }
 

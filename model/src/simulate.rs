@@ -11,7 +11,6 @@ use crate::error::StepError;
 use crate::model::Model;
 use crate::plant::{Inputs, Outputs, Plant, standing_state};
 use crate::recording::Recording;
-use crate::state::State;
 
 /// The names of the ways a walk ends, as every output writes them (summaries, sweep tables, logs).
 pub mod outcome_names {
@@ -55,13 +54,6 @@ pub fn start_joints(config: &Config) -> [[f64; 4]; 2] {
         let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
         [hip, knee, ankle, 0.0]
     })
-}
-
-/// The documented start state: the start pose ([`start_joints`]), the lowest contact point
-/// `initial_clearance_m` above the ground, at rest but for `initial_speed_mps` forward.
-pub fn start_state(model: &Model) -> State {
-    let p = &model.config.protocol;
-    standing_state(model, start_joints(&model.config), p.initial_clearance_m, p.initial_speed_mps)
 }
 
 /// A running closed-loop simulation.

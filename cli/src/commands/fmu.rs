@@ -159,8 +159,7 @@ pub fn run(args: Args) -> Result<()> {
                 Which::Plant => plant,
                 Which::Controller => controller,
             };
-            let index =
-                ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == config.name).map_or(1, |i| i + 1);
+            let index = ecowalker_fmu_host::configure::configuration_index(&config);
             let json = serde_json::to_value(&config)?;
             let start = ecowalker_fmu_host::configure::start_pose(&config);
             let mut out = serde_json::Map::new();

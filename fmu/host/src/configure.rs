@@ -23,9 +23,7 @@ pub struct Settings {
 /// `config` that `slave` has as a parameter. Every key of `required` sections must be a parameter
 /// of `slave`.
 pub fn set_configuration(slave: &mut Slave, config: &Config, required: &[&str]) -> Result<Settings, HostError> {
-    let index =
-        ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == config.name).map_or(1, |i| i as i32 + 1);
-    slave.set_integer("configuration", index)?;
+    slave.set_integer("configuration", configuration_index(config))?;
     let json = serde_json::to_value(config).map_err(|e| mismatch(slave, format!("configuration: {e}")))?;
     let Value::Object(sections) = json else { return Err(mismatch(slave, "configuration is not an object".into())) };
     let (mut reals, mut bools) = (Vec::new(), Vec::new());
@@ -97,6 +95,12 @@ impl Settings {
         }
         Ok(())
     }
+}
+
+/// The FMUs' `configuration` for `config`: its paper configuration (1 = gas-sol, 2 = sol, 3 = gas),
+/// else gas-sol (every key is set after it, so it only decides where the FMU starts from).
+pub fn configuration_index(config: &Config) -> i32 {
+    ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == config.name).map_or(1, |i| i as i32 + 1)
 }
 
 /// The plant FMU's start angles for `config`: its documented start pose (the CPG's references at
