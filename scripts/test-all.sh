@@ -32,6 +32,9 @@ if ! cmp -s tests/requirements.txt .venv/.installed-requirements; then
   cp tests/requirements.txt .venv/.installed-requirements
 fi
 
+# The human reference walk (docs/human.md), from PyPI like the tools above: its tests and tables need it.
+scripts/fetch-human-reference.sh >/dev/null
+
 start=$(date +%s)
 cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets -- -D warnings

@@ -63,6 +63,8 @@ fn is_input(cause: &(dyn std::error::Error + 'static)) -> bool {
         || cause.is::<serde_json::Error>()
         // A recording given to analyse or view.
         || cause.is::<ecowalker_io::recording_csv::ReadError>()
+        || cause.is::<ecowalker_io::human_data::HumanFileError>()
+        || cause.is::<ecowalker_model::human::HumanDataError>()
         || cause.downcast_ref::<SweepError>().is_some_and(|e| matches!(e, SweepError::Spec(_) | SweepError::Input(_)))
         || cause.downcast_ref::<BridgeError>().is_some_and(|e| matches!(e, BridgeError::Robot(_)))
         || cause.downcast_ref::<ViewerError>().is_some_and(|e| matches!(e, ViewerError::Input(_)))

@@ -6,6 +6,7 @@ mod output; // first: its `outln!` and `out!` are for every module below
 mod commands;
 mod config_arg;
 mod exit;
+mod human_arg;
 mod report;
 mod table;
 mod threads;
@@ -69,6 +70,9 @@ enum Command {
     /// step, tuning, parameters) as Markdown; --check FILE fails when a table of FILE is stale,
     /// --update FILE rewrites them.
     Figures(commands::figures::Args),
+    /// Analyse the human reference walk (2D inverse dynamics of one person's markers and force
+    /// plate, docs/human.md): its cycle-averaged figures, per-sample CSV and JSON.
+    Human(commands::human::Args),
     /// Print the shell completions of this program (bash, zsh, fish, elvish, powershell).
     Completions {
         #[arg(value_enum)]
@@ -107,6 +111,7 @@ fn main() -> ExitCode {
         Command::Tune(a) => commands::tune::run(a),
         Command::Robustness(a) => commands::robustness::run(a),
         Command::Figures(a) => commands::figures::run(a),
+        Command::Human(a) => commands::human::run(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             // Into memory first: the generators panic on a write error (a closed pipe).

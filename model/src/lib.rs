@@ -15,6 +15,7 @@ pub mod contact;
 pub mod controller;
 pub mod conventions;
 pub mod dynamics;
+pub mod human;
 pub mod error;
 pub mod integrator;
 pub mod kinematics;

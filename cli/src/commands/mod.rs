@@ -6,6 +6,7 @@ pub mod bridge;
 pub mod config;
 pub mod figures;
 pub mod fmu;
+pub mod human;
 pub mod robustness;
 pub mod simulate;
 pub mod sweep;

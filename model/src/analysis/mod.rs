@@ -35,7 +35,7 @@ const TOUCH_DOWN_RISE_OF_RANGE: f64 = 0.25;
 /// Cycles shorter or longer than this factor of the median are dropped as mis-detections.
 const CYCLE_TOLERANCE: f64 = 0.5;
 /// Toe-off is where the foot's vertical force drops below this share of the body weight.
-const TOE_OFF_SHARE_OF_WEIGHT: f64 = 0.02;
+pub const TOE_OFF_SHARE_OF_WEIGHT: f64 = 0.02;
 /// A foot lands with the first contact after its knee's swing peak that carries this share of the
 /// body weight (a scuff of the swing foot carries a few percent).
 const LANDING_SHARE_OF_WEIGHT: f64 = 0.25;

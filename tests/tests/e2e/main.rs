@@ -2,6 +2,7 @@
 
 mod cli;
 mod fmu;
+mod human;
 mod platforms;
 mod sweep;
 mod util;

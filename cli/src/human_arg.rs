@@ -1,0 +1,79 @@
+//! The human reference the tables, the viewer and `tune` compare a walk with (docs/human.md): where
+//! its data are, and whether to use it.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use ecowalker_io::human_data;
+use ecowalker_model::human::HumanReference;
+
+#[derive(clap::Args, Debug, Clone)]
+pub struct HumanArgs {
+    /// The human reference walk's raw data (GaitAnalysisToolKit's rawdata.txt; default: where
+    /// scripts/fetch-human-reference.sh puts it). Without the default file the human comparison is
+    /// left out with a note; a file named here must exist.
+    #[arg(long, value_name = "RAWDATA_TXT")]
+    pub human_data: Option<PathBuf>,
+    /// The human subject's body mass, kg (the toolkit's subject: 67.2 kg).
+    #[arg(long, default_value_t = human_data::TOOLKIT_SUBJECT_MASS_KG)]
+    pub human_body_mass_kg: f64,
+    /// Leave the human reference out (no gray curves, no human-likeness).
+    #[arg(long, conflicts_with = "human_data")]
+    pub no_human: bool,
+}
+
+/// What became of the human reference.
+pub enum Human {
+    Loaded(Box<HumanReference>),
+    /// Not asked for (`--no-human`).
+    Off,
+    /// The default data are not there: why, for a note.
+    Missing(String),
+}
+
+impl Human {
+    pub fn reference(&self) -> Option<&HumanReference> {
+        match self {
+            Human::Loaded(r) => Some(r),
+            _ => None,
+        }
+    }
+}
+
+impl HumanArgs {
+    /// The default data's path.
+    pub fn default_path() -> PathBuf {
+        PathBuf::from(human_data::DEFAULT_DIR).join(human_data::RAW_DATA)
+    }
+
+    /// Loads the reference: an error for a named file that cannot be read or analysed, `Missing`
+    /// when the default file is not there.
+    pub fn load(&self) -> Result<Human> {
+        if self.no_human {
+            return Ok(Human::Off);
+        }
+        let path = match &self.human_data {
+            Some(p) => p.clone(),
+            None => {
+                let p = Self::default_path();
+                if !p.exists() {
+                    return Ok(Human::Missing(format!(
+                        "no human reference at {} (scripts/fetch-human-reference.sh fetches it)",
+                        p.display()
+                    )));
+                }
+                p
+            }
+        };
+        Ok(Human::Loaded(Box::new(human_data::load_reference(&path, self.human_body_mass_kg, ecowalker_model::human::CUTOFF_HZ)?)))
+    }
+
+    /// Loads the reference, which must be there (for `tune --objective human-likeness`).
+    pub fn require(&self) -> Result<HumanReference> {
+        match self.load()? {
+            Human::Loaded(r) => Ok(*r),
+            Human::Off => anyhow::bail!("the human reference is needed here; drop --no-human"),
+            Human::Missing(why) => anyhow::bail!("{why}"),
+        }
+    }
+}

@@ -1,0 +1,141 @@
+//! How human-like a robot's walk is, against a human reference: the RMS difference over the cycle
+//! between the robot's and the human's averaged curves for each joint (deg) and for the ankle power
+//! per kg of body mass (W/kg), and the overlap of their knee-vs-ankle stance loops (the paper's
+//! Fig. 4). One number for searches, `error`, combines them (docs/human.md).
+
+use serde::{Deserialize, Serialize};
+
+use super::reference::HumanReference;
+use crate::analysis::Analysis;
+
+/// Cell size of the raster on which the phase loops' areas are measured, deg.
+const PHASE_CELL_DEG: f64 = 0.25;
+
+/// The human-likeness of one walk.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct HumanLikeness {
+    /// RMS over the cycle (101 points) of robot minus human mean curve, deg.
+    pub hip_rms_deg: f64,
+    pub knee_rms_deg: f64,
+    pub ankle_rms_deg: f64,
+    /// RMS of robot minus human ankle power, each per kg of its own body mass, W/kg.
+    pub ankle_power_rms_w_per_kg: f64,
+    /// The knee-vs-ankle stance loops' overlap: area of their intersection over area of their
+    /// union (0: disjoint, 1: the same loop).
+    pub phase_overlap: f64,
+    /// The mean of the four RMS values, each divided by the human curve's range over the cycle, and
+    /// of 1 - `phase_overlap`: 0 for the human's own curves, lower is more human-like.
+    pub error: f64,
+}
+
+fn rms(a: &[f64], b: &[f64]) -> f64 {
+    (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
+}
+
+fn range(v: &[f64]) -> f64 {
+    v.iter().copied().fold(f64::NEG_INFINITY, f64::max) - v.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
+/// The stance part (touch-down to toe-off) of an averaged knee (y) vs ankle (x) loop, closed by
+/// the straight line back to its start.
+fn stance_loop(ankle: &[f64], knee: &[f64], toe_off_percent: f64) -> Vec<[f64; 2]> {
+    let last = ((toe_off_percent / 100.0 * (ankle.len() - 1) as f64).round() as usize).clamp(2, ankle.len() - 1);
+    (0..=last).map(|i| [ankle[i], knee[i]]).collect()
+}
+
+/// Nonzero winding number of the closed polygon `p` around `q` (a loop that crosses itself counts
+/// each enclosed region once).
+fn inside(p: &[[f64; 2]], q: [f64; 2]) -> bool {
+    let mut winding = 0i32;
+    for i in 0..p.len() {
+        let (a, b) = (p[i], p[(i + 1) % p.len()]);
+        let side = (b[0] - a[0]) * (q[1] - a[1]) - (q[0] - a[0]) * (b[1] - a[1]);
+        if a[1] <= q[1] {
+            if b[1] > q[1] && side > 0.0 {
+                winding += 1;
+            }
+        } else if b[1] <= q[1] && side < 0.0 {
+            winding -= 1;
+        }
+    }
+    winding != 0
+}
+
+/// Area of the intersection over area of the union of two closed polygons, measured on a raster
+/// of `PHASE_CELL_DEG` cells (cell centres inside each).
+pub fn overlap(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    let all = a.iter().chain(b);
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in all {
+        for d in 0..2 {
+            lo[d] = lo[d].min(p[d]);
+            hi[d] = hi[d].max(p[d]);
+        }
+    }
+    if !(lo[0].is_finite() && hi[0].is_finite() && lo[1].is_finite() && hi[1].is_finite()) {
+        return 0.0;
+    }
+    let nx = ((hi[0] - lo[0]) / PHASE_CELL_DEG).ceil() as usize + 1;
+    let ny = ((hi[1] - lo[1]) / PHASE_CELL_DEG).ceil() as usize + 1;
+    let (mut both, mut either) = (0usize, 0usize);
+    for i in 0..nx {
+        for j in 0..ny {
+            let q = [lo[0] + (i as f64 + 0.5) * PHASE_CELL_DEG, lo[1] + (j as f64 + 0.5) * PHASE_CELL_DEG];
+            let (ia, ib) = (inside(a, q), inside(b, q));
+            both += usize::from(ia && ib);
+            either += usize::from(ia || ib);
+        }
+    }
+    if either == 0 { 0.0 } else { both as f64 / either as f64 }
+}
+
+/// The human-likeness of the robot's walk `a` (pooled curves; the robot weighs `robot_mass_kg`).
+pub fn human_likeness(a: &Analysis, robot_mass_kg: f64, human: &HumanReference) -> HumanLikeness {
+    let c = &a.curves;
+    let robot_power: Vec<f64> = c.ankle_power_w.mean.iter().map(|p| p / robot_mass_kg).collect();
+    let hip = rms(&c.hip_deg.mean, &human.hip_deg.mean);
+    let knee = rms(&c.knee_deg.mean, &human.knee_deg.mean);
+    let ankle = rms(&c.ankle_deg.mean, &human.ankle_deg.mean);
+    let power = rms(&robot_power, &human.ankle_power_w_per_kg.mean);
+    let phase_overlap = overlap(
+        &stance_loop(&c.ankle_deg.mean, &c.knee_deg.mean, a.summary.toe_off_percent),
+        &stance_loop(&human.ankle_deg.mean, &human.knee_deg.mean, human.toe_off_percent),
+    );
+    let error = (hip / range(&human.hip_deg.mean)
+        + knee / range(&human.knee_deg.mean)
+        + ankle / range(&human.ankle_deg.mean)
+        + power / range(&human.ankle_power_w_per_kg.mean)
+        + (1.0 - phase_overlap))
+        / 5.0;
+    HumanLikeness {
+        hip_rms_deg: hip,
+        knee_rms_deg: knee,
+        ankle_rms_deg: ankle,
+        ankle_power_rms_w_per_kg: power,
+        phase_overlap,
+        error,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x0: f64, y0: f64, s: f64) -> Vec<[f64; 2]> {
+        vec![[x0, y0], [x0 + s, y0], [x0 + s, y0 + s], [x0, y0 + s]]
+    }
+
+    #[test]
+    fn overlap_of_known_squares() {
+        let a = square(0.0, 0.0, 10.0);
+        assert_eq!(overlap(&a, &a), 1.0);
+        // Shifted by half its side: intersection 50, union 150.
+        let b = square(5.0, 0.0, 10.0);
+        assert!((overlap(&a, &b) - 1.0 / 3.0).abs() < 0.01, "{}", overlap(&a, &b));
+        assert_eq!(overlap(&a, &square(20.0, 0.0, 10.0)), 0.0);
+        // The same square traversed the other way round is the same region.
+        let mut r = a.clone();
+        r.reverse();
+        assert_eq!(overlap(&a, &r), 1.0);
+    }
+}
