@@ -65,15 +65,19 @@ impl HumanArgs {
                 p
             }
         };
-        Ok(Human::Loaded(Box::new(human_data::load_reference(&path, self.human_body_mass_kg, ecowalker_model::human::CUTOFF_HZ)?)))
+        Ok(Human::Loaded(Box::new(human_data::load_reference(
+            &path,
+            self.human_body_mass_kg,
+            ecowalker_model::human::CUTOFF_HZ,
+        )?)))
     }
 
     /// Loads the reference, which must be there (for `tune --objective human-likeness`).
     pub fn require(&self) -> Result<HumanReference> {
         match self.load()? {
             Human::Loaded(r) => Ok(*r),
-            Human::Off => anyhow::bail!("the human reference is needed here; drop --no-human"),
-            Human::Missing(why) => anyhow::bail!("{why}"),
+            Human::Off => Err(crate::bad_input!("the human reference is needed here; drop --no-human")),
+            Human::Missing(why) => Err(crate::bad_input!("{why}")),
         }
     }
 }

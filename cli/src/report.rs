@@ -12,7 +12,9 @@ use ecowalker_model::{Config, Model, Recording};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::commands::simulate::write_json;
+use crate::human_arg::Human;
 use crate::{config_arg, table};
+use ecowalker_model::human::human_likeness;
 
 /// A progress bar over `len` units (`s`, `points`, `walks`); hidden when stderr is not a terminal.
 fn bar(len: u64, unit: &str, message: String) -> ProgressBar {
@@ -82,6 +84,7 @@ pub fn analyse(
     duration_s: f64,
     transient_s: Option<f64>,
     summary_json: Option<&Path>,
+    human: &Human,
 ) -> Result<Result<Analysis, AnalysisError>> {
     let model = Model::from_config(config);
     let transient =
@@ -92,10 +95,13 @@ pub fn analyse(
             config.protocol.transient_s
         );
     }
-    let result = analysis::analyze(recording, &model, transient);
+    let mut result = analysis::analyze(recording, &model, transient);
+    if let (Ok(a), Some(h)) = (&mut result, human.reference()) {
+        a.summary.human_likeness = Some(human_likeness(a, model.total_mass_kg(), h));
+    }
     let (summary, error) = match &result {
         Ok(a) => {
-            table::print(config, &a.summary)?;
+            table::print(config, &a.summary, human)?;
             (Some(&a.summary), None)
         }
         Err(e) => {

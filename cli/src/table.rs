@@ -3,7 +3,9 @@
 use ecowalker_model::analysis::{PowerSource, Summary};
 use ecowalker_model::paper::{self, PaperResults};
 use ecowalker_model::simulate::Outcome;
-use ecowalker_model::{Config, presets};
+use ecowalker_model::{Config, Model, presets};
+
+use crate::human_arg::Human;
 use serde::Serialize;
 
 /// The JSON summary written by `simulate` and `analyze`; metrics are null when no gait was found.
@@ -88,8 +90,66 @@ pub fn paper_for(config: &Config) -> Option<PaperResults> {
 }
 
 /// Prints the analysis beside the paper's Table IV values for `config`: the paper's figures from both
-/// legs' cycles pooled, then each leg's and their symmetry index, then the swing clearance.
-pub fn print(config: &Config, s: &Summary) -> std::io::Result<()> {
+/// legs' cycles pooled, then each leg's and their symmetry index, then the swing clearance, then
+/// the comparison with the human reference (or why there is none).
+pub fn print(config: &Config, s: &Summary, human: &Human) -> std::io::Result<()> {
+    print_robot(config, s)?;
+    match (human, &s.human_likeness) {
+        (Human::Loaded(h), Some(l)) => print_human(config, s, h, l),
+        (Human::Missing(why), _) => {
+            outln!()?;
+            outln!("human-likeness: {why}")
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The robot beside the human reference, per kg of each one's body mass, and the human-likeness.
+fn print_human(
+    config: &Config,
+    s: &Summary,
+    h: &ecowalker_model::human::HumanReference,
+    l: &ecowalker_model::human::HumanLikeness,
+) -> std::io::Result<()> {
+    let mass = Model::from_config(config).total_mass_kg();
+    let f = &h.figures;
+    outln!()?;
+    outln!("{:<38} {:>10} {:>10}", "beside a human (docs/human.md)", "robot", "human")?;
+    outln!("{:-<60}", "")?;
+    let row = |name: &str, a: f64, b: f64, digits: usize| outln!("{name:<38} {a:>10.digits$} {b:>10.digits$}");
+    row(
+        "push-off ankle power peak [W/kg]",
+        s.positive_ankle_power_peak_w / mass,
+        f.positive_ankle_power_peak_w_per_kg,
+        2,
+    )?;
+    row(
+        "storage ankle power peak [W/kg]",
+        s.negative_ankle_power_peak_w / mass,
+        f.negative_ankle_power_peak_w_per_kg,
+        2,
+    )?;
+    row("ankle power amplification [-]", s.ankle_power_amplification, f.ankle_power_amplification, 2)?;
+    row(
+        "push-off ankle power peak [% cycle]",
+        s.positive_ankle_power_peak_percent,
+        f.positive_ankle_power_peak_percent,
+        0,
+    )?;
+    row("toe-off [% cycle]", s.toe_off_percent, h.toe_off_percent, 1)?;
+    row("knee flexion at push-off start [deg]", s.knee_at_push_off_start_deg, f.knee_at_push_off_start_deg, 1)?;
+    outln!("human-likeness (robot against human over the cycle)")?;
+    let one = |name: &str, v: f64, digits: usize| outln!("  {name:<36} {v:>10.digits$}");
+    one("hip angle RMS difference [deg]", l.hip_rms_deg, 1)?;
+    one("knee angle RMS difference [deg]", l.knee_rms_deg, 1)?;
+    one("ankle angle RMS difference [deg]", l.ankle_rms_deg, 1)?;
+    one("ankle power RMS difference [W/kg]", l.ankle_power_rms_w_per_kg, 2)?;
+    one("knee-ankle stance loop overlap [-]", l.phase_overlap, 2)?;
+    one("human-likeness error [-] (0: human)", l.error, 3)?;
+    outln!("  (one person's {} cycles: a thin reference)", h.cycles)
+}
+
+fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
     let p = paper_for(config);
     let modified = p.is_none() && paper::results(&config.name).is_some();
     let config = config.name.as_str();

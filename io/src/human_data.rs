@@ -21,7 +21,7 @@ const COLUMNS: usize = 16;
 #[derive(Debug, thiserror::Error)]
 pub enum HumanFileError {
     #[error(
-        "cannot read the human reference {}: {source} (fetch it with scripts/fetch-human-reference.sh, or pass its rawdata.txt)",
+        "cannot read the human reference {} (fetch it with scripts/fetch-human-reference.sh, or pass its rawdata.txt)",
         path.display()
     )]
     Open { path: PathBuf, source: std::io::Error },
@@ -58,12 +58,7 @@ pub fn read(path: &Path, body_mass_kg: f64) -> Result<MarkerWalk, HumanFileError
 
 /// Parses the text of a `rawdata.txt` (`path` only names it in errors).
 pub fn parse(text: &str, path: &Path, body_mass_kg: f64) -> Result<MarkerWalk, HumanFileError> {
-    let mut walk = MarkerWalk {
-        time_s: Vec::new(),
-        markers: Default::default(),
-        plate: Vec::new(),
-        body_mass_kg,
-    };
+    let mut walk = MarkerWalk { time_s: Vec::new(), markers: Default::default(), plate: Vec::new(), body_mass_kg };
     for (i, line) in text.lines().enumerate() {
         let line_no = i + 1;
         let line = line.trim();

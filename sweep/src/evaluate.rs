@@ -4,6 +4,7 @@
 use std::time::Instant;
 
 use ecowalker_model::analysis::{self, Summary};
+use ecowalker_model::human::{HumanReference, human_likeness};
 use ecowalker_model::simulate::{self, Outcome, outcome_names};
 use ecowalker_model::{Config, Model, Recording};
 
@@ -73,6 +74,11 @@ pub const METRICS: [(&str, Metric); 20] = [
 
 /// Walks `config` for its protocol's duration and analyses the steady part.
 pub fn evaluate(config: &Config) -> Evaluation {
+    evaluate_against(config, None)
+}
+
+/// As [`evaluate`], and with a human reference the summary's `human_likeness` against it.
+pub fn evaluate_against(config: &Config, human: Option<&HumanReference>) -> Evaluation {
     let started = Instant::now();
     // One recording per worker thread, reused walk after walk (allocating and faulting in ~12 MB per
     // walk cost a sweep a tenth of its time, most of it in the kernel).
@@ -90,7 +96,12 @@ pub fn evaluate(config: &Config) -> Evaluation {
     let (outcome, summary, analysis_error) = if outcome == PointOutcome::Walked {
         let model = Model::from_config(config);
         match analysis::analyze(&walk.recording, &model, config.protocol.transient_s) {
-            Ok(a) => (outcome, Some(a.summary), None),
+            Ok(mut a) => {
+                if let Some(h) = human {
+                    a.summary.human_likeness = Some(human_likeness(&a, model.total_mass_kg(), h));
+                }
+                (outcome, Some(a.summary), None)
+            }
             Err(e) => (PointOutcome::NoGait, None, Some(e.to_string())),
         }
     } else {

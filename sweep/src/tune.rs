@@ -15,8 +15,9 @@ use serde_json::Value;
 
 use crate::cmaes::{Cmaes, Stop};
 use crate::error::Error;
-use crate::evaluate::{Evaluation, PointOutcome, evaluate};
+use crate::evaluate::{Evaluation, PointOutcome, evaluate_against};
 use crate::table::{Cell, Kind, Table};
+use ecowalker_model::human::HumanReference;
 
 /// A tuned parameter and its bounds.
 #[derive(Debug, Clone, Copy)]
@@ -41,12 +42,14 @@ pub const BOUNDS: [Bound; 8] = [
 
 /// What to optimise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "kebab-case")]
 pub enum Objective {
     /// Walking speed, maximised.
     Speed,
     /// Total cost of transport, minimised.
     Cot,
+    /// The human-likeness error against a human reference (`human::likeness`), minimised.
+    HumanLikeness,
 }
 
 impl Objective {
@@ -54,16 +57,23 @@ impl Objective {
         match self {
             Objective::Speed => "speed",
             Objective::Cot => "cot",
+            Objective::HumanLikeness => "human-likeness",
         }
     }
 
-    /// The metric, as reported (speed m/s, CoT -).
+    /// The metric, as reported (speed m/s, CoT -, human-likeness error -).
     pub fn metric(self, e: &Evaluation) -> Option<f64> {
         let s = e.summary.as_ref()?;
-        Some(match self {
-            Objective::Speed => s.speed_mps,
-            Objective::Cot => s.cot_total,
-        })
+        match self {
+            Objective::Speed => Some(s.speed_mps),
+            Objective::Cot => Some(s.cot_total),
+            Objective::HumanLikeness => s.human_likeness.map(|h| h.error),
+        }
+    }
+
+    /// Whether a larger metric is better.
+    fn maximised(self) -> bool {
+        self == Objective::Speed
     }
 
     /// Scores bounding the penalties: every walk scores below `base`; a fall scores from `fall` (at
@@ -72,6 +82,7 @@ impl Objective {
         match self {
             Objective::Speed => (1.0, 2.0),
             Objective::Cot => (10.0, 20.0),
+            Objective::HumanLikeness => (1.0, 2.0),
         }
     }
 
@@ -82,11 +93,11 @@ impl Objective {
         let (base, fall) = self.penalties();
         let Some(e) = e else { return fall };
         match (e.outcome, self.metric(e)) {
+            // Walking backwards is not this robot's gait: scored as no gait.
+            (PointOutcome::Walked, Some(_)) if e.summary.as_ref().is_some_and(|s| s.speed_mps <= 0.0) => base,
             (PointOutcome::Walked, Some(m)) if m.is_finite() => match self {
-                // Walking backwards is not this robot's gait: scored as no gait.
-                Objective::Speed if m <= 0.0 => base,
                 Objective::Speed => -m,
-                Objective::Cot => m.min(base),
+                Objective::Cot | Objective::HumanLikeness => m.min(base),
             },
             (PointOutcome::Fell | PointOutcome::Diverged, _) => {
                 let walked = e.fall_time_s.unwrap_or(0.0).clamp(0.0, duration_s) / duration_s;
@@ -101,7 +112,7 @@ impl Objective {
         let (base, _) = self.penalties();
         match self {
             Objective::Speed if fitness < 0.0 => Some(-fitness),
-            Objective::Cot if fitness < base => Some(fitness),
+            Objective::Cot | Objective::HumanLikeness if fitness < base => Some(fitness),
             _ => None,
         }
     }
@@ -122,6 +133,8 @@ pub struct TuneOptions {
     pub sigma0: f64,
     pub threads: usize,
     pub program: String,
+    /// The human reference, for `Objective::HumanLikeness`.
+    pub human: Option<HumanReference>,
 }
 
 /// One walk of a generation: candidate, start, the candidate's values, and the walk (or why its
@@ -279,7 +292,8 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
                 jobs.par_iter()
                     .map(|&(c, s)| {
                         let values = unscaled(xs[c].as_slice());
-                        let walk = with_values(&short, &values, &start_sets[s]).map(|cfg| evaluate(&cfg));
+                        let walk = with_values(&short, &values, &start_sets[s])
+                            .map(|cfg| evaluate_against(&cfg, o.human.as_ref()));
                         (c, s, values, walk.map_err(|e| e.to_string()))
                     })
                     .collect()
@@ -348,7 +362,10 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
     best.dedup_by(|a, b| a.1 == b.1);
     let check = |values: &[(String, f64)]| -> Result<Check, Error> {
         let walks: Vec<Result<Evaluation, Error>> = pool.install(|| {
-            start_sets.par_iter().map(|extra| with_values(base, values, extra).map(|c| evaluate(&c))).collect()
+            start_sets
+                .par_iter()
+                .map(|extra| with_values(base, values, extra).map(|c| evaluate_against(&c, o.human.as_ref())))
+                .collect()
         });
         let walks = walks.into_iter().collect::<Result<Vec<_>, _>>()?;
         let per_start: Vec<Option<f64>> = walks
@@ -373,10 +390,13 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
     let paper_values = unscaled(&scaled(base)?);
     let paper = check(&paper_values)?;
     let better = |a: Option<f64>, b: Option<f64>| match (a, b) {
-        (Some(a), Some(b)) => match o.objective {
-            Objective::Speed => a > b,
-            Objective::Cot => a < b,
-        },
+        (Some(a), Some(b)) => {
+            if o.objective.maximised() {
+                a > b
+            } else {
+                a < b
+            }
+        }
         (Some(_), None) => true,
         _ => false,
     };
@@ -424,12 +444,17 @@ mod tests {
             outcome: PointOutcome::Walked,
             fall_time_s: None,
             simulated_s: 60.0,
-            summary: Some(ecowalker_model::analysis::Summary { speed_mps: speed, cot_total: 3.0, ..dummy() }),
+            summary: Some(ecowalker_model::analysis::Summary {
+                speed_mps: speed,
+                cot_total: 3.0,
+                human_likeness: Some(ecowalker_model::human::HumanLikeness { error: 0.4, ..Default::default() }),
+                ..dummy()
+            }),
             analysis_error: None,
             wall_time_s: 0.0,
         };
         let fall = |t| Evaluation { outcome: PointOutcome::Fell, fall_time_s: Some(t), summary: None, ..walk(0.0) };
-        for o in [Objective::Speed, Objective::Cot] {
+        for o in [Objective::Speed, Objective::Cot, Objective::HumanLikeness] {
             let w = o.score(Some(&walk(0.5)), 60.0);
             let late = o.score(Some(&fall(50.0)), 60.0);
             let early = o.score(Some(&fall(5.0)), 60.0);
@@ -456,6 +481,7 @@ mod tests {
             sigma0: 1e-4,
             threads: 2,
             program: "test".into(),
+            human: None,
         };
         let t = tune(&base, &o, &mut |_| {}).unwrap();
         assert_eq!(t.restarts, 2, "10 + 20 walks, then 40 do not fit in 69");

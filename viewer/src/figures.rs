@@ -3,7 +3,8 @@
 //! phase plot (Fig. 4). Each is drawn in a 2D view (y up) and, for the curves, also sent on the
 //! `gait_percent` timeline for time series views.
 
-use ecowalker_model::analysis::{Analysis, CycleCurve};
+use ecowalker_model::analysis::{Analysis, Curves, CycleCurve};
+use ecowalker_model::human::HumanReference;
 use rerun::RecordingStream;
 use rerun::components::LineStrip2D;
 
@@ -48,8 +49,9 @@ const FIGURES: [Frame; 4] = [
         name: "ankle_power",
         quantity: "ankle_power_w",
         y_scale: 6.0,
-        y_range: (-4.0, 8.0),
-        y_ticks: &[-4.0, 0.0, 4.0, 8.0],
+        // Up to 12 W: the human reference's push-off peak, per kg times the robot's mass, is about 11 W.
+        y_range: (-4.0, 12.0),
+        y_ticks: &[-4.0, 0.0, 4.0, 8.0, 12.0],
         unit: "W",
     },
 ];
@@ -61,13 +63,38 @@ fn pt(x: f64, y: f64) -> [f32; 2] {
     [x as f32, -y as f32]
 }
 
-fn curve_of<'a>(a: &'a Analysis, quantity: &str) -> &'a CycleCurve {
+fn curve_of<'a>(c: &'a Curves, quantity: &str) -> &'a CycleCurve {
     match quantity {
-        "hip_deg" => &a.curves.hip_deg,
-        "knee_deg" => &a.curves.knee_deg,
-        "ankle_deg" => &a.curves.ankle_deg,
-        _ => &a.curves.ankle_power_w,
+        "hip_deg" => &c.hip_deg,
+        "knee_deg" => &c.knee_deg,
+        "ankle_deg" => &c.ankle_deg,
+        _ => &c.ankle_power_w,
     }
+}
+
+/// The name the human reference's curves are logged under, as a run (hide its entities to hide them).
+pub const HUMAN: &str = "human";
+/// The human reference's gray, as the paper draws its human data.
+pub const HUMAN_COLOR: [u8; 3] = [150, 150, 150];
+
+/// The human reference in gray, in every figure: its ankle power per kg times the robot's mass
+/// `robot_mass_kg` (so that the peaks compare per kg, as the paper compares them).
+pub fn log_human(rec: &RecordingStream, h: &HumanReference, robot_mass_kg: f64) -> Result<(), ViewerError> {
+    let scaled = |c: &CycleCurve| CycleCurve {
+        mean: c.mean.iter().map(|v| v * robot_mass_kg).collect(),
+        sd: c.sd.iter().map(|v| v * robot_mass_kg).collect(),
+    };
+    let curves = Curves {
+        percent: h.percent.clone(),
+        hip_deg: h.hip_deg.clone(),
+        knee_deg: h.knee_deg.clone(),
+        ankle_deg: h.ankle_deg.clone(),
+        ankle_power_w: scaled(&h.ankle_power_w_per_kg),
+        knee_cycles_deg: h.knee_cycles_deg.clone(),
+        ankle_cycles_deg: h.ankle_cycles_deg.clone(),
+        touch_down_s: h.initial_contact_s.clone(),
+    };
+    log_curves(rec, &curves, h.toe_off_percent, HUMAN, HUMAN_COLOR)
 }
 
 /// Axes of the figures (once, whatever the runs).
@@ -126,10 +153,20 @@ pub fn log_axes(rec: &RecordingStream) -> Result<(), ViewerError> {
 
 /// The cycle-averaged curves and figures of one run.
 pub fn log_run(rec: &RecordingStream, a: &Analysis, run: &str, color: [u8; 3]) -> Result<(), ViewerError> {
-    let percent = rerun::TimeColumn::new_sequence(paths::GAIT_PERCENT, 0..a.curves.percent.len() as i64);
-    let toe_off = a.summary.toe_off_percent;
+    log_curves(rec, &a.curves, a.summary.toe_off_percent, run, color)
+}
+
+/// Averaged curves with their toe-off, as one run's figures.
+fn log_curves(
+    rec: &RecordingStream,
+    curves: &Curves,
+    toe_off: f64,
+    run: &str,
+    color: [u8; 3],
+) -> Result<(), ViewerError> {
+    let percent = rerun::TimeColumn::new_sequence(paths::GAIT_PERCENT, 0..curves.percent.len() as i64);
     for f in &FIGURES {
-        let c = curve_of(a, f.quantity);
+        let c = curve_of(curves, f.quantity);
         // On the gait_percent timeline: mean, mean + SD, mean - SD.
         let parts: [(&str, Vec<f64>, f32, u8); 3] = [
             ("mean", c.mean.clone(), 2.5, 255),
@@ -153,7 +190,7 @@ pub fn log_run(rec: &RecordingStream, a: &Analysis, run: &str, color: [u8; 3]) -
         }
         // In the 2D figure: the band's edges faint, the mean bold, the toe-off line dashed.
         let line = |values: &[f64]| {
-            LineStrip2D::from_iter(a.curves.percent.iter().zip(values).map(|(&p, &v)| pt(p, v * f.y_scale)))
+            LineStrip2D::from_iter(curves.percent.iter().zip(values).map(|(&p, &v)| pt(p, v * f.y_scale)))
         };
         rec.log_static(
             paths::figure(f.name, run, "sd"),
@@ -180,23 +217,29 @@ pub fn log_run(rec: &RecordingStream, a: &Analysis, run: &str, color: [u8; 3]) -
             &rerun::LineStrips2D::new(dashes).with_colors([style::rgba(color, 200)]).with_radii([0.25]),
         )?;
     }
-    log_phase_plot(rec, a, run, color)
+    log_phase_plot(rec, curves, toe_off, run, color)
 }
 
 /// Knee (y) against ankle (x) from touch-down (circle) to toe-off (triangle): each cycle faint, the mean bold.
-fn log_phase_plot(rec: &RecordingStream, a: &Analysis, run: &str, color: [u8; 3]) -> Result<(), ViewerError> {
+fn log_phase_plot(
+    rec: &RecordingStream,
+    c: &Curves,
+    toe_off: f64,
+    run: &str,
+    color: [u8; 3],
+) -> Result<(), ViewerError> {
     let k = PHASE_SCALE;
-    let last = ((a.summary.toe_off_percent.round() as usize) + 1).min(a.curves.percent.len());
+    let last = ((toe_off.round() as usize) + 1).min(c.percent.len());
     let stance = |ankle: &[f64], knee: &[f64]| {
         LineStrip2D::from_iter(ankle[..last].iter().zip(&knee[..last]).map(|(&x, &y)| pt(k * x, k * y)))
     };
     let cycles: Vec<LineStrip2D> =
-        a.curves.ankle_cycles_deg.iter().zip(&a.curves.knee_cycles_deg).map(|(x, y)| stance(x, y)).collect();
+        c.ankle_cycles_deg.iter().zip(&c.knee_cycles_deg).map(|(x, y)| stance(x, y)).collect();
     rec.log_static(
         paths::figure("phase", run, "cycles"),
         &rerun::LineStrips2D::new(cycles).with_colors([style::rgba(color, 40)]).with_radii([0.15]),
     )?;
-    let (ankle, knee) = (&a.curves.ankle_deg.mean, &a.curves.knee_deg.mean);
+    let (ankle, knee) = (&c.ankle_deg.mean, &c.knee_deg.mean);
     rec.log_static(
         paths::figure("phase", run, "mean"),
         &rerun::LineStrips2D::new([stance(ankle, knee)])

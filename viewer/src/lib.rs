@@ -19,6 +19,7 @@ pub mod summary;
 pub mod sweep_map;
 
 use ecowalker_model::analysis::Analysis;
+use ecowalker_model::human::HumanReference;
 use ecowalker_model::{AnalysisError, Model, Recording};
 use rerun::RecordingStream;
 
@@ -65,11 +66,13 @@ pub struct Options {
     pub series_rate_hz: f64,
     /// The tab the viewer opens with (one of [`layout::TABS`]).
     pub first_tab: Option<String>,
+    /// A human reference to draw in gray in the cycle figures (Figs. 2-4), as the paper does.
+    pub human: Option<HumanReference>,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { series_rate_hz: series::DEFAULT_RATE_HZ, first_tab: None }
+        Options { series_rate_hz: series::DEFAULT_RATE_HZ, first_tab: None, human: None }
     }
 }
 
@@ -80,6 +83,9 @@ pub fn log_runs(rec: &RecordingStream, runs: &[RunView], options: &Options) -> R
     // The small static parts first (a viewer opening the file shows them at once), then the animation
     // and the long time series.
     figures::log_axes(rec)?;
+    if let (Some(h), Some(run)) = (&options.human, runs.first()) {
+        figures::log_human(rec, h, run.model.total_mass_kg())?;
+    }
     for run in runs {
         if let Some(a) = run.analysis {
             figures::log_run(rec, a, &run.name, run.color)?;

@@ -12,6 +12,7 @@ pub struct LiveRun {
     color: [u8; 3],
     stride: usize,
     sent: usize,
+    human: Option<ecowalker_model::human::HumanReference>,
 }
 
 impl LiveRun {
@@ -20,7 +21,13 @@ impl LiveRun {
         let out = Output::open(destination)?;
         layout::send(out.stream(), None)?;
         figures::log_axes(out.stream())?;
-        Ok(LiveRun { out, name: name.to_string(), color, stride: stride.max(1), sent: 0 })
+        Ok(LiveRun { out, name: name.to_string(), color, stride: stride.max(1), sent: 0, human: None })
+    }
+
+    /// Draws `human` in gray beside the run's cycle figures when they are sent.
+    pub fn with_human(mut self, human: Option<ecowalker_model::human::HumanReference>) -> Self {
+        self.human = human;
+        self
     }
 
     /// Sends the rows of `recording` not sent yet (the series' styles with the first ones).
@@ -38,6 +45,9 @@ impl LiveRun {
     pub fn finish(mut self, run: &RunView) -> Result<(), ViewerError> {
         self.push(run.recording)?;
         let rec = self.out.stream();
+        if let Some(h) = &self.human {
+            figures::log_human(rec, h, run.model.total_mass_kg())?;
+        }
         if let Some(a) = run.analysis {
             figures::log_run(rec, a, &self.name, self.color)?;
         }

@@ -49,7 +49,7 @@ fn logged_series_and_curves_equal_the_recording_and_the_analysis() {
         color: [153, 50, 204],
         note: None,
     };
-    let options = ecowalker_viewer::Options { series_rate_hz: 1000.0, first_tab: None };
+    let options = ecowalker_viewer::Options { series_rate_hz: 1000.0, ..Default::default() };
     ecowalker_viewer::log_runs(&rec, &[view], &options).unwrap();
     rec.flush_blocking().unwrap();
     let chunks = chunks(storage.take());

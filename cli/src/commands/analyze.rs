@@ -9,6 +9,7 @@ use ecowalker_model::{Model, analysis};
 
 use crate::commands::simulate::write_json;
 use crate::config_arg::ConfigArgs;
+use crate::human_arg::HumanArgs;
 use crate::table;
 
 #[derive(clap::Args)]
@@ -17,6 +18,8 @@ pub struct Args {
     pub recording: PathBuf,
     #[command(flatten)]
     pub config: ConfigArgs,
+    #[command(flatten)]
+    pub human: HumanArgs,
     /// Start-up transient to skip, s (default: the configuration's, 20 s, but at most a quarter of a
     /// shorter recording).
     #[arg(long)]
@@ -35,8 +38,12 @@ pub fn run(args: Args) -> Result<()> {
     let rec = ecowalker_io::recording_csv::read(&args.recording)?;
     let model = Model::from_config(&config);
     let transient = args.transient.unwrap_or_else(|| analysis::default_transient_s(config.protocol.transient_s, &rec));
-    let a = analysis::analyze(&rec, &model, transient)
+    let human = args.human.load()?;
+    let mut a = analysis::analyze(&rec, &model, transient)
         .with_context(|| format!("analysing {}", args.recording.display()))?;
+    if let Some(h) = human.reference() {
+        a.summary.human_likeness = Some(ecowalker_model::human::human_likeness(&a, model.total_mass_kg(), h));
+    }
     // A recording shows a fall as the hip below the fall height.
     let z = rec.get(channels::TRUNK_Z).ok();
     let t = rec.get(channels::TIME)?;
@@ -45,7 +52,7 @@ pub fn run(args: Args) -> Result<()> {
         Some(i) => Outcome::Fell { t: t[i], hip_height: z.map_or(f64::NAN, |z| z[i]) },
         None => Outcome::Walked,
     };
-    table::print(&config, &a.summary)?;
+    table::print(&config, &a.summary, &human)?;
     if let Some(path) = &args.summary_json {
         let duration = t[t.len() - 1] - t[0];
         write_json(path, &table::summary_json(&config, &outcome, duration, Some(&a.summary), None))?;

@@ -3,6 +3,7 @@
 //! (`<!-- figures:results begin ... -->` ... `<!-- figures:results end -->`); `--check FILE` fails
 //! (exit 1) when any of FILE's tables is not what the model gives now, `--update FILE` rewrites them.
 
+mod human;
 mod results;
 mod robustness;
 mod step;
@@ -33,10 +34,13 @@ pub enum Table {
     /// The tuned configurations of sweeps/tuned/ (beside the Markdown file) walked now beside the
     /// paper's CPG, with how many perturbed starts they walk from (about 130 walks).
     Tuning,
+    /// The paper's three configurations and the human-likeness tuned file against the human
+    /// reference walk (4 walks; needs scripts/fetch-human-reference.sh's data).
+    Human,
 }
 
 impl Table {
-    const ALL: [Table; 7] = [
+    const ALL: [Table; 8] = [
         Table::Results,
         Table::PaperErrors,
         Table::Robustness,
@@ -44,6 +48,7 @@ impl Table {
         Table::StiffnessMap,
         Table::Parameters,
         Table::Tuning,
+        Table::Human,
     ];
 
     fn name(self) -> &'static str {
@@ -55,6 +60,7 @@ impl Table {
             Table::StiffnessMap => "stiffness-map",
             Table::Parameters => "parameters",
             Table::Tuning => "tuning",
+            Table::Human => "human",
         }
     }
 
@@ -68,6 +74,7 @@ impl Table {
             Table::StiffnessMap => stiffness_map::table(dir),
             Table::Parameters => Ok(ecowalker_model::parameter_docs::markdown_table()),
             Table::Tuning => tuning::table(&dir.join("sweeps/tuned")),
+            Table::Human => human::table(dir),
         }
     }
 }

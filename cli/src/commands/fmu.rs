@@ -235,7 +235,14 @@ fn cosim(a: CosimArgs) -> Result<()> {
         None => Outcome::Walked,
     };
     // No gait is a result, reported in the table and the JSON, not an error.
-    let _gait =
-        crate::report::analyse(&config, &run.recording, &outcome, run.simulated_s, None, a.summary_json.as_deref())?;
+    let _gait = crate::report::analyse(
+        &config,
+        &run.recording,
+        &outcome,
+        run.simulated_s,
+        None,
+        a.summary_json.as_deref(),
+        &crate::human_arg::Human::Off,
+    )?;
     Ok(())
 }

@@ -73,7 +73,8 @@ fn print(r: &HumanReference) -> Result<()> {
     let span = |v: &[f64]| {
         (v.iter().copied().fold(f64::INFINITY, f64::min), v.iter().copied().fold(f64::NEG_INFINITY, f64::max))
     };
-    for (name, c) in [("hip flexion", &r.hip_deg), ("knee flexion", &r.knee_deg), ("ankle dorsiflexion", &r.ankle_deg)] {
+    for (name, c) in [("hip flexion", &r.hip_deg), ("knee flexion", &r.knee_deg), ("ankle dorsiflexion", &r.ankle_deg)]
+    {
         let (lo, hi) = span(&c.mean);
         outln!("{:<44} {:>10}", format!("{name} range [deg]"), format!("{lo:.1} to {hi:.1}"))?;
     }
@@ -83,7 +84,8 @@ fn print(r: &HumanReference) -> Result<()> {
 pub fn run(args: Args) -> Result<()> {
     let path = args.data.unwrap_or_else(HumanArgs::default_path);
     let walk = human_data::read(&path, args.body_mass_kg)?;
-    let id = human::inverse_dynamics(&walk, args.cutoff_hz, &human::Anthropometry::WINTER).with_context(|| format!("analysing {}", path.display()))?;
+    let id = human::inverse_dynamics(&walk, args.cutoff_hz, &human::Anthropometry::WINTER)
+        .with_context(|| format!("analysing {}", path.display()))?;
     if let Some(csv) = &args.csv {
         ecowalker_io::recording_csv::write(&per_sample(&id), csv)?;
     }

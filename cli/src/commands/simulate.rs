@@ -9,6 +9,7 @@ use ecowalker_model::{Model, Recording};
 
 use crate::commands::view::{Loaded, show};
 use crate::config_arg::ConfigArgs;
+use crate::human_arg::HumanArgs;
 use crate::report;
 use ecowalker_viewer::{Destination, LiveRun};
 
@@ -16,6 +17,8 @@ use ecowalker_viewer::{Destination, LiveRun};
 pub struct Args {
     #[command(flatten)]
     pub config: ConfigArgs,
+    #[command(flatten)]
+    pub human: HumanArgs,
     /// Walk duration in seconds (default: the configuration's protocol, 120 s).
     #[arg(long, allow_hyphen_values = true)]
     pub duration: Option<f64>,
@@ -58,6 +61,8 @@ pub fn run(args: Args) -> Result<()> {
         config.validate()?;
     }
     let duration = config.protocol.duration_s;
+    // A named human reference that cannot be read is refused before the walk.
+    let human = args.human.load()?;
     let outputs = [args.out.as_ref(), args.summary_json.as_ref(), args.curves_json.as_ref(), args.rrd.as_ref()];
     for path in outputs.into_iter().flatten() {
         // Refused before a long walk, not after it.
@@ -76,7 +81,10 @@ pub fn run(args: Args) -> Result<()> {
         Some(url) => {
             let color = ecowalker_viewer::style::run_color(&config.name, 0);
             let stride = ecowalker_viewer::series::stride_for(config.controller.rate_hz, args.series_rate_hz);
-            Some(LiveRun::start(&Destination::Connect(url.clone()), &name, color, stride)?)
+            Some(
+                LiveRun::start(&Destination::Connect(url.clone()), &name, color, stride)?
+                    .with_human(human.reference().cloned()),
+            )
         }
         None => None,
     };
@@ -128,6 +136,7 @@ pub fn run(args: Args) -> Result<()> {
         duration,
         args.transient,
         args.summary_json.as_deref(),
+        &human,
     )?;
     if let (Some(path), Ok(a)) = (&args.curves_json, &result) {
         write_json(path, &a.curves)?;
@@ -144,7 +153,11 @@ pub fn run(args: Args) -> Result<()> {
             l.finish(&loaded.view(0))?;
         }
         if let Some(path) = &args.rrd {
-            let options = ecowalker_viewer::Options { series_rate_hz: args.series_rate_hz, first_tab: None };
+            let options = ecowalker_viewer::Options {
+                series_rate_hz: args.series_rate_hz,
+                first_tab: None,
+                human: human.reference().cloned(),
+            };
             show(std::slice::from_ref(&loaded), &Destination::Save(path.clone()), &options)?;
             eprintln!("rerun recording: {} (open it with: rerun {})", path.display(), path.display());
         }

@@ -1,5 +1,5 @@
-//! `ecowalker tune`: CMA-ES over the CPG parameters of a configuration, for speed or cost of
-//! transport; writes the tuned configuration, the log of every walk (Parquet) and a JSON summary.
+//! `ecowalker tune`: CMA-ES over the CPG parameters of a configuration, for speed, cost of
+//! transport or human-likeness; writes the tuned configuration, the log of every walk (Parquet) and a JSON summary.
 
 use std::path::PathBuf;
 
@@ -12,9 +12,12 @@ use crate::config_arg::ConfigArgs;
 pub struct Args {
     #[command(flatten)]
     config: ConfigArgs,
-    /// What to optimise: speed (maximised) or cot (total cost of transport, minimised).
+    /// What to optimise: speed (maximised), cot (total cost of transport, minimised) or
+    /// human-likeness (the error against the human reference walk, minimised; docs/human.md).
     #[arg(long, value_enum)]
     objective: ObjectiveArg,
+    #[command(flatten)]
+    human: crate::human_arg::HumanArgs,
     /// Budget of walks (candidates x start states).
     #[arg(long, default_value_t = 2000)]
     evals: usize,
@@ -46,6 +49,7 @@ pub struct Args {
 enum ObjectiveArg {
     Speed,
     Cot,
+    HumanLikeness,
 }
 
 #[derive(serde::Serialize)]
@@ -70,7 +74,10 @@ pub fn run(a: Args) -> Result<()> {
     let objective = match a.objective {
         ObjectiveArg::Speed => Objective::Speed,
         ObjectiveArg::Cot => Objective::Cot,
+        ObjectiveArg::HumanLikeness => Objective::HumanLikeness,
     };
+    // Only the human-likeness needs the reference, and then it must be there.
+    let human = if objective == Objective::HumanLikeness { Some(a.human.require()?) } else { None };
     let options = TuneOptions {
         objective,
         evals: a.evals,
@@ -81,6 +88,7 @@ pub fn run(a: Args) -> Result<()> {
         sigma0: 0.15,
         threads: a.threads.count()?,
         program: crate::commands::sweep::program(),
+        human,
     };
     let log_path = a.log.clone().unwrap_or_else(|| a.out.with_extension("log.parquet"));
     let summary_path = a.summary_json.clone().unwrap_or_else(|| a.out.with_extension("summary.json"));

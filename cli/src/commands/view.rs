@@ -8,6 +8,7 @@ use ecowalker_model::{Config, Model, Recording};
 use ecowalker_viewer::{Destination, Output, RunView, style};
 
 use crate::config_arg::{ConfigArgs, sidecar};
+use crate::human_arg::{Human, HumanArgs};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -22,6 +23,8 @@ pub struct Args {
     pub transient: Option<f64>,
     #[command(flatten)]
     pub destination: DestinationArgs,
+    #[command(flatten)]
+    pub human: HumanArgs,
 }
 
 /// Where the Rerun data goes (default: a viewer spawned for it).
@@ -46,8 +49,13 @@ pub struct DestinationArgs {
 }
 
 impl DestinationArgs {
-    pub fn options(&self) -> ecowalker_viewer::Options {
-        ecowalker_viewer::Options { series_rate_hz: self.series_rate_hz, first_tab: self.tab.clone() }
+    /// The viewer's options, with the human reference's gray curves when there is one.
+    pub fn options(&self, human: &Human) -> ecowalker_viewer::Options {
+        ecowalker_viewer::Options {
+            series_rate_hz: self.series_rate_hz,
+            first_tab: self.tab.clone(),
+            human: human.reference().cloned(),
+        }
     }
 }
 
@@ -104,6 +112,10 @@ pub fn show(runs: &[Loaded], destination: &Destination, options: &ecowalker_view
 
 pub fn run(args: Args) -> Result<()> {
     // Everything is read and checked before a destination is opened: bad input leaves nothing behind.
+    let human = args.human.load()?;
+    if let Human::Missing(why) = &human {
+        eprintln!("{why}: the figures show no human curves");
+    }
     let mut runs = Vec::new();
     for path in &args.recordings {
         let recording = ecowalker_io::recording_csv::read(path)?;
@@ -128,7 +140,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     let destination = args.destination.destination();
     let started = std::time::Instant::now();
-    show(&runs, &destination, &args.destination.options())?;
+    show(&runs, &destination, &args.destination.options(&human))?;
     let rows: usize = runs.iter().map(|r| r.recording.len()).sum();
     eprintln!("logged {} run(s), {rows} samples, in {:.2} s", runs.len(), started.elapsed().as_secs_f64());
     if let Destination::Save(p) = &destination {

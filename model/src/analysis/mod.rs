@@ -93,6 +93,10 @@ pub struct Summary {
     pub symmetry_index_percent: Symmetry,
     /// Start and end of the analysed window, s.
     pub window_s: [f64; 2],
+    /// Against a human reference walk, when one was given (`human::human_likeness`; the analysis
+    /// itself leaves it `None`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub human_likeness: Option<crate::human::HumanLikeness>,
 }
 
 /// Where a summary's power figures come from.
@@ -418,6 +422,7 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         legs: per_leg,
         symmetry_index_percent: symmetry,
         window_s: [t[a], t[b]],
+        human_likeness: None,
     };
     Ok(Analysis { summary, curves, legs: leg_curves })
 }

@@ -48,8 +48,8 @@ impl RealTimeFilter {
                 let mut y = Vec::with_capacity(x.len());
                 let mut yd = Vec::with_capacity(x.len());
                 let mut ydd = Vec::with_capacity(x.len());
-                for i in 0..x.len() {
-                    let mid = (x[i] + m.x[i]) / 2.0;
+                for (i, xi) in x.iter().enumerate() {
+                    let mid = (xi + m.x[i]) / 2.0;
                     let yi = ca * m.y[i] + cb * m.yd[i] + ce * mid;
                     let ydi = cc * m.y[i] + cd * m.yd[i] + cf * mid;
                     y.push(yi);
@@ -87,7 +87,8 @@ pub fn dual_pass(time_s: &[f64], rows: &[Vec<f64>], cutoff_hz: f64) -> Filtered 
     for k in (0..n).rev() {
         backward[k] = filter.step(-time_s[k], &rows[k]).0;
     }
-    let mut out = Filtered { value: Vec::with_capacity(n), rate: Vec::with_capacity(n), acceleration: Vec::with_capacity(n) };
+    let mut out =
+        Filtered { value: Vec::with_capacity(n), rate: Vec::with_capacity(n), acceleration: Vec::with_capacity(n) };
     for k in 0..n {
         let (y, yd, ydd) = filter.step(time_s[k], &backward[k]);
         out.value.push(y);
@@ -110,8 +111,7 @@ mod tests {
         let rows: Vec<Vec<f64>> = t.iter().map(|&t| vec![(w * t).sin()]).collect();
         let out = dual_pass(&t, &rows, 6.0);
         // Away from the ends (the filter's start-up), within 2 % of the amplitude of each derivative.
-        for k in 200..800 {
-            let tk = t[k];
+        for (k, &tk) in t.iter().enumerate().take(800).skip(200) {
             assert!((out.value[k][0] - (w * tk).sin()).abs() < 0.02, "value at {tk}");
             assert!((out.rate[k][0] - w * (w * tk).cos()).abs() < 0.02 * w, "rate at {tk}");
             assert!((out.acceleration[k][0] + w * w * (w * tk).sin()).abs() < 0.05 * w * w, "acceleration at {tk}");

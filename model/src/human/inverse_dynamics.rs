@@ -151,7 +151,13 @@ fn interpolate(t: &[f64], v: &[f64], at: &[f64]) -> Vec<f64> {
                 j += 1;
             }
             let s = (x - t[j]) / (t[j + 1] - t[j]);
-            if s == 0.0 { v[j] } else if s == 1.0 { v[j + 1] } else { v[j] + s * (v[j + 1] - v[j]) }
+            if s == 0.0 {
+                v[j]
+            } else if s == 1.0 {
+                v[j + 1]
+            } else {
+                v[j] + s * (v[j + 1] - v[j])
+            }
         })
         .collect()
 }
@@ -236,12 +242,17 @@ fn segment_motion(s: &Segment, c: f64, m: &[MarkerMotion]) -> SegmentMotion {
 
 /// Runs the 2D inverse dynamics of `walk` with markers and force plate low-pass filtered at
 /// `cutoff_hz` (the toolkit's test: 6 Hz) and the segments of `body`.
-pub fn inverse_dynamics(walk: &MarkerWalk, cutoff_hz: f64, body: &Anthropometry) -> Result<InverseDynamics, HumanDataError> {
+pub fn inverse_dynamics(
+    walk: &MarkerWalk,
+    cutoff_hz: f64,
+    body: &Anthropometry,
+) -> Result<InverseDynamics, HumanDataError> {
     check(walk)?;
     let time = &walk.time_s;
     let n = time.len();
     let motion: Vec<MarkerMotion> = walk.markers.iter().map(|m| marker_motion(time, m, cutoff_hz)).collect();
-    let plate_rows: Vec<Vec<f64>> = walk.plate.iter().map(|p| p.iter().map(|v| v / walk.body_mass_kg).collect()).collect();
+    let plate_rows: Vec<Vec<f64>> =
+        walk.plate.iter().map(|p| p.iter().map(|v| v / walk.body_mass_kg).collect()).collect();
     let plate = filter::dual_pass(time, &plate_rows, cutoff_hz).value;
     let seg: Vec<SegmentMotion> = SEGMENTS
         .iter()

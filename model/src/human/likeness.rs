@@ -120,6 +120,76 @@ pub fn human_likeness(a: &Analysis, robot_mass_kg: f64, human: &HumanReference) 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::{Curves, CycleCurve, Summary};
+
+    fn curve(f: impl Fn(f64) -> f64) -> CycleCurve {
+        CycleCurve { mean: (0..101).map(|k| f(k as f64 / 100.0)).collect(), sd: vec![0.0; 101] }
+    }
+
+    /// A human reference with a smooth gait (no data needed).
+    fn human() -> HumanReference {
+        let tau = std::f64::consts::TAU;
+        let c = |f: &dyn Fn(f64) -> f64| curve(f);
+        let figures = super::super::reference::HumanFigures {
+            positive_ankle_power_peak_w_per_kg: 0.0,
+            positive_ankle_power_peak_percent: 0.0,
+            negative_ankle_power_peak_w_per_kg: 0.0,
+            negative_ankle_power_peak_percent: 0.0,
+            ankle_power_amplification: 0.0,
+            knee_at_push_off_start_deg: 0.0,
+            ankle_at_knee_flexion_start_deg: 0.0,
+        };
+        HumanReference {
+            source: "test".into(),
+            body_mass_kg: 70.0,
+            percent: (0..101).map(f64::from).collect(),
+            hip_deg: c(&|p| 20.0 * (tau * p).cos()),
+            knee_deg: c(&|p| 30.0 - 25.0 * (tau * p).cos()),
+            ankle_deg: c(&|p| 10.0 * (tau * p).sin()),
+            ankle_power_w_per_kg: c(&|p| 3.0 * (tau * p).sin()),
+            knee_cycles_deg: Vec::new(),
+            ankle_cycles_deg: Vec::new(),
+            initial_contact_s: Vec::new(),
+            cycles: 2,
+            stride_time_s: 1.2,
+            toe_off_percent: 60.0,
+            figures,
+        }
+    }
+
+    /// A robot walk whose curves are the human's (its power per kg of `mass`), shifted by `dk` deg
+    /// at the knee.
+    fn robot_like(h: &HumanReference, mass: f64, dk: f64) -> Analysis {
+        let curves = Curves {
+            percent: h.percent.clone(),
+            hip_deg: h.hip_deg.clone(),
+            knee_deg: CycleCurve { mean: h.knee_deg.mean.iter().map(|v| v + dk).collect(), sd: h.knee_deg.sd.clone() },
+            ankle_deg: h.ankle_deg.clone(),
+            ankle_power_w: CycleCurve {
+                mean: h.ankle_power_w_per_kg.mean.iter().map(|v| v * mass).collect(),
+                sd: vec![0.0; 101],
+            },
+            knee_cycles_deg: Vec::new(),
+            ankle_cycles_deg: Vec::new(),
+            touch_down_s: Vec::new(),
+        };
+        let summary = Summary { toe_off_percent: h.toe_off_percent, ..Summary::default() };
+        Analysis { summary, legs: [curves.clone(), curves.clone()], curves }
+    }
+
+    #[test]
+    fn the_humans_own_curves_score_zero_and_a_shift_its_rms() {
+        let h = human();
+        let same = human_likeness(&robot_like(&h, 2.2, 0.0), 2.2, &h);
+        assert_eq!((same.hip_rms_deg, same.knee_rms_deg, same.ankle_rms_deg), (0.0, 0.0, 0.0));
+        assert!(same.ankle_power_rms_w_per_kg < 1e-12);
+        assert_eq!(same.phase_overlap, 1.0);
+        assert!(same.error < 1e-12, "{same:?}");
+        // The knee 5 deg more flexed all the cycle: its RMS is 5 deg, the loops overlap less.
+        let shifted = human_likeness(&robot_like(&h, 2.2, 5.0), 2.2, &h);
+        assert!((shifted.knee_rms_deg - 5.0).abs() < 1e-12, "{shifted:?}");
+        assert!(shifted.phase_overlap < 0.95 && shifted.error > 0.0, "{shifted:?}");
+    }
 
     fn square(x0: f64, y0: f64, s: f64) -> Vec<[f64; 2]> {
         vec![[x0, y0], [x0 + s, y0], [x0 + s, y0 + s], [x0, y0 + s]]

@@ -98,7 +98,8 @@ pub fn reference(id: &InverseDynamics, body_mass_kg: f64, source: &str) -> Resul
         .collect();
     let toe_off_percent = toe_offs.iter().sum::<f64>() / toe_offs.len() as f64;
     let (knee_cycles, ankle_cycles) = (norm(&knee), norm(&ankle));
-    let (hip_deg, knee_deg, ankle_deg, power_curve) = (curve(&norm(&hip)), curve(&knee_cycles), curve(&ankle_cycles), curve(&norm(&power)));
+    let (hip_deg, knee_deg, ankle_deg, power_curve) =
+        (curve(&norm(&hip)), curve(&knee_cycles), curve(&ankle_cycles), curve(&norm(&power)));
     let f = cycle_figures(&power_curve.mean, &ankle_deg.mean, &knee_deg.mean, toe_off_percent);
     let (first, last) = (contacts[0], contacts[pairs.len()]);
     Ok(HumanReference {

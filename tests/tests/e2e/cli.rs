@@ -328,10 +328,14 @@ fn the_readmes_generated_tables_are_not_stale() {
     let out = ecowalker().args(["figures", "--check"]).arg(&readme).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = std::fs::read_to_string(&readme).unwrap();
-    for table in ["results", "table-iv", "robustness", "step", "stiffness-map", "tuning"] {
+    for table in ["results", "table-iv", "robustness", "step", "stiffness-map", "tuning", "human"] {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(&format!("the {table} table is up to date")), "{table} not checked: {err}");
     }
+    // docs/human.md carries the human-likeness table too.
+    let human = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/human.md");
+    let err = run_ok(ecowalker().args(["figures", "--check"]).arg(&human));
+    assert!(err.contains("the human table is up to date"), "{err}");
     // The results table alone, in a file of its own, with one figure moved by its last digit.
     let begin = text.find("<!-- figures:results begin").unwrap();
     let end_marker = "<!-- figures:results end -->";

@@ -98,7 +98,13 @@ fn the_human_reference_is_a_human_gait() {
     let json = dir.path().join("human.json");
     let csv = dir.path().join("human.csv");
     let out = run_stdout(
-        ecowalker().args(["human", "--data"]).arg(data_dir().join("rawdata.txt")).arg("--json").arg(&json).arg("--csv").arg(&csv),
+        ecowalker()
+            .args(["human", "--data"])
+            .arg(data_dir().join("rawdata.txt"))
+            .arg("--json")
+            .arg(&json)
+            .arg("--csv")
+            .arg(&csv),
     );
     assert!(out.contains("ankle push-off peak [W/kg]"), "{out}");
     let r = read_json(&json);
@@ -121,4 +127,42 @@ fn the_human_reference_is_a_human_gait() {
     std::fs::write(&bad, "7.0 1 2 3\n").unwrap();
     let err = run_code(ecowalker().args(["human", "--data"]).arg(&bad), 2);
     assert!(err.contains("line 1") && err.contains("16 columns"), "{err}");
+}
+
+/// `simulate` ends its table with the robot beside the human and the human-likeness, and writes it
+/// in the summary; `--no-human` leaves it out; a named file that is not there is refused before the
+/// walk; without the default file the table says how to fetch it.
+#[test]
+fn simulate_reports_the_human_likeness() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("s.json");
+    let data = data_dir().join("rawdata.txt");
+    let out = run_stdout(
+        ecowalker().args(["simulate", "--duration", "30", "--human-data"]).arg(&data).arg("--summary-json").arg(&json),
+    );
+    assert!(out.contains("beside a human") && out.contains("human-likeness error"), "{out}");
+    let h = &read_json(&json)["analysis"]["human_likeness"];
+    let error = h["error"].as_f64().unwrap();
+    assert!(error > 0.0 && error < 1.0, "{h}");
+    let overlap = h["phase_overlap"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&overlap), "{h}");
+
+    let out =
+        run_stdout(ecowalker().args(["simulate", "--duration", "30", "--no-human"]).arg("--summary-json").arg(&json));
+    assert!(!out.contains("human"), "{out}");
+    assert!(read_json(&json)["analysis"].get("human_likeness").is_none());
+
+    // From a folder without the fetched data: a note, not an error.
+    let out = run_stdout(ecowalker().current_dir(dir.path()).args(["simulate", "--duration", "30"]));
+    assert!(out.contains("scripts/fetch-human-reference.sh"), "{out}");
+
+    let err = run_code(ecowalker().args(["simulate", "--human-data"]).arg(dir.path().join("none.txt")), 2);
+    assert!(err.contains("none.txt"), "{err}");
+    let err = run_code(
+        ecowalker()
+            .args(["tune", "--config", "sol", "--objective", "human-likeness", "--no-human", "--out"])
+            .arg(&json),
+        2,
+    );
+    assert!(err.contains("human reference"), "{err}");
 }
