@@ -99,18 +99,9 @@ fn number(v: &Value) -> f64 {
     v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))).unwrap_or(f64::NAN)
 }
 
-fn flatten(v: &Value, prefix: &str, out: &mut BTreeMap<String, f64>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
-                flatten(x, &key, out);
-            }
-        }
-        _ => {
-            out.insert(prefix.to_string(), number(v));
-        }
-    }
+/// Every numeric (and boolean) leaf of a configuration's JSON by its dotted key.
+fn flatten(v: &Value) -> BTreeMap<String, f64> {
+    ecowalker_model::parameter_docs::leaves(v).iter().map(|(k, x)| (k.clone(), number(x))).collect()
 }
 
 impl ParamValues {
@@ -125,8 +116,7 @@ impl ParamValues {
         self.configuration = index;
         // Not validated here: the overrides were valid keys, and the whole is checked at initialisation.
         let value = self.value().map_err(|e| e.to_string())?;
-        self.effective.clear();
-        flatten(&value, "", &mut self.effective);
+        self.effective = flatten(&value);
         Ok(())
     }
 
@@ -145,16 +135,14 @@ impl ParamValues {
     fn validate_and_refresh(&mut self) -> Result<(), ConfigError> {
         let value = self.value()?;
         presets::from_value(value.clone())?;
-        self.effective.clear();
-        flatten(&value, "", &mut self.effective);
+        self.effective = flatten(&value);
         Ok(())
     }
 
     /// What these values are, for the log: the configuration and every parameter set away from it.
     pub fn describe(&self) -> String {
         let base = preset(self.configuration);
-        let mut defaults = BTreeMap::new();
-        flatten(&serde_json::to_value(&base).expect("a configuration serialises"), "", &mut defaults);
+        let defaults = flatten(&serde_json::to_value(&base).expect("a configuration serialises"));
         let changed: Vec<String> = self
             .overrides()
             .filter(|(k, v, _)| defaults.get(*k).is_none_or(|d| d.to_bits() != v.to_bits()))

@@ -2,7 +2,9 @@
 //! cost of transport and their change from each step to the next finer one (the README's evidence
 //! for the default step; `ecowalker figures --table step` and `examples/convergence.rs` print it).
 
-use ecowalker_model::{Model, Recording, analysis, presets, simulate};
+use ecowalker_model::presets;
+
+use crate::evaluate::evaluate;
 use rayon::prelude::*;
 
 /// One walk of the study.
@@ -15,6 +17,7 @@ pub struct StepRow {
     pub cot_total: Option<f64>,
     /// Relative change of speed and CoT to the walk at half this step, if there is one.
     pub halving_change: Option<(f64, f64)>,
+    /// Wall time of the walk and its analysis, s.
     pub wall_s: f64,
 }
 
@@ -52,18 +55,14 @@ fn walk(name: &str, dt: f64, duration: f64, extra: &[String]) -> Result<StepRow,
     let mut sets = vec![format!("protocol.physics_dt_s={dt}"), format!("protocol.duration_s={duration}")];
     sets.extend(extra.iter().cloned());
     let c = presets::apply_overrides(&base, &sets).map_err(|e| e.to_string())?;
-    let t0 = std::time::Instant::now();
-    let run = simulate::run_into(&c, duration, Recording::with_columns(analysis::read_columns()), &mut |_, _| {});
-    let wall_s = t0.elapsed().as_secs_f64();
-    let summary =
-        analysis::analyze(&run.recording, &Model::from_config(&c), c.protocol.transient_s).ok().map(|a| a.summary);
+    let e = evaluate(&c);
     Ok(StepRow {
         config: name.to_string(),
         dt_s: dt,
-        outcome: run.outcome.name(),
-        speed_mps: summary.as_ref().map(|s| s.speed_mps),
-        cot_total: summary.as_ref().map(|s| s.cot_total),
+        outcome: e.outcome.name(),
+        speed_mps: e.summary.as_ref().map(|s| s.speed_mps),
+        cot_total: e.summary.as_ref().map(|s| s.cot_total),
         halving_change: None,
-        wall_s,
+        wall_s: e.wall_time_s,
     })
 }

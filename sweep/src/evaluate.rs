@@ -43,6 +43,18 @@ pub struct Evaluation {
     pub wall_time_s: f64,
 }
 
+impl Evaluation {
+    /// Walked the whole protocol with a gait, forwards (a walk backwards is not this robot's gait).
+    pub fn walked_forwards(&self) -> bool {
+        self.outcome == PointOutcome::Walked && self.summary.as_ref().is_some_and(|s| s.speed_mps > 0.0)
+    }
+
+    /// The summary of a walk forwards (`walked_forwards`), else none.
+    pub fn forward_summary(&self) -> Option<&Summary> {
+        self.summary.as_ref().filter(|_| self.walked_forwards())
+    }
+}
+
 /// Reads one metric of a summary.
 pub type Metric = fn(&Summary) -> f64;
 

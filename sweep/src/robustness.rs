@@ -12,7 +12,7 @@ use serde::Serialize;
 use ecowalker_model::Config;
 use ecowalker_model::presets;
 
-use crate::evaluate::{PointOutcome, evaluate};
+use crate::evaluate::evaluate;
 
 /// The assumed physical parameters (the parameter table's *assumed* values, without the start state,
 /// which (b) perturbs, and without the PD gains, whose values are the paper's and only their unit is
@@ -203,9 +203,7 @@ pub fn run_case(base: &Config, case: &Case) -> Result<CaseResult, String> {
     let s = e.summary.as_ref();
     let clearance = s.and_then(|s| s.swing_clearance);
     let swing_contacts = clearance.map(|c| c.contacts);
-    let walks = e.outcome == PointOutcome::Walked
-        && s.is_some_and(|s| s.speed_mps > 0.0)
-        && swing_contacts.is_none_or(|n| n == 0);
+    let walks = e.walked_forwards() && swing_contacts.is_none_or(|n| n == 0);
     Ok(CaseResult {
         case: case.clone(),
         outcome: e.outcome.name(),

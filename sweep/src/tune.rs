@@ -94,7 +94,7 @@ impl Objective {
         let Some(e) = e else { return fall };
         match (e.outcome, self.metric(e)) {
             // Walking backwards is not this robot's gait: scored as no gait.
-            (PointOutcome::Walked, Some(_)) if e.summary.as_ref().is_some_and(|s| s.speed_mps <= 0.0) => base,
+            (PointOutcome::Walked, Some(_)) if !e.walked_forwards() => base,
             (PointOutcome::Walked, Some(m)) if m.is_finite() => match self {
                 Objective::Speed => -m,
                 Objective::Cot | Objective::HumanLikeness => m.min(base),
@@ -371,10 +371,7 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
         let per_start: Vec<Option<f64>> = walks
             .iter()
             // A walk backwards is no gait of this robot's, as in the search's score.
-            .map(|e| {
-                let forward = e.summary.as_ref().is_some_and(|s| s.speed_mps > 0.0);
-                if e.outcome == PointOutcome::Walked && forward { o.objective.metric(e) } else { None }
-            })
+            .map(|e| if e.walked_forwards() { o.objective.metric(e) } else { None })
             .collect();
         let falls = walks.iter().filter(|e| matches!(e.outcome, PointOutcome::Fell | PointOutcome::Diverged)).count();
         let mean =

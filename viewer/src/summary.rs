@@ -33,6 +33,18 @@ pub fn markdown(lines: &[Line]) -> String {
             ));
         }
     }
+    let human: Vec<_> = lines.iter().filter_map(|l| Some((l.run, l.summary?.human_likeness?))).collect();
+    if !human.is_empty() {
+        md.push_str(
+            "\n## Beside the human reference (gray)\n\n| run | human-likeness error | hip / knee / ankle RMS [deg] | ankle power RMS [W/kg] | stance loop overlap |\n|---|---|---|---|---|\n",
+        );
+        for (run, h) in human {
+            md.push_str(&format!(
+                "| {run} | {:.3} | {:.1} / {:.1} / {:.1} | {:.2} | {:.2} |\n",
+                h.error, h.hip_rms_deg, h.knee_rms_deg, h.ankle_rms_deg, h.ankle_power_rms_w_per_kg, h.phase_overlap
+            ));
+        }
+    }
     for l in lines {
         if let Some(n) = &l.note {
             md.push_str(&format!("\n**{}**: {n}\n", l.run));

@@ -9,6 +9,7 @@ mod robustness;
 mod step;
 mod stiffness_map;
 mod tuning;
+mod walks;
 
 use std::path::{Path, PathBuf};
 
@@ -40,28 +41,10 @@ pub enum Table {
 }
 
 impl Table {
-    const ALL: [Table; 8] = [
-        Table::Results,
-        Table::PaperErrors,
-        Table::Robustness,
-        Table::Step,
-        Table::StiffnessMap,
-        Table::Parameters,
-        Table::Tuning,
-        Table::Human,
-    ];
-
-    fn name(self) -> &'static str {
-        match self {
-            Table::Results => "results",
-            Table::PaperErrors => "table-iv",
-            Table::Robustness => "robustness",
-            Table::Step => "step",
-            Table::StiffnessMap => "stiffness-map",
-            Table::Parameters => "parameters",
-            Table::Tuning => "tuning",
-            Table::Human => "human",
-        }
+    /// The name its markers carry: its command-line name (`--table`).
+    fn name(self) -> String {
+        use clap::ValueEnum;
+        self.to_possible_value().map_or(String::new(), |v| v.get_name().to_string())
     }
 
     /// The table, for a Markdown file in `dir` (the tuning table reads `dir/sweeps/tuned/`).
@@ -140,7 +123,8 @@ fn sections(text: &str, path: &Path) -> Result<Vec<(Table, std::ops::Range<usize
     while let Some(found) = text[at..].find("<!-- figures:") {
         let start = at + found;
         let name: String = text[start + 13..].chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '-').collect();
-        let Some(table) = Table::ALL.into_iter().find(|t| t.name() == name) else {
+        let Some(table) = <Table as clap::ValueEnum>::value_variants().iter().copied().find(|t| t.name() == name)
+        else {
             return Err(crate::bad_input!("{}: unknown generated table `{name}`", path.display()));
         };
         let rest = &text[start..];

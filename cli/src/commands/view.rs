@@ -79,9 +79,13 @@ pub struct Loaded {
 }
 
 impl Loaded {
-    pub fn new(name: String, config: Config, recording: Recording, transient: f64) -> Self {
+    /// Loads a run and analyses it, with its human-likeness when there is a human reference.
+    pub fn new(name: String, config: Config, recording: Recording, transient: f64, human: &Human) -> Self {
         let model = Model::from_config(&config);
-        let analysis = analysis::analyze(&recording, &model, transient).map_err(|e| e.to_string());
+        let mut analysis = analysis::analyze(&recording, &model, transient).map_err(|e| e.to_string());
+        if let (Ok(a), Some(h)) = (&mut analysis, human.reference()) {
+            a.summary.human_likeness = Some(ecowalker_model::human::human_likeness(a, model.total_mass_kg(), h));
+        }
         Loaded { name, config, recording, model, analysis }
     }
 
@@ -129,7 +133,7 @@ pub fn run(args: Args) -> Result<()> {
         ecowalker_model::analysis::check_columns(&recording).with_context(|| format!("{}", path.display()))?;
         let transient =
             args.transient.unwrap_or_else(|| analysis::default_transient_s(config.protocol.transient_s, &recording));
-        let loaded = Loaded::new(name, config, recording, transient);
+        let loaded = Loaded::new(name, config, recording, transient, &human);
         if let Err(e) = &loaded.analysis {
             eprintln!("{}: {e} (showing the time series only)", path.display());
         }

@@ -2,7 +2,6 @@
 //! bad-call checks), ecospy with the SSP archive, and the Rust `fmi` crate (`ecowalker fmu cosim`),
 //! each compared with the native `ecowalker simulate`.
 
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
@@ -26,7 +25,7 @@ fn native() -> &'static (Csv, serde_json::Value) {
         let dir = fixture_dir("e2e-native");
         let (csv, json) = (dir.join("native.csv"), dir.join("native.json"));
         run_ok(ecowalker().args(["simulate", "--out"]).arg(&csv).arg("--summary-json").arg(&json));
-        (Csv::read(&csv), read_json(&json))
+        (read_csv(&csv), read_json(&json))
     })
 }
 
@@ -35,18 +34,21 @@ fn script(name: &str) -> PathBuf {
 }
 
 /// A CSV read into columns by name.
-struct Csv {
-    names: Vec<String>,
-    columns: HashMap<String, Vec<f64>>,
+/// A recording read back, with its columns by name.
+type Csv = ecowalker_model::Recording;
+
+fn read_csv(path: &Path) -> Csv {
+    ecowalker_io::recording_csv::read(path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-impl Csv {
-    fn read(path: &Path) -> Csv {
-        let rec = ecowalker_io::recording_csv::read(path).unwrap_or_else(|e| panic!("{e}"));
-        Csv { columns: rec.names.iter().cloned().zip(rec.columns).collect(), names: rec.names }
-    }
+/// A recording's column that must be there.
+trait Col {
+    fn col(&self, name: &str) -> &[f64];
+}
+
+impl Col for Csv {
     fn col(&self, name: &str) -> &[f64] {
-        self.columns.get(name).unwrap_or_else(|| panic!("no column {name}"))
+        self.get(name).unwrap_or_else(|e| panic!("{e}"))
     }
 }
 
@@ -59,9 +61,9 @@ fn analyze(csv: &Path) -> serde_json::Value {
 /// recordings have, over the whole 120 s, and so the summary's figures.
 fn assert_reproduces_native(what: &str, csv: &Path) {
     let (native_csv, native_json) = native();
-    let run = Csv::read(csv);
+    let run = read_csv(csv);
     let mut compared = 0;
-    for name in native_csv.names.iter().filter(|n| run.columns.contains_key(*n)) {
+    for name in native_csv.names.iter().filter(|n| run.get(n).is_ok()) {
         assert_eq!(run.col(name), native_csv.col(name), "{what}: {name} differs from simulate");
         compared += 1;
     }
@@ -120,9 +122,9 @@ fn fmpy_simulates_each_fmu_alone_from_an_input_file() {
                 .output()
                 .unwrap();
             assert!(out.status.success(), "{}: {}", fmu.display(), String::from_utf8_lossy(&out.stderr));
-            let r = Csv::read(&out_csv);
+            let r = read_csv(&out_csv);
             assert_eq!(r.col("time").len(), 2001, "{component}: 2 s at 1 ms");
-            assert!(r.columns.values().all(|c| c.iter().all(|x| x.is_finite())), "{component}: non-finite output");
+            assert!(r.columns.iter().all(|c| c.iter().all(|x| x.is_finite())), "{component}: non-finite output");
             if component == "EcoWalkerPlant" {
                 let torque = r.col("left_hip_motor_torque_nm")[0];
                 assert!((torque - 0.025 * 9.0).abs() < 1e-12, "{standard}: 1 A gives {torque} N m, expected 0.225");
@@ -164,7 +166,7 @@ fn fmpy_master_reproduces_native_fmi2_and_fmi3_agree() {
     assert_reproduces_native("fmpy master, FMI 2.0", &a);
     let b = fmpy_loop("fmi3", dir.path());
     assert_reproduces_native("fmpy master, FMI 3.0", &b);
-    let (a, b) = (Csv::read(&a), Csv::read(&b));
+    let (a, b) = (read_csv(&a), read_csv(&b));
     for name in &a.names {
         assert_eq!(a.col(name), b.col(name), "FMI 2.0 and FMI 3.0 disagree on {name}");
     }
@@ -182,7 +184,7 @@ fn grid_stepping_and_a_restart_from_saved_states_change_nothing() {
             let out = dir.path().join(format!("{standard}-{name}.csv"));
             let args: Vec<&std::ffi::OsStr> = args.iter().map(|a| a.as_ref()).collect();
             run_fmpy_loop(standard, "11", &out, &args);
-            Csv::read(&out)
+            read_csv(&out)
         };
         let constant = run("constant", &["--stepping", "constant"]);
         let grid = run("grid", &["--stepping", "grid"]);
@@ -204,7 +206,7 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
     let dir = tempfile::tempdir().unwrap();
     let native = dir.path().join("native.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "20", "--config"]).arg(&tuned).arg("--out").arg(&native));
-    let native_csv = Csv::read(&native);
+    let native_csv = read_csv(&native);
     // The FMUs' parameters for the file, as a user of another tool gets them.
     let parameters = |component: &str| {
         let out = ecowalker().args(["fmu", "parameters", "--component", component, "--config"]).arg(&tuned).output();
@@ -229,7 +231,7 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
             columns.as_ref(),
         ];
         run_fmpy_loop(standard, "20", &out, &args);
-        let run = Csv::read(&out);
+        let run = read_csv(&out);
         for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
             assert_eq!(run.col(name), native_csv.col(name), "{standard}: {name} differs from simulate");
         }
@@ -249,7 +251,7 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
                 .arg("--out")
                 .arg(&out),
         );
-        let run = Csv::read(&out);
+        let run = read_csv(&out);
         for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
             assert_eq!(run.col(name), native_csv.col(name), "fmu cosim {standard}: {name} differs from simulate");
         }
@@ -291,7 +293,7 @@ fn native_latency_1() -> &'static (Csv, serde_json::Value) {
                 .arg("--summary-json")
                 .arg(&json),
         );
-        (Csv::read(&csv), read_json(&json))
+        (read_csv(&csv), read_json(&json))
     })
 }
 
@@ -325,7 +327,7 @@ fn ecospy_runs_the_ssp_and_reproduces_the_native_loop_with_its_latency() {
             100.0 * (a - zero) / zero
         );
     }
-    let run = Csv::read(&out);
+    let run = read_csv(&out);
     for name in reference_csv.names.iter().filter(|n| n.ends_with("_angle_rad")) {
         let (a, b) = (&run.col(name)[..10_000], &reference_csv.col(name)[..10_000]);
         let worst = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max).to_degrees();

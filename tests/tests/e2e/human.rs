@@ -166,3 +166,26 @@ fn simulate_reports_the_human_likeness() {
     );
     assert!(err.contains("human reference"), "{err}");
 }
+
+/// The viewer draws the human reference as the run `human` in the cycle figures, and not with
+/// `--no-human`.
+#[test]
+fn the_viewer_draws_the_human_in_gray_unless_told_not_to() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    run_ok(ecowalker().args(["simulate", "--duration", "12", "--no-human", "--out"]).arg(d.join("run.csv")));
+    let entities = |extra: &[&str], name: &str| {
+        let rrd = d.join(name);
+        run_ok(ecowalker().arg("view").arg(d.join("run.csv")).args(extra).arg("--save").arg(&rrd));
+        let print = std::process::Command::new(rerun_cli()).args(["rrd", "print"]).arg(&rrd).output().unwrap();
+        String::from_utf8_lossy(&print.stdout).into_owned() + &String::from_utf8_lossy(&print.stderr)
+    };
+    let data = data_dir().join("rawdata.txt");
+    let with = entities(&["--human-data", data.to_str().unwrap()], "with.rrd");
+    for entity in ["/figures/ankle_power/human/mean", "/figures/phase/human/mean", "/cycle/knee_deg/human/mean"] {
+        assert!(with.contains(entity), "no {entity}:\n{}", &with[..with.len().min(2000)]);
+    }
+    let without = entities(&["--no-human"], "without.rrd");
+    assert!(without.contains("/figures/ankle_power/run/mean"), "{}", &without[..without.len().min(2000)]);
+    assert!(!without.contains("/human/"), "human curves with --no-human");
+}

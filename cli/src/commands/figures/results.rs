@@ -3,33 +3,16 @@
 //! committed table is stale exactly when a figure has moved by more than its last digit's rounding.
 
 use anyhow::{Context, Result};
-use ecowalker_model::analysis::{self, Summary};
-use ecowalker_model::simulate::{self, Outcome};
-use ecowalker_model::{Config, Model, Recording, paper, presets};
+use ecowalker_model::analysis::Summary;
+use ecowalker_model::{paper, presets};
+use ecowalker_sweep::evaluate::{Evaluation, PointOutcome};
 
 const CONFIGS: [&str; 3] = ["gas-sol", "sol", "gas"];
 
-/// One configuration's walk under the paper's protocol, analysed as `simulate` does.
-struct Walk {
-    outcome: Outcome,
-    duration_s: f64,
-    summary: Option<Summary>,
-}
-
-fn walk(name: &str) -> Result<Walk> {
-    let config: Config = presets::preset(name).with_context(|| format!("the preset {name}"))?;
-    let duration_s = config.protocol.duration_s;
-    let run =
-        simulate::run_into(&config, duration_s, Recording::with_columns(analysis::read_columns()), &mut |_, _| {});
-    let transient = analysis::default_transient_s(config.protocol.transient_s, &run.recording);
-    let summary = analysis::analyze(&run.recording, &Model::from_config(&config), transient).ok().map(|a| a.summary);
-    Ok(Walk { outcome: run.outcome, duration_s, summary })
-}
-
-/// The three configurations' walks, in parallel.
-fn walks() -> Result<Vec<Walk>> {
-    let walks: Vec<Result<Walk>> = std::thread::scope(|s| {
-        CONFIGS.map(|c| s.spawn(move || walk(c))).map(|h| h.join().expect("a walk panicked")).into()
+/// The three configurations' walks (each walked once per `figures` run, in parallel).
+fn walks() -> Result<Vec<Evaluation>> {
+    let walks: Vec<Result<Evaluation>> = std::thread::scope(|s| {
+        CONFIGS.map(|c| s.spawn(move || super::walks::preset(c))).map(|h| h.join().expect("a walk panicked")).into()
     });
     walks.into_iter().collect()
 }
@@ -40,7 +23,7 @@ type Figure = (&'static str, fn(&Summary) -> f64, usize, Option<(fn(&paper::Pape
 /// The Markdown table: one row per figure, each configuration's value beside the paper's.
 pub fn table() -> Result<String> {
     let walks = walks()?;
-    let duration = walks[0].duration_s;
+    let duration = presets::preset(CONFIGS[0])?.protocol.duration_s;
     let mut t = String::new();
     let mut row = |cells: Vec<String>| {
         t.push_str("| ");
@@ -56,10 +39,12 @@ pub fn table() -> Result<String> {
     row(vec!["---".into(); 7]);
     let mut walked = vec![format!("walks {duration:.0} s")];
     for w in &walks {
+        let t = w.fall_time_s.unwrap_or(f64::NAN);
         walked.push(match w.outcome {
-            Outcome::Walked => "yes".into(),
-            Outcome::Fell { t, .. } => format!("no: fell at {t:.1} s"),
-            Outcome::Diverged { t, .. } => format!("no: diverged at {t:.1} s"),
+            PointOutcome::Walked => "yes".into(),
+            PointOutcome::Fell => format!("no: fell at {t:.1} s"),
+            PointOutcome::Diverged => format!("no: diverged at {t:.1} s"),
+            PointOutcome::NoGait => "yes, but no gait".into(),
         });
         walked.push(String::new());
     }

@@ -19,7 +19,7 @@ struct Point {
 
 impl Point {
     fn forward(&self) -> Option<&ecowalker_model::analysis::Summary> {
-        self.e.summary.as_ref().filter(|s| self.e.outcome == PointOutcome::Walked && s.speed_mps > 0.0)
+        self.e.forward_summary()
     }
 }
 

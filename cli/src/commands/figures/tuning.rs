@@ -7,8 +7,8 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use ecowalker_model::analysis::{self, Summary};
-use ecowalker_model::{Config, Model, Recording, presets, simulate};
+use ecowalker_model::presets;
+use ecowalker_sweep::evaluate::{Evaluation, evaluate};
 use ecowalker_sweep::robustness::{self, Family, SetOptions};
 use ecowalker_sweep::tune::BOUNDS;
 
@@ -16,23 +16,9 @@ const CONFIGS: [&str; 3] = ["gas-sol", "sol", "gas"];
 const OBJECTIVES: [&str; 2] = ["speed", "cot"];
 
 /// The objective's figure of a walk that did not fall and went forwards.
-fn objective(objective: &str, s: Option<&Summary>) -> Option<f64> {
-    let s = s.filter(|s| s.speed_mps > 0.0)?;
+fn objective(objective: &str, e: &Evaluation) -> Option<f64> {
+    let s = e.forward_summary()?;
     Some(if objective == "speed" { s.speed_mps } else { s.cot_total })
-}
-
-fn walk(config: &Config) -> Option<Summary> {
-    let run = simulate::run_into(
-        config,
-        config.protocol.duration_s,
-        Recording::with_columns(analysis::read_columns()),
-        &mut |_, _| {},
-    );
-    if run.outcome.fell() {
-        return None;
-    }
-    let transient = analysis::default_transient_s(config.protocol.transient_s, &run.recording);
-    analysis::analyze(&run.recording, &Model::from_config(config), transient).ok().map(|a| a.summary)
 }
 
 /// One row's figures, walked.
@@ -47,7 +33,6 @@ fn row(dir: &Path, config: &str, objective_name: &str) -> Result<Row> {
     let path = dir.join(format!("tuned-{config}-{objective_name}.json"));
     let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let tuned = presets::from_json_str(&text).with_context(|| format!("{}", path.display()))?;
-    let paper = presets::preset(config)?;
     let value = serde_json::to_value(&tuned)?;
     let values = BOUNDS
         .iter()
@@ -63,8 +48,8 @@ fn row(dir: &Path, config: &str, objective_name: &str) -> Result<Row> {
         .collect();
     let results = robustness::run(&tuned, &cases, 0, &|_| {}).map_err(anyhow::Error::msg)?;
     Ok(Row {
-        paper: objective(objective_name, walk(&paper).as_ref()),
-        tuned: objective(objective_name, walk(&tuned).as_ref()),
+        paper: objective(objective_name, &super::walks::preset(config)?),
+        tuned: objective(objective_name, &evaluate(&tuned)),
         values,
         perturbed: robustness::tally(&results, Family::Start),
     })
