@@ -229,7 +229,7 @@ pub const PARAMETERS: &[ParameterDoc] = &[
     p("controller.knee_kd_as_per_rad", Paper, "Knee PD derivative gain (paper: 0.2)."),
     calibrated(
         "controller.startup_ramp_s",
-        "Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks started; from rest, full amplitudes make the robot trip in its first steps.",
+        "Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks started; from rest, full amplitudes make the robot trip in its first steps. 12 s: longer ramps leave fewer falls in the start-up (docs/calibration.md); the steady gait after the protocol's 20 s transient is the same.",
     ),
     p(
         "controller.encoder_counts_per_joint_rev",
