@@ -7,11 +7,11 @@ use ecowalker_sweep::store::{self, WALL_TIME};
 use ecowalker_sweep::table::{Cell, Table};
 use ecowalker_sweep::{Shard, Spec, Sweep};
 
-/// A 3 x 3 grid of short walks (12 s, the last 6 analysed): a few seconds in all.
+/// A 3 x 3 grid of short walks (12 s, the last 6 analysed, the 9.33 s start-up ramp they were written with): a few seconds in all.
 const SPEC: &str = r#"{
     "name": "test grid",
     "config": "gas-sol",
-    "set": { "protocol.duration_s": 12.0, "protocol.transient_s": 6.0 },
+    "set": { "protocol.duration_s": 12.0, "protocol.transient_s": 6.0, "controller.startup_ramp_s": 9.3293 },
     "grid": [
         { "parameter": "ankle.k_total_n_per_mm", "values": [2.0, 5.9, 9.0] },
         { "parameter": "ankle.sol_fraction", "from": 0.2, "to": 1.0, "steps": 3 }

@@ -100,10 +100,11 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (rec.names, rows)
 }
 
-/// Walking speed after the first 10 s: the start-up (4.8 s ramp, then the gait settling) differs
-/// between a robot held until its motors are ready and `simulate`'s free start, the walk does not.
+/// Walking speed after the first 13 s: the start-up (the defaults' 12 s ramp, or a tuned file's
+/// 9.33 s, then the gait settling) differs between a robot held until its motors are ready and
+/// `simulate`'s free start, the walk does not.
 fn speed(recording: &Path) -> f64 {
-    analyze_summary(recording, &["--transient", "10"])["speed_mps"].as_f64().unwrap()
+    analyze_summary(recording, &["--transient", "13"])["speed_mps"].as_f64().unwrap()
 }
 
 /// How many times a session runs when the machine, not the code, ended it (see `retry_stalls`).

@@ -94,11 +94,11 @@ pub fn python_stdout(script: &str) -> String {
     run_stdout(Command::new(python()).arg("-c").arg(script))
 }
 
-/// A 2 x 3 sweep grid of 12 s walks (the last 6 s analysed): a few seconds in all.
+/// A 2 x 3 sweep grid of 12 s walks (the last 6 s analysed, the 9.33 s start-up ramp they were written with): a few seconds in all.
 pub const SWEEP_SPEC: &str = r#"{
     "name": "e2e grid",
     "config": "sol",
-    "set": { "protocol.duration_s": 12.0, "protocol.transient_s": 6.0 },
+    "set": { "protocol.duration_s": 12.0, "protocol.transient_s": 6.0, "controller.startup_ramp_s": 9.3293 },
     "grid": [
         { "parameter": "ankle.k_total_n_per_mm", "values": [4.0, 7.0] },
         { "parameter": "ankle.sol_fraction", "values": [0.5, 0.75, 1.0] }
