@@ -62,7 +62,8 @@ print(json.dumps({{"columns": list(df.columns), "meta": keys, "row4": {{k: (None
     run_ok(
         ecowalker()
             .args(["simulate", "--config", "sol", "--duration", "12", "--no-recording"])
-            .args(["--set", "protocol.transient_s=6", "--set", "springs.k_sol_n_per_mm=5.25"])
+            .args(["--set", "protocol.transient_s=6", "--set", "controller.startup_ramp_s=9.3293"])
+            .args(["--set", "springs.k_sol_n_per_mm=5.25"])
             .args(["--set", "springs.k_gas_n_per_mm=1.75", "--summary-json"])
             .arg(&summary),
     );
