@@ -41,11 +41,6 @@ impl Human {
 }
 
 impl HumanArgs {
-    /// The default data's path.
-    pub fn default_path() -> PathBuf {
-        PathBuf::from(human_data::DEFAULT_DIR).join(human_data::RAW_DATA)
-    }
-
     /// Loads the reference: an error for a named file that cannot be read or analysed, `Missing`
     /// when the default file is not there.
     pub fn load(&self) -> Result<Human> {
@@ -55,7 +50,7 @@ impl HumanArgs {
         let path = match &self.human_data {
             Some(p) => p.clone(),
             None => {
-                let p = Self::default_path();
+                let p = human_data::default_path(std::path::Path::new(""));
                 if !p.exists() {
                     return Ok(Human::Missing(format!(
                         "no human reference at {} (scripts/fetch-human-reference.sh fetches it)",

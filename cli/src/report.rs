@@ -14,7 +14,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::commands::simulate::write_json;
 use crate::human_arg::Human;
 use crate::{config_arg, table};
-use ecowalker_model::human::human_likeness;
+use ecowalker_model::human::add_likeness;
 
 /// A progress bar over `len` units (`s`, `points`, `walks`); hidden when stderr is not a terminal.
 fn bar(len: u64, unit: &str, message: String) -> ProgressBar {
@@ -96,8 +96,8 @@ pub fn analyse(
         );
     }
     let mut result = analysis::analyze(recording, &model, transient);
-    if let (Ok(a), Some(h)) = (&mut result, human.reference()) {
-        a.summary.human_likeness = Some(human_likeness(a, model.total_mass_kg(), h));
+    if let Ok(a) = &mut result {
+        add_likeness(a, &model, human.reference());
     }
     let (summary, error) = match &result {
         Ok(a) => {

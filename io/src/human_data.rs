@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use ecowalker_model::human::{self, HumanDataError, HumanReference, MarkerWalk};
+use ecowalker_model::human::{self, HumanDataError, HumanReference, InverseDynamics, MarkerWalk};
 
 /// Where `scripts/fetch-human-reference.sh` puts the data, relative to the repository.
 pub const DEFAULT_DIR: &str = "target/human-reference/gaitanalysistoolkit-0.2.0";
@@ -35,9 +35,23 @@ pub enum HumanFileError {
     Analysis { path: PathBuf, source: HumanDataError },
 }
 
+/// Where `scripts/fetch-human-reference.sh` puts the raw data in the repository `root`.
+pub fn default_path(root: &Path) -> PathBuf {
+    root.join(DEFAULT_DIR).join(RAW_DATA)
+}
+
 /// Reads a `rawdata.txt` and averages its cycles into the human reference (markers and force plate
 /// low-pass filtered at `cutoff_hz`; `human::CUTOFF_HZ` is the default).
 pub fn load_reference(path: &Path, body_mass_kg: f64, cutoff_hz: f64) -> Result<HumanReference, HumanFileError> {
+    Ok(analyse(path, body_mass_kg, cutoff_hz)?.1)
+}
+
+/// As [`load_reference`], with the per-sample inverse dynamics it averaged.
+pub fn analyse(
+    path: &Path,
+    body_mass_kg: f64,
+    cutoff_hz: f64,
+) -> Result<(InverseDynamics, HumanReference), HumanFileError> {
     let walk = read(path, body_mass_kg)?;
     let analysis = |source| HumanFileError::Analysis { path: path.into(), source };
     let id = human::inverse_dynamics(&walk, cutoff_hz, &human::Anthropometry::WINTER).map_err(analysis)?;
@@ -47,7 +61,8 @@ pub fn load_reference(path: &Path, body_mass_kg: f64, cutoff_hz: f64) -> Result<
         cutoff_hz,
         path.display()
     );
-    human::reference(&id, body_mass_kg, &source).map_err(analysis)
+    let reference = human::reference(&id, body_mass_kg, &source).map_err(analysis)?;
+    Ok((id, reference))
 }
 
 /// Reads a `rawdata.txt` of a subject of `body_mass_kg`.

@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use ecowalker_model::analysis::{self, Summary};
-use ecowalker_model::human::{HumanReference, human_likeness};
+use ecowalker_model::human::{HumanReference, add_likeness};
 use ecowalker_model::simulate::{self, Outcome, outcome_names};
 use ecowalker_model::{Config, Model, Recording};
 
@@ -109,9 +109,7 @@ pub fn evaluate_against(config: &Config, human: Option<&HumanReference>) -> Eval
         let model = Model::from_config(config);
         match analysis::analyze(&walk.recording, &model, config.protocol.transient_s) {
             Ok(mut a) => {
-                if let Some(h) = human {
-                    a.summary.human_likeness = Some(human_likeness(&a, model.total_mass_kg(), h));
-                }
+                add_likeness(&mut a, &model, human);
                 (outcome, Some(a.summary), None)
             }
             Err(e) => (PointOutcome::NoGait, None, Some(e.to_string())),

@@ -41,9 +41,7 @@ pub fn run(args: Args) -> Result<()> {
     let human = args.human.load()?;
     let mut a = analysis::analyze(&rec, &model, transient)
         .with_context(|| format!("analysing {}", args.recording.display()))?;
-    if let Some(h) = human.reference() {
-        a.summary.human_likeness = Some(ecowalker_model::human::human_likeness(&a, model.total_mass_kg(), h));
-    }
+    ecowalker_model::human::add_likeness(&mut a, &model, human.reference());
     // A recording shows a fall as the hip below the fall height.
     let z = rec.get(channels::TRUNK_Z).ok();
     let t = rec.get(channels::TIME)?;

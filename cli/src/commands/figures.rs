@@ -27,12 +27,12 @@ pub enum Table {
     Robustness,
     /// The three paper configurations at 1, 0.5, 0.25 and 0.125 ms physics steps (12 walks).
     Step,
-    /// The SOL-GAS stiffness map of sweeps/stiffness-map.json (beside the Markdown file) summarised
+    /// The SOL-GAS stiffness map of sweeps/stiffness-map.json (of the Markdown file's repository) summarised
     /// (441 walks).
     StiffnessMap,
     /// Every configuration key with its values, source and meaning (docs/parameters.md).
     Parameters,
-    /// The tuned configurations of sweeps/tuned/ (beside the Markdown file) walked now beside the
+    /// The tuned configurations of sweeps/tuned/ (of the Markdown file's repository) walked now beside the
     /// paper's CPG, with how many perturbed starts they walk from (about 130 walks).
     Tuning,
     /// The paper's three configurations and the human-likeness tuned file against the human
@@ -47,17 +47,18 @@ impl Table {
         self.to_possible_value().map_or(String::new(), |v| v.get_name().to_string())
     }
 
-    /// The table, for a Markdown file in `dir` (the tuning table reads `dir/sweeps/tuned/`).
-    fn generate(self, dir: &Path) -> Result<String> {
+    /// The table, for a Markdown file of the repository `root` (the tables of sweeps read
+    /// `root/sweeps/`, the human table the data fetched into `root/target/`).
+    fn generate(self, root: &Path) -> Result<String> {
         match self {
             Table::Results => results::table(),
             Table::PaperErrors => results::table_iv(),
             Table::Robustness => robustness::table(),
             Table::Step => step::table(),
-            Table::StiffnessMap => stiffness_map::table(dir),
+            Table::StiffnessMap => stiffness_map::table(root),
             Table::Parameters => Ok(ecowalker_model::parameter_docs::markdown_table()),
-            Table::Tuning => tuning::table(&dir.join("sweeps/tuned")),
-            Table::Human => human::table(dir),
+            Table::Tuning => tuning::table(&root.join("sweeps/tuned")),
+            Table::Human => human::table(root),
         }
     }
 }
@@ -84,7 +85,7 @@ pub fn run(args: Args) -> Result<()> {
     for path in args.check.iter().chain(&args.update) {
         let mut text = read(path)?;
         for (table, range) in sections(&text, path)?.into_iter().rev() {
-            let now = table.generate(ecowalker_io::atomic::directory_of(path))?;
+            let now = table.generate(repository(ecowalker_io::atomic::directory_of(path)))?;
             let committed = &text[range.clone()];
             if committed.trim_end() == now.trim_end() {
                 eprintln!("{}: the {} table is up to date", path.display(), table.name());
@@ -109,6 +110,12 @@ pub fn run(args: Args) -> Result<()> {
         bail!("{}", stale.join("\n"));
     }
     Ok(())
+}
+
+/// The repository of a Markdown file in `dir` (the README's folder, or docs/ in it): the first of
+/// `dir` and its parents that holds `sweeps/`.
+fn repository(dir: &Path) -> &Path {
+    dir.ancestors().find(|d| d.join("sweeps").is_dir()).unwrap_or(dir)
 }
 
 fn read(path: &Path) -> Result<String> {

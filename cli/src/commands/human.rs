@@ -1,15 +1,14 @@
 //! `ecowalker human`: the human reference walk on its own: its 2D inverse dynamics and its
 //! cycle-averaged figures, beside the robot's units (docs/human.md).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use ecowalker_io::human_data;
 use ecowalker_model::Recording;
 use ecowalker_model::human::{self, HumanReference};
 
 use crate::commands::simulate::write_json;
-use crate::human_arg::HumanArgs;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -82,14 +81,11 @@ fn print(r: &HumanReference) -> Result<()> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let path = args.data.unwrap_or_else(HumanArgs::default_path);
-    let walk = human_data::read(&path, args.body_mass_kg)?;
-    let id = human::inverse_dynamics(&walk, args.cutoff_hz, &human::Anthropometry::WINTER)
-        .with_context(|| format!("analysing {}", path.display()))?;
+    let path = args.data.unwrap_or_else(|| human_data::default_path(Path::new("")));
+    let (id, r) = human_data::analyse(&path, args.body_mass_kg, args.cutoff_hz)?;
     if let Some(csv) = &args.csv {
         ecowalker_io::recording_csv::write(&per_sample(&id), csv)?;
     }
-    let r = human_data::load_reference(&path, args.body_mass_kg, args.cutoff_hz)?;
     print(&r)?;
     if let Some(json) = &args.json {
         write_json(json, &r)?;

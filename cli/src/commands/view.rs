@@ -83,8 +83,8 @@ impl Loaded {
     pub fn new(name: String, config: Config, recording: Recording, transient: f64, human: &Human) -> Self {
         let model = Model::from_config(&config);
         let mut analysis = analysis::analyze(&recording, &model, transient).map_err(|e| e.to_string());
-        if let (Ok(a), Some(h)) = (&mut analysis, human.reference()) {
-            a.summary.human_likeness = Some(ecowalker_model::human::human_likeness(a, model.total_mass_kg(), h));
+        if let Ok(a) = &mut analysis {
+            ecowalker_model::human::add_likeness(a, &model, human.reference());
         }
         Loaded { name, config, recording, model, analysis }
     }

@@ -200,7 +200,8 @@ impl LegCycles {
     }
 }
 
-fn curve(c: &[Vec<f64>]) -> CycleCurve {
+/// Mean +- SD over cycles, point by point.
+pub(crate) fn curve(c: &[Vec<f64>]) -> CycleCurve {
     let (mean, sd) = cycles::mean_sd(c);
     CycleCurve { mean, sd }
 }

@@ -37,20 +37,26 @@ pub fn to_uniform(rec: &Recording, rate_hz: f64) -> Result<Cow<'_, Recording>, A
             if name == channels::TIME {
                 return grid.clone();
             }
-            let mut j = 0;
-            grid.iter()
-                .map(|&t| {
-                    while j + 2 < time.len() && time[j + 1] <= t {
-                        j += 1;
-                    }
-                    let (ta, tb) = (time[j], time[j + 1]);
-                    let s = ((t - ta) / (tb - ta)).clamp(0.0, 1.0);
-                    col[j] + s * (col[j + 1] - col[j])
-                })
-                .collect()
+            interpolate(time, col, &grid)
         })
         .collect();
     Ok(Cow::Owned(Recording { names: rec.names.clone(), columns }))
+}
+
+/// `values` (sampled at the increasing `time`, at least two samples) at the increasing times `at`,
+/// by linear interpolation; held at the end values outside `time`.
+pub fn interpolate(time: &[f64], values: &[f64], at: &[f64]) -> Vec<f64> {
+    let mut j = 0;
+    at.iter()
+        .map(|&t| {
+            while j + 2 < time.len() && time[j + 1] <= t {
+                j += 1;
+            }
+            let (ta, tb) = (time[j], time[j + 1]);
+            let s = ((t - ta) / (tb - ta)).clamp(0.0, 1.0);
+            values[j] + s * (values[j + 1] - values[j])
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@
 //! to the knee-to-malleolus line. Moments and forces are per kg of body mass.
 
 use super::filter;
+use crate::analysis::resample;
 
 /// Markers, in the order of the data's columns.
 pub const MARKERS: [&str; 6] =
@@ -139,27 +140,10 @@ fn check(walk: &MarkerWalk) -> Result<(), HumanDataError> {
     Ok(())
 }
 
-/// Linear interpolation of `(t, v)` at `at` (NaN outside `t`'s span, as Octave's `interp1`).
+/// Linear interpolation of `(t, v)` at `at`, NaN outside `t`'s span (as Octave's `interp1`).
 fn interpolate(t: &[f64], v: &[f64], at: &[f64]) -> Vec<f64> {
-    let mut j = 0;
-    at.iter()
-        .map(|&x| {
-            if x < t[0] || x > t[t.len() - 1] {
-                return f64::NAN;
-            }
-            while j + 2 < t.len() && t[j + 1] <= x {
-                j += 1;
-            }
-            let s = (x - t[j]) / (t[j + 1] - t[j]);
-            if s == 0.0 {
-                v[j]
-            } else if s == 1.0 {
-                v[j + 1]
-            } else {
-                v[j] + s * (v[j + 1] - v[j])
-            }
-        })
-        .collect()
+    let inside = resample::interpolate(t, v, at);
+    at.iter().zip(inside).map(|(&x, y)| if x < t[0] || x > t[t.len() - 1] { f64::NAN } else { y }).collect()
 }
 
 /// A marker's filtered position, velocity and acceleration: [x, y] per sample.

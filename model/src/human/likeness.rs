@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::reference::HumanReference;
 use crate::analysis::Analysis;
+use crate::model::Model;
 
 /// Cell size of the raster on which the phase loops' areas are measured, deg.
 const PHASE_CELL_DEG: f64 = 0.25;
@@ -87,6 +88,14 @@ pub fn overlap(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
         }
     }
     if either == 0 { 0.0 } else { both as f64 / either as f64 }
+}
+
+/// Writes the human-likeness of the walk `a` of the robot `model` against `human`, when there is
+/// one, into `a.summary` (every command that compares a walk with the human does it so).
+pub fn add_likeness(a: &mut Analysis, model: &Model, human: Option<&HumanReference>) {
+    if let Some(h) = human {
+        a.summary.human_likeness = Some(human_likeness(a, model.total_mass_kg(), h));
+    }
 }
 
 /// The human-likeness of the robot's walk `a` (pooled curves; the robot weighs `robot_mass_kg`).

@@ -11,7 +11,8 @@ use serde::{Deserialize, Serialize};
 
 use super::inverse_dynamics::{GRAVITY, HumanDataError, InverseDynamics};
 use crate::analysis::figures::cycle_figures;
-use crate::analysis::{CYCLE_POINTS, CycleCurve, GRID_HZ, TOE_OFF_SHARE_OF_WEIGHT, cycles};
+use crate::analysis::resample::interpolate;
+use crate::analysis::{CYCLE_POINTS, CycleCurve, GRID_HZ, TOE_OFF_SHARE_OF_WEIGHT, curve, cycles};
 
 /// The human's cycle-averaged curves and the figures read off them (angles in degrees at this edge,
 /// ankle power in W per kg of body mass).
@@ -47,26 +48,12 @@ pub struct HumanFigures {
     pub ankle_at_knee_flexion_start_deg: f64,
 }
 
-/// `v` (sampled at `t`) on the grid `g` by linear interpolation.
-fn on_grid(t: &[f64], v: &[f64], g: &[f64]) -> Vec<f64> {
-    let mut j = 0;
-    g.iter()
-        .map(|&x| {
-            while j + 2 < t.len() && t[j + 1] <= x {
-                j += 1;
-            }
-            let s = ((x - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
-            v[j] + s * (v[j + 1] - v[j])
-        })
-        .collect()
-}
-
 /// Cuts `id` into cycles and averages them; `source` names the data.
 pub fn reference(id: &InverseDynamics, body_mass_kg: f64, source: &str) -> Result<HumanReference, HumanDataError> {
     let t0 = id.time_s[0];
     let n = ((id.time_s[id.time_s.len() - 1] - t0) * GRID_HZ).floor() as usize + 1;
     let grid: Vec<f64> = (0..n).map(|k| t0 + k as f64 / GRID_HZ).collect();
-    let g = |v: &[f64]| on_grid(&id.time_s, v, &grid);
+    let g = |v: &[f64]| interpolate(&id.time_s, v, &grid);
     let force = g(&id.vertical_force_n_per_kg);
     let threshold = TOE_OFF_SHARE_OF_WEIGHT * GRAVITY;
     let contacts: Vec<usize> = (1..n).filter(|&k| force[k - 1] < threshold && force[k] >= threshold).collect();
@@ -75,7 +62,8 @@ pub fn reference(id: &InverseDynamics, body_mass_kg: f64, source: &str) -> Resul
         return Err(HumanDataError::NoCycles);
     }
     let deg = |v: &[f64]| v.iter().map(|a| a.to_degrees()).collect::<Vec<_>>();
-    let (hip, knee, ankle) = (deg(&g(&id.angle_rad[0])), deg(&g(&id.angle_rad[1])), deg(&g(&id.angle_rad[2])));
+    let (knee_rad, ankle_rad) = (g(&id.angle_rad[1]), g(&id.angle_rad[2]));
+    let (hip, knee, ankle) = (deg(&g(&id.angle_rad[0])), deg(&knee_rad), deg(&ankle_rad));
     let power = g(&id.power_w_per_kg(2));
     let finite = |v: &[f64]| pairs.iter().all(|&(a, b)| v[a..=b].iter().all(|x| x.is_finite()));
     if !(finite(&hip) && finite(&knee) && finite(&ankle)) {
@@ -85,15 +73,13 @@ pub fn reference(id: &InverseDynamics, body_mass_kg: f64, source: &str) -> Resul
         return Err(HumanDataError::NotFinite("ankle power"));
     }
     let norm = |v: &[f64]| pairs.iter().map(|&(a, b)| cycles::normalise(v, a, b, CYCLE_POINTS)).collect::<Vec<_>>();
-    let curve = |c: &[Vec<f64>]| {
-        let (mean, sd) = cycles::mean_sd(c);
-        CycleCurve { mean, sd }
-    };
+    // Toe-off as the robot's (`cycles::toe_off`): the last drop of the vertical force through the
+    // threshold before the knee's swing peak.
     let toe_offs: Vec<f64> = pairs
         .iter()
         .map(|&(a, b)| {
-            let drop = (a + 1..b).rev().find(|&k| force[k - 1] >= threshold && force[k] < threshold).unwrap_or(b);
-            100.0 * (drop - a) as f64 / (b - a) as f64
+            let to = cycles::toe_off(a, b, &knee_rad, &ankle_rad, Some(&force), threshold);
+            100.0 * (to - a) as f64 / (b - a) as f64
         })
         .collect();
     let toe_off_percent = toe_offs.iter().sum::<f64>() / toe_offs.len() as f64;

@@ -13,21 +13,17 @@ use ecowalker_sweep::evaluate::{PointOutcome, evaluate_against};
 /// The tuned file the table shows beside the paper's three, relative to the repository.
 pub const TUNED: &str = "sweeps/tuned/tuned-gas-sol-human-likeness.json";
 
-/// The repository of a Markdown file in `dir` (the README's folder, or a parent of docs/): the first
-/// of `dir` and its parents that holds `sweeps/tuned`.
-fn repository(dir: &Path) -> &Path {
-    dir.ancestors().find(|d| d.join("sweeps/tuned").is_dir()).unwrap_or(dir)
-}
-
 /// The human reference of the repository `root` (fetched by scripts/fetch-human-reference.sh).
 fn reference(root: &Path) -> Result<HumanReference> {
-    let path = root.join(human_data::DEFAULT_DIR).join(human_data::RAW_DATA);
-    Ok(human_data::load_reference(&path, human_data::TOOLKIT_SUBJECT_MASS_KG, ecowalker_model::human::CUTOFF_HZ)?)
+    Ok(human_data::load_reference(
+        &human_data::default_path(root),
+        human_data::TOOLKIT_SUBJECT_MASS_KG,
+        ecowalker_model::human::CUTOFF_HZ,
+    )?)
 }
 
 /// The Markdown table.
-pub fn table(dir: &Path) -> Result<String> {
-    let root = repository(dir);
+pub fn table(root: &Path) -> Result<String> {
     let human = reference(root)?;
     let tuned_path = root.join(TUNED);
     let tuned = presets::from_json_str(

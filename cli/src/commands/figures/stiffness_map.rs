@@ -1,5 +1,5 @@
-//! The README's stiffness-map figures: the sweep `sweeps/stiffness-map.json` (beside the Markdown
-//! file) walked now, point by point as `ecowalker sweep` walks it, and summarised: how many points
+//! The README's stiffness-map figures: the sweep `sweeps/stiffness-map.json` (of the repository
+//! of the Markdown file) walked now, point by point as `ecowalker sweep` walks it, and summarised: how many points
 //! walk, fall or walk backwards; the ankle power amplification by SOL share; speed and CoT at soft,
 //! the paper's and stiff ankles.
 
@@ -23,8 +23,8 @@ impl Point {
     }
 }
 
-pub fn table(dir: &Path) -> Result<String> {
-    let path = dir.join("sweeps/stiffness-map.json");
+pub fn table(root: &Path) -> Result<String> {
+    let path = root.join("sweeps/stiffness-map.json");
     let (spec, spec_dir) = Spec::read(&path).with_context(|| format!("{}", path.display()))?;
     let sweep = spec.resolve(&spec_dir)?;
     let k_index = sweep.parameters.iter().position(|p| p == "ankle.k_total_n_per_mm").context("no k_total axis")?;
