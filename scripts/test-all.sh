@@ -42,6 +42,9 @@ cargo clippy --release --workspace --all-targets -- -D warnings
 cargo build --release --workspace --bins --lib
 # The FMU library for Windows and Linux aarch64 (tests/tests/e2e/platforms.rs packages and runs them).
 scripts/build-fmu-platforms.sh >/dev/null
+# Wine's prefix for the Windows FMUs (platforms.rs), made now, on an idle machine, not by the first
+# Windows program of the suite (see the script). Its path is the tests' CARGO_TARGET_TMPDIR.
+scripts/wine-prefix.sh "${CARGO_TARGET_DIR:-target}/tmp/wine-prefix" "${CARGO_TARGET_DIR:-target}/tmp/wine-tmp"
 # The one-node Slurm cluster the sweep tests submit to (munge, slurmctld, slurmd; idempotent).
 SLURM_CONF=$(scripts/slurm-up.sh)
 export SLURM_CONF

@@ -170,7 +170,7 @@ fn fmi_headers() -> (PathBuf, PathBuf) {
     (root.join("fmi-standard2/headers"), root.join("fmi-standard3/headers"))
 }
 
-/// Wine's prefix: kept between runs under target/tmp (making one takes tens of seconds).
+/// Wine's prefix: kept between runs under target/tmp; made by scripts/wine-prefix.sh.
 fn wine_prefix() -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join("wine-prefix")
 }
@@ -258,8 +258,9 @@ fn closed_loop_gives_the_same_bits_on_every_platform() {
         }
         run_ok(&mut cc);
     }
-    std::fs::create_dir_all(wine_prefix()).unwrap();
-    std::fs::create_dir_all(wine_tmp()).unwrap();
+    // The prefix is made before the suite by scripts/test-all.sh (this is then a no-op): made by the
+    // first Windows program on a loaded machine, it can fail (see the script).
+    run_ok(Command::new(repo().join("scripts/wine-prefix.sh")).arg(wine_prefix()).arg(wine_tmp()));
     for version in ["2", "3"] {
         let standard = format!("fmi{version}");
         unpack(&dir, &standard);
