@@ -73,6 +73,9 @@ enum Command {
     /// Analyse the human reference walk (2D inverse dynamics of one person's markers and force
     /// plate, docs/human.md): its cycle-averaged figures, per-sample CSV and JSON.
     Human(commands::human::Args),
+    /// The gait's stability: Floquet multipliers of its return map on a section at a fixed CPG phase
+    /// (with the step checked by halving) and a sampled basin of attraction (PNG, Rerun, JSON).
+    Stability(commands::stability::Args),
     /// Print the shell completions of this program (bash, zsh, fish, elvish, powershell).
     Completions {
         #[arg(value_enum)]
@@ -112,6 +115,7 @@ fn main() -> ExitCode {
         Command::Robustness(a) => commands::robustness::run(a),
         Command::Figures(a) => commands::figures::run(a),
         Command::Human(a) => commands::human::run(a),
+        Command::Stability(a) => commands::stability::run(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             // Into memory first: the generators panic on a write error (a closed pipe).

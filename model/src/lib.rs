@@ -27,6 +27,7 @@ pub mod plant;
 pub mod presets;
 pub mod recording;
 pub mod simulate;
+pub mod stability;
 pub mod state;
 pub mod trig;
 pub mod units;

@@ -61,10 +61,10 @@ pub fn start_joints(config: &Config) -> [[f64; 4]; 2] {
 pub struct Simulation {
     pub plant: Plant,
     pub controller: Controller,
-    ticks: u64,
+    pub(crate) ticks: u64,
     /// `protocol.command_latency_samples`, and the commands on their way to the motors.
-    latency: usize,
-    in_flight: std::collections::VecDeque<[f64; 4]>,
+    pub(crate) latency: usize,
+    pub(crate) in_flight: std::collections::VecDeque<[f64; 4]>,
 }
 
 /// The plant of `config` in its documented start state, the belt at the protocol's speed (the

@@ -5,7 +5,9 @@
 //! shard, resumable. [`slurm`] writes job-array scripts for clusters, [`tune`] optimises the CPG with
 //! CMA-ES ([`cmaes`]), [`heatmap`] draws a two-parameter map as a PNG, and [`robustness`] walks a
 //! configuration's robustness set (friction, perturbed starts, assumed parameters, physics steps).
+//! [`basin`] samples a gait's basin of attraction (docs/stability.md).
 
+pub mod basin;
 pub mod cmaes;
 pub mod convergence;
 pub mod derived;
@@ -17,6 +19,7 @@ pub mod robustness;
 pub mod runner;
 pub mod slurm;
 pub mod spec;
+pub mod stability;
 pub mod store;
 pub mod table;
 pub mod tune;

@@ -6,6 +6,7 @@
 mod human;
 mod results;
 mod robustness;
+mod stability;
 mod step;
 mod stiffness_map;
 mod tuning;
@@ -38,6 +39,12 @@ pub enum Table {
     /// The paper's three configurations and the human-likeness tuned file against the human
     /// reference walk (4 walks; needs scripts/fetch-human-reference.sh's data).
     Human,
+    /// The paper's three configurations' stability (`ecowalker stability`: multipliers, Lyapunov
+    /// multiplier, basin of 256 perturbations; about 800 short walks).
+    Stability,
+    /// What `ecowalker stability --config sol` prints (about 700 short walks).
+    #[value(name = "stability-example")]
+    StabilityExample,
 }
 
 impl Table {
@@ -59,6 +66,8 @@ impl Table {
             Table::Parameters => Ok(ecowalker_model::parameter_docs::markdown_table()),
             Table::Tuning => tuning::table(&root.join("sweeps/tuned")),
             Table::Human => human::table(root),
+            Table::Stability => stability::table(),
+            Table::StabilityExample => stability::example(),
         }
     }
 }

@@ -9,6 +9,7 @@ pub mod fmu;
 pub mod human;
 pub mod robustness;
 pub mod simulate;
+pub mod stability;
 pub mod sweep;
 pub mod tune;
 pub mod view;

@@ -4,6 +4,7 @@ mod cli;
 mod fmu;
 mod human;
 mod platforms;
+mod stability;
 mod sweep;
 mod util;
 mod viewer;
