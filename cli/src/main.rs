@@ -76,6 +76,9 @@ enum Command {
     /// The gait's stability: Floquet multipliers of its return map on a section at a fixed CPG phase
     /// (with the step checked by halving) and a sampled basin of attraction (PNG, Rerun, JSON).
     Stability(commands::stability::Args),
+    /// Fit configuration parameters to targets (Table IV, a recording, the human reference) under
+    /// hard constraints, with CMA-ES; a Parquet log (resumable, shardable), the fitted files, a report.
+    Calibrate(commands::calibrate::Args),
     /// Print the shell completions of this program (bash, zsh, fish, elvish, powershell).
     Completions {
         #[arg(value_enum)]
@@ -116,6 +119,7 @@ fn main() -> ExitCode {
         Command::Figures(a) => commands::figures::run(a),
         Command::Human(a) => commands::human::run(a),
         Command::Stability(a) => commands::stability::run(a),
+        Command::Calibrate(a) => commands::calibrate::run(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             // Into memory first: the generators panic on a write error (a closed pipe).

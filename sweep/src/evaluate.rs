@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use ecowalker_model::analysis::{self, Summary};
+use ecowalker_model::analysis::{self, Curves, Summary};
 use ecowalker_model::human::{HumanReference, add_likeness};
 use ecowalker_model::simulate::{self, Outcome, outcome_names};
 use ecowalker_model::{Config, Model, Recording};
@@ -91,6 +91,12 @@ pub fn evaluate(config: &Config) -> Evaluation {
 
 /// As [`evaluate`], and with a human reference the summary's `human_likeness` against it.
 pub fn evaluate_against(config: &Config, human: Option<&HumanReference>) -> Evaluation {
+    evaluate_with_curves(config, human).0
+}
+
+/// As [`evaluate_against`], with the walk's cycle-averaged curves (both legs pooled), which a
+/// calibration compares with a recording's.
+pub fn evaluate_with_curves(config: &Config, human: Option<&HumanReference>) -> (Evaluation, Option<Curves>) {
     let started = Instant::now();
     // One recording per worker thread, reused walk after walk (allocating and faulting in ~12 MB per
     // walk cost a sweep a tenth of its time, most of it in the kernel).
@@ -105,25 +111,26 @@ pub fn evaluate_against(config: &Config, human: Option<&HumanReference>) -> Eval
         Outcome::Fell { t, .. } => (PointOutcome::Fell, Some(t)),
         Outcome::Diverged { t, .. } => (PointOutcome::Diverged, Some(t)),
     };
-    let (outcome, summary, analysis_error) = if outcome == PointOutcome::Walked {
+    let (outcome, summary, curves, analysis_error) = if outcome == PointOutcome::Walked {
         let model = Model::from_config(config);
         match analysis::analyze(&walk.recording, &model, config.protocol.transient_s) {
             Ok(mut a) => {
                 add_likeness(&mut a, &model, human);
-                (outcome, Some(a.summary), None)
+                (outcome, Some(a.summary), Some(a.curves), None)
             }
-            Err(e) => (PointOutcome::NoGait, None, Some(e.to_string())),
+            Err(e) => (PointOutcome::NoGait, None, None, Some(e.to_string())),
         }
     } else {
-        (outcome, None, None)
+        (outcome, None, None, None)
     };
     BUFFER.with(|b| *b.borrow_mut() = walk.recording);
-    Evaluation {
+    let e = Evaluation {
         outcome,
         fall_time_s,
         simulated_s: walk.simulated_s,
         summary,
         analysis_error,
         wall_time_s: started.elapsed().as_secs_f64(),
-    }
+    };
+    (e, curves)
 }

@@ -8,6 +8,7 @@
 //! [`basin`] samples a gait's basin of attraction (docs/stability.md).
 
 pub mod basin;
+pub mod calibrate;
 pub mod cmaes;
 pub mod convergence;
 pub mod derived;

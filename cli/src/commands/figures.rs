@@ -3,6 +3,7 @@
 //! (`<!-- figures:results begin ... -->` ... `<!-- figures:results end -->`); `--check FILE` fails
 //! (exit 1) when any of FILE's tables is not what the model gives now, `--update FILE` rewrites them.
 
+mod calibration;
 mod human;
 mod results;
 mod robustness;
@@ -45,6 +46,10 @@ pub enum Table {
     /// What `ecowalker stability --config sol` prints (about 700 short walks).
     #[value(name = "stability-example")]
     StabilityExample,
+    /// What `ecowalker calibrate` prints for the planted problem of sweeps/calibration/ (of the
+    /// Markdown file's repository; about 260 walks of 40 s).
+    #[value(name = "calibration-example")]
+    CalibrationExample,
 }
 
 impl Table {
@@ -68,6 +73,7 @@ impl Table {
             Table::Human => human::table(root),
             Table::Stability => stability::table(),
             Table::StabilityExample => stability::example(),
+            Table::CalibrationExample => calibration::example(root),
         }
     }
 }

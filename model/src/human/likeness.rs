@@ -29,7 +29,8 @@ pub struct HumanLikeness {
     pub error: f64,
 }
 
-fn rms(a: &[f64], b: &[f64]) -> f64 {
+/// The RMS difference of two curves on the same grid.
+pub fn rms(a: &[f64], b: &[f64]) -> f64 {
     (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
 }
 

@@ -1,5 +1,6 @@
 //! End-to-end tests of the `ecowalker` program: one test binary, shared helpers in `util`.
 
+mod calibrate;
 mod cli;
 mod fmu;
 mod human;

@@ -1,0 +1,171 @@
+//! A candidate's walks: each base configuration with the candidate's values, walked and checked
+//! against the hard constraints (walks forwards without falling, no swing-foot contact, and the
+//! same at the other physics steps and from the perturbed starts). A candidate that breaks one is
+//! failed with the reason, never scored as a walk.
+
+use serde_json::Value;
+
+use ecowalker_model::analysis::Curves;
+use ecowalker_model::{Config, presets};
+
+use super::spec::{Calibration, SearchProtocol};
+use super::targets::{self, Loaded};
+use crate::evaluate::{Evaluation, PointOutcome, evaluate_with_curves};
+
+/// A failed candidate's score: above any walk's (the squared residuals of a walk that comes near
+/// the targets are of order 1), plus the number of checks it failed, so that the search still
+/// moves from worse failures to lesser ones.
+pub const FAILED_SCORE: f64 = 1e6;
+
+/// What a candidate gave.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// The term values (targets::terms' order).
+    pub values: Vec<Option<f64>>,
+    /// The first broken constraint, in words; None when every check passed.
+    pub failed: Option<String>,
+    pub checks_failed: usize,
+    pub score: f64,
+    pub wall_time_s: f64,
+    /// The main walks (one per base configuration).
+    pub walks: Vec<(Evaluation, Option<Curves>)>,
+}
+
+fn number(v: f64) -> Value {
+    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
+}
+
+/// `base` with the fitted `values` (the spec's parameter order; None: as it is) and, if given, the
+/// search's protocol instead of its own.
+pub fn configure(
+    cal: &Calibration,
+    base: &Config,
+    values: Option<&[f64]>,
+    protocol: Option<SearchProtocol>,
+) -> Result<Config, String> {
+    let mut c = match values {
+        Some(values) => {
+            let sets: Vec<(String, Value)> =
+                cal.spec.parameters.iter().zip(values).map(|(p, v)| (p.key.clone(), number(*v))).collect();
+            presets::apply_values(base, &sets).map_err(|e| e.to_string())?
+        }
+        None => base.clone(),
+    };
+    if let Some(p) = protocol {
+        c.protocol.duration_s = p.duration_s;
+        c.protocol.transient_s = p.transient_s;
+    }
+    c.validate().map_err(|e| e.to_string())?;
+    Ok(c)
+}
+
+/// Why `e` (the walk of `label`) breaks a constraint, if it does.
+fn broken(e: &Evaluation, label: &str, no_swing_contact: bool) -> Option<String> {
+    match e.outcome {
+        PointOutcome::Fell | PointOutcome::Diverged => {
+            return Some(format!("{label} {} at {:.1} s", e.outcome.name(), e.fall_time_s.unwrap_or(0.0)));
+        }
+        PointOutcome::NoGait => return Some(format!("{label}: no gait")),
+        PointOutcome::Walked => {}
+    }
+    let s = e.summary.as_ref()?;
+    if s.speed_mps <= 0.0 {
+        return Some(format!("{label} walks backwards ({:.2} m/s)", s.speed_mps));
+    }
+    if no_swing_contact && let Some(n) = s.swing_clearance.map(|c| c.contacts).filter(|n| *n > 0) {
+        return Some(format!("{label}: its swing foot touches the ground {n} times"));
+    }
+    None
+}
+
+/// Walks the candidate `values` (None: the base configurations as they are): the main walks (the
+/// search's protocol, or each base's own with `protocol` None), their terms, and, if they pass,
+/// the extra checks (`checks`: false skips them, for the sensitivities).
+pub fn walk(
+    cal: &Calibration,
+    loaded: &Loaded,
+    values: Option<&[f64]>,
+    protocol: Option<SearchProtocol>,
+    checks: bool,
+) -> Outcome {
+    let started = std::time::Instant::now();
+    let terms = targets::terms(cal, loaded);
+    let human_config = loaded.human.as_ref().map(|(h, _)| cal.base_index(&h.config));
+    let c = &cal.spec.constraints;
+    let mut failures: Vec<String> = Vec::new();
+    let mut walks = Vec::new();
+    let mut configs = Vec::new();
+    for (i, base) in cal.bases.iter().enumerate() {
+        match configure(cal, base, values, protocol) {
+            Ok(config) => {
+                let human = if human_config == Some(i) { loaded.human.as_ref().map(|(_, r)| r) } else { None };
+                let (e, curves) = evaluate_with_curves(&config, human);
+                failures.extend(broken(&e, &cal.spec.configs[i], c.no_swing_contact));
+                walks.push((e, curves));
+                configs.push(Some(config));
+            }
+            Err(e) => {
+                failures.push(format!("{}: {e}", cal.spec.configs[i]));
+                walks.push((invalid(), None));
+                configs.push(None);
+            }
+        }
+    }
+    let values_now = targets::values(cal, loaded, &walks);
+    if failures.is_empty()
+        && let Some(k) = values_now.iter().position(Option::is_none)
+    {
+        failures.push(format!("{} is not a number", terms[k].name));
+    }
+    if failures.is_empty() && checks {
+        for (i, config) in configs.iter().enumerate() {
+            let Some(config) = config else { continue };
+            let name = &cal.spec.configs[i];
+            for dt in &c.other_physics_dt_s {
+                let mut other = config.clone();
+                other.protocol.physics_dt_s = *dt;
+                let e = crate::evaluate::evaluate(&other);
+                failures.extend(broken(&e, &format!("{name} at a {} ms step", dt * 1e3), c.no_swing_contact));
+            }
+            for k in 0..c.perturbed_starts {
+                let start = crate::robustness::perturbed_start(config, c.seed, k);
+                let sets: Vec<(String, Value)> = start.iter().map(|(key, v)| (key.to_string(), number(*v))).collect();
+                match presets::apply_values(config, &sets) {
+                    Ok(pushed) => {
+                        let e = crate::evaluate::evaluate(&pushed);
+                        failures.extend(broken(
+                            &e,
+                            &format!("{name} from perturbed start {}", k + 1),
+                            c.no_swing_contact,
+                        ));
+                    }
+                    Err(e) => failures.push(format!("{name} perturbed start {}: {e}", k + 1)),
+                }
+            }
+        }
+    }
+    let score = if failures.is_empty() {
+        targets::score(&terms, &values_now).unwrap_or(FAILED_SCORE)
+    } else {
+        FAILED_SCORE + failures.len() as f64
+    };
+    Outcome {
+        values: values_now,
+        checks_failed: failures.len(),
+        failed: failures.into_iter().next(),
+        score,
+        wall_time_s: started.elapsed().as_secs_f64(),
+        walks,
+    }
+}
+
+fn invalid() -> Evaluation {
+    Evaluation {
+        outcome: PointOutcome::NoGait,
+        fall_time_s: None,
+        simulated_s: 0.0,
+        summary: None,
+        analysis_error: Some("invalid configuration".into()),
+        wall_time_s: 0.0,
+    }
+}
