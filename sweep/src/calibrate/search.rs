@@ -19,13 +19,15 @@ use crate::cmaes::Cmaes;
 use crate::error::Error;
 use crate::table::{Cell, Kind, Table};
 
-/// The log's columns: ids, the parameters' values, each term's value, the score, the first broken
-/// constraint (empty when none), how many broke, and the candidate's wall time.
+/// The log's columns: ids, the parameters' values, each term's value, each constraint check's
+/// result (`ok`, `skipped`, or why it broke), the score, the first broken constraint (null when
+/// none), how many broke, and the candidate's wall time.
 pub fn log_columns(cal: &Calibration, loaded: &Loaded) -> Vec<(String, Kind)> {
     let mut c: Vec<(String, Kind)> =
         ["eval_id", "restart", "generation", "candidate"].iter().map(|n| (n.to_string(), Kind::Int)).collect();
     c.extend(cal.spec.parameters.iter().map(|p| (p.key.clone(), Kind::Float)));
     c.extend(targets::terms(cal, loaded).into_iter().map(|t| (t.name, Kind::OptFloat)));
+    c.extend(walks::check_names(cal).into_iter().map(|n| (format!("check: {n}"), Kind::Text)));
     c.push(("score".into(), Kind::Float));
     c.push(("failed".into(), Kind::OptText));
     c.push(("checks_failed".into(), Kind::Int));
@@ -87,6 +89,7 @@ pub struct Found {
 struct Logged {
     values: Vec<f64>,
     terms: Vec<Option<f64>>,
+    checks: Vec<String>,
     score: f64,
     failed: Option<String>,
     checks_failed: usize,
@@ -109,6 +112,8 @@ fn read_log(path: &Path, cal: &Calibration, loaded: &Loaded, hash: &str) -> Resu
     let id = col("eval_id")?;
     let params: Vec<usize> = cal.spec.parameters.iter().map(|p| col(&p.key)).collect::<Result<_, _>>()?;
     let terms: Vec<usize> = targets::terms(cal, loaded).iter().map(|x| col(&x.name)).collect::<Result<_, _>>()?;
+    let check_cols: Vec<usize> =
+        walks::check_names(cal).iter().map(|n| col(&format!("check: {n}"))).collect::<Result<_, _>>()?;
     let (score, failed, checks, wall) = (col("score")?, col("failed")?, col("checks_failed")?, col("wall_time_s")?);
     for row in &t.rows {
         let Cell::Int(i) = row[id] else { continue };
@@ -118,6 +123,7 @@ fn read_log(path: &Path, cal: &Calibration, loaded: &Loaded, hash: &str) -> Resu
             Logged {
                 values: params.iter().map(|&k| f(k).unwrap_or(f64::NAN)).collect(),
                 terms: terms.iter().map(|&k| f(k)).collect(),
+                checks: check_cols.iter().map(|&k| row[k].as_str().unwrap_or_default().to_string()).collect(),
                 score: f(score).unwrap_or(f64::NAN),
                 failed: row[failed].as_str().map(str::to_string),
                 checks_failed: match row[checks] {
@@ -208,6 +214,7 @@ pub fn search(
                 results[c] = Some(Logged {
                     values: values[c].clone(),
                     terms: out.values,
+                    checks: out.checks,
                     score: out.score,
                     failed: out.failed,
                     checks_failed: out.checks_failed,
@@ -227,6 +234,7 @@ pub fn search(
                 ];
                 row.extend(r.values.iter().map(|v| Cell::Float(*v)));
                 row.extend(r.terms.iter().map(|v| Cell::OptFloat(*v)));
+                row.extend(r.checks.iter().map(|v| Cell::Text(v.clone())));
                 row.push(Cell::Float(r.score));
                 row.push(Cell::OptText(r.failed.clone()));
                 row.push(Cell::Int(r.checks_failed as i64));

@@ -24,11 +24,32 @@ pub struct Outcome {
     pub values: Vec<Option<f64>>,
     /// The first broken constraint, in words; None when every check passed.
     pub failed: Option<String>,
+    /// Every check's result ([`check_names`]' order): [`PASSED`], [`SKIPPED`] (an earlier check
+    /// broke, or the sensitivities' walks, which take none) or why it broke.
+    pub checks: Vec<String>,
     pub checks_failed: usize,
     pub score: f64,
     pub wall_time_s: f64,
     /// The main walks (one per base configuration).
     pub walks: Vec<(Evaluation, Option<Curves>)>,
+}
+
+/// A check's result when it passed, and when it was not walked.
+pub const PASSED: &str = "ok";
+pub const SKIPPED: &str = "skipped";
+
+/// The hard constraints' checks, in order: each base configuration's walk (forwards, no fall, a
+/// gait, no swing-foot contact when asked), every term a number, then per base configuration each
+/// other physics step and each perturbed start.
+pub fn check_names(cal: &Calibration) -> Vec<String> {
+    let c = &cal.spec.constraints;
+    let mut names: Vec<String> = cal.spec.configs.iter().map(|n| format!("{n} walks")).collect();
+    names.push("figures are numbers".into());
+    for n in &cal.spec.configs {
+        names.extend(c.other_physics_dt_s.iter().map(|dt| format!("{n} at a {} ms step", dt * 1e3)));
+        names.extend((1..=c.perturbed_starts).map(|k| format!("{n} from perturbed start {k}")));
+    }
+    names
 }
 
 fn number(v: f64) -> Value {
@@ -92,7 +113,9 @@ pub fn walk(
     let terms = targets::terms(cal, loaded);
     let human_config = loaded.human.as_ref().map(|(h, _)| cal.base_index(&h.config));
     let c = &cal.spec.constraints;
-    let mut failures: Vec<String> = Vec::new();
+    let names = check_names(cal);
+    let mut results: Vec<String> = vec![SKIPPED.to_string(); names.len()];
+    let verdict = |why: Option<String>| why.unwrap_or_else(|| PASSED.to_string());
     let mut walks = Vec::new();
     let mut configs = Vec::new();
     for (i, base) in cal.bases.iter().enumerate() {
@@ -100,24 +123,26 @@ pub fn walk(
             Ok(config) => {
                 let human = if human_config == Some(i) { loaded.human.as_ref().map(|(_, r)| r) } else { None };
                 let (e, curves) = evaluate_with_curves(&config, human);
-                failures.extend(broken(&e, &cal.spec.configs[i], c.no_swing_contact));
+                results[i] = verdict(broken(&e, &cal.spec.configs[i], c.no_swing_contact));
                 walks.push((e, curves));
                 configs.push(Some(config));
             }
             Err(e) => {
-                failures.push(format!("{}: {e}", cal.spec.configs[i]));
+                results[i] = format!("{}: {e}", cal.spec.configs[i]);
                 walks.push((invalid(), None));
                 configs.push(None);
             }
         }
     }
+    let n = cal.bases.len();
     let values_now = targets::values(cal, loaded, &walks);
-    if failures.is_empty()
-        && let Some(k) = values_now.iter().position(Option::is_none)
-    {
-        failures.push(format!("{} is not a number", terms[k].name));
+    let walked = results[..n].iter().all(|r| r == PASSED);
+    if walked {
+        results[n] =
+            verdict(values_now.iter().position(Option::is_none).map(|k| format!("{} is not a number", terms[k].name)));
     }
-    if failures.is_empty() && checks {
+    if walked && results[n] == PASSED && checks {
+        let mut at = n + 1;
         for (i, config) in configs.iter().enumerate() {
             let Some(config) = config else { continue };
             let name = &cal.spec.configs[i];
@@ -125,25 +150,22 @@ pub fn walk(
                 let mut other = config.clone();
                 other.protocol.physics_dt_s = *dt;
                 let e = crate::evaluate::evaluate(&other);
-                failures.extend(broken(&e, &format!("{name} at a {} ms step", dt * 1e3), c.no_swing_contact));
+                results[at] = verdict(broken(&e, &format!("{name} at a {} ms step", dt * 1e3), c.no_swing_contact));
+                at += 1;
             }
             for k in 0..c.perturbed_starts {
                 let start = crate::robustness::perturbed_start(config, c.seed, k);
                 let sets: Vec<(String, Value)> = start.iter().map(|(key, v)| (key.to_string(), number(*v))).collect();
-                match presets::apply_values(config, &sets) {
-                    Ok(pushed) => {
-                        let e = crate::evaluate::evaluate(&pushed);
-                        failures.extend(broken(
-                            &e,
-                            &format!("{name} from perturbed start {}", k + 1),
-                            c.no_swing_contact,
-                        ));
-                    }
-                    Err(e) => failures.push(format!("{name} perturbed start {}: {e}", k + 1)),
-                }
+                let label = format!("{name} from perturbed start {}", k + 1);
+                results[at] = match presets::apply_values(config, &sets) {
+                    Ok(pushed) => verdict(broken(&crate::evaluate::evaluate(&pushed), &label, c.no_swing_contact)),
+                    Err(e) => format!("{label}: {e}"),
+                };
+                at += 1;
             }
         }
     }
+    let failures: Vec<&String> = results.iter().filter(|r| *r != PASSED && *r != SKIPPED).collect();
     let score = if failures.is_empty() {
         targets::score(&terms, &values_now).unwrap_or(FAILED_SCORE)
     } else {
@@ -152,7 +174,8 @@ pub fn walk(
     Outcome {
         values: values_now,
         checks_failed: failures.len(),
-        failed: failures.into_iter().next(),
+        failed: failures.first().map(|f| f.to_string()),
+        checks: results,
         score,
         wall_time_s: started.elapsed().as_secs_f64(),
         walks,

@@ -146,6 +146,24 @@ fn the_fitted_file_reproduces_the_report_in_simulate() {
     );
     let c = read_json(&fitted);
     assert_eq!(c["controller"]["hip_offset_deg"].as_f64(), r["parameters"][0]["fitted"].as_f64());
+    // Every constraint check is a column of the log, "ok", "skipped" or why it broke.
+    let checks = python_stdout(&format!(
+        "import pandas as pd\n\
+         d = pd.read_parquet({:?})\n\
+         cols = [c for c in d.columns if c.startswith('check: ')]\n\
+         print(cols)\n\
+         print(sorted(set(v for c in cols for v in d[c] if v in ('ok', 'skipped'))), (d['failed'].isna() == (d['checks_failed'] == 0)).all())",
+        dir.path().join("out/calibration.parquet")
+    ));
+    for col in [
+        "check: sol walks",
+        "check: figures are numbers",
+        "check: sol at a 1 ms step",
+        "check: sol from perturbed start 1",
+    ] {
+        assert!(checks.contains(col), "no column `{col}`: {checks}");
+    }
+    assert!(checks.contains("'ok'") && checks.trim().ends_with("True"), "{checks}");
     // Shard 1 of 2: its own log and files, another seed's search.
     run_ok(calibrate(dir.path()).args(["--shard", "1/2"]));
     let shard = dir.path().join("out/calibration-shard-0001-of-0002.parquet");
