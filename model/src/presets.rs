@@ -88,6 +88,18 @@ pub fn nearest_key(key: &str) -> Option<String> {
         .map(|(_, k)| k)
 }
 
+/// A number as the JSON value [`apply_values`] takes (null for a non-finite one, which the
+/// configuration's validation then refuses with the key named).
+pub fn json_number(v: f64) -> Value {
+    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
+}
+
+/// The number at a `section.key` path of `config`, if the path names one.
+pub fn number_at(config: &Config, path: &str) -> Option<f64> {
+    let value = serde_json::to_value(config).ok()?;
+    path.split('.').try_fold(&value, |v, part| v.get(part)).and_then(Value::as_f64)
+}
+
 /// Sets `section.key` paths to JSON values, then validates; an unknown path is an error that names it.
 pub fn apply_values(config: &Config, values: &[(String, Value)]) -> Result<Config, ConfigError> {
     let mut value = serde_json::to_value(config).map_err(|e| ConfigError::Json(e.to_string()))?;

@@ -8,7 +8,7 @@
 //! through pulleys of the same radius in the paper's robot, so this split is also the split of the
 //! ankle's rotational stiffness.
 
-use ecowalker_model::Config;
+use ecowalker_model::{Config, presets};
 use serde_json::Value;
 
 use crate::error::SpecError;
@@ -72,16 +72,12 @@ pub fn to_config_values(
                 fraction = v;
                 any_derived = true;
             }
-            _ => out.push((p.clone(), number(v))),
+            _ => out.push((p.clone(), presets::json_number(v))),
         }
     }
     if any_derived {
-        out.push((K_SOL.into(), number(fraction * total)));
-        out.push((K_GAS.into(), number((1.0 - fraction) * total)));
+        out.push((K_SOL.into(), presets::json_number(fraction * total)));
+        out.push((K_GAS.into(), presets::json_number((1.0 - fraction) * total)));
     }
     Ok(out)
-}
-
-fn number(v: f64) -> Value {
-    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
 }

@@ -192,27 +192,18 @@ pub fn starts(base: &Config, count: usize, seed: u64) -> Vec<Vec<(String, Value)
             }
             crate::robustness::perturbed_start(base, seed, k - 1)
                 .iter()
-                .map(|(key, v)| (key.to_string(), number(*v)))
+                .map(|(key, v)| (key.to_string(), presets::json_number(*v)))
                 .collect()
         })
         .collect()
 }
 
-fn number(v: f64) -> Value {
-    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
-}
-
 /// The configuration's tuned values, scaled to [0, 1].
 pub fn scaled(config: &Config) -> Result<Vec<f64>, Error> {
-    let value = serde_json::to_value(config).map_err(|e| Error::Other(e.to_string()))?;
     BOUNDS
         .iter()
         .map(|b| {
-            let v = b
-                .key
-                .split('.')
-                .try_fold(&value, |v, k| v.get(k))
-                .and_then(Value::as_f64)
+            let v = presets::number_at(config, b.key)
                 .ok_or_else(|| Error::Other(format!("no {} in the configuration", b.key)))?;
             Ok(((v - b.lo) / (b.hi - b.lo)).clamp(0.0, 1.0))
         })
@@ -225,7 +216,7 @@ pub fn unscaled(x: &[f64]) -> Vec<(String, f64)> {
 }
 
 fn with_values(base: &Config, values: &[(String, f64)], extra: &[(String, Value)]) -> Result<Config, Error> {
-    let mut sets: Vec<(String, Value)> = values.iter().map(|(k, v)| (k.clone(), number(*v))).collect();
+    let mut sets: Vec<(String, Value)> = values.iter().map(|(k, v)| (k.clone(), presets::json_number(*v))).collect();
     sets.extend(extra.iter().cloned());
     presets::apply_values(base, &sets).map_err(|e| Error::Other(e.to_string()))
 }

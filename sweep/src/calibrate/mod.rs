@@ -188,7 +188,7 @@ fn finish(
                 lo: p.lo,
                 hi: p.hi,
                 log: p.log,
-                before: search::config_value(&cal.bases[0], &p.key),
+                before: ecowalker_model::presets::number_at(&cal.bases[0], &p.key),
                 fitted: *v,
             })
             .collect(),

@@ -163,7 +163,7 @@ pub fn search(
     let first: Vec<f64> = params
         .iter()
         .map(|p| {
-            let v = config_value(&cal.bases[0], &p.key).unwrap_or(0.5 * (p.lo + p.hi));
+            let v = ecowalker_model::presets::number_at(&cal.bases[0], &p.key).unwrap_or(0.5 * (p.lo + p.hi));
             p.unit(v)
         })
         .collect();
@@ -278,10 +278,4 @@ struct Best {
     unit: Vec<f64>,
     values: Vec<f64>,
     failed: Option<String>,
-}
-
-/// A configuration's value at a dotted key.
-pub fn config_value(config: &ecowalker_model::Config, key: &str) -> Option<f64> {
-    let v = serde_json::to_value(config).ok()?;
-    key.split('.').try_fold(&v, |v, k| v.get(k)).and_then(serde_json::Value::as_f64)
 }

@@ -52,10 +52,6 @@ pub fn check_names(cal: &Calibration) -> Vec<String> {
     names
 }
 
-fn number(v: f64) -> Value {
-    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
-}
-
 /// `base` with the fitted `values` (the spec's parameter order; None: as it is) and, if given, the
 /// search's protocol instead of its own.
 pub fn configure(
@@ -66,8 +62,13 @@ pub fn configure(
 ) -> Result<Config, String> {
     let mut c = match values {
         Some(values) => {
-            let sets: Vec<(String, Value)> =
-                cal.spec.parameters.iter().zip(values).map(|(p, v)| (p.key.clone(), number(*v))).collect();
+            let sets: Vec<(String, Value)> = cal
+                .spec
+                .parameters
+                .iter()
+                .zip(values)
+                .map(|(p, v)| (p.key.clone(), presets::json_number(*v)))
+                .collect();
             presets::apply_values(base, &sets).map_err(|e| e.to_string())?
         }
         None => base.clone(),
@@ -155,7 +156,8 @@ pub fn walk(
             }
             for k in 0..c.perturbed_starts {
                 let start = crate::robustness::perturbed_start(config, c.seed, k);
-                let sets: Vec<(String, Value)> = start.iter().map(|(key, v)| (key.to_string(), number(*v))).collect();
+                let sets: Vec<(String, Value)> =
+                    start.iter().map(|(key, v)| (key.to_string(), presets::json_number(*v))).collect();
                 let label = format!("{name} from perturbed start {}", k + 1);
                 results[at] = match presets::apply_values(config, &sets) {
                     Ok(pushed) => verdict(broken(&crate::evaluate::evaluate(&pushed), &label, c.no_swing_contact)),
