@@ -21,6 +21,9 @@ pub struct CalibrationSpec {
     #[serde(default)]
     pub sets: Vec<String>,
     pub parameters: Vec<Parameter>,
+    /// Default (none given): Table IV of the paper for the base configurations that are the
+    /// paper's ([`table_iv_targets`], the same as sweeps/calibration/table-iv-targets.json).
+    #[serde(default)]
     pub targets: Targets,
     #[serde(default)]
     pub constraints: Constraints,
@@ -66,7 +69,7 @@ impl Parameter {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Targets {
     /// Summary figures: a list, or the path of a JSON file holding one.
@@ -205,6 +208,26 @@ impl Default for Search {
     }
 }
 
+/// Table IV's figures (speed, total and net CoT, amplification, total power) for those of
+/// `configs` that are the paper's configurations, each within 15 % (the twin issue's bound).
+pub fn table_iv_targets(configs: &[String]) -> Vec<SummaryTarget> {
+    let mut out = Vec::new();
+    for c in configs {
+        let Some(p) = ecowalker_model::paper::results(c) else { continue };
+        for (figure, value) in [
+            ("ankle_power_amplification", p.ankle_power_amplification),
+            ("speed_mps", p.speed_mps),
+            ("cot_total", p.cot_total),
+            ("cot_net", p.cot_net),
+            ("mean_power_w", p.total_power_w),
+        ] {
+            let tolerance = (0.15 * value * 1e6).round() / 1e6;
+            out.push(SummaryTarget { config: c.clone(), figure: figure.into(), value, tolerance });
+        }
+    }
+    out
+}
+
 /// Figures reported as held out unless they are targets: the knee/ankle coordination numbers and
 /// the power peaks' timing (the paper's text).
 pub const DEFAULT_HELD_OUT: [&str; 5] = [
@@ -280,7 +303,10 @@ impl Calibration {
             }
         }
         let known = |c: &str| spec.configs.iter().any(|n| n == c);
+        let no_targets =
+            spec.targets.summary.is_none() && spec.targets.recordings.is_empty() && spec.targets.human.is_none();
         let summary = match &spec.targets.summary {
+            None if no_targets => table_iv_targets(&spec.configs),
             None => Vec::new(),
             Some(SummaryTargets::List(l)) => l.clone(),
             Some(SummaryTargets::File(f)) => {
@@ -323,7 +349,10 @@ impl Calibration {
             }
         }
         if summary.is_empty() && spec.targets.recordings.is_empty() && spec.targets.human.is_none() {
-            return Err(key_err("targets", "names no target"));
+            return Err(key_err(
+                "targets",
+                "names no target (the default, Table IV, is the paper's configurations': gas-sol, sol, gas)",
+            ));
         }
         let p = spec.protocol;
         if !(p.duration_s > p.transient_s && p.transient_s >= 0.0 && p.duration_s <= 600.0) {
@@ -386,6 +415,19 @@ mod tests {
         }
         assert_eq!(cal.bases.len(), 3);
         assert!((8..=12).contains(&cal.spec.parameters.len()));
+    }
+
+    /// Without targets a spec of the paper's configurations fits Table IV: the shipped file's.
+    #[test]
+    fn table_iv_is_the_default_target() {
+        let shipped = Calibration::read(&repo().join("sweeps/calibration/table-iv.json")).unwrap();
+        let spec = r#"{"name": "d", "configs": ["gas-sol", "sol", "gas"],
+            "parameters": [{"key": "body.trunk_pitch_deg", "lo": -8, "hi": 8}]}"#;
+        let cal = Calibration::parse(spec, &repo()).unwrap();
+        assert_eq!(cal.summary, shipped.summary);
+        let mine = r#"{"name": "d", "configs": ["mine.json"], "parameters": []}"#;
+        let e = Calibration::parse(mine, &repo()).unwrap_err().to_string();
+        assert!(e.contains("mine.json") || e.contains("parameter"), "{e}");
     }
 
     #[test]

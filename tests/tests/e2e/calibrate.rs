@@ -106,11 +106,13 @@ fn an_interrupted_calibration_resumes_to_the_same_result() {
     let b = std::fs::read(cut.path().join("out/fitted-sol.json")).unwrap();
     assert!(a == b, "the fitted files differ");
     let same = python_stdout(&format!(
-        "import pandas as pd\n\
+        "import pandas as pd, polars as pl\n\
          a = pd.read_parquet({:?}).drop(columns=['wall_time_s'])\n\
          b = pd.read_parquet({:?}).drop(columns=['wall_time_s'])\n\
+         assert pl.read_parquet({:?}).height == len(a)\n\
          print(a.shape, a.equals(b))",
         whole.path().join("out/calibration.parquet"),
+        log,
         log
     ));
     assert!(same.trim().ends_with("True"), "{same}");
@@ -227,7 +229,7 @@ fn bad_calibration_specs_are_refused_with_the_key_named() {
             ),
             "`gas` is not one of",
         ),
-        (spec(ok_param, "{}", ""), "names no target"),
+        (spec(ok_param, r#"{"summary": []}"#, ""), "names no target"),
         (
             spec(ok_param, r#"{"recordings": [{"config": "sol", "file": "missing.csv", "transient_s": 1}]}"#, ""),
             "missing.csv",
