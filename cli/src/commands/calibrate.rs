@@ -11,7 +11,7 @@ use ecowalker_sweep::calibrate::{self, CalibrateOptions, Report, spec::Calibrati
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The calibration spec (JSON; docs/calibration.md; sweeps/calibrate-table-iv.json is an example).
+    /// The calibration spec (JSON; docs/calibration.md; sweeps/calibration/table-iv.json and planted.json are examples).
     #[arg(long, value_name = "FILE.json")]
     spec: PathBuf,
     /// Folder of the log (Parquet), the fitted configurations and the report; a rerun resumes from its log.
