@@ -3,8 +3,8 @@
 //! can build it against an earlier model (the command-line program there has no `stability`).
 
 fn main() {
-    match ecowalker_sweep::stability::markdown_table(&["gas-sol", "sol", "gas"]) {
-        Ok(t) => print!("{t}"),
+    match ecowalker_sweep::stability::paper_reports(None) {
+        Ok(reports) => print!("{}", ecowalker_sweep::stability::markdown_table(&reports)),
         Err(e) => {
             eprintln!("stability_table: {e}");
             std::process::exit(1);

@@ -202,7 +202,8 @@ impl Sweep {
     }
 }
 
-fn resolve_config(config: &Value, dir: &Path) -> Result<Config, SpecError> {
+/// A spec's configuration: a preset name, a file (relative to the spec's folder) or an object.
+pub(crate) fn resolve_config(config: &Value, dir: &Path) -> Result<Config, SpecError> {
     match config {
         Value::String(name) if presets::preset_json(name).is_some() => {
             presets::preset(name).map_err(|e| SpecError::config("config", e))

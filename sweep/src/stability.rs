@@ -57,8 +57,7 @@ pub fn analyse(
     if basin_options.samples > 0 || basin_options.grid > 0 {
         match walk_to_gait(config, options) {
             Ok(gait) => {
-                let phase = options.section_phase_cycles * std::f64::consts::TAU;
-                report.basin = Some(basin::run(&gait, phase, basin_options, threads, progress)?);
+                report.basin = Some(basin::run(&gait, options.section_phase_rad(), basin_options, threads, progress)?);
             }
             Err(StabilityError::NoGait(why)) => report.no_gait = Some(format!("with its encoders: {why}")),
             Err(e) => return Err(fatal(e)),
@@ -67,19 +66,30 @@ pub fn analyse(
     Ok(report)
 }
 
-/// The stability table of the paper configurations `configs` (names of presets), in Markdown.
-pub fn markdown_table(configs: &[&str]) -> Result<String, String> {
+/// The paper's three configurations analysed with the defaults: the README's table. The basin's
+/// picture grid only for `with_grid` (the table does not read it).
+pub fn paper_reports(with_grid: Option<&str>) -> Result<Vec<Report>, String> {
+    ["gas-sol", "sol", "gas"]
+        .iter()
+        .map(|c| {
+            let config = ecowalker_model::presets::preset(c).map_err(|e| e.to_string())?;
+            let grid = if with_grid == Some(*c) { BasinOptions::default().grid } else { 0 };
+            let basin_options = BasinOptions { grid, ..BasinOptions::default() };
+            analyse(&config, false, &Options::default(), &basin_options, 0, &|_, _| {})
+        })
+        .collect()
+}
+
+/// The stability table of `reports` (made with the default options and basin set), in Markdown.
+pub fn markdown_table(reports: &[Report]) -> String {
     let mut t = String::from(
         "| | periodic | largest multiplier | its direction (main components) | Lyapunov multiplier | basin |\n\
          |---|---|---|---|---|---|\n",
     );
-    let basin_options = BasinOptions { grid: 0, ..BasinOptions::default() };
-    for c in configs {
-        let config = ecowalker_model::presets::preset(c).map_err(|e| e.to_string())?;
-        let r = analyse(&config, false, &Options::default(), &basin_options, 0, &|_, _| {})?;
-        let name = c.to_uppercase().replace('-', "+");
+    for r in reports {
+        let name = r.config.to_uppercase().replace('-', "+");
         let Some(s) = &r.stability else {
-            t.push_str(&format!("| {name} | no gait: {} | | | | |\n", r.no_gait.unwrap_or_default()));
+            t.push_str(&format!("| {name} | no gait: {} | | | | |\n", r.no_gait.as_deref().unwrap_or_default()));
             continue;
         };
         let periodic = if s.periodic { "yes".to_string() } else { format!("no (strides differ by {:.1e})", s.spread) };
@@ -112,5 +122,5 @@ pub fn markdown_table(configs: &[&str]) -> Result<String, String> {
          states on the section within {} cycles.\n",
         o.samples, o.push_mps, o.phase_cycles, o.ankle_deg, o.seed, o.tolerance, o.cycles
     ));
-    Ok(t)
+    t
 }

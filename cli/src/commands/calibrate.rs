@@ -41,8 +41,7 @@ pub fn run(a: Args) -> Result<()> {
         program: format!("ecowalker {}", env!("CARGO_PKG_VERSION")),
         default_human,
     };
-    let walks_per =
-        cal.bases.len() * (1 + cal.spec.constraints.other_physics_dt_s.len() + cal.spec.constraints.perturbed_starts);
+    let walks_per = calibrate::walks::walks_per_candidate(&cal);
     eprintln!(
         "calibrate {}: {} parameters, {} base configurations, up to {} candidates of up to {walks_per} walks of {} s",
         cal.spec.name,
@@ -63,10 +62,7 @@ pub fn run(a: Args) -> Result<()> {
         })
     })
     .map_err(|e| match e {
-        ecowalker_sweep::Error::Input(m)
-        | ecowalker_sweep::Error::Spec(ecowalker_sweep::SpecError::Key { message: m, .. }) => {
-            crate::bad_input!("{m}")
-        }
+        ecowalker_sweep::Error::Input(m) => crate::bad_input!("{m}"),
         e => anyhow::Error::new(e),
     })?;
     progress.finish();

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::conventions::{Joint, Side, X, q_index};
 use crate::simulate::{Outcome, Simulation};
 
-use super::clocked::Clocked;
+use super::clocked::{Clocked, position_coordinate, velocity_coordinate};
 use super::return_map::{NoReturn, distance, next_crossing};
 
 /// One perturbation of the gait's state on the section.
@@ -52,11 +52,9 @@ impl Fate {
 pub fn perturbed(gait: &Simulation, p: &Perturbation) -> Simulation {
     let mut s = gait.clone();
     let mut y = s.coordinates();
-    // Coordinates: q[Z..] first (so q index i is at i - 1), then v (at NQ - 1 + i).
-    let nq = crate::conventions::NQ;
-    y[nq - 1 + X] += p.push_mps;
+    y[velocity_coordinate(X)] += p.push_mps;
     for side in Side::BOTH {
-        y[q_index(side, Joint::Ankle) - 1] += p.ankle_deg.to_radians();
+        y[position_coordinate(q_index(side, Joint::Ankle))] += p.ankle_deg.to_radians();
     }
     s.set_coordinates(&y);
     s.set_clock(s.clock() + TAU * p.phase_cycles);

@@ -3,13 +3,22 @@
 //! ([`Simulation`]) is one; the CPG's oscillator pair alone ([`Oscillators`]) is another, whose
 //! multiplier is known in closed form (the analysis's test).
 
+use std::collections::VecDeque;
+
+use crate::controller::ControllerState;
 use crate::controller::cpg::{CpgParams, wrap_pi, wrap_tau};
 use crate::conventions::{Joint, MOTORS, NQ, Side, X, Z, q_index};
 use crate::simulate::{Outcome, Simulation};
+use crate::state::State;
 
 /// A clocked system: `clock` is the phase that defines the section (rad, in `[0, 2 pi)`), the
 /// coordinates are everything else that the next ticks depend on.
 pub trait Clocked: Clone {
+    /// What one tick changes, saved before it so that the state before the tick can be put back
+    /// (the section lies between two ticks). Cheap: a tick's worth, not a copy of the system.
+    type Saved;
+    fn save(&self) -> Self::Saved;
+    fn restore(&mut self, saved: Self::Saved);
     /// The coordinates, in the order of [`Clocked::names`].
     fn coordinates(&self) -> Vec<f64>;
     /// Sets the coordinates, the clock kept.
@@ -39,6 +48,19 @@ pub const SPEED_SCALE_M_PER_S: f64 = 1.0;
 /// Units of size of a motor current in flight (a command delayed by the protocol's latency), A.
 pub const CURRENT_SCALE_A: f64 = 1.0;
 
+/// Where generalised position `i` (not `x`) is among the robot's coordinates.
+pub const fn position_coordinate(i: usize) -> usize {
+    i - Z
+}
+
+/// Where generalised velocity `i` is among the robot's coordinates.
+pub const fn velocity_coordinate(i: usize) -> usize {
+    NQ - Z + i
+}
+
+/// Where the CPG's phase difference is; the PD memories and the commands in flight follow it.
+const PHASE_COORDINATE: usize = velocity_coordinate(NQ);
+
 /// The robot's coordinates: the trunk's height and the eight joint angles; the trunk's two speeds
 /// and the eight joint rates; the CPG's phase difference (right minus left, minus the desired one);
 /// the PD law's previous errors (motor order); and, with a command latency, the currents in flight.
@@ -46,6 +68,22 @@ pub const CURRENT_SCALE_A: f64 = 1.0;
 /// so its multiplier is 1 and says nothing), the left oscillator's phase (the clock), and the
 /// integrator's memory of the last step, which moves with the state it belongs to.
 impl Clocked for Simulation {
+    /// The plant's state, the controller's, the loop's tick count and the commands in flight (empty
+    /// without a latency): everything a tick changes that matters to the next (the plant's inputs
+    /// are set again by the next tick; its derived values are recomputed after a restore).
+    type Saved = (State, ControllerState, u64, VecDeque<[f64; 4]>);
+
+    fn save(&self) -> Self::Saved {
+        (self.plant.state().clone(), self.controller.state.clone(), self.ticks, self.in_flight.clone())
+    }
+
+    fn restore(&mut self, (state, controller, ticks, in_flight): Self::Saved) {
+        self.plant.set_state(state);
+        self.controller.state = controller;
+        self.ticks = ticks;
+        self.in_flight = in_flight;
+    }
+
     fn coordinates(&self) -> Vec<f64> {
         let s = self.plant.state();
         let c = &self.controller;
@@ -63,12 +101,11 @@ impl Clocked for Simulation {
         let mut state = self.plant.state().clone();
         let mut dq = state.q * 0.0;
         let mut dv = state.v * 0.0;
-        for (k, i) in (Z..NQ).enumerate() {
-            dq[i] = y[k] - state.q[i];
+        for i in Z..NQ {
+            dq[i] = y[position_coordinate(i)] - state.q[i];
         }
-        let o = NQ - Z;
         for i in 0..NQ {
-            dv[i] = y[o + i] - state.v[i];
+            dv[i] = y[velocity_coordinate(i)] - state.v[i];
         }
         state.q += dq;
         state.v += dv;
@@ -79,7 +116,7 @@ impl Clocked for Simulation {
             p.v += dv;
         }
         self.plant.set_state(state);
-        let o = o + NQ;
+        let o = PHASE_COORDINATE;
         let c = &mut self.controller;
         c.state.phase[1] = wrap_tau(c.state.phase[0] + c.settings.cpg.phase_difference + y[o]);
         c.state.previous_error = Some([y[o + 1], y[o + 2], y[o + 3], y[o + 4]]);
@@ -161,6 +198,13 @@ pub struct Oscillators {
 }
 
 impl Clocked for Oscillators {
+    type Saved = [f64; 2];
+    fn save(&self) -> [f64; 2] {
+        self.phase
+    }
+    fn restore(&mut self, phase: [f64; 2]) {
+        self.phase = phase;
+    }
     fn coordinates(&self) -> Vec<f64> {
         vec![wrap_pi(self.phase[1] - self.phase[0] - self.cpg.phase_difference)]
     }

@@ -37,6 +37,13 @@ pub struct Options {
     pub step: f64,
 }
 
+impl Options {
+    /// The section's phase, rad.
+    pub fn section_phase_rad(&self) -> f64 {
+        self.section_phase_cycles * std::f64::consts::TAU
+    }
+}
+
 impl Default for Options {
     fn default() -> Self {
         Options { section_phase_cycles: 0.0, transient_s: 60.0, settle_cycles: 20, sample_cycles: 20, step: 1e-6 }
@@ -135,7 +142,7 @@ pub fn walk_to_gait(config: &Config, o: &Options) -> Result<Gait<Simulation>, St
 /// `start` settled on the section and sampled.
 pub fn settle<S: Clocked>(start: &S, o: &Options) -> Result<Gait<S>, StabilityError> {
     check(o)?;
-    let phase = o.section_phase_cycles * std::f64::consts::TAU;
+    let phase = o.section_phase_rad();
     let fixed = return_map::fixed_point(start, phase, o.settle_cycles).map_err(StabilityError::NoGait)?;
     let scales = start.scales();
     let mut samples = vec![fixed.state.coordinates()];
@@ -184,7 +191,7 @@ pub fn analyse<S: Clocked>(gait: &Gait<S>, o: &Options) -> Result<Stability, Sta
     let s = &gait.fixed.state;
     let periodic = gait.spread < PERIODIC_TOLERANCE;
     let floquet = if periodic { Some(floquet_of(s, o)?) } else { None };
-    let phase = o.section_phase_cycles * std::f64::consts::TAU;
+    let phase = o.section_phase_rad();
     let lyapunov_multiplier = floquet::lyapunov_multiplier(s, phase, o.step, LYAPUNOV_RETURNS, LYAPUNOV_WARM_UP)
         .map_err(StabilityError::Jacobian)?;
     Ok(Stability {
@@ -199,7 +206,7 @@ pub fn analyse<S: Clocked>(gait: &Gait<S>, o: &Options) -> Result<Stability, Sta
 }
 
 fn floquet_of<S: Clocked>(s: &S, o: &Options) -> Result<Floquet, StabilityError> {
-    let phase = o.section_phase_cycles * std::f64::consts::TAU;
+    let phase = o.section_phase_rad();
     let j = floquet::jacobian(s, phase, o.step).map_err(StabilityError::Jacobian)?;
     let half = floquet::jacobian(s, phase, o.step / 2.0).map_err(StabilityError::Jacobian)?;
     let m = floquet::multipliers(&j);

@@ -54,18 +54,19 @@ pub fn next_crossing<S: Clocked>(start: &S, phase: f64) -> Result<Crossing<S>, N
     // A turn takes 1/f; ten turns' worth of ticks means the clock is stuck.
     let limit = 1_000_000u64;
     for n in 0..limit {
-        let before = s.clone();
-        let (clock0, y0) = (s.clock(), s.coordinates());
+        let before = s.save();
+        let clock0 = s.clock();
         s.tick().map_err(NoReturn::Stopped)?;
         let step = wrap_pi(s.clock() - clock0);
         if advanced + step >= need {
             let fraction = (need - advanced) / step;
             let y1 = s.coordinates();
-            let y: Vec<f64> = y0.iter().zip(&y1).map(|(a, b)| a + fraction * (b - a)).collect();
-            let mut state = before;
-            state.set_coordinates(&y);
-            state.set_clock(phase);
-            return Ok(Crossing { state, ticks: n as f64 + fraction });
+            // Back to the tick before the section, and from there to the section.
+            s.restore(before);
+            let y: Vec<f64> = s.coordinates().iter().zip(&y1).map(|(a, b)| a + fraction * (b - a)).collect();
+            s.set_coordinates(&y);
+            s.set_clock(phase);
+            return Ok(Crossing { state: s, ticks: n as f64 + fraction });
         }
         advanced += step;
     }
@@ -81,27 +82,22 @@ pub fn map<S: Clocked>(base: &S, phase: f64, y: &[f64]) -> Result<Vec<f64>, NoRe
     Ok(next_crossing(&s, phase)?.state.coordinates())
 }
 
-/// The map's fixed point, found by iterating it from `start` (the gait is the attractor, so the
-/// iterates converge to it at the rate of the largest multiplier): the state on the section after
-/// `cycles` returns, the length of the last return (ticks) and the last step's size (the largest
-/// coordinate change, each in units of [`Clocked::scales`]).
+/// The map's fixed point, if the gait has one, found by iterating the map from `start` (the gait
+/// is the attractor, so the iterates converge to it at the rate of the largest multiplier): the
+/// state on the section after `cycles` returns and the length of the last return (ticks). Whether
+/// it is fixed, the returns after it say (`settle`'s spread).
 #[derive(Debug, Clone)]
 pub struct FixedPoint<S> {
     pub state: S,
     pub return_ticks: f64,
-    pub residual: f64,
 }
 
 pub fn fixed_point<S: Clocked>(start: &S, phase: f64, cycles: usize) -> Result<FixedPoint<S>, NoReturn> {
     let mut c = next_crossing(start, phase)?;
-    let scales = start.scales();
-    let mut residual = f64::INFINITY;
     for _ in 0..cycles.max(1) {
-        let next = next_crossing(&c.state, phase)?;
-        residual = distance(&next.state.coordinates(), &c.state.coordinates(), &scales);
-        c = next;
+        c = next_crossing(&c.state, phase)?;
     }
-    Ok(FixedPoint { state: c.state, return_ticks: c.ticks, residual })
+    Ok(FixedPoint { state: c.state, return_ticks: c.ticks })
 }
 
 /// The largest coordinate difference of `a` and `b`, each in its unit of `scales`.

@@ -41,7 +41,7 @@ pub struct Identifiability {
 
 pub fn identifiability(cal: &Calibration, loaded: &Loaded, unit: &[f64], threads: usize) -> Identifiability {
     let params = &cal.spec.parameters;
-    let terms = targets::terms(cal, loaded);
+    let terms = &loaded.terms;
     let n = params.len();
     let moves: Vec<(usize, f64)> = (0..n).flat_map(|j| [(j, 1.0), (j, -1.0)]).collect();
     let run = || {
@@ -53,7 +53,7 @@ pub fn identifiability(cal: &Calibration, loaded: &Loaded, unit: &[f64], threads
                 u[j] = (u[j] + sign * STEP).clamp(0.0, 1.0);
                 let values: Vec<f64> = params.iter().zip(&u).map(|(p, x)| p.value(*x)).collect();
                 let out = walks::walk(cal, loaded, Some(&values), Some(cal.spec.protocol), false);
-                let r = if out.failed.is_none() { Some(targets::residuals(&terms, &out.values)) } else { None };
+                let r = if out.failed.is_none() { Some(targets::residuals(terms, &out.values)) } else { None };
                 (u[j], r)
             })
             .collect::<Vec<_>>()
@@ -113,7 +113,7 @@ pub fn identifiability(cal: &Calibration, loaded: &Loaded, unit: &[f64], threads
     Identifiability {
         step: STEP,
         parameters: params.iter().map(|p| p.key.clone()).collect(),
-        terms: terms.into_iter().map(|t| t.name).collect(),
+        terms: terms.iter().map(|t| t.name.clone()).collect(),
         sensitivity,
         singular_values,
         combinations,

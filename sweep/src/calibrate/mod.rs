@@ -95,7 +95,12 @@ pub struct Report {
 
 /// The file names of shard `s` (one search; `calibration.parquet` when unsharded).
 pub fn file_stem(s: Shard) -> String {
-    if s == Shard::ALL { "calibration".into() } else { format!("calibration-shard-{:04}-of-{:04}", s.index, s.count) }
+    format!("calibration{}", shard_suffix(s))
+}
+
+/// What the files of shard `s` carry after their names: nothing unsharded, else `-shard-000I-of-000N`.
+fn shard_suffix(s: Shard) -> String {
+    if s == Shard::ALL { String::new() } else { format!("-shard-{:04}-of-{:04}", s.index, s.count) }
 }
 
 /// Runs the calibration: search, the before/after walks, identifiability, the fitted files.
@@ -118,7 +123,7 @@ pub fn calibrate(
             log.display()
         )));
     }
-    let report = finish(cal, &loaded, o, &found, &stem, &log, started)?;
+    let report = finish(cal, &loaded, o, &found, &log, started)?;
     Ok(report)
 }
 
@@ -127,7 +132,6 @@ fn finish(
     loaded: &Loaded,
     o: &CalibrateOptions,
     found: &search::Found,
-    stem: &str,
     log: &Path,
     started: std::time::Instant,
 ) -> Result<Report, Error> {
@@ -138,8 +142,8 @@ fn finish(
         || walks::walk(cal, loaded, Some(&found.values), None, true),
     );
     let identifiability = identifiability::identifiability(cal, loaded, &found.unit, o.threads);
-    let terms = targets::terms(cal, loaded);
-    let term_reports = terms
+    let term_reports = loaded
+        .terms
         .iter()
         .zip(before.values.iter().zip(&after.values))
         .map(|(t, (b, a))| TermReport {
@@ -168,8 +172,8 @@ fn finish(
     for (i, base) in cal.bases.iter().enumerate() {
         let mut c = walks::configure(cal, base, Some(&found.values), None).map_err(Error::Other)?;
         c.name = format!("{}-{}", base.name, cal.spec.name);
-        let suffix = if o.shard == Shard::ALL { String::new() } else { format!("-{}", &stem["calibration-".len()..]) };
-        let path = o.out_dir.join(format!("fitted-{}{suffix}.json", cal.spec.configs[i].replace(['/', '.'], "_")));
+        let name = cal.spec.configs[i].replace(['/', '.'], "_");
+        let path = o.out_dir.join(format!("fitted-{name}{}.json", shard_suffix(o.shard)));
         let text = serde_json::to_string_pretty(&c).map_err(|e| Error::Other(e.to_string()))? + "\n";
         ecowalker_io::atomic::write_bytes(&path, text.as_bytes()).map_err(|e| Error::Other(e.to_string()))?;
         fitted_files.push(path);

@@ -13,7 +13,7 @@ use rayon::prelude::*;
 use sha2::{Digest, Sha256};
 
 use super::spec::Calibration;
-use super::targets::{self, Loaded};
+use super::targets::Loaded;
 use super::walks::{self, Outcome};
 use crate::cmaes::Cmaes;
 use crate::error::Error;
@@ -26,7 +26,7 @@ pub fn log_columns(cal: &Calibration, loaded: &Loaded) -> Vec<(String, Kind)> {
     let mut c: Vec<(String, Kind)> =
         ["eval_id", "restart", "generation", "candidate"].iter().map(|n| (n.to_string(), Kind::Int)).collect();
     c.extend(cal.spec.parameters.iter().map(|p| (p.key.clone(), Kind::Float)));
-    c.extend(targets::terms(cal, loaded).into_iter().map(|t| (t.name, Kind::OptFloat)));
+    c.extend(loaded.terms.iter().map(|t| (t.name.clone(), Kind::OptFloat)));
     c.extend(walks::check_names(cal).into_iter().map(|n| (format!("check: {n}"), Kind::Text)));
     c.push(("score".into(), Kind::Float));
     c.push(("failed".into(), Kind::OptText));
@@ -38,14 +38,14 @@ pub fn log_columns(cal: &Calibration, loaded: &Loaded) -> Vec<(String, Kind)> {
 /// The hash of what decides the candidates and their scores: the spec (but its budget, so that a
 /// finished calibration can be given more candidates), its summary targets, and each recording's
 /// bytes. A log is resumed only by the calibration that wrote it.
-pub fn spec_hash(cal: &Calibration) -> String {
+pub fn spec_hash(cal: &Calibration, loaded: &Loaded) -> String {
     let mut spec = cal.spec.clone();
     spec.search.candidates = 0;
     let mut h = Sha256::new();
     h.update(serde_json::to_string(&spec).unwrap_or_default().as_bytes());
     h.update(serde_json::to_string(&cal.summary).unwrap_or_default().as_bytes());
-    for r in &cal.spec.targets.recordings {
-        h.update(std::fs::read(cal.dir.join(&r.file)).unwrap_or_default());
+    for digest in &loaded.recording_sha256 {
+        h.update(digest);
     }
     h.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
@@ -111,7 +111,7 @@ fn read_log(path: &Path, cal: &Calibration, loaded: &Loaded, hash: &str) -> Resu
     let col = |name: &str| t.column(name).ok_or_else(|| Error::Other(format!("{}: no column {name}", path.display())));
     let id = col("eval_id")?;
     let params: Vec<usize> = cal.spec.parameters.iter().map(|p| col(&p.key)).collect::<Result<_, _>>()?;
-    let terms: Vec<usize> = targets::terms(cal, loaded).iter().map(|x| col(&x.name)).collect::<Result<_, _>>()?;
+    let terms: Vec<usize> = loaded.terms.iter().map(|x| col(&x.name)).collect::<Result<_, _>>()?;
     let check_cols: Vec<usize> =
         walks::check_names(cal).iter().map(|n| col(&format!("check: {n}"))).collect::<Result<_, _>>()?;
     let (score, failed, checks, wall) = (col("score")?, col("failed")?, col("checks_failed")?, col("wall_time_s")?);
@@ -145,7 +145,7 @@ pub fn search(
     log_path: &Path,
     on_generation: &mut dyn FnMut(&Generation),
 ) -> Result<Found, Error> {
-    let hash = spec_hash(cal);
+    let hash = spec_hash(cal, loaded);
     let previous = read_log(log_path, cal, loaded, &hash)?;
     let metadata = vec![
         ("ecowalker.program".to_string(), o.program.clone()),

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use ecowalker_model::{Config, presets};
+use ecowalker_model::{Config, ConfigError, presets};
 
 use crate::error::SpecError;
 use crate::evaluate::METRICS;
@@ -272,14 +272,7 @@ impl Calibration {
         }
         let mut bases = Vec::new();
         for name in &spec.configs {
-            let base = if presets::preset_json(name).is_some() {
-                presets::preset(name).map_err(|e| SpecError::config("configs", e))?
-            } else {
-                let p = dir.join(name);
-                let t = std::fs::read_to_string(&p)
-                    .map_err(|e| SpecError::Io { path: p.display().to_string(), message: e.to_string() })?;
-                presets::from_json_str(&t).map_err(|e| SpecError::config("configs", e))?
-            };
+            let base = crate::spec::resolve_config(&serde_json::Value::String(name.clone()), dir)?;
             bases.push(presets::apply_overrides(&base, &spec.sets).map_err(|e| SpecError::config("sets", e))?);
         }
         if spec.parameters.is_empty() {
@@ -289,8 +282,7 @@ impl Calibration {
         for (i, p) in spec.parameters.iter().enumerate() {
             let at = format!("parameters[{i}]");
             if !keys.contains(&p.key) {
-                let hint = presets::nearest_key(&p.key).map_or(String::new(), |k| format!(" (did you mean {k}?)"));
-                return Err(key_err(&format!("{at}.key"), format!("`{}` is not a configuration key{hint}", p.key)));
+                return Err(SpecError::config(&format!("{at}.key"), ConfigError::UnknownKey(p.key.clone())));
             }
             if !(p.lo.is_finite() && p.hi.is_finite() && p.lo < p.hi) {
                 return Err(key_err(&at, format!("bounds [{}, {}]: need lo < hi, both finite", p.lo, p.hi)));

@@ -11,24 +11,32 @@ use ecowalker_model::analysis::Curves;
 use ecowalker_model::human::HumanReference;
 use ecowalker_model::human::likeness::rms;
 use ecowalker_model::{Model, analysis};
+use sha2::{Digest, Sha256};
 
 use super::spec::{Calibration, HumanTarget, RecordingTarget};
 use crate::evaluate::{Evaluation, METRICS};
 
-/// The calibration's data, loaded once: each recording's curves, the human reference.
+/// The calibration's data, loaded once: each recording's curves (and the SHA-256 of its bytes, for
+/// the log's hash), the human reference, and the score's terms.
 #[derive(Debug, Clone)]
 pub struct Loaded {
     pub recordings: Vec<(RecordingTarget, Curves)>,
+    pub recording_sha256: Vec<[u8; 32]>,
     pub human: Option<(HumanTarget, HumanReference)>,
+    pub terms: Vec<Term>,
 }
 
 /// Reads the recordings (analysed as `analyze` does, with their base configuration's model) and
 /// the human reference (`default_human`: where the fetched data lie, for a target naming none).
 pub fn load(cal: &Calibration, default_human: Option<PathBuf>) -> Result<Loaded, String> {
     let mut recordings = Vec::new();
+    let mut recording_sha256 = Vec::new();
     for r in &cal.spec.targets.recordings {
         let path = cal.dir.join(&r.file);
-        let rec = ecowalker_io::recording_csv::read(&path).map_err(|e| format!("target recording: {e}"))?;
+        let bytes = std::fs::read(&path).map_err(|e| format!("target recording {}: {e}", path.display()))?;
+        recording_sha256.push(Sha256::digest(&bytes).into());
+        let rec = ecowalker_io::recording_csv::read_from(bytes.as_slice(), &path)
+            .map_err(|e| format!("target recording: {e}"))?;
         let model = Model::from_config(&cal.bases[cal.base_index(&r.config)]);
         let a = analysis::analyze(&rec, &model, r.transient_s)
             .map_err(|e| format!("target recording {}: {e}", path.display()))?;
@@ -51,7 +59,9 @@ pub fn load(cal: &Calibration, default_human: Option<PathBuf>) -> Result<Loaded,
             Some((h.clone(), reference))
         }
     };
-    Ok(Loaded { recordings, human })
+    let mut loaded = Loaded { recordings, recording_sha256, human, terms: Vec::new() };
+    loaded.terms = terms(cal, &loaded);
+    Ok(loaded)
 }
 
 /// One term of the score.
@@ -62,8 +72,8 @@ pub struct Term {
     pub tolerance: f64,
 }
 
-/// The terms, in the order of the residuals.
-pub fn terms(cal: &Calibration, loaded: &Loaded) -> Vec<Term> {
+/// The terms, in the order of the residuals (`Loaded::terms` holds them).
+fn terms(cal: &Calibration, loaded: &Loaded) -> Vec<Term> {
     let mut t: Vec<Term> = cal
         .summary
         .iter()

@@ -73,15 +73,21 @@ pub fn configure(
         }
         None => base.clone(),
     };
+    // `apply_values` validated the values; the search's protocol is checked here.
     if let Some(p) = protocol {
         c.protocol.duration_s = p.duration_s;
         c.protocol.transient_s = p.transient_s;
+        c.validate().map_err(|e| e.to_string())?;
     }
-    c.validate().map_err(|e| e.to_string())?;
     Ok(c)
 }
 
 /// Why `e` (the walk of `label`) breaks a constraint, if it does.
+/// Walks per candidate that passes every check: one per check but "figures are numbers".
+pub fn walks_per_candidate(cal: &Calibration) -> usize {
+    check_names(cal).len() - 1
+}
+
 fn broken(e: &Evaluation, label: &str, no_swing_contact: bool) -> Option<String> {
     match e.outcome {
         PointOutcome::Fell | PointOutcome::Diverged => {
@@ -111,7 +117,7 @@ pub fn walk(
     checks: bool,
 ) -> Outcome {
     let started = std::time::Instant::now();
-    let terms = targets::terms(cal, loaded);
+    let terms = &loaded.terms;
     let human_config = loaded.human.as_ref().map(|(h, _)| cal.base_index(&h.config));
     let c = &cal.spec.constraints;
     let names = check_names(cal);
@@ -169,7 +175,7 @@ pub fn walk(
     }
     let failures: Vec<&String> = results.iter().filter(|r| *r != PASSED && *r != SKIPPED).collect();
     let score = if failures.is_empty() {
-        targets::score(&terms, &values_now).unwrap_or(FAILED_SCORE)
+        targets::score(terms, &values_now).unwrap_or(FAILED_SCORE)
     } else {
         FAILED_SCORE + failures.len() as f64
     };

@@ -213,7 +213,7 @@ fn bad_calibration_specs_are_refused_with_the_key_named() {
     for (text, named) in [
         (
             spec(r#"{"key": "controller.hip_ofset_deg", "lo": 0, "hi": 1}"#, ok_target, ""),
-            "did you mean controller.hip_offset_deg",
+            "did you mean `controller.hip_offset_deg`",
         ),
         (spec(r#"{"key": "controller.hip_offset_deg", "lo": 2, "hi": 1}"#, ok_target, ""), "lo < hi"),
         (spec(r#"{"key": "contact.stiffness_n_per_m", "lo": 0, "hi": 1, "log": true}"#, ok_target, ""), "log scale"),

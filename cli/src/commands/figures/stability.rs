@@ -1,28 +1,28 @@
-//! The README's stability table: `ecowalker stability` of each paper configuration with its
+//! The README's stability tables: `ecowalker stability` of each paper configuration with its
 //! defaults (section at the left oscillator's phase 0, 60 s transient, step 1e-6; the basin's
-//! 256-point Sobol set of seed 1), without the picture's grid.
+//! 256-point Sobol set of seed 1), and SOL's as the command prints it. SOL is analysed once for
+//! both, with the picture's grid (which the table does not read).
+
+use std::sync::OnceLock;
 
 use anyhow::Result;
+use ecowalker_sweep::stability::{Report, markdown_table, paper_reports};
+
+/// The three configurations' reports (SOL's with the grid), once per `figures` run.
+fn reports() -> Result<&'static [Report]> {
+    static REPORTS: OnceLock<Result<Vec<Report>, String>> = OnceLock::new();
+    let r = REPORTS.get_or_init(|| paper_reports(Some("sol")));
+    r.as_deref().map_err(|e| anyhow::anyhow!("{e}"))
+}
 
 pub fn table() -> Result<String> {
-    ecowalker_sweep::stability::markdown_table(&["gas-sol", "sol", "gas"]).map_err(anyhow::Error::msg)
+    Ok(markdown_table(reports()?))
 }
 
 /// The README's example: what `ecowalker stability --config sol` prints (its table; the PNG aside).
 pub fn example() -> Result<String> {
-    use ecowalker_model::stability::Options;
-    use ecowalker_sweep::basin::BasinOptions;
-    let config = ecowalker_model::presets::preset("sol")?;
-    let r = ecowalker_sweep::stability::analyse(
-        &config,
-        false,
-        &Options::default(),
-        &BasinOptions::default(),
-        0,
-        &|_, _| {},
-    )
-    .map_err(anyhow::Error::msg)?;
-    let text = crate::commands::stability::render(&r);
+    let sol = &reports()?[1];
+    let text = crate::commands::stability::render(sol);
     Ok(format!("    $ ecowalker stability --config sol --png docs/img/basin-sol.png\n{}", indent(&text)))
 }
 
