@@ -224,10 +224,15 @@ pub struct ControllerParams {
     pub knee_kp_a_per_rad: f64,
     /// Knee PD derivative gain (paper: 0.2).
     pub knee_kd_as_per_rad: f64,
-    /// Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time
-    /// (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks
+    /// Start-up ramp: the hip and knee amplitudes grow linearly to their values over this time, from
+    /// `startup_amplitude_fraction` of them (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks
     /// started; from rest, full amplitudes make the robot trip in its first steps.
     pub startup_ramp_s: f64,
+    /// Share of the hip and knee amplitudes at the first sample, from which the start-up ramp grows
+    /// them linearly to 1 (assumed protocol; 0 = from zero; the paper's configurations: 0.6). Files
+    /// that predate it start from zero.
+    #[serde(default)]
+    pub startup_amplitude_fraction: f64,
     /// Encoder counts per joint revolution used to quantise measured angles (0 = ideal; SOLO: 20000 x 9).
     pub encoder_counts_per_joint_rev: f64,
 }
@@ -386,6 +391,7 @@ impl Config {
         c.range("controller.knee_kp_a_per_rad", k.knee_kp_a_per_rad, 0.0, 1000.0);
         c.range("controller.knee_kd_as_per_rad", k.knee_kd_as_per_rad, 0.0, 100.0);
         c.range("controller.startup_ramp_s", k.startup_ramp_s, 0.0, 1e4);
+        c.range("controller.startup_amplitude_fraction", k.startup_amplitude_fraction, 0.0, 1.0);
         c.range("controller.encoder_counts_per_joint_rev", k.encoder_counts_per_joint_rev, 0.0, 1e9);
 
         let p = &self.protocol;

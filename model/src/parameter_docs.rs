@@ -229,7 +229,11 @@ pub const PARAMETERS: &[ParameterDoc] = &[
     p("controller.knee_kd_as_per_rad", Paper, "Knee PD derivative gain (paper: 0.2)."),
     calibrated(
         "controller.startup_ramp_s",
-        "Start-up ramp: the hip and knee amplitudes grow linearly from 0 to their values over this time (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks started; from rest, full amplitudes make the robot trip in its first steps. 12 s: longer ramps leave fewer falls in the start-up (docs/calibration.md); the steady gait after the protocol's 20 s transient is the same.",
+        "Start-up ramp: the hip and knee amplitudes grow linearly to their values over this time, from `startup_amplitude_fraction` of them (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks started; from rest, full amplitudes make the robot trip in its first steps. 12 s: longer ramps leave fewer falls in the start-up (docs/calibration.md); the steady gait after the protocol's 20 s transient is the same.",
+    ),
+    calibrated(
+        "controller.startup_amplitude_fraction",
+        "Share of the hip and knee amplitudes at the first sample; the start-up ramp grows them linearly from it to 1 (assumed protocol; 0 = from zero). 0.6: from zero every configuration walked backwards at half amplitudes during the ramp before it turned forwards, where the start-ups that fell went wrong (docs/calibration.md).",
     ),
     p(
         "controller.encoder_counts_per_joint_rev",

@@ -218,3 +218,23 @@ fn on_a_treadmill_the_robot_walks_at_its_overground_speed_and_stays_put() {
     assert!((belt.speed_mps / ground.speed_mps - 1.0).abs() < 0.05);
     assert!((drift - (belt.speed_mps - 0.5)).abs() < 1e-3, "speed = trunk drift + belt");
 }
+
+/// The start-up ramp grows the amplitudes from 60 % of them: from zero, every configuration walked
+/// backwards at about half amplitudes (GAS at -0.37 m/s in its 9th second) before it turned, and
+/// that turn is where the start-ups that fell went wrong.
+#[test]
+fn the_start_up_walks_forwards_from_its_fifth_second() {
+    for name in presets::PRESET_NAMES {
+        let c = presets::preset(name).unwrap();
+        let run = simulate::run(&c, 20.0, true, &mut |_, _| {});
+        let (t, vx) = (run.recording.get("time_s").unwrap(), run.recording.get("trunk_vx_mps").unwrap());
+        let means: Vec<f64> = (0..20)
+            .map(|s| {
+                let v: Vec<f64> = t.iter().zip(vx).filter(|(t, _)| (**t as usize) == s).map(|(_, v)| *v).collect();
+                v.iter().sum::<f64>() / v.len() as f64
+            })
+            .collect();
+        println!("{name}: trunk speed per second {:.2?}", means);
+        assert!(means[4..].iter().all(|&v| v > 0.0), "{name} walks backwards after 4 s: {means:.2?}");
+    }
+}

@@ -17,7 +17,7 @@ use crate::evaluate::evaluate;
 /// The assumed physical parameters (the parameter table's *assumed* values, without the start state,
 /// which (b) perturbs, and without the PD gains, whose values are the paper's and only their unit is
 /// assumed). A test keeps this list equal to the document's.
-pub const ASSUMED_PARAMETERS: [&str; 32] = [
+pub const ASSUMED_PARAMETERS: [&str; 33] = [
     "body.shank_mass_kg",
     "body.toe_mass_fraction",
     "body.heel_behind_ankle_m",
@@ -50,6 +50,7 @@ pub const ASSUMED_PARAMETERS: [&str; 32] = [
     "contact.friction_regularisation_mps",
     "motor.rotor_inertia_kgm2",
     "controller.startup_ramp_s",
+    "controller.startup_amplitude_fraction",
 ];
 
 /// Which part of the set a case belongs to.

@@ -25,7 +25,7 @@ pub enum Table {
     /// Table IV's 15 numbers with the model's errors (the same three walks).
     #[value(name = "table-iv")]
     PaperErrors,
-    /// The robustness set of the three paper configurations (`ecowalker robustness`, 273 walks).
+    /// The robustness set of the three paper configurations (`ecowalker robustness`, 279 walks).
     Robustness,
     /// The three paper configurations at 1, 0.5, 0.25 and 0.125 ms physics steps (12 walks).
     Step,

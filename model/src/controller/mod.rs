@@ -21,6 +21,8 @@ pub struct ControllerSettings {
     pub initial_phase: [f64; 2],
     /// Time over which the hip and knee amplitudes ramp up from zero, s (0 = no ramp).
     pub startup_ramp: f64,
+    /// Share of the amplitudes at the first sample, from which the ramp starts.
+    pub startup_fraction: f64,
 }
 
 impl ControllerSettings {
@@ -43,6 +45,7 @@ impl ControllerSettings {
             period: 1.0 / c.rate_hz,
             initial_phase: [c.left_initial_phase_cycles * TAU, c.right_initial_phase_cycles * TAU],
             startup_ramp: c.startup_ramp_s,
+            startup_fraction: c.startup_amplitude_fraction,
         }
     }
 }
@@ -82,7 +85,8 @@ impl Controller {
         let mut p = self.settings.cpg;
         if self.settings.startup_ramp > 0.0 {
             let t = self.state.ticks as f64 * self.settings.period;
-            let s = (t / self.settings.startup_ramp).min(1.0);
+            let f0 = self.settings.startup_fraction;
+            let s = f0 + (1.0 - f0) * (t / self.settings.startup_ramp).min(1.0);
             p.hip_amplitude *= s;
             p.knee_amplitude *= s;
         }
