@@ -422,6 +422,32 @@ mod tests {
         assert!(e.contains("mine.json") || e.contains("parameter"), "{e}");
     }
 
+    /// The twin searches (docs/calibration.md) fit assumed values only, to Table IV and the knee
+    /// angle and peak timing at push-off of each configuration, for three foot layouts.
+    #[test]
+    fn the_twin_searches_fit_assumed_values_to_table_iv_and_the_push_off() {
+        let table_iv = Calibration::read(&repo().join("sweeps/calibration/table-iv.json")).unwrap().summary;
+        for name in ["heel", "mid", "fore", "knee", "cot", "balance"] {
+            let cal = Calibration::read(&repo().join(format!("sweeps/calibration/twin-{name}.json"))).unwrap();
+            for p in &cal.spec.parameters {
+                let doc = ecowalker_model::parameter_docs::doc(&p.key).unwrap();
+                assert_eq!(doc.source, ecowalker_model::parameter_docs::Source::Assumed, "{name}: {}", p.key);
+            }
+            assert_eq!(cal.summary.len(), 21, "{name}");
+            for t in &table_iv {
+                let mine = cal.summary.iter().find(|m| m.config == t.config && m.figure == t.figure).unwrap();
+                assert_eq!(mine.value, t.value, "{name}: {} {}", t.config, t.figure);
+            }
+            for config in ["gas-sol", "sol", "gas"] {
+                for figure in ["knee_at_push_off_start_deg", "positive_ankle_power_peak_percent"] {
+                    assert!(cal.summary.iter().any(|m| m.config == config && m.figure == figure), "{name}: {config} {figure}");
+                }
+            }
+            let foot = cal.bases[0].body.heel_behind_ankle_m + cal.bases[0].body.ankle_to_toe_joint_m;
+            assert!((foot - 0.072).abs() < 1e-12, "{name}: the rear foot is 72 mm ({foot})");
+        }
+    }
+
     #[test]
     fn a_parameters_unit_scale_round_trips() {
         let lin = Parameter { key: "k".into(), lo: -2.0, hi: 6.0, log: false };
