@@ -440,7 +440,10 @@ mod tests {
             }
             for config in ["gas-sol", "sol", "gas"] {
                 for figure in ["knee_at_push_off_start_deg", "positive_ankle_power_peak_percent"] {
-                    assert!(cal.summary.iter().any(|m| m.config == config && m.figure == figure), "{name}: {config} {figure}");
+                    assert!(
+                        cal.summary.iter().any(|m| m.config == config && m.figure == figure),
+                        "{name}: {config} {figure}"
+                    );
                 }
             }
             let foot = cal.bases[0].body.heel_behind_ankle_m + cal.bases[0].body.ankle_to_toe_joint_m;
