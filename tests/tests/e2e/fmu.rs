@@ -129,9 +129,12 @@ fn fmpy_simulates_each_fmu_alone_from_an_input_file() {
                 let torque = r.col("left_hip_motor_torque_nm")[0];
                 assert!((torque - 0.025 * 9.0).abs() < 1e-12, "{standard}: 1 A gives {torque} N m, expected 0.225");
             } else {
-                // kp (30 A/rad) times the hip offset (5 deg) while the ramp holds the amplitude at zero.
+                // At the first sample (phase 0, cos = 1) the hip reference is the start-up's share of
+                // the amplitude plus the offset; kp times it, with the measured angle at 0.
+                let k = ecowalker_model::presets::preset("gas-sol").unwrap().controller;
+                let reference = (k.startup_amplitude_fraction * k.hip_amplitude_deg + k.hip_offset_deg).to_radians();
                 let current = r.col("left_hip_current_command_a")[0];
-                assert!((current - 30.0 * 5f64.to_radians()).abs() < 1e-9, "{standard}: hip current {current}");
+                assert!((current - k.hip_kp_a_per_rad * reference).abs() < 1e-9, "{standard}: hip current {current}");
             }
         }
     }
