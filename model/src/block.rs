@@ -34,10 +34,22 @@ impl BlockArrow {
     /// `self + w (self - previous)`: the linear extrapolation one step ahead when this step is `w`
     /// times as long as the previous one ([`ahead`], block by block).
     pub fn extrapolate(&self, previous: &BlockArrow, w: f64) -> BlockArrow {
-        BlockArrow {
-            c: ahead(self.c, previous.c, w),
-            b: [0, 1].map(|k| ahead(self.b[k], previous.b[k], w)),
-            l: [0, 1].map(|k| ahead(self.l[k], previous.l[k], w)),
+        // One test of `w` for the whole matrix, each block written out: the step's hottest copy
+        // (per-block tests through `array::map` cost the closed loop about 5 %).
+        let (b, l) = (&self.b, &self.l);
+        let (pb, pl) = (&previous.b, &previous.l);
+        if w == 1.0 {
+            BlockArrow {
+                c: self.c * 2.0 - previous.c,
+                b: [b[0] * 2.0 - pb[0], b[1] * 2.0 - pb[1]],
+                l: [l[0] * 2.0 - pl[0], l[1] * 2.0 - pl[1]],
+            }
+        } else {
+            BlockArrow {
+                c: self.c + (self.c - previous.c) * w,
+                b: [b[0] + (b[0] - pb[0]) * w, b[1] + (b[1] - pb[1]) * w],
+                l: [l[0] + (l[0] - pl[0]) * w, l[1] + (l[1] - pl[1]) * w],
+            }
         }
     }
 

@@ -37,22 +37,67 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= 1e6 {
         return libm::sincos(x);
     }
-    let n = (x * INV_PIO2 + TO_INT) - TO_INT;
-    let r = (x - n * PIO2_1) - n * PIO2_1T;
-    let z = r * r;
-    let w = z * z;
-    let sr = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    let s = r + z * r * (S1 + z * sr);
-    let cr = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let c1 = 1.0 - hz;
-    let c = c1 + (((1.0 - c1) - hz) + z * cr);
-    match (n as i64) & 3 {
+    let (n, r, z, w) = reduce(x);
+    let (s, c) = (sin_kernel(r, z, w), cos_kernel(z, w));
+    match n & 3 {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
         _ => (-c, s),
     }
+}
+
+/// `sin x`, the same bits as `sin_cos(x).0` (one kernel instead of two: the CPG needs only one).
+#[inline(always)]
+pub fn sin(x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= 1e6 {
+        return libm::sincos(x).0;
+    }
+    let (n, r, z, w) = reduce(x);
+    match n & 3 {
+        0 => sin_kernel(r, z, w),
+        1 => cos_kernel(z, w),
+        2 => -sin_kernel(r, z, w),
+        _ => -cos_kernel(z, w),
+    }
+}
+
+/// `cos x`, the same bits as `sin_cos(x).1`.
+#[inline(always)]
+pub fn cos(x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= 1e6 {
+        return libm::sincos(x).1;
+    }
+    let (n, r, z, w) = reduce(x);
+    match n & 3 {
+        0 => cos_kernel(z, w),
+        1 => -sin_kernel(r, z, w),
+        2 => -cos_kernel(z, w),
+        _ => sin_kernel(r, z, w),
+    }
+}
+
+/// `x = n pi/2 + r`: the quadrant `n`, `r`, `r^2` and `r^4`.
+#[inline(always)]
+fn reduce(x: f64) -> (i64, f64, f64, f64) {
+    let n = (x * INV_PIO2 + TO_INT) - TO_INT;
+    let r = (x - n * PIO2_1) - n * PIO2_1T;
+    let z = r * r;
+    (n as i64, r, z, z * z)
+}
+
+#[inline(always)]
+fn sin_kernel(r: f64, z: f64, w: f64) -> f64 {
+    let sr = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    r + z * r * (S1 + z * sr)
+}
+
+#[inline(always)]
+fn cos_kernel(z: f64, w: f64) -> f64 {
+    let cr = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+    let hz = 0.5 * z;
+    let c1 = 1.0 - hz;
+    c1 + (((1.0 - c1) - hz) + z * cr)
 }
 
 #[cfg(test)]
@@ -72,6 +117,11 @@ mod tests {
         for x in [0.0, -0.0, std::f64::consts::FRAC_PI_2, -std::f64::consts::PI, 1e-300, 7.5e5] {
             let (s, c) = sin_cos(x);
             assert!((s - x.sin()).abs() <= 2.3e-16 && (c - x.cos()).abs() <= 2.3e-16, "at {x}: {s} {c}");
+        }
+        for i in -20_000..=20_000 {
+            let x = i as f64 * 1.2566e-3 + 1e-9 * (i % 7) as f64;
+            let (s, c) = sin_cos(x);
+            assert_eq!((super::sin(x).to_bits(), super::cos(x).to_bits()), (s.to_bits(), c.to_bits()), "at {x}");
         }
         let (s, c) = sin_cos(1e7);
         assert_eq!((s, c), libm::sincos(1e7));

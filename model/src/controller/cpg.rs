@@ -9,7 +9,7 @@ use std::f64::consts::{PI, TAU};
 
 // The model's own sine and cosine, not the platform's libm (whose last bits differ between glibc and
 // Windows' C runtime): the controller FMU computes the same references on every platform.
-use crate::trig::sin_cos;
+use crate::trig::{cos, sin};
 
 /// CPG parameters in SI (rad, Hz, 1/s).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,8 +47,8 @@ impl CpgParams {
     /// Hip and knee reference angles of one leg at oscillator phase `phase`, rad.
     pub fn references(&self, phase: f64) -> [f64; 2] {
         let p = wrap_tau(phase);
-        let hip = self.hip_amplitude * sin_cos(hip_phase(p, self.hip_duty, self.hip_swing_steady)).1 + self.hip_offset;
-        let knee = self.knee_amplitude * sin_cos(knee_phase(p, self.knee_duty)).0 + self.knee_offset;
+        let hip = self.hip_amplitude * cos(hip_phase(p, self.hip_duty, self.hip_swing_steady)) + self.hip_offset;
+        let knee = self.knee_amplitude * sin(knee_phase(p, self.knee_duty)) + self.knee_offset;
         [hip, knee]
     }
 
@@ -57,7 +57,7 @@ impl CpgParams {
         let w = TAU * self.frequency;
         let d = self.phase_difference;
         // The two coupling terms are sin(x) and sin(-x): one sine (x and -x round alike, sin is odd).
-        let coupling = self.coupling * sin_cos(phase[1] - phase[0] - d).0;
+        let coupling = self.coupling * sin(phase[1] - phase[0] - d);
         [w + coupling, w - coupling]
     }
 
