@@ -19,7 +19,7 @@ pub struct ControllerSettings {
     pub knee: PdGains,
     pub period: f64,
     pub initial_phase: [f64; 2],
-    /// Time over which the hip and knee amplitudes ramp up from zero, s (0 = no ramp).
+    /// Time over which the hip and knee amplitudes ramp up from `startup_fraction` of them, s (0 = no ramp).
     pub startup_ramp: f64,
     /// Share of the amplitudes at the first sample, from which the ramp starts.
     pub startup_fraction: f64,
