@@ -225,8 +225,9 @@ pub struct ControllerParams {
     /// Knee PD derivative gain (paper: 0.2).
     pub knee_kd_as_per_rad: f64,
     /// Start-up ramp: the hip and knee amplitudes grow linearly to their values over this time, from
-    /// `startup_amplitude_fraction` of them (assumed protocol; 0 = full amplitudes from the first sample). The paper does not say how walks
-    /// started; from rest, full amplitudes make the robot trip in its first steps.
+    /// `startup_amplitude_fraction` of them (assumed protocol; 0 = full amplitudes from the first
+    /// sample). The paper does not say how walks started; from rest, full amplitudes make the robot
+    /// trip in its first steps.
     pub startup_ramp_s: f64,
     /// Share of the hip and knee amplitudes at the first sample, from which the start-up ramp grows
     /// them linearly to 1 (assumed protocol; 0 = from zero; the paper's configurations: 0.6). Files

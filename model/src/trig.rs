@@ -54,26 +54,27 @@ pub fn sin(x: f64) -> f64 {
         return libm::sincos(x).0;
     }
     let (n, r, z, w) = reduce(x);
-    match n & 3 {
-        0 => sin_kernel(r, z, w),
-        1 => cos_kernel(z, w),
-        2 => -sin_kernel(r, z, w),
-        _ => -cos_kernel(z, w),
-    }
+    sin_in_quadrant(n, r, z, w)
 }
 
-/// `cos x`, the same bits as `sin_cos(x).1`.
+/// `cos x`, the same bits as `sin_cos(x).1`: `cos(n pi/2 + r)` is `sin((n + 1) pi/2 + r)`.
 #[inline(always)]
 pub fn cos(x: f64) -> f64 {
     if x.is_nan() || x.abs() >= 1e6 {
         return libm::sincos(x).1;
     }
     let (n, r, z, w) = reduce(x);
+    sin_in_quadrant(n + 1, r, z, w)
+}
+
+/// `sin(n pi/2 + r)` from the kernels of `r` (`z = r^2`, `w = r^4`).
+#[inline(always)]
+fn sin_in_quadrant(n: i64, r: f64, z: f64, w: f64) -> f64 {
     match n & 3 {
-        0 => cos_kernel(z, w),
-        1 => -sin_kernel(r, z, w),
-        2 => -cos_kernel(z, w),
-        _ => sin_kernel(r, z, w),
+        0 => sin_kernel(r, z, w),
+        1 => cos_kernel(z, w),
+        2 => -sin_kernel(r, z, w),
+        _ => -cos_kernel(z, w),
     }
 }
 
