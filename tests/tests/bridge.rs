@@ -154,6 +154,11 @@ fn retry_stalls(
         });
         let why = if bridge_text.contains("no sensor packet for") || robot_text.contains("no command for 20 ms") {
             Some("a stall over 20 ms ended the session safely".to_string())
+        } else if bridge_text.contains("deadlines missed in a row") {
+            // The loop itself takes about 20 us: several periods missed in a row are the machine
+            // descheduling the bridge (seen: 690 ms of steal in a session), which the safety must
+            // and does end.
+            Some("the machine descheduled the loop for several periods; the safety ended the session".to_string())
         } else if let Some(n) = misses.filter(|&n| n > 10) {
             Some(format!("the machine starved the loop ({n} missed deadlines)"))
         } else {
