@@ -194,7 +194,7 @@
     <ScalarVariable name="springs.toe_tendon_r_toe_m" valueReference="1036" description="Toe tendon effective radius at the toe joint (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m" start="0.012" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.toe_tendon_slack_knee_deg" valueReference="1037" description="Knee flexion beyond which the toe tendon tightens with toe and ankle at 0 (paper: 20 deg). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.toe_tendon_slack_knee_deg" valueReference="1037" description="Knee flexion beyond which the toe tendon tightens with the ankle at 0 and the toe on its lower stop, where it rests in swing (paper: 20 deg). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="20" min="-10" max="150"/>
     </ScalarVariable>
     <ScalarVariable name="springs.vas_rest_knee_deg" valueReference="1038" description="Knee angle from which VAS is stretched (paper: 0, straight). Source: paper." causality="parameter" variability="fixed">
@@ -236,7 +236,7 @@
     <ScalarVariable name="stops.toe_max_deg" valueReference="1050" description="Toe upper limit (paper: 45). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="45" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.toe_min_deg" valueReference="1051" description="Toe lower limit, in line with the foot (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.toe_min_deg" valueReference="1051" description="Toe lower limit, where the unloaded toe rests and the toe tendon is mounted (assumed; 0 = in line with the foot). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="0" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="contact.damping_ns_per_m" valueReference="1052" description="Normal damping per contact point; the normal force is clipped at zero so it never pulls (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">

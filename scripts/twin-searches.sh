@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The twin searches of docs/calibration.md: six calibrations of the assumed values
+# The twin searches of docs/calibration.md: seven calibrations of the assumed values
 # (sweeps/calibration/twin-*.json: three foot layouts, then the heel's-lever foot with the knee,
-# the cost or the knee and the peak timing weighted), then one line per search of what the issue on
+# the cost or the knee and the peak timing weighted, then the forefoot layout with the toe resting at
+# 15 deg), then one line per search of what the issue on
 # the twin asks of the paper's figures, before (today's defaults) and after (the fitted values, each
 # base's 120 s protocol, from the calibration's report).
 #
@@ -12,21 +13,22 @@ cd "$(dirname "$0")/.."
 out=${1:-twin-searches-out}
 bin=${ECOWALKER:-target/release/ecowalker}
 [[ -x $bin ]] || cargo build --release -p ecowalker
-for name in heel mid fore knee cot balance; do
+names="heel mid fore knee cot balance fore-toe"
+for name in $names; do
   echo "twin-searches: $name" >&2
   "$bin" calibrate --spec "sweeps/calibration/twin-$name.json" --out "$out/$name" >"$out-$name.log" 2>&1 \
     || { cat "$out-$name.log" >&2; exit 1; }
 done
-python3 - "$out" <<'EOF'
+python3 - "$out" $names <<'EOF'
 import json, sys
-out = sys.argv[1]
+out, names = sys.argv[1], sys.argv[2:]
 configs = ("gas-sol", "sol", "gas")
 table_iv = ("speed_mps", "cot_total", "cot_net", "ankle_power_amplification", "mean_power_w")
 knee_paper = (15.0, 5.0, 20.0)
 print("| search | set | score | Table IV within 15 % | CoT GAS+SOL vs SOL | knee at push-off [deg] (within 5) "
       "| positive peak [% cycle] (within 5 of 54.5) | orderings of the issue | speed [m/s] | amplification | CoT |")
 print("|---|---|---|---|---|---|---|---|---|---|---|")
-for name in ("heel", "mid", "fore", "knee", "cot", "balance"):
+for name in names:
     r = json.load(open(f"{out}/{name}/calibration-report.json"))
     for when in ("before", "after"):
         v = {t["name"]: t[when] for t in r["terms"]}

@@ -114,7 +114,8 @@ pub struct SpringParams {
     /// Toe tendon effective radius at the ankle, which it crosses on the way from thigh to toe
     /// (assumed; dorsiflexion slackens it, so it lifts the foot in swing). 0 = routed through the axis.
     pub toe_tendon_r_ankle_m: f64,
-    /// Knee flexion beyond which the toe tendon tightens with toe and ankle at 0 (paper: 20 deg).
+    /// Knee flexion beyond which the toe tendon tightens with the ankle at 0 and the toe on its
+    /// lower stop, where it rests in swing (paper: 20 deg).
     pub toe_tendon_slack_knee_deg: f64,
 }
 
@@ -134,7 +135,7 @@ pub struct StopParams {
     pub ankle_min_deg: f64,
     /// Maximum dorsiflexion (paper: +15).
     pub ankle_max_deg: f64,
-    /// Toe lower limit, in line with the foot (assumed).
+    /// Toe lower limit, where the unloaded toe rests (assumed; 0 = in line with the foot).
     pub toe_min_deg: f64,
     /// Toe upper limit (paper: 45).
     pub toe_max_deg: f64,

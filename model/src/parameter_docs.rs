@@ -143,7 +143,7 @@ pub const PARAMETERS: &[ParameterDoc] = &[
     p(
         "springs.toe_tendon_slack_knee_deg",
         Paper,
-        "Knee flexion beyond which the toe tendon tightens with toe and ankle at 0 (paper: 20 deg).",
+        "Knee flexion beyond which the toe tendon tightens with the ankle at 0 and the toe on its lower stop, where it rests in swing (paper: 20 deg).",
     ),
     p("stops.hip_min_deg", Assumed, "Hip extension limit (assumed)."),
     p("stops.hip_max_deg", Assumed, "Hip flexion limit (assumed)."),
@@ -151,7 +151,11 @@ pub const PARAMETERS: &[ParameterDoc] = &[
     p("stops.knee_max_deg", Assumed, "Knee flexion limit (assumed)."),
     p("stops.ankle_min_deg", Paper, "Maximum plantarflexion (paper: -22)."),
     p("stops.ankle_max_deg", Paper, "Maximum dorsiflexion (paper: +15)."),
-    p("stops.toe_min_deg", Assumed, "Toe lower limit, in line with the foot (assumed)."),
+    p(
+        "stops.toe_min_deg",
+        Assumed,
+        "Toe lower limit, where the unloaded toe rests and the toe tendon is mounted (assumed; 0 = in line with the foot).",
+    ),
     p("stops.toe_max_deg", Paper, "Toe upper limit (paper: 45)."),
     calibrated("stops.stiffness_nm_per_rad", "Stop stiffness (assumed)."),
     p(

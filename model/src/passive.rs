@@ -104,7 +104,7 @@ pub fn leg_into(model: &Model, q: [f64; 4], out: &mut PassiveLeg) {
         s.k_toe_tendon,
         s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee)
             - s.toe_tendon_r_ankle * ankle
-            - s.toe_tendon_r_toe * toe,
+            - s.toe_tendon_r_toe * (toe - s.toe_tendon_mount_toe),
         [KNEE, ANKLE, TOE],
         [s.toe_tendon_r_knee, -s.toe_tendon_r_ankle, -s.toe_tendon_r_toe],
         &mut tau,

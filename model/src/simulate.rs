@@ -46,13 +46,15 @@ impl Outcome {
 }
 
 /// The documented start pose, rad, per side (hip, knee, ankle, toe): hips and knees at the CPG's
-/// references for its initial phases, ankles at `initial_ankle_deg`, toes at 0.
+/// references for its initial phases, ankles at `initial_ankle_deg`, toes at 0 or on their lower
+/// stop if that is above 0.
 pub fn start_joints(config: &Config) -> [[f64; 4]; 2] {
     let settings = ControllerSettings::from_config(&config.controller);
     let ankle = config.protocol.initial_ankle_deg.to_radians();
+    let toe = config.stops.toe_min_deg.to_radians().max(0.0);
     Side::BOTH.map(|side| {
         let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
-        [hip, knee, ankle, 0.0]
+        [hip, knee, ankle, toe]
     })
 }
 

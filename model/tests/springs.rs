@@ -145,6 +145,31 @@ fn toe_tendon_is_slack_in_stance_and_lifts_toe_and_foot_in_swing() {
 }
 
 #[test]
+fn a_toe_resting_on_a_raised_stop_carries_the_toe_tendon_mounted_there() {
+    // `stops.toe_min_deg` is where the unloaded toe rests; the tendon is mounted with the toe there,
+    // so it still tightens at 20 deg of knee flexion, and the start pose puts the toes on that stop.
+    let c = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &["stops.toe_min_deg=15".into()]).unwrap();
+    let m = Model::from_config(&c);
+    let toe = deg(15.0);
+    for knee in [0.0, 10.0, 19.9] {
+        let p = passive::leg(&m, [0.0, deg(knee), 0.0, toe]);
+        assert_eq!(p.forces.toe_tendon, 0.0, "knee {knee}");
+    }
+    let p = passive::leg(&m, [0.0, deg(50.0), 0.0, toe]);
+    assert_relative_eq!(p.forces.toe_tendon, 60e3 * m.springs.toe_tendon_r_knee * deg(30.0), max_relative = 1e-12);
+    // The same pose with the toe in line with the foot slackens the tendon by r_T * 15 deg less.
+    let flat = passive::leg(&model("gas-sol"), [0.0, deg(50.0), 0.0, toe]);
+    let by_hand = 60e3 * (m.springs.toe_tendon_r_knee * deg(30.0) - m.springs.toe_tendon_r_toe * toe);
+    assert_relative_eq!(flat.forces.toe_tendon, by_hand, max_relative = 1e-12);
+    for side in ecowalker_model::simulate::start_joints(&c) {
+        assert_eq!(side[3], toe);
+    }
+    for side in ecowalker_model::simulate::start_joints(&presets::preset("gas-sol").unwrap()) {
+        assert_eq!(side[3], 0.0, "the paper's configurations start with the toes in line with the foot");
+    }
+}
+
+#[test]
 fn paper_ankle_power_equals_spring_torque_times_velocity() {
     for name in ["gas-sol", "sol", "gas"] {
         let m = model(name);

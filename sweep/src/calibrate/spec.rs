@@ -427,7 +427,7 @@ mod tests {
     #[test]
     fn the_twin_searches_fit_assumed_values_to_table_iv_and_the_push_off() {
         let table_iv = Calibration::read(&repo().join("sweeps/calibration/table-iv.json")).unwrap().summary;
-        for name in ["heel", "mid", "fore", "knee", "cot", "balance"] {
+        for name in ["heel", "mid", "fore", "knee", "cot", "balance", "fore-toe"] {
             let cal = Calibration::read(&repo().join(format!("sweeps/calibration/twin-{name}.json"))).unwrap();
             for p in &cal.spec.parameters {
                 let doc = ecowalker_model::parameter_docs::doc(&p.key).unwrap();
@@ -448,6 +448,8 @@ mod tests {
             }
             let foot = cal.bases[0].body.heel_behind_ankle_m + cal.bases[0].body.ankle_to_toe_joint_m;
             assert!((foot - 0.072).abs() < 1e-12, "{name}: the rear foot is 72 mm ({foot})");
+            let toe_rest = if name == "fore-toe" { 15.0 } else { 0.0 };
+            assert_eq!(cal.bases[0].stops.toe_min_deg, toe_rest, "{name}: where the toe rests");
         }
     }
 
