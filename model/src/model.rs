@@ -93,8 +93,6 @@ pub struct Springs {
     pub toe_tendon_r_toe: f64,
     pub toe_tendon_r_ankle: f64,
     pub toe_tendon_slack_knee: f64,
-    /// The toe angle at which the toe tendon is mounted: the toe's lower stop, rad.
-    pub toe_tendon_mount_toe: f64,
 }
 
 /// Motor and driver model in SI.
@@ -194,7 +192,6 @@ impl Model {
             toe_tendon_r_toe: s.toe_tendon_r_toe_m,
             toe_tendon_r_ankle: s.toe_tendon_r_ankle_m,
             toe_tendon_slack_knee: s.toe_tendon_slack_knee_deg.to_radians(),
-            toe_tendon_mount_toe: c.stops.toe_min_deg.to_radians(),
         };
         let m = &c.motor;
         let motor = Motor {

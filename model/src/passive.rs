@@ -104,7 +104,8 @@ pub fn leg_into(model: &Model, q: [f64; 4], out: &mut PassiveLeg) {
         s.k_toe_tendon,
         s.toe_tendon_r_knee * (knee - s.toe_tendon_slack_knee)
             - s.toe_tendon_r_ankle * ankle
-            - s.toe_tendon_r_toe * (toe - s.toe_tendon_mount_toe),
+            // Mounted with the toe on its lower stop, where it rests in swing.
+            - s.toe_tendon_r_toe * (toe - model.joint_min[TOE]),
         [KNEE, ANKLE, TOE],
         [s.toe_tendon_r_knee, -s.toe_tendon_r_ankle, -s.toe_tendon_r_toe],
         &mut tau,

@@ -46,12 +46,13 @@ impl Outcome {
 }
 
 /// The documented start pose, rad, per side (hip, knee, ankle, toe): hips and knees at the CPG's
-/// references for its initial phases, ankles at `initial_ankle_deg`, toes at 0 or on their lower
-/// stop if that is above 0.
+/// references for its initial phases, ankles at `initial_ankle_deg`, toes at 0 or, where 0 is outside
+/// the toe's range, on the nearer stop.
 pub fn start_joints(config: &Config) -> [[f64; 4]; 2] {
     let settings = ControllerSettings::from_config(&config.controller);
     let ankle = config.protocol.initial_ankle_deg.to_radians();
-    let toe = config.stops.toe_min_deg.to_radians().max(0.0);
+    // max/min, not clamp: no panic on an unvalidated range.
+    let toe = 0.0f64.max(config.stops.toe_min_deg).min(config.stops.toe_max_deg).to_radians();
     Side::BOTH.map(|side| {
         let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
         [hip, knee, ankle, toe]

@@ -143,10 +143,12 @@ fn retry_stalls(
         let steal_before = steal_ms();
         let (out, robot) = session(&format!("{tag}{attempt}"), robot_args, &bridge);
         let (bridge_text, robot_text) = (text(&out), text(&robot));
-        let misses = std::fs::read_to_string(&stats)
+        let written = std::fs::read_to_string(&stats)
             .ok()
             .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-            .and_then(|v| v["deadline_misses"].as_u64());
+            .unwrap_or_default();
+        let misses = written["deadline_misses"].as_u64();
+        let ending = written["ending"].as_str().unwrap_or_default();
         // Commands that missed their millisecond reach the plant a sample late: a quiet machine has
         // 13-33 in a 20 s walk, a starved one over a thousand, and that latency changes the gait.
         let late = robot_text.lines().find_map(|l| {
@@ -154,7 +156,7 @@ fn retry_stalls(
         });
         let why = if bridge_text.contains("no sensor packet for") || robot_text.contains("no command for 20 ms") {
             Some("a stall over 20 ms ended the session safely".to_string())
-        } else if bridge_text.contains("deadlines missed in a row") {
+        } else if ending.starts_with("safe stop") && ending.contains("deadlines missed in a row") {
             // The loop itself takes about 20 us: several periods missed in a row are the machine
             // descheduling the bridge (seen: 690 ms of steal in a session), which the safety must
             // and does end.
