@@ -19,8 +19,8 @@ use crate::link::Link;
 use crate::protocol::{self, Command, Init, Payload, Sensor, mode, q, status};
 use crate::recorder::{self, Recorder, Row};
 use crate::robot::{Calibration, Robot, SensorMap};
-use crate::signals;
 use crate::stats::{Collector, LoopStats};
+use crate::{realtime, signals};
 
 /// Why the bridge could not run at all.
 #[derive(Debug, thiserror::Error)]
@@ -254,8 +254,10 @@ pub fn run(
     std::thread::scope(|scope| {
         // Spawned before the loop's thread turns real-time, so that it keeps the normal policy.
         let writer = scope.spawn(move || writer.run(Duration::from_millis(100), observe));
-        match signals::realtime(80) {
-            None => say("real-time scheduling (SCHED_FIFO 80, memory locked)"),
+        // Held until the session ends: the CPUs stay awake as long as it lives.
+        let rt = realtime::enter(80);
+        match &rt.refused {
+            None => say("real-time scheduling (SCHED_FIFO 80, memory locked, CPUs kept awake)"),
             Some(why) => say(&format!("warning: no real-time scheduling ({why}); the 1 ms deadline may be missed")),
         }
         let walked = walk(link, spec, &mut ctrl, &angle_vrs, &out_vrs, &mut recorder, say);

@@ -3,7 +3,7 @@
 //! model. The bridge sees the controller only as an FMU file.
 //!
 //! Files: [`protocol`] (payload layouts and fixed-point scalings), [`frame`] (Ethernet framing),
-//! [`link`] (the raw socket: the crate's only `unsafe`, with [`signals`]), [`robot`] (robot.json: wiring,
+//! [`link`] (the raw socket: the crate's only `unsafe`, with [`signals`] and [`realtime`]), [`robot`] (robot.json: wiring,
 //! calibration, limits), [`bridge`] (handshake, control loop, latching safety, the safe mode on every
 //! way out), [`recorder`] (the lock-free ring and the writer thread off the real-time loop),
 //! [`stats`] (loop statistics), [`virtual_robot`] (the board's state machine over the plant).
@@ -12,6 +12,7 @@ pub mod bridge;
 pub mod frame;
 pub mod link;
 pub mod protocol;
+pub mod realtime;
 pub mod recorder;
 pub mod robot;
 pub mod signals;

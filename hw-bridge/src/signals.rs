@@ -28,21 +28,3 @@ pub fn install() {
 pub fn stop_requested() -> bool {
     STOP.load(Ordering::SeqCst)
 }
-
-/// Asks for real-time scheduling (SCHED_FIFO) and locked memory, as a 1 kHz loop on a stock kernel
-/// needs to keep its deadline; returns what was refused (not root / no CAP_SYS_NICE), if anything.
-pub fn realtime(priority: i32) -> Option<String> {
-    let param = libc::sched_param { sched_priority: priority };
-    // SAFETY: plain calls on this process with a valid parameter struct.
-    let (sched, lock) = unsafe {
-        (libc::sched_setscheduler(0, libc::SCHED_FIFO, &param), libc::mlockall(libc::MCL_CURRENT | libc::MCL_FUTURE))
-    };
-    let mut refused = Vec::new();
-    if sched != 0 {
-        refused.push(format!("SCHED_FIFO: {}", std::io::Error::last_os_error()));
-    }
-    if lock != 0 {
-        refused.push(format!("mlockall: {}", std::io::Error::last_os_error()));
-    }
-    (!refused.is_empty()).then(|| refused.join("; "))
-}

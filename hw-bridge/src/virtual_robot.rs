@@ -12,6 +12,11 @@
 //!
 //! Faults for the bridge's tests can be injected: stop sending, a wrong session or version, a driver
 //! error, a joint past its limit, random packet loss (seeded).
+//!
+//! In lock-step (`Pacing::LockStep`) the board keeps no schedule: after each sensor packet it waits
+//! for the command that answers it (up to `LOCKSTEP_COMMAND_TIMEOUT`), so the closed loop is the same
+//! whatever the machine does to either process. A microcontroller does not do this; it is for
+//! checking the bridge and the FMU on a machine that cannot keep 1 ms (a loaded or virtual one).
 
 use std::time::{Duration, Instant};
 
@@ -40,6 +45,21 @@ pub struct Faults {
     pub drop_fraction: f64,
     pub seed: u64,
 }
+
+/// How the board's milliseconds follow each other.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Pacing {
+    /// One tick per millisecond of the wall clock, as the firmware's timer; a command later than the
+    /// tick's 0.9 ms window is used at the next tick, 20 ms without one is the error state.
+    #[default]
+    RealTime,
+    /// Each tick waits for the command answering its sensor packet; no command within
+    /// `LOCKSTEP_COMMAND_TIMEOUT` is the error state.
+    LockStep,
+}
+
+/// In lock-step, how long a tick waits for its command before the board gives the PC up.
+pub const LOCKSTEP_COMMAND_TIMEOUT: Duration = Duration::from_secs(1);
 
 /// What the virtual robot did.
 pub struct VirtualRun {
@@ -139,16 +159,18 @@ fn sleep_until(t: Instant) {
 }
 
 /// Runs the virtual robot on `link` for `duration_s` of active control (or until the board has been in
-/// its error state for one second), with `config`'s plant and `robot`'s wiring.
+/// its error state for one second), with `config`'s plant and `robot`'s wiring, paced by `pacing`.
 pub fn run(
     link: &Link,
     config: &Config,
     robot: &Robot,
     duration_s: f64,
     faults: &Faults,
+    pacing: Pacing,
 ) -> std::io::Result<VirtualRun> {
+    let lockstep = pacing == Pacing::LockStep;
     // The board is a microcontroller: give the stand-in its own real-time priority where allowed.
-    let realtime = crate::signals::realtime(70);
+    let rt = crate::realtime::enter(70);
     let mut plant = start_plant(config);
     let belt = config.protocol.belt_speed_mps;
     // Encoders without a reference: a fixed, arbitrary offset per motor that calibration must remove.
@@ -156,7 +178,7 @@ pub fn run(
     let sensor_offset = [0.21, -0.43, 1.7];
     let spi_connected = robot.drivers_mask();
     let mut log = Vec::new();
-    if let Some(why) = realtime {
+    if let Some(why) = &rt.refused {
         log.push(format!("no real-time scheduling ({why})"));
     }
     let mut rng = Lcg(faults.seed ^ 0x5eed);
@@ -338,8 +360,12 @@ pub fn run(
                 if board == Board::Active {
                     recording.push_sample(&out, &ControllerOutput::default());
                 }
-                // The command for this millisecond.
-                let deadline = tick + Duration::from_micros(900);
+                // The command for this millisecond (in lock-step: for as long as the PC takes).
+                let deadline = if lockstep && board == Board::Active {
+                    Instant::now() + LOCKSTEP_COMMAND_TIMEOUT
+                } else {
+                    tick + Duration::from_micros(900)
+                };
                 if !stopped {
                     let (answer, disabled, _) = receive(link, &mut buf, session, deadline, true, &mut drop, &mut loss)?;
                     if disabled && board == Board::Active {
@@ -355,10 +381,14 @@ pub fn run(
                     safe_seen = true;
                     log.push(format!("safe mode commanded (zero current, on-board damping) at t = {t_active:.3} s"));
                 }
-                if board == Board::Active && last_command.elapsed() > Duration::from_millis(20) {
+                let watchdog = if lockstep { LOCKSTEP_COMMAND_TIMEOUT } else { Duration::from_millis(20) };
+                if board == Board::Active && last_command.elapsed() >= watchdog {
                     board = Board::Error;
                     error_since = Some(Instant::now());
-                    log.push(format!("no command for 20 ms at t = {t_active:.3} s: error state, motors limp"));
+                    log.push(format!(
+                        "no command for {} ms at t = {t_active:.3} s: error state, motors limp",
+                        watchdog.as_millis()
+                    ));
                 }
                 // Limp in the error state: the drivers get zero references.
                 if board == Board::Error {
@@ -386,11 +416,18 @@ pub fn run(
                 if error_since.is_some_and(|e| e.elapsed() > Duration::from_secs(1)) {
                     break;
                 }
-                sleep_until(next_tick);
+                if lockstep && board == Board::Active && !stopped {
+                    // No schedule: the next tick starts now (its lateness means nothing).
+                    next_tick = Instant::now();
+                } else {
+                    sleep_until(next_tick);
+                }
             }
         }
     }
-    if active_since.is_some() {
+    if active_since.is_some() && lockstep {
+        log.push("lock-step: every tick waited for its command".into());
+    } else if active_since.is_some() {
         let (late, at) = worst_late;
         log.push(format!("worst tick start {:.1} ms late, at t = {at:.3} s", late.as_secs_f64() * 1e3));
         log.push(format!(

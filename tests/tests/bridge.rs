@@ -384,17 +384,27 @@ fn a_driver_error_latches_the_safety() {
     assert_robot_saw_safe_then_disable("driver error", &robot);
 }
 
+/// The FMI 3.0 controller FMU drives the robot as the FMI 2.0 one does. What is checked is the FMU
+/// through the bridge, not the machine's timing (the FMI 2.0 walk checks that): the virtual robot in
+/// lock-step, the bridge with `lockstep_robot`'s limits.
 #[test]
 fn the_fmi3_controller_fmu_drives_the_robot_too() {
     let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge3.csv");
-    let (bridge, _robot) = retry_stalls("FMI 3.0 walk", "f", &["--duration", "24"], &rec, |link| {
-        link.bridge_with(&controller_fmu("fmi3"), &["--duration", "20", "--record", rec.to_str().unwrap()])
-            .wait_with_output()
-            .unwrap()
+    let robot_file = lockstep_robot(dir.path(), "gas-sol");
+    let robot_file = robot_file.to_str().unwrap();
+    let (bridge, robot) = session("f", &["--duration", "24", "--lockstep"], |link| {
+        link.bridge_with(
+            &controller_fmu("fmi3"),
+            &["--robot", robot_file, "--duration", "20", "--record", rec.to_str().unwrap()],
+        )
+        .wait_with_output()
+        .unwrap()
     });
-    assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}", text(&bridge));
+    assert!(bridge.status.success(), "bridge with the FMI 3.0 FMU: {}\nrobot: {}", text(&bridge), text(&robot));
+    assert!(text(&robot).contains("lock-step: every tick waited for its command"), "robot: {}", text(&robot));
+    assert_eq!(read_json(&rec.with_extension("stats.json"))["ending"], "completed");
     // Walking speed from the bridge's own recording against `simulate` over the same 20 s, after the
     // start-up (see `speed`).
     let v = speed(&rec);
@@ -406,6 +416,68 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
         100.0 * (v - v0) / v0
     );
     assert!((v - v0).abs() / v0 < 0.05, "speed through the bridge {v} vs simulate {v0}");
+}
+
+/// Lock-step makes the closed loop the machine's business no more: the same session with both
+/// programs stopped again and again for 30 ms (SIGSTOP, SIGCONT) mid-walk records the same walk,
+/// the robot's ground truth and the bridge's own recording byte for byte.
+#[test]
+fn a_lockstep_session_is_the_same_when_the_machine_stalls_both_programs() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let robot_file = lockstep_robot(dir.path(), "gas-sol");
+    let run = |name: &str, stall: bool| {
+        let (truth, rec) = (dir.path().join(format!("{name}-truth.csv")), dir.path().join(format!("{name}.csv")));
+        let robot_args = ["--duration", "12", "--lockstep", "--record", truth.to_str().unwrap()];
+        let link = Link::new(&format!("s{name}"));
+        let robot = link.robot(&robot_args);
+        std::thread::sleep(Duration::from_millis(300));
+        let bridge_args =
+            ["--robot", robot_file.to_str().unwrap(), "--duration", "10", "--record", rec.to_str().unwrap()];
+        let mut bridge = link.bridge(&bridge_args);
+        let mut stalls = 0;
+        // `ip netns exec` execs the program: these pids are the robot's and the bridge's.
+        while stall && bridge.try_wait().unwrap().is_none() {
+            for pid in [robot.id(), bridge.id()] {
+                let pause = |sig: &str| Command::new("kill").args([sig, &pid.to_string()]).status().unwrap();
+                pause("-STOP");
+                std::thread::sleep(Duration::from_millis(30));
+                pause("-CONT");
+                std::thread::sleep(Duration::from_millis(20));
+                stalls += 1;
+            }
+        }
+        let bridge = bridge.wait_with_output().unwrap();
+        let robot = robot.wait_with_output().unwrap();
+        assert!(bridge.status.success(), "{name}: bridge: {}\nrobot: {}", text(&bridge), text(&robot));
+        assert!(robot.status.success(), "{name}: robot: {}", text(&robot));
+        let stats = read_json(&rec.with_extension("stats.json"));
+        (std::fs::read(&truth).unwrap(), std::fs::read(&rec).unwrap(), stats, stalls)
+    };
+    let (truth, rec, _, _) = run("plain", false);
+    let (stalled_truth, stalled_rec, stats, stalls) = run("stalled", true);
+    // The stalls reached the walk: a sensor packet came over 25 ms after the one before.
+    let worst_gap_us = stats["period"]["max_us"].as_f64().unwrap();
+    eprintln!("lock-step: {stalls} stalls of 30 ms, worst gap between sensor packets {:.1} ms", worst_gap_us / 1e3);
+    assert!(worst_gap_us > 25_000.0, "no stall reached the walk: {stats}");
+    assert!(truth.len() > 1_000_000, "{} bytes of ground truth", truth.len());
+    assert!(truth == stalled_truth, "the robot's ground truth differs after the stalls");
+    assert!(rec == stalled_rec, "the bridge's recording differs after the stalls");
+}
+
+/// The robot description of `config` (`ecowalker bridge-robot`) for a lock-step session: the
+/// bridge's deadline burst and sensor timeout raised so that the machine descheduling either program
+/// (seen: 8 s of hypervisor steal in a 25 s session, sessions after sessions) cannot end it. Never
+/// for the robot: there they are its safety.
+fn lockstep_robot(dir: &Path, config: &str) -> PathBuf {
+    let out = ecowalker().args(["bridge-robot", "--config", config]).output().unwrap();
+    assert!(out.status.success(), "bridge-robot: {}", text(&out));
+    let mut robot: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    robot["deadline_miss_burst"] = 1_000_000.into();
+    robot["sensor_timeout_s"] = 2.0.into();
+    let path = dir.join("lockstep-robot.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&robot).unwrap()).unwrap();
+    path
 }
 
 #[test]
@@ -587,13 +659,18 @@ fn a_configuration_file_runs_through_the_bridge_as_in_simulate() {
     let tuned = tuned.to_str().unwrap();
     let dir = tempfile::tempdir().unwrap();
     let (truth, rec) = (dir.path().join("truth.csv"), dir.path().join("bridge.csv"));
-    let robot_args = ["--duration", "25", "--config", tuned, "--record", truth.to_str().unwrap()];
-    let (bridge, robot) = retry_stalls("tuned walk", "t", &robot_args, &rec, |link| {
-        link.bridge(&["--duration", "20", "--config", tuned, "--record", rec.to_str().unwrap()])
+    // Lock-step (see `the_fmi3_controller_fmu_drives_the_robot_too`): this checks the configuration's
+    // way through the bridge, not the machine's timing.
+    let robot_file = lockstep_robot(dir.path(), tuned);
+    let robot_file = robot_file.to_str().unwrap();
+    let robot_args = ["--duration", "25", "--config", tuned, "--record", truth.to_str().unwrap(), "--lockstep"];
+    let (bridge, robot) = session("t", &robot_args, |link| {
+        link.bridge(&["--robot", robot_file, "--duration", "20", "--config", tuned, "--record", rec.to_str().unwrap()])
             .wait_with_output()
             .unwrap()
     });
     assert!(bridge.status.success(), "bridge: {}\nrobot: {}", text(&bridge), text(&robot));
+    assert_eq!(read_json(&rec.with_extension("stats.json"))["ending"], "completed");
     let native = dir.path().join("native.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "20", "--config", tuned, "--out"]).arg(&native));
     let (v, v0) = (speed(&truth), speed(&native));

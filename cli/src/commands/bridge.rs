@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use ecowalker_hw_bridge::bridge::{self, BridgeSpec, Ending};
 use ecowalker_hw_bridge::link::Link;
 use ecowalker_hw_bridge::robot::Robot;
-use ecowalker_hw_bridge::virtual_robot::{self, Faults};
+use ecowalker_hw_bridge::virtual_robot::{self, Faults, Pacing};
 use ecowalker_model::Config;
 
 use crate::config_arg::ConfigArgs;
@@ -71,6 +71,12 @@ pub struct VirtualArgs {
     /// joint-past-limit=S, drop=FRACTION (times in s of active control; repeatable).
     #[arg(long = "fault", value_name = "FAULT")]
     faults: Vec<String>,
+    /// Wait for the command that answers each sensor packet instead of keeping the 1 ms schedule, so
+    /// that the closed loop does not depend on how the machine schedules the two programs (a loaded
+    /// or virtual machine). The bridge's own deadline and sensor timeout still apply: raise
+    /// `deadline_miss_burst` and `sensor_timeout_s` in a copy of robot.json for such a machine.
+    #[arg(long)]
+    lockstep: bool,
 }
 
 #[derive(clap::Args)]
@@ -279,9 +285,15 @@ pub fn run_virtual(a: VirtualArgs) -> Result<()> {
     let config = a.config.load()?;
     let robot = load_robot(&a.robot, &config)?;
     let faults = parse_faults(&a.faults)?;
+    if a.lockstep && faults.drop_fraction > 0.0 {
+        return Err(crate::bad_input!(
+            "--lockstep waits for every command: --fault drop=F would stall the board on each lost one"
+        ));
+    }
+    let pacing = if a.lockstep { Pacing::LockStep } else { Pacing::RealTime };
     let link = open_link(&a.iface)?;
     eprintln!("virtual robot: {} on {}, waiting for the bridge", config.name, a.iface);
-    let run = virtual_robot::run(&link, &config, &robot, a.duration, &faults)?;
+    let run = virtual_robot::run(&link, &config, &robot, a.duration, &faults, pacing)?;
     for line in &run.log {
         eprintln!("virtual robot: {line}");
     }
