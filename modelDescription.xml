@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{f4b7b382-1161-95b9-a7fd-fe1ea82623f1}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. It starts in the pose of its start.* parameters (by default the configuration&apos;s documented start)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="EcoWalkerPlant" guid="{1a99f5c5-5c21-003e-afb3-f9c8e1c46528}" description="EcoWalker planar biped with spring-tendon ankles: multibody dynamics, springs, stops, ground contact, motors. It starts in the pose of its start.* parameters (by default the configuration&apos;s documented start)." generationTool="ecowalker 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="EcoWalkerPlant" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -96,7 +96,7 @@
       <Real unit="N.s/m" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_mass_x_kg" valueReference="1004" description="Boom mass that moves with the trunk fore-aft (assumed; its weight is taken as counterbalanced). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="kg" start="2.5498" min="0"/>
+      <Real unit="kg" start="3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="body.boom_mass_z_kg" valueReference="1005" description="Boom mass that moves with the trunk up-down (assumed; weight counterbalanced). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="kg" start="0" min="0"/>
@@ -114,7 +114,7 @@
       <Real unit="m" start="0.048" min="0" max="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="body.shank_com_fraction" valueReference="1010" description="Shank centre of mass as a fraction of its length from the knee (assumed, calibrated; 0.5 = uniform). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.45644" min="0" max="1"/>
+      <Real start="0.4733" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="body.shank_length_m" valueReference="1011" description="Knee to ankle (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.16" min="0.01" max="2"/>
@@ -122,182 +122,185 @@
     <ScalarVariable name="body.shank_mass_kg" valueReference="1012" description="Shank mass, each leg (derived: 1.76 foot units; minus 0.085 kg without one tendon set, assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="kg" start="0.138" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="body.thigh_com_fraction" valueReference="1013" description="Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the knee motor of a SOLO-style leg sits near the hip, which moves it up). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.26726" min="0" max="1"/>
+    <ScalarVariable name="body.sole_radius_m" valueReference="1013" description="Radius of a rocker sole: a circular arc through the heel and the toe joint, bulging below them; its lowest point is the foot&apos;s contact from the heel to the toe joint (assumed; the paper gives the foot&apos;s lengths, not its shape; 0 = flat, the defaults; docs/calibration.md). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="m" start="0.10274" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="body.thigh_length_m" valueReference="1014" description="Hip to knee (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="body.thigh_com_fraction" valueReference="1014" description="Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the knee motor of a SOLO-style leg sits near the hip, which moves it up). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real start="0.35893" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.thigh_length_m" valueReference="1015" description="Hip to knee (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.16" min="0.01" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="body.thigh_mass_kg" valueReference="1015" description="Thigh mass, each leg (derived: 6.68 foot units; carries the knee motor). Source: derived." causality="parameter" variability="fixed">
+    <ScalarVariable name="body.thigh_mass_kg" valueReference="1016" description="Thigh mass, each leg (derived: 6.68 foot units; carries the knee motor). Source: derived." causality="parameter" variability="fixed">
       <Real unit="kg" start="0.524" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="body.toe_length_m" valueReference="1016" description="Toe joint to toe tip (paper: l_toe). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="body.toe_length_m" valueReference="1017" description="Toe joint to toe tip (paper: l_toe). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.024" min="0.001" max="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="body.toe_mass_fraction" valueReference="1017" description="Share of the foot mass in the toe segment (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real start="0.2853" min="0.01" max="0.99"/>
+    <ScalarVariable name="body.toe_mass_fraction" valueReference="1018" description="Share of the foot mass in the toe segment (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real start="0.1905" min="0.01" max="0.99"/>
     </ScalarVariable>
-    <ScalarVariable name="body.trunk_length_m" valueReference="1018" description="Trunk length, hip to top (derived: 5.09 foot heights). Drawing only: trunk rotation is locked. Source: derived." causality="parameter" variability="fixed">
+    <ScalarVariable name="body.trunk_length_m" valueReference="1019" description="Trunk length, hip to top (derived: 5.09 foot heights). Drawing only: trunk rotation is locked. Source: derived." causality="parameter" variability="fixed">
       <Real unit="m" start="0.14" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="body.trunk_mass_kg" valueReference="1019" description="Trunk mass (derived: 9.42 foot units of 0.07845 kg). Source: derived." causality="parameter" variability="fixed">
+    <ScalarVariable name="body.trunk_mass_kg" valueReference="1020" description="Trunk mass (derived: 9.42 foot units of 0.07845 kg). Source: derived." causality="parameter" variability="fixed">
       <Real unit="kg" start="0.739" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="body.trunk_pitch_deg" valueReference="1020" description="Pitch at which the boom locks the trunk, positive leaning forward (assumed; the hip angle is measured against the trunk axis, so this rotates the whole leg pattern). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="deg" start="-2.4765" min="-45" max="45"/>
+    <ScalarVariable name="body.trunk_pitch_deg" valueReference="1021" description="Pitch at which the boom locks the trunk, positive leaning forward (assumed; the hip angle is measured against the trunk axis, so this rotates the whole leg pattern). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="deg" start="-6.1453" min="-45" max="45"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.gas_rest_ankle_deg" valueReference="1021" description="Ankle angle at which GAS is at rest with the knee at `gas_rest_knee_deg` (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.gas_rest_ankle_deg" valueReference="1022" description="Ankle angle at which GAS is at rest with the knee at `gas_rest_knee_deg` (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="-22" min="-90" max="90"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.gas_rest_knee_deg" valueReference="1022" description="Knee angle at which GAS is at rest with the ankle at `gas_rest_ankle_deg` (assumed, calibrated; 0 = straight knee). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="deg" start="5.716" min="-10" max="150"/>
+    <ScalarVariable name="springs.gas_rest_knee_deg" valueReference="1023" description="Knee angle at which GAS is at rest with the ankle at `gas_rest_ankle_deg` (assumed, calibrated; 0 = straight knee). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="deg" start="3.5904" min="-10" max="150"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.k_gas_n_per_mm" valueReference="1023" description="Gastrocnemius spring stiffness (paper, Table II). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.k_gas_n_per_mm" valueReference="1024" description="Gastrocnemius spring stiffness (paper, Table II). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N/mm" start="1.4" min="0" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.k_sol_n_per_mm" valueReference="1024" description="Soleus spring stiffness (paper, Table II). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.k_sol_n_per_mm" valueReference="1025" description="Soleus spring stiffness (paper, Table II). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N/mm" start="4.5" min="0" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.k_toe_nmm_per_deg" valueReference="1025" description="Rotational toe spring stiffness (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.k_toe_nmm_per_deg" valueReference="1026" description="Rotational toe spring stiffness (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N.mm/deg" start="8.04" min="0" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.k_toe_tendon_n_per_mm" valueReference="1026" description="Toe tendon stiffness (paper: 60 N/mm, no spring). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.k_toe_tendon_n_per_mm" valueReference="1027" description="Toe tendon stiffness (paper: 60 N/mm, no spring). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N/mm" start="60" min="0" max="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.k_vas_n_per_mm" valueReference="1027" description="Vasti spring stiffness (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.k_vas_n_per_mm" valueReference="1028" description="Vasti spring stiffness (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N/mm" start="2.16" min="0" max="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.r_gas_ankle_m" valueReference="1028" description="GAS pulley radius at the ankle (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.r_gas_ankle_m" valueReference="1029" description="GAS pulley radius at the ankle (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.013" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.r_gas_knee_m" valueReference="1029" description="GAS pulley radius at the knee (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.r_gas_knee_m" valueReference="1030" description="GAS pulley radius at the knee (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.013" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.r_sol_m" valueReference="1030" description="SOL pulley radius at the ankle (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.r_sol_m" valueReference="1031" description="SOL pulley radius at the ankle (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.013" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.r_vas_m" valueReference="1031" description="VAS pulley radius (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.r_vas_m" valueReference="1032" description="VAS pulley radius (paper). Source: paper." causality="parameter" variability="fixed">
       <Real unit="m" start="0.012" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.sol_rest_ankle_deg" valueReference="1032" description="Ankle angle from which SOL is stretched (paper: max plantarflexion). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.sol_rest_ankle_deg" valueReference="1033" description="Ankle angle from which SOL is stretched (paper: max plantarflexion). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="-22" min="-90" max="90"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.toe_spring_rest_deg" valueReference="1033" description="Toe angle from which the toe spring is loaded (paper: 15 deg). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.toe_spring_rest_deg" valueReference="1034" description="Toe angle from which the toe spring is loaded (paper: 15 deg). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="15" min="-45" max="90"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.toe_tendon_r_ankle_m" valueReference="1034" description="Toe tendon effective radius at the ankle, which it crosses on the way from thigh to toe (assumed; dorsiflexion slackens it, so it lifts the foot in swing). 0 = routed through the axis. Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="m" start="0.01018" min="0" max="0.2"/>
+    <ScalarVariable name="springs.toe_tendon_r_ankle_m" valueReference="1035" description="Toe tendon effective radius at the ankle, which it crosses on the way from thigh to toe (assumed; dorsiflexion slackens it, so it lifts the foot in swing). 0 = routed through the axis. Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="m" start="0.010947" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.toe_tendon_r_knee_m" valueReference="1035" description="Toe tendon effective radius at the knee (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.toe_tendon_r_knee_m" valueReference="1036" description="Toe tendon effective radius at the knee (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m" start="0.012" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.toe_tendon_r_toe_m" valueReference="1036" description="Toe tendon effective radius at the toe joint (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.toe_tendon_r_toe_m" valueReference="1037" description="Toe tendon effective radius at the toe joint (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m" start="0.012" min="0" max="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.toe_tendon_slack_knee_deg" valueReference="1037" description="Knee flexion beyond which the toe tendon tightens with the ankle at 0 and the toe on its lower stop, where it rests in swing (paper: 20 deg). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.toe_tendon_slack_knee_deg" valueReference="1038" description="Knee flexion beyond which the toe tendon tightens with the ankle at 0 and the toe on its lower stop, where it rests in swing (paper: 20 deg). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="20" min="-10" max="150"/>
     </ScalarVariable>
-    <ScalarVariable name="springs.vas_rest_knee_deg" valueReference="1038" description="Knee angle from which VAS is stretched (paper: 0, straight). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="springs.vas_rest_knee_deg" valueReference="1039" description="Knee angle from which VAS is stretched (paper: 0, straight). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="0" min="-10" max="150"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.actuated_joint_damping_nms_per_rad" valueReference="1039" description="Viscous joint friction of the hip and knee, joint side, including the transmission (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.04163" min="0"/>
+    <ScalarVariable name="stops.actuated_joint_damping_nms_per_rad" valueReference="1040" description="Viscous joint friction of the hip and knee, joint side, including the transmission (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.027626" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.ankle_damping_nms_per_rad" valueReference="1040" description="Viscous joint friction of the passive ankle, with the bearing and the tendons&apos; sliding (assumed, calibrated; it damps the unloaded foot&apos;s swing ringing). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="0.0061417" min="0"/>
+    <ScalarVariable name="stops.ankle_damping_nms_per_rad" valueReference="1041" description="Viscous joint friction of the passive ankle, with the bearing and the tendons&apos; sliding (assumed, calibrated; it damps the unloaded foot&apos;s swing ringing). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.003476" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.ankle_max_deg" valueReference="1041" description="Maximum dorsiflexion (paper: +15). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.ankle_max_deg" valueReference="1042" description="Maximum dorsiflexion (paper: +15). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="15" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.ankle_min_deg" valueReference="1042" description="Maximum plantarflexion (paper: -22). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.ankle_min_deg" valueReference="1043" description="Maximum plantarflexion (paper: -22). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="-22" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.damping_nms_per_rad" valueReference="1043" description="Stop damping, active only while the stop is penetrated, never pulling (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.damping_nms_per_rad" valueReference="1044" description="Stop damping, active only while the stop is penetrated, never pulling (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.2" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.hip_max_deg" valueReference="1044" description="Hip flexion limit (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.hip_max_deg" valueReference="1045" description="Hip flexion limit (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="60" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.hip_min_deg" valueReference="1045" description="Hip extension limit (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.hip_min_deg" valueReference="1046" description="Hip extension limit (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="-45" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.knee_max_deg" valueReference="1046" description="Knee flexion limit (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.knee_max_deg" valueReference="1047" description="Knee flexion limit (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="110" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.knee_min_deg" valueReference="1047" description="Knee limit at full extension (assumed: straight). Source: assumed." causality="parameter" variability="fixed">
-      <Real unit="deg" start="0" min="-180" max="180"/>
+    <ScalarVariable name="stops.knee_min_deg" valueReference="1048" description="Knee limit at full extension (assumed: straight). Source: assumed." causality="parameter" variability="fixed">
+      <Real unit="deg" start="5" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.stiffness_nm_per_rad" valueReference="1048" description="Stop stiffness (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="446.55" min="0"/>
+    <ScalarVariable name="stops.stiffness_nm_per_rad" valueReference="1049" description="Stop stiffness (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" start="129.15" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.toe_damping_nms_per_rad" valueReference="1049" description="Viscous joint friction of the passive toe (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.toe_damping_nms_per_rad" valueReference="1050" description="Viscous joint friction of the passive toe (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.001" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.toe_max_deg" valueReference="1050" description="Toe upper limit (paper: 45). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.toe_max_deg" valueReference="1051" description="Toe upper limit (paper: 45). Source: paper." causality="parameter" variability="fixed">
       <Real unit="deg" start="45" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.toe_min_deg" valueReference="1051" description="Toe lower limit, where the unloaded toe rests and the toe tendon is mounted (assumed; 0 = in line with the foot). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.toe_min_deg" valueReference="1052" description="Toe lower limit, where the unloaded toe rests and the toe tendon is mounted (assumed; 0 = in line with the foot). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="0" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.damping_ns_per_m" valueReference="1052" description="Normal damping per contact point; the normal force is clipped at zero so it never pulls (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="175.53" min="0"/>
+    <ScalarVariable name="contact.damping_ns_per_m" valueReference="1053" description="Normal damping per contact point; the normal force is clipped at zero so it never pulls (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="63.366" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.friction_coefficient" valueReference="1053" description="Coulomb friction coefficient sole-belt (assumed: a rubber sole on a treadmill belt, 0.8; the model walks from 0.5 to 1.2, `ecowalker robustness`). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="contact.friction_coefficient" valueReference="1054" description="Coulomb friction coefficient sole-belt (assumed: a rubber sole on a treadmill belt, 0.8; the model walks from 0.5 to 1.2, `ecowalker robustness`). Source: assumed." causality="parameter" variability="fixed">
       <Real start="0.8" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.friction_regularisation_mps" valueReference="1054" description="Slip speed at which regularised friction reaches 71 % of its Coulomb value (assumed). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="contact.friction_regularisation_mps" valueReference="1055" description="Slip speed at which regularised friction reaches 71 % of its Coulomb value (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m/s" start="0.01" min="1e-6" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.stiffness_n_per_m" valueReference="1055" description="Normal stiffness per contact point: sole and belt compliance (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="N/m" start="15000" min="1" max="100000000"/>
+    <ScalarVariable name="contact.stiffness_n_per_m" valueReference="1056" description="Normal stiffness per contact point: sole and belt compliance (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="N/m" start="10000" min="1" max="100000000"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.back_emf_limit" valueReference="1056" description="Limit the current by the voltage left over after back-EMF (derived from kt and the bus voltage). Source: derived." causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.back_emf_limit" valueReference="1057" description="Limit the current by the voltage left over after back-EMF (derived from kt and the bus voltage). Source: derived." causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.bus_voltage_v" valueReference="1057" description="Bus voltage (ODRI). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.bus_voltage_v" valueReference="1058" description="Bus voltage (ODRI). Source: paper." causality="parameter" variability="fixed">
       <Real unit="V" start="24" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.current_limit_a" valueReference="1058" description="Current saturation of the driver (ODRI default). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.current_limit_a" valueReference="1059" description="Current saturation of the driver (ODRI default). Source: paper." causality="parameter" variability="fixed">
       <Real unit="A" start="8" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.gear_ratio" valueReference="1059" description="Belt transmission ratio (paper). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.gear_ratio" valueReference="1060" description="Belt transmission ratio (paper). Source: paper." causality="parameter" variability="fixed">
       <Real start="9" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.phase_resistance_ohm" valueReference="1060" description="Phase resistance (ODRI). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.phase_resistance_ohm" valueReference="1061" description="Phase resistance (ODRI). Source: paper." causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.2326" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.rotor_inertia_kgm2" valueReference="1061" description="Rotor inertia, motor side; reflected to the joint times gear_ratio squared (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="3.133e-6" min="0"/>
+    <ScalarVariable name="motor.rotor_inertia_kgm2" valueReference="1062" description="Rotor inertia, motor side; reflected to the joint times gear_ratio squared (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="3e-6" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.standby_power_w" valueReference="1062" description="Standby power of the drivers and master board (paper: about 9 W). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.standby_power_w" valueReference="1063" description="Standby power of the drivers and master board (paper: about 9 W). Source: paper." causality="parameter" variability="fixed">
       <Real unit="W" start="9" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor.torque_constant_nm_per_a" valueReference="1063" description="Motor torque constant, motor side (paper / ODRI). Source: paper." causality="parameter" variability="fixed">
+    <ScalarVariable name="motor.torque_constant_nm_per_a" valueReference="1064" description="Motor torque constant, motor side (paper / ODRI). Source: paper." causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.025" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.initial_ankle_deg" valueReference="1064" description="Ankle angle at the start, both legs (assumed start state). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.initial_ankle_deg" valueReference="1065" description="Ankle angle at the start, both legs (assumed start state). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="0" min="-90" max="90"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.initial_clearance_m" valueReference="1065" description="Height of the lowest contact point above the ground at the start. Source: protocol." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.initial_clearance_m" valueReference="1066" description="Height of the lowest contact point above the ground at the start. Source: protocol." causality="parameter" variability="fixed">
       <Real unit="m" start="0.001" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.initial_speed_mps" valueReference="1066" description="Initial fore-aft trunk speed (assumed start state). Source: assumed." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.initial_speed_mps" valueReference="1067" description="Initial fore-aft trunk speed (assumed start state). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m/s" start="0" min="-10" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.physics_dt_s" valueReference="1067" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README). Source: protocol." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.physics_dt_s" valueReference="1068" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README). Source: protocol." causality="parameter" variability="fixed">
       <Real unit="s" start="0.0005" min="1e-6" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="start.left_hip_rad" valueReference="50" description="left hip angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.6108652381980153" min="-0.7853981633974483" max="1.0471975511965976"/>
+      <Real unit="rad" start="0.6108652381980153" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="start.left_knee_rad" valueReference="51" description="left knee angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.03490658503988659" min="0" max="1.9198621771937625"/>
+      <Real unit="rad" start="0.08726646259971647" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="start.right_hip_rad" valueReference="52" description="right hip angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="-0.3046528486648385" min="-0.7853981633974483" max="1.0471975511965976"/>
+      <Real unit="rad" start="-0.3046528486648385" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="start.right_knee_rad" valueReference="53" description="right knee angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.03490658503988659" min="0" max="1.9198621771937625"/>
+      <Real unit="rad" start="0.08726646259971647" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="left_hip_current_command_a" valueReference="10" description="left hip motor current command (saturated by the motor model)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
@@ -521,7 +524,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
@@ -541,21 +543,21 @@
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies="74"/>
-      <Unknown index="100" dependencies="74"/>
-      <Unknown index="101" dependencies="74"/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies="75"/>
+      <Unknown index="101" dependencies="75"/>
       <Unknown index="102" dependencies="75"/>
-      <Unknown index="103" dependencies="75"/>
-      <Unknown index="104" dependencies="75"/>
+      <Unknown index="103" dependencies="76"/>
+      <Unknown index="104" dependencies="76"/>
       <Unknown index="105" dependencies="76"/>
-      <Unknown index="106" dependencies="76"/>
-      <Unknown index="107" dependencies="76"/>
+      <Unknown index="106" dependencies="77"/>
+      <Unknown index="107" dependencies="77"/>
       <Unknown index="108" dependencies="77"/>
-      <Unknown index="109" dependencies="77"/>
-      <Unknown index="110" dependencies="77"/>
-      <Unknown index="111" dependencies="74 75 76 77"/>
-      <Unknown index="112" dependencies="78"/>
-      <Unknown index="113" dependencies=""/>
+      <Unknown index="109" dependencies="78"/>
+      <Unknown index="110" dependencies="78"/>
+      <Unknown index="111" dependencies="78"/>
+      <Unknown index="112" dependencies="75 76 77 78"/>
+      <Unknown index="113" dependencies="79"/>
       <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
@@ -571,8 +573,8 @@
       <Unknown index="126" dependencies=""/>
       <Unknown index="127" dependencies=""/>
       <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies="78"/>
-      <Unknown index="130" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies="79"/>
       <Unknown index="131" dependencies=""/>
       <Unknown index="132" dependencies=""/>
       <Unknown index="133" dependencies=""/>
@@ -589,9 +591,9 @@
       <Unknown index="144" dependencies=""/>
       <Unknown index="145" dependencies=""/>
       <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
@@ -659,6 +661,7 @@
       <Unknown index="144"/>
       <Unknown index="145"/>
       <Unknown index="146"/>
+      <Unknown index="147"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

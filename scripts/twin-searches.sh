@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
-# The twin searches of docs/calibration.md: seven calibrations of the assumed values
-# (sweeps/calibration/twin-*.json: three foot layouts, then the heel's-lever foot with the knee,
-# the cost or the knee and the peak timing weighted, then the forefoot layout with the toe resting at
-# 15 deg), then one line per search of what the issue on
-# the twin asks of the paper's figures, before (today's defaults) and after (the fitted values, each
-# base's 120 s protocol, from the calibration's report).
+# The twin searches of docs/calibration.md (sweeps/calibration/twin-NAME.json): by default the five
+# of the rocker sole (rocker, rocker-cot, then rocker-knee, rocker-knee2 and rocker-sym, each from
+# the one before), whose last gave the defaults; the seven flat-foot searches of before (heel, mid,
+# fore, knee, cot, balance, fore-toe) when named. Then one line per search of what the issue on the
+# twin asks of the paper's figures, before (the spec's start, pinned in its sets) and after (the
+# fitted values, each base's 120 s protocol, from the calibration's report).
 #
-#   scripts/twin-searches.sh [OUT=twin-searches-out]   (about 6 minutes per search on 2 cores;
-#                                                       a finished search is read back, not walked)
+#   scripts/twin-searches.sh [OUT=twin-searches-out] [NAME...]   (3-6 minutes per search on 2 cores;
+#                                                                 a finished search is read back, not walked)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-twin-searches-out}
 bin=${ECOWALKER:-target/release/ecowalker}
 [[ -x $bin ]] || cargo build --release -p ecowalker
-names="heel mid fore knee cot balance fore-toe"
+shift $(( $# > 0 ? 1 : 0 ))
+names=${*:-rocker rocker-cot rocker-knee rocker-knee2 rocker-sym}
 for name in $names; do
   echo "twin-searches: $name" >&2
   "$bin" calibrate --spec "sweeps/calibration/twin-$name.json" --out "$out/$name" >"$out-$name.log" 2>&1 \

@@ -215,13 +215,6 @@ impl Table {
         let params = parameters::table(&["body", "springs", "stops", "contact", "motor", "protocol"], &NOT_PLANT_KEYS);
         let mut variables = params_vars::rows(&params);
         let preset = ParamValues::default().config().expect("the built-in configuration is valid");
-        let ranges = |joint: Joint| {
-            let s = &preset.stops;
-            match joint {
-                Joint::Hip => (s.hip_min_deg, s.hip_max_deg),
-                _ => (s.knee_min_deg, s.knee_max_deg),
-            }
-        };
         for (i, &(side, joint)) in START_JOINTS.iter().enumerate() {
             let mut v = Variable::real(
                 start_key((side, joint)),
@@ -236,7 +229,10 @@ impl Table {
                 joint.name()
             ))
             .start(StartPose::default().get(&start_joints(&preset), i));
-            (v.min, v.max) = (Some(ranges(joint).0.to_radians()), Some(ranges(joint).1.to_radians()));
+            // Declared as wide as any configuration's stops may be (a file's stops can differ from the
+            // defaults', and may be set after the pose): the pose is checked against the stops of the
+            // configuration at initialisation.
+            (v.min, v.max) = (Some(-std::f64::consts::PI), Some(std::f64::consts::PI));
             variables.push(v);
         }
         for (m, &(side, joint)) in MOTORS.iter().enumerate() {
@@ -322,6 +318,26 @@ impl PlantCore {
 
     fn build(params: &ParamValues, start: &StartPose, start_time: f64) -> Result<Plant, String> {
         let config = params.config().map_err(|e| e.to_string())?;
+        let st = &config.stops;
+        for (&(side, joint), set) in START_JOINTS.iter().zip(start.0) {
+            let (lo, hi) = match joint {
+                Joint::Hip => (st.hip_min_deg, st.hip_max_deg),
+                _ => (st.knee_min_deg, st.knee_max_deg),
+            };
+            if let Some(angle) = set
+                && !(lo.to_radians()..=hi.to_radians()).contains(&angle)
+            {
+                return Err(format!(
+                    "parameter {} = {angle} rad is outside the joint's stops of the configuration, [{}, {}] rad \
+                     (stops.{}_min_deg = {lo}, stops.{}_max_deg = {hi})",
+                    start_key((side, joint)),
+                    lo.to_radians(),
+                    hi.to_radians(),
+                    joint.name(),
+                    joint.name()
+                ));
+            }
+        }
         let mut plant = plant_in_pose(&config, start.joints(&config));
         plant.set_time(start_time);
         Ok(plant)
@@ -379,7 +395,7 @@ impl Core for PlantCore {
             let (lo, hi) = (v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
             if !(value.is_finite() && (lo..=hi).contains(&value)) {
                 return Err(format!(
-                    "parameter {} must lie in [{lo}, {hi}] rad (the joint's stops), got {value}",
+                    "parameter {} must lie in [{lo}, {hi}] rad (and within the joint's stops), got {value}",
                     v.name
                 ));
             }
@@ -603,12 +619,18 @@ mod tests {
         core.initialize(0.0).unwrap();
         let native = ecowalker_model::simulate::start_plant(&presets::preset("gas-sol").unwrap());
         assert_eq!(core.plant().unwrap().state().q, native.state().q);
-        // Set, it starts there; out of the stops it is refused and the old value kept.
+        // Set, it starts there; beyond any joint's range it is refused and the old value kept; out
+        // of this configuration's stops, the initialisation refuses it (the stops may be set after
+        // the pose).
         core.set_real(hip, 0.2).unwrap();
-        let e = core.set_real(hip, 2.0).unwrap_err();
+        let e = core.set_real(hip, 4.0).unwrap_err();
         assert!(e.contains("start.left_hip_rad") && e.contains("stops"), "{e}");
         assert!(core.set_real(hip, f64::NAN).is_err());
         assert_eq!(core.get_real(hip).unwrap(), 0.2);
+        core.set_real(hip, 2.0).unwrap();
+        let e = core.initialize(0.0).unwrap_err();
+        assert!(e.contains("start.left_hip_rad") && e.contains("stops.hip_max_deg"), "{e}");
+        core.set_real(hip, 0.2).unwrap();
         let saved = core.serialize();
         core.initialize(0.0).unwrap();
         let angle = vr(&core, &channels::angle(Side::Left, Joint::Hip));

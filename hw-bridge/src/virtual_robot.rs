@@ -259,8 +259,10 @@ pub fn run(
                     worst_late = (late, t_active);
                 }
                 let stopped = faults.stop_sending_at_s.is_some_and(|s| t_active >= s);
-                // Late answers to the previous packet are applied now, never queued behind.
-                if !stopped {
+                // Late answers to the previous packet are applied now, never queued behind. In
+                // lock-step there are none: each command is taken as the answer to its packet, in
+                // order (draining here would make the last tick depend on when the disable arrives).
+                if !stopped && !lockstep {
                     let (newest, disabled, n) =
                         receive(link, &mut buf, session, Instant::now(), false, &mut drop, &mut loss)?;
                     late_commands += n;

@@ -53,6 +53,9 @@ pub struct BodyParams {
     pub toe_length_m: f64,
     /// Ankle axis above the sole (derived: foot height 1 unit = 27.5 mm).
     pub ankle_height_m: f64,
+    /// Radius of the sole between the heel and the toe joint, a rocker through both that bulges
+    /// below them (assumed; 0 = a flat sole touching at the heel and the toe joint only).
+    pub sole_radius_m: f64,
     /// Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the
     /// knee motor of a SOLO-style leg sits near the hip, which moves it up).
     pub thigh_com_fraction: f64,
@@ -298,6 +301,15 @@ impl Config {
         c.range("body.ankle_to_toe_joint_m", b.ankle_to_toe_joint_m, 0.001, 0.5);
         c.range("body.toe_length_m", b.toe_length_m, 0.001, 0.5);
         c.range("body.ankle_height_m", b.ankle_height_m, 0.0, 0.5);
+        c.range("body.sole_radius_m", b.sole_radius_m, 0.0, 10.0);
+        let half_sole = (b.heel_behind_ankle_m + b.ankle_to_toe_joint_m) / 2.0;
+        if b.sole_radius_m > 0.0 && b.sole_radius_m < half_sole {
+            let why = format!(
+                "{} m: an arc through the heel and the toe joint needs at least half the sole, {half_sole} m (or 0: flat)",
+                b.sole_radius_m
+            );
+            c.fail("body.sole_radius_m".into(), why);
+        }
         c.range("body.thigh_com_fraction", b.thigh_com_fraction, 0.0, 1.0);
         c.range("body.shank_com_fraction", b.shank_com_fraction, 0.0, 1.0);
         c.range("body.gyration_ratio", b.gyration_ratio, 0.01, 1.0);

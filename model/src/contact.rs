@@ -4,7 +4,9 @@
 //! pulling the foot down as it leaves. Tangential: regularised Coulomb friction against the belt,
 //! `F_t = -mu F_n u / sqrt(u^2 + eps^2)` with slip `u = x' + v_belt` (the belt surface moves backwards
 //! at `v_belt`). This is the law at one state, for outputs; the integrator applies the same law at the
-//! end of its step (`integrator`).
+//! end of its step (`integrator`), linearised in the slip by its secant through zero slip: a sliding
+//! point then meets an implicit damper that stops it at zero slip instead of a force fixed over the
+//! step, which overshot and flipped the friction every step after a landing.
 
 use crate::kinematics::{Site, V2};
 use crate::model::Model;
@@ -14,10 +16,11 @@ use crate::model::Model;
 pub struct ContactForce {
     /// (tangential, normal) force on the foot, N.
     pub force: V2,
-    /// While in contact: the friction's direction `u / sqrt(u^2 + eps^2)` and its slope in the slip
-    /// `eps^2 / (u^2 + eps^2)^(3/2)`, 1/(m/s) (the integrator's linearisation); zero otherwise.
+    /// While in contact: the friction's direction `s(u) = u / sqrt(u^2 + eps^2)` and its secant
+    /// slope through zero slip `s(u) / u = 1 / sqrt(u^2 + eps^2)`, 1/(m/s) (the integrator's
+    /// linearisation); zero otherwise.
     pub slip_direction: f64,
-    pub slip_slope: f64,
+    pub slip_secant: f64,
 }
 
 /// The normal law at height `z` and vertical velocity `vz`: `F_n = -k z - c z'`, and whether it acts
@@ -42,6 +45,6 @@ pub fn point(model: &Model, site: &Site, belt_speed: f64) -> ContactForce {
     ContactForce {
         force: V2::new(-model.friction * fn_raw * slip_direction, fn_raw),
         slip_direction,
-        slip_slope: eps * eps * inv_root * inv_root * inv_root,
+        slip_secant: inv_root,
     }
 }

@@ -125,7 +125,9 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
         }
         let kin = &out.legs[s];
         for (c, site) in kin.contacts().into_iter().enumerate() {
-            out.contacts[s][c] = contact::point(model, site, belt_speed);
+            if !(c == 1 && model.rolling_sole) {
+                out.contacts[s][c] = contact::point(model, site, belt_speed);
+            }
         }
     }
     out.explicit_force[X] = trunk_force.x;

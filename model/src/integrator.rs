@@ -12,7 +12,8 @@
 //! - the motor torques, held over the controller period;
 //! - each contact point and joint stop with its own law at the end of the step, the contact's
 //!   kinematics linearised at the start: normal `F_n = -k z1 - c z1'`, friction
-//!   `F_t = -mu s(u1) F_n` (linearised in `u1` and `F_n`), a stop `k (q_min - q1) - c q1'`, each only while
+//!   `F_t = -mu s(u1) F_n` (linearised in `F_n`, and in `u1` by the secant `s(u0) u1 / u0` through
+//!   zero slip, which cannot overshoot it), a stop `k (q_min - q1) - c q1'`, each only while
 //!   it pushes. Which elements push at the end is not known in advance: the step is solved with the
 //!   elements that pushed at its start, every element's force at the end is checked, and the step is
 //!   solved again with the corrected set until no element changes, or until it alternates between
@@ -116,6 +117,10 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
     let mut bits = 0u32;
     for (side, leg) in eval.legs.iter().enumerate() {
         for (n, site) in leg.contacts().into_iter().enumerate() {
+            // A rocker sole's point (the heel's slot) stands for its toe joint too.
+            if n == 1 && model.rolling_sole {
+                continue;
+            }
             let z1 = site.pos.y + vertical(site, dq, side);
             // Only a point below the ground can push (the law checks it again); skipping the
             // others' velocity saves 2.6 % of a walk's instructions.
@@ -188,7 +193,7 @@ fn solve(
             let start = &eval.contacts[side][i % 3];
             // The friction's direction and slope at the start (computed there for a point in contact).
             let (s0, slope) = if start.force.y > 0.0 {
-                (start.slip_direction, b * mu * start.force.y * start.slip_slope)
+                (start.slip_direction, b * mu * start.force.y * start.slip_secant)
             } else {
                 let slip0 = site.vel.x + eval.belt_speed;
                 (slip0 / (slip0 * slip0 + eps * eps).sqrt(), 0.0)

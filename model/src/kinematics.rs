@@ -10,7 +10,7 @@
 use nalgebra::{Matrix2x4, Vector2};
 
 use crate::conventions::segment_angles;
-use crate::model::Model;
+use crate::model::{Model, Segments};
 
 pub type V2 = Vector2<f64>;
 
@@ -102,7 +102,7 @@ pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4
     let dirs = [dir(a[0]), dir(a[1]), dir(a[2]), dir(a[3])];
     let thigh = dirs[0] * seg.thigh_length;
     let shank = dirs[1] * seg.shank_length;
-    let heel = in_foot(dirs[2], seg.heel);
+    let heel = if seg.sole_radius > 0.0 { sole_point(seg, dirs[2]) } else { in_foot(dirs[2], seg.heel) };
     let ball = in_foot(dirs[2], seg.toe_joint);
     let toe = dirs[3] * seg.toe_length;
     let zero = V2::zeros();
@@ -113,6 +113,22 @@ pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4
     out.dirs = dirs;
     out.segments = [thigh, shank, ball];
     out.segment_rates = w;
+}
+
+/// The rocker sole's lowest point from the ankle (a world vector), for a foot pointing `fwd`: the
+/// point of the arc whose normal points down, or the heel or the toe joint, its ends, when the foot
+/// is pitched past them. Its contact stands for the whole arc, the toe joint's included.
+#[inline]
+fn sole_point(seg: &Segments, fwd: V2) -> V2 {
+    // World-down in the foot's frame (forward, up).
+    let (down_x, down_y) = (-fwd.y, -fwd.x);
+    if down_y < 0.0 && down_x.abs() <= seg.sole_half_arc_sine {
+        in_foot(fwd, seg.sole_centre) + V2::new(0.0, -seg.sole_radius)
+    } else if down_x > 0.0 {
+        in_foot(fwd, seg.toe_joint)
+    } else {
+        in_foot(fwd, seg.heel)
+    }
 }
 
 /// Positions of the joints and foot points of one leg, for drawing and outputs:

@@ -25,6 +25,11 @@ pub struct Segments {
     pub heel: [f64; 2],
     pub toe_joint: [f64; 2],
     pub foot_com: [f64; 2],
+    /// The rocker sole through the heel and the toe joint (radius 0: flat): its radius, m; its
+    /// centre in the foot frame, m; and half its chord over the radius (the sine of half its arc).
+    pub sole_radius: f64,
+    pub sole_centre: [f64; 2],
+    pub sole_half_arc_sine: f64,
 }
 
 /// How a leg's mass is distributed along its chain of segments (derived from [`Segments`]): what
@@ -138,6 +143,9 @@ pub struct Model {
     pub viscous_friction: [f64; NQ],
     pub contact_stiffness: f64,
     pub contact_damping: f64,
+    /// The sole is a rocker (`Segments::sole_radius` > 0): the heel's contact point rolls along it
+    /// and the toe joint has no contact of its own.
+    pub rolling_sole: bool,
     pub friction: f64,
     pub friction_velocity: f64,
     pub dt: f64,
@@ -170,6 +178,12 @@ impl Model {
             heel: [-b.heel_behind_ankle_m, -b.ankle_height_m],
             toe_joint: [b.ankle_to_toe_joint_m, -b.ankle_height_m],
             foot_com: [(b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0, -b.ankle_height_m / 2.0],
+            sole_radius: b.sole_radius_m,
+            sole_centre: [
+                (b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0,
+                -b.ankle_height_m + (b.sole_radius_m.powi(2) - (foot_len / 2.0).powi(2)).max(0.0).sqrt(),
+            ],
+            sole_half_arc_sine: if b.sole_radius_m > 0.0 { foot_len / 2.0 / b.sole_radius_m } else { 0.0 },
         };
         let s = &c.springs;
         let springs = Springs {
@@ -237,6 +251,7 @@ impl Model {
             viscous_friction,
             contact_stiffness: c.contact.stiffness_n_per_m,
             contact_damping: c.contact.damping_ns_per_m,
+            rolling_sole: b.sole_radius_m > 0.0,
             friction: c.contact.friction_coefficient,
             friction_velocity: c.contact.friction_regularisation_mps,
             dt: control_period / substeps as f64,

@@ -89,6 +89,10 @@ pub const PARAMETERS: &[ParameterDoc] = &[
     p("body.toe_length_m", Paper, "Toe joint to toe tip (paper: l_toe)."),
     p("body.ankle_height_m", Derived, "Ankle axis above the sole (derived: foot height 1 unit = 27.5 mm)."),
     calibrated(
+        "body.sole_radius_m",
+        "Radius of a rocker sole: a circular arc through the heel and the toe joint, bulging below them; its lowest point is the foot's contact from the heel to the toe joint (assumed; the paper gives the foot's lengths, not its shape; 0 = flat, the defaults; docs/calibration.md).",
+    ),
+    calibrated(
         "body.thigh_com_fraction",
         "Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the knee motor of a SOLO-style leg sits near the hip, which moves it up).",
     ),

@@ -248,11 +248,13 @@ pub fn standing_state(model: &Model, joints: [[f64; 4]; 2], clearance: f64, spee
             state.q[2 + 4 * side.index() + j] = angle;
         }
     }
+    // The contact points (a rocker sole's lowest point, not its ends).
     let lowest = Side::BOTH
         .iter()
         .flat_map(|&side| {
-            let pts = kinematics::leg_points(model, V2::zeros(), state.leg_angles(side));
-            [pts[3].y, pts[4].y, pts[5].y]
+            let mut kin = kinematics::LegKinematics::default();
+            kinematics::leg_into(model, V2::zeros(), V2::zeros(), state.leg_angles(side), [0.0; 4], &mut kin);
+            kin.contacts().map(|site| site.pos.y)
         })
         .fold(f64::INFINITY, f64::min);
     state.q[Z] = clearance - lowest;

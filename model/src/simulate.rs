@@ -46,16 +46,25 @@ impl Outcome {
 }
 
 /// The documented start pose, rad, per side (hip, knee, ankle, toe): hips and knees at the CPG's
-/// references for its initial phases, ankles at `initial_ankle_deg`, toes at 0 or, where 0 is outside
-/// the toe's range, on the nearer stop.
+/// references for its initial phases, ankles at `initial_ankle_deg`, toes at 0; each joint moved onto
+/// its nearer stop where that is outside its range (a knee reference below the knee's extension
+/// stop starts on the stop: a robot cannot be held with a joint past its stop).
 pub fn start_joints(config: &Config) -> [[f64; 4]; 2] {
     let settings = ControllerSettings::from_config(&config.controller);
     let ankle = config.protocol.initial_ankle_deg.to_radians();
-    // max/min, not clamp: no panic on an unvalidated range.
-    let toe = 0.0f64.max(config.stops.toe_min_deg).min(config.stops.toe_max_deg).to_radians();
+    let st = &config.stops;
+    let ranges = [
+        (st.hip_min_deg, st.hip_max_deg),
+        (st.knee_min_deg, st.knee_max_deg),
+        (st.ankle_min_deg, st.ankle_max_deg),
+        (st.toe_min_deg, st.toe_max_deg),
+    ]
+    .map(|(lo, hi)| (lo.to_radians(), hi.to_radians()));
     Side::BOTH.map(|side| {
         let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
-        [hip, knee, ankle, toe]
+        let pose = [hip, knee, ankle, 0.0];
+        // max/min, not clamp: no panic on an unvalidated range.
+        std::array::from_fn(|j| pose[j].max(ranges[j].0).min(ranges[j].1))
     })
 }
 

@@ -101,6 +101,16 @@ fn all_three_configurations_walk_120_s_as_in_the_paper() {
         "amplification SOL > GAS+SOL > 1 > GAS"
     );
     assert!(gas.cot_total > gs.cot_total && gas.cot_total > sol.cot_total, "GAS has the highest CoT");
+    let cot_apart = (gs.cot_total / sol.cot_total - 1.0).abs();
+    assert!(cot_apart < 0.05, "GAS+SOL's and SOL's CoT within 5 % of each other: {:.1} %", 100.0 * cot_apart);
+    // At least 12 of Table IV's 15 numbers within 15 % (the issue on the twin).
+    let within = table_iv(&results).iter().filter(|r| r.3.abs() <= 0.15).count();
+    assert!(within >= 12, "{within} of Table IV's 15 within 15 %");
+    // The knee flexion at push-off start within 5 deg of the paper's 15 / 5 / 20 deg.
+    for (name, s, paper) in [("gas-sol", gs, 15.0), ("sol", sol, 5.0), ("gas", gas, 20.0)] {
+        let knee = s.knee_at_push_off_start_deg;
+        assert!((knee - paper).abs() <= 5.0, "{name}: knee at push-off start {knee:.1} deg, the paper's {paper}");
+    }
     // Ankle-knee coordination (Results): push-off starts at more knee flexion SOL < GAS+SOL < GAS;
     // in GAS the knee starts flexing at less ankle dorsiflexion than in the other two.
     assert!(

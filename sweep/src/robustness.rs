@@ -17,11 +17,12 @@ use crate::evaluate::evaluate;
 /// The assumed physical parameters (the parameter table's *assumed* values, without the start state,
 /// which (b) perturbs, and without the PD gains, whose values are the paper's and only their unit is
 /// assumed). A test keeps this list equal to the document's.
-pub const ASSUMED_PARAMETERS: [&str; 33] = [
+pub const ASSUMED_PARAMETERS: [&str; 34] = [
     "body.shank_mass_kg",
     "body.toe_mass_fraction",
     "body.heel_behind_ankle_m",
     "body.ankle_to_toe_joint_m",
+    "body.sole_radius_m",
     "body.thigh_com_fraction",
     "body.shank_com_fraction",
     "body.gyration_ratio",
@@ -279,7 +280,7 @@ mod tests {
             presets::apply_overrides(&base, &c.sets).unwrap_or_else(|e| panic!("{}: {e}", c.label));
         }
         // Every assumed value of the list that is not 0, moved both ways.
-        let moved = ASSUMED_PARAMETERS.len() - 5;
+        let moved = ASSUMED_PARAMETERS.len() - 4;
         assert_eq!(count(Family::Parameter), 2 * moved);
         let other = cases(&base, &SetOptions { seed: 2, ..Default::default() }).unwrap();
         assert_ne!(format!("{a:?}"), format!("{other:?}"), "another seed, other starts");

@@ -11,7 +11,6 @@ use ecowalker_hw_bridge::virtual_robot::{self, Faults, Pacing};
 use ecowalker_model::Config;
 
 use crate::config_arg::ConfigArgs;
-use ecowalker_model::controller::ControllerSettings;
 use ecowalker_viewer::{Destination, LiveRun};
 
 use crate::commands::simulate::write_json;
@@ -99,12 +98,11 @@ fn parse_fmu_sets(list: &[String]) -> Result<Vec<(String, f64)>> {
         .collect()
 }
 
-/// EcoWalker's default robot description, started in the configuration's start pose.
+/// EcoWalker's default robot description, started in the configuration's documented start pose
+/// (the one `simulate` and the virtual robot start from).
 fn default_robot(config: &Config) -> Robot {
-    let s = ControllerSettings::from_config(&config.controller);
-    let l = s.cpg.references(s.initial_phase[0]);
-    let r = s.cpg.references(s.initial_phase[1]);
-    Robot::default_for([l[0], l[1], r[0], r[1]], config.protocol.initial_ankle_deg.to_radians())
+    let [l, r] = ecowalker_model::simulate::start_joints(config);
+    Robot::default_for([l[0], l[1], r[0], r[1]], l[2])
 }
 
 fn load_robot(path: &Option<PathBuf>, config: &Config) -> Result<Robot> {

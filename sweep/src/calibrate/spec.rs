@@ -423,17 +423,33 @@ mod tests {
     }
 
     /// The twin searches (docs/calibration.md) fit assumed values only, to Table IV and the knee
-    /// angle and peak timing at push-off of each configuration, for three foot layouts.
+    /// angle and peak timing at push-off of each configuration, for three flat foot layouts and the
+    /// rocker sole on the heel's-lever layout.
     #[test]
     fn the_twin_searches_fit_assumed_values_to_table_iv_and_the_push_off() {
         let table_iv = Calibration::read(&repo().join("sweeps/calibration/table-iv.json")).unwrap().summary;
-        for name in ["heel", "mid", "fore", "knee", "cot", "balance", "fore-toe"] {
+        for name in [
+            "heel",
+            "mid",
+            "fore",
+            "knee",
+            "cot",
+            "balance",
+            "fore-toe",
+            "rocker",
+            "rocker-cot",
+            "rocker-knee",
+            "rocker-knee2",
+            "rocker-sym",
+        ] {
             let cal = Calibration::read(&repo().join(format!("sweeps/calibration/twin-{name}.json"))).unwrap();
             for p in &cal.spec.parameters {
                 let doc = ecowalker_model::parameter_docs::doc(&p.key).unwrap();
                 assert_eq!(doc.source, ecowalker_model::parameter_docs::Source::Assumed, "{name}: {}", p.key);
             }
-            assert_eq!(cal.summary.len(), 21, "{name}");
+            // rocker-sym also holds each configuration's two legs' hip power equal.
+            let terms = if name == "rocker-sym" { 24 } else { 21 };
+            assert_eq!(cal.summary.len(), terms, "{name}");
             for t in &table_iv {
                 let mine = cal.summary.iter().find(|m| m.config == t.config && m.figure == t.figure).unwrap();
                 assert_eq!(mine.value, t.value, "{name}: {} {}", t.config, t.figure);

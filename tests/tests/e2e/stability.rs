@@ -49,10 +49,35 @@ fn stability_reports_multipliers_basin_and_picture() {
     assert!(o.status.success(), "rerun rrd verify: {}", String::from_utf8_lossy(&o.stderr));
 }
 
-/// GAS+SOL's gait is not periodic: no multipliers, said so, and the Lyapunov multiplier given.
+/// The flat-foot GAS+SOL of commit 37ed872 (its assumed values before the rocker sole), whose gait
+/// is not periodic: its states on the section differ by 5e-4 from stride to stride.
+const FLAT_FOOT: [&str; 15] = [
+    "body.sole_radius_m=0",
+    "body.trunk_pitch_deg=-2.4765",
+    "body.thigh_com_fraction=0.26726",
+    "body.shank_com_fraction=0.45644",
+    "body.toe_mass_fraction=0.2853",
+    "contact.stiffness_n_per_m=15000.0",
+    "contact.damping_ns_per_m=175.53",
+    "springs.toe_tendon_r_ankle_m=0.01018",
+    "springs.gas_rest_knee_deg=5.716",
+    "body.boom_mass_x_kg=2.5498",
+    "stops.actuated_joint_damping_nms_per_rad=0.04163",
+    "stops.ankle_damping_nms_per_rad=0.0061417",
+    "stops.knee_min_deg=0.0",
+    "stops.stiffness_nm_per_rad=446.55",
+    "motor.rotor_inertia_kgm2=3.133e-06",
+];
+
+/// A gait that is not periodic: no multipliers, said so, and the Lyapunov multiplier given.
 #[test]
 fn a_gait_that_is_not_periodic_has_no_multipliers() {
-    let out = ecowalker().args(["stability", "--config", "gas-sol", "--samples", "0", "--grid", "0"]).output().unwrap();
+    let sets = FLAT_FOOT.iter().flat_map(|s| ["--set", s]);
+    let out = ecowalker()
+        .args(["stability", "--config", "gas-sol", "--samples", "0", "--grid", "0"])
+        .args(sets)
+        .output()
+        .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let table = String::from_utf8_lossy(&out.stdout);
     assert!(table.contains("periodic               NO"), "{table}");
