@@ -125,9 +125,11 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
         }
         let kin = &out.legs[s];
         for (c, site) in kin.contacts().into_iter().enumerate() {
-            if !(c == 1 && model.rolling_sole) {
-                out.contacts[s][c] = contact::point(model, site, belt_speed);
-            }
+            out.contacts[s][c] = contact::point(model, site, belt_speed);
+        }
+        // A rocker sole's point stands for its toe joint too (see `integrator::acting`).
+        if model.rolling_sole {
+            out.contacts[s][1] = ContactForce::default();
         }
     }
     out.explicit_force[X] = trunk_force.x;

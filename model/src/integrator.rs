@@ -117,10 +117,6 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
     let mut bits = 0u32;
     for (side, leg) in eval.legs.iter().enumerate() {
         for (n, site) in leg.contacts().into_iter().enumerate() {
-            // A rocker sole's point (the heel's slot) stands for its toe joint too.
-            if n == 1 && model.rolling_sole {
-                continue;
-            }
             let z1 = site.pos.y + vertical(site, dq, side);
             // Only a point below the ground can push (the law checks it again); skipping the
             // others' velocity saves 2.6 % of a walk's instructions.
@@ -139,6 +135,11 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
                 bits |= 1 << (bit + 1);
             }
         }
+    }
+    // A rocker sole's point (the heel's slot) stands for its toe joint too. Cleared here, not
+    // skipped in the loop: a test in it kept the loop from unrolling (7 M instructions a 30 s walk).
+    if model.rolling_sole {
+        bits &= !(1 << 1 | 1 << 4);
     }
     bits
 }
