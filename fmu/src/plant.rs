@@ -318,23 +318,17 @@ impl PlantCore {
 
     fn build(params: &ParamValues, start: &StartPose, start_time: f64) -> Result<Plant, String> {
         let config = params.config().map_err(|e| e.to_string())?;
-        let st = &config.stops;
+        let ranges = config.stops.ranges_rad();
         for (&(side, joint), set) in START_JOINTS.iter().zip(start.0) {
-            let (lo, hi) = match joint {
-                Joint::Hip => (st.hip_min_deg, st.hip_max_deg),
-                _ => (st.knee_min_deg, st.knee_max_deg),
-            };
+            let (lo, hi) = ranges[joint.index()];
             if let Some(angle) = set
-                && !(lo.to_radians()..=hi.to_radians()).contains(&angle)
+                && !(lo..=hi).contains(&angle)
             {
+                let name = joint.name();
                 return Err(format!(
-                    "parameter {} = {angle} rad is outside the joint's stops of the configuration, [{}, {}] rad \
-                     (stops.{}_min_deg = {lo}, stops.{}_max_deg = {hi})",
+                    "parameter {} = {angle} rad is outside the joint's stops of the configuration, [{lo}, {hi}] rad \
+                     (stops.{name}_min_deg, stops.{name}_max_deg)",
                     start_key((side, joint)),
-                    lo.to_radians(),
-                    hi.to_radians(),
-                    joint.name(),
-                    joint.name()
                 ));
             }
         }

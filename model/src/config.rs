@@ -154,6 +154,19 @@ pub struct StopParams {
     pub toe_damping_nms_per_rad: f64,
 }
 
+impl StopParams {
+    /// Each joint's range (hip, knee, ankle, toe), rad: (lower stop, upper stop).
+    pub fn ranges_rad(&self) -> [(f64, f64); 4] {
+        [
+            (self.hip_min_deg, self.hip_max_deg),
+            (self.knee_min_deg, self.knee_max_deg),
+            (self.ankle_min_deg, self.ankle_max_deg),
+            (self.toe_min_deg, self.toe_max_deg),
+        ]
+        .map(|(lo, hi)| (lo.to_radians(), hi.to_radians()))
+    }
+}
+
 /// Compliant ground contact at heel, toe joint and toe tip of each foot.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -128,7 +128,7 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
             out.contacts[s][c] = contact::point(model, site, belt_speed);
         }
         // A rocker sole's point stands for its toe joint too (see `integrator::acting`).
-        if model.rolling_sole {
+        if model.seg.is_rocker() {
             out.contacts[s][1] = ContactForce::default();
         }
     }

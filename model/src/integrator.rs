@@ -138,7 +138,7 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
     }
     // A rocker sole's point (the heel's slot) stands for its toe joint too. Cleared here, not
     // skipped in the loop: a test in it kept the loop from unrolling (7 M instructions a 30 s walk).
-    if model.rolling_sole {
+    if model.seg.is_rocker() {
         bits &= !(1 << 1 | 1 << 4);
     }
     bits

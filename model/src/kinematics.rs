@@ -102,7 +102,7 @@ pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4
     let dirs = [dir(a[0]), dir(a[1]), dir(a[2]), dir(a[3])];
     let thigh = dirs[0] * seg.thigh_length;
     let shank = dirs[1] * seg.shank_length;
-    let heel = if seg.sole_radius > 0.0 { sole_point(seg, dirs[2]) } else { in_foot(dirs[2], seg.heel) };
+    let heel = if seg.is_rocker() { sole_point(seg, dirs[2]) } else { in_foot(dirs[2], seg.heel) };
     let ball = in_foot(dirs[2], seg.toe_joint);
     let toe = dirs[3] * seg.toe_length;
     let zero = V2::zeros();

@@ -32,6 +32,15 @@ pub struct Segments {
     pub sole_half_arc_sine: f64,
 }
 
+impl Segments {
+    /// The sole is a rocker (`sole_radius` > 0): the heel's contact point rolls along it and the toe
+    /// joint has no contact of its own.
+    #[inline]
+    pub fn is_rocker(&self) -> bool {
+        self.sole_radius > 0.0
+    }
+}
+
 /// How a leg's mass is distributed along its chain of segments (derived from [`Segments`]): what
 /// the closed-form mass matrix and forces of `dynamics` need (docs/model.md#equations-of-motion).
 ///
@@ -143,9 +152,6 @@ pub struct Model {
     pub viscous_friction: [f64; NQ],
     pub contact_stiffness: f64,
     pub contact_damping: f64,
-    /// The sole is a rocker (`Segments::sole_radius` > 0): the heel's contact point rolls along it
-    /// and the toe joint has no contact of its own.
-    pub rolling_sole: bool,
     pub friction: f64,
     pub friction_velocity: f64,
     pub dt: f64,
@@ -161,6 +167,8 @@ impl Model {
         let toe_mass = b.foot_mass_kg * b.toe_mass_fraction;
         let foot_mass = b.foot_mass_kg - toe_mass;
         let foot_len = b.heel_behind_ankle_m + b.ankle_to_toe_joint_m;
+        // Midway between the heel and the toe joint, along the sole.
+        let mid_sole = (b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0;
         let seg = Segments {
             thigh_mass: b.thigh_mass_kg,
             shank_mass: b.shank_mass_kg,
@@ -177,10 +185,10 @@ impl Model {
             shank_com_fraction: b.shank_com_fraction,
             heel: [-b.heel_behind_ankle_m, -b.ankle_height_m],
             toe_joint: [b.ankle_to_toe_joint_m, -b.ankle_height_m],
-            foot_com: [(b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0, -b.ankle_height_m / 2.0],
+            foot_com: [mid_sole, -b.ankle_height_m / 2.0],
             sole_radius: b.sole_radius_m,
             sole_centre: [
-                (b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0,
+                mid_sole,
                 -b.ankle_height_m + (b.sole_radius_m.powi(2) - (foot_len / 2.0).powi(2)).max(0.0).sqrt(),
             ],
             sole_half_arc_sine: if b.sole_radius_m > 0.0 { foot_len / 2.0 / b.sole_radius_m } else { 0.0 },
@@ -244,14 +252,13 @@ impl Model {
             mass_z: b.trunk_mass_kg + b.boom_mass_z_kg,
             pitch: b.trunk_pitch_deg.to_radians(),
             gravity: b.gravity_mps2,
-            joint_min: [st.hip_min_deg, st.knee_min_deg, st.ankle_min_deg, st.toe_min_deg].map(f64::to_radians),
-            joint_max: [st.hip_max_deg, st.knee_max_deg, st.ankle_max_deg, st.toe_max_deg].map(f64::to_radians),
+            joint_min: st.ranges_rad().map(|r| r.0),
+            joint_max: st.ranges_rad().map(|r| r.1),
             stop_stiffness: st.stiffness_nm_per_rad,
             stop_damping: st.damping_nms_per_rad,
             viscous_friction,
             contact_stiffness: c.contact.stiffness_n_per_m,
             contact_damping: c.contact.damping_ns_per_m,
-            rolling_sole: b.sole_radius_m > 0.0,
             friction: c.contact.friction_coefficient,
             friction_velocity: c.contact.friction_regularisation_mps,
             dt: control_period / substeps as f64,

@@ -52,14 +52,7 @@ impl Outcome {
 pub fn start_joints(config: &Config) -> [[f64; 4]; 2] {
     let settings = ControllerSettings::from_config(&config.controller);
     let ankle = config.protocol.initial_ankle_deg.to_radians();
-    let st = &config.stops;
-    let ranges = [
-        (st.hip_min_deg, st.hip_max_deg),
-        (st.knee_min_deg, st.knee_max_deg),
-        (st.ankle_min_deg, st.ankle_max_deg),
-        (st.toe_min_deg, st.toe_max_deg),
-    ]
-    .map(|(lo, hi)| (lo.to_radians(), hi.to_radians()));
+    let ranges = config.stops.ranges_rad();
     Side::BOTH.map(|side| {
         let [hip, knee] = settings.cpg.references(settings.initial_phase[side.index()]);
         let pose = [hip, knee, ankle, 0.0];

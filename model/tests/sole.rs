@@ -48,8 +48,7 @@ fn the_rocker_touches_at_the_lowest_point_of_its_arc_or_at_the_end_it_rolled_pas
         let q = [0.2, 0.3, f64::from(ankle_deg).to_radians(), 0.0];
         let [_, _, ankle, h, b, _] = leg_points(&flat, hip, q);
         let expected = lowest_on_arc(ankle, h, b, radius, 200_000);
-        let mut kin = LegKinematics::default();
-        leg_into(&rocker, hip, V2::zeros(), q, [0.0; 4], &mut kin);
+        let kin = kinematics_at_rest(&rocker, hip, q);
         let got = kin.heel.pos;
         assert!(
             (got - expected).norm() < 1e-5,
@@ -65,13 +64,14 @@ fn the_rocker_touches_at_the_lowest_point_of_its_arc_or_at_the_end_it_rolled_pas
             assert!(got.y < h.y.min(b.y), "ankle {ankle_deg} deg: inside the arc the sole bulges below both ends");
         }
         // The points that do not roll stay where the flat foot has them.
-        assert_eq!(kin.toe_joint.pos, leg_into_flat(&flat, hip, q).toe_joint.pos);
+        assert_eq!(kin.toe_joint.pos, kinematics_at_rest(&flat, hip, q).toe_joint.pos);
     }
     println!("sole point inside the arc {interior}, at the heel {at_heel}, at the toe joint {at_toe_joint}");
     assert!(interior > 0 && at_heel > 0 && at_toe_joint > 0, "every part of the sole was tried");
 }
 
-fn leg_into_flat(model: &Model, hip: V2, q: [f64; 4]) -> LegKinematics {
+/// One leg's contact points and chain at rest in pose `q` with the hip at `hip`.
+fn kinematics_at_rest(model: &Model, hip: V2, q: [f64; 4]) -> LegKinematics {
     let mut kin = LegKinematics::default();
     leg_into(model, hip, V2::zeros(), q, [0.0; 4], &mut kin);
     kin
