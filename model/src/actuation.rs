@@ -8,7 +8,7 @@
 use crate::model::Motor;
 
 /// The current the driver achieves for `command` at joint velocity `joint_rate`, A.
-#[inline]
+#[inline(always)]
 pub fn achieved_current(motor: &Motor, command: f64, joint_rate: f64) -> f64 {
     // A NaN command gives no current (a driver would reject it); the caller reports non-finite inputs.
     let mut i = if command.is_nan() { 0.0 } else { command.clamp(-motor.current_limit, motor.current_limit) };
@@ -23,13 +23,13 @@ pub fn achieved_current(motor: &Motor, command: f64, joint_rate: f64) -> f64 {
 }
 
 /// Joint torque of a current, N m.
-#[inline]
+#[inline(always)]
 pub fn joint_torque(motor: &Motor, current: f64) -> f64 {
     motor.gear * motor.kt * current
 }
 
 /// Electrical power drawn by one motor, W (negative while it regenerates).
-#[inline]
+#[inline(always)]
 pub fn electrical_power(motor: &Motor, current: f64, joint_rate: f64) -> f64 {
     motor.gear * motor.kt * current * joint_rate + 1.5 * motor.resistance * current * current
 }

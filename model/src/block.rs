@@ -10,7 +10,7 @@ use crate::conventions::{NQ, VecN};
 /// `now + w (now - before)`: a quantity extrapolated one step ahead when this step is `w` times as
 /// long as the previous one. `w = 1` is computed as `2 now - before`, what every step of a constant
 /// length takes, so that those results do not depend on the general form.
-#[inline]
+#[inline(always)]
 pub fn ahead<T>(now: T, before: T, w: f64) -> T
 where
     T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<f64, Output = T>,
@@ -33,6 +33,7 @@ impl BlockArrow {
 
     /// `self + w (self - previous)`: the linear extrapolation one step ahead when this step is `w`
     /// times as long as the previous one ([`ahead`], block by block).
+    #[inline(always)]
     pub fn extrapolate(&self, previous: &BlockArrow, w: f64) -> BlockArrow {
         // [`ahead`]'s two forms with one test of `w` for the whole matrix and each block written
         // out: the step's hottest copy. Per-block tests through `array::map` cost the closed loop
@@ -56,6 +57,7 @@ impl BlockArrow {
     }
 
     /// Matrix-vector product.
+    #[inline(always)]
     pub fn mul(&self, v: &VecN) -> VecN {
         let v0 = Vector2::new(v[0], v[1]);
         let legs = [leg(v, 0), leg(v, 1)];
@@ -103,6 +105,7 @@ pub struct Arrow {
 impl Arrow {
     /// `m + s1 diag(d) + s2 k` of a symmetric block-arrow matrix, a diagonal and a leg-diagonal one
     /// (`k`: the legs' blocks; the springs couple no leg to the trunk).
+    #[inline(always)]
     pub fn combine(m: &BlockArrow, d: &[f64; NQ], s1: f64, k: [&Matrix4<f64>; 2], s2: f64) -> Arrow {
         let mut out = Arrow {
             c: [[m.c[(0, 0)] + d[0] * s1, m.c[(0, 1)]], [m.c[(1, 0)], m.c[(1, 1)] + d[1] * s1]],
@@ -157,6 +160,7 @@ impl Arrow {
 
     /// Solves `self x = rhs` (per leg Gaussian elimination, then the 2x2 Schur complement of the
     /// trunk); `None` if the matrix is singular.
+    #[inline(always)]
     pub fn solve(&self, rhs: &VecN) -> Option<VecN> {
         let mut schur = self.c;
         let mut top = [rhs[0], rhs[1]];
@@ -227,7 +231,7 @@ impl Arrow {
 /// rows), then back substitution. Without `PIVOT` (the step's leg blocks are dominated by their
 /// symmetric positive definite part) it gives up when a pivot is small against its row, so that the
 /// caller can try again with partial pivoting; with it, only when a pivot vanishes.
-#[inline]
+#[inline(always)]
 #[allow(clippy::needless_range_loop)]
 fn lu4_solve<const PIVOT: bool>(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Option<[[f64; 3]; 4]> {
     let mut m = *a;
@@ -276,7 +280,7 @@ fn lu4_solve<const PIVOT: bool>(a: &[[f64; 4]; 4], mut rhs: [[f64; 3]; 4]) -> Op
     Some(rhs)
 }
 
-#[inline]
+#[inline(always)]
 fn leg(v: &VecN, s: usize) -> Vector4<f64> {
     let o = 2 + 4 * s;
     Vector4::new(v[o], v[o + 1], v[o + 2], v[o + 3])

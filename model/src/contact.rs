@@ -26,14 +26,14 @@ pub struct ContactForce {
 /// The normal law at height `z` and vertical velocity `vz`: `F_n = -k z - c z'`, and whether it acts
 /// (the point is below the ground and the force pushes). [`point`] reports it at a state; the
 /// integrator applies it at the end of its step.
-#[inline]
+#[inline(always)]
 pub fn normal(model: &Model, z: f64, vz: f64) -> (f64, bool) {
     let f = model.contact_stiffness * -z - model.contact_damping * vz;
     (f, z < 0.0 && f > 0.0)
 }
 
 /// Contact force on a point of a foot at `site` with the belt moving at `belt_speed`.
-#[inline]
+#[inline(always)]
 pub fn point(model: &Model, site: &Site, belt_speed: f64) -> ContactForce {
     let (fn_raw, true) = normal(model, site.pos.y, site.vel.y) else {
         return ContactForce::default();

@@ -48,7 +48,7 @@ pub struct Evaluated {
     pub belt_speed: f64,
 }
 
-#[inline]
+#[inline(always)]
 fn cross(a: V2, b: V2) -> f64 {
     a.x * b.y - a.y * b.x
 }
@@ -61,6 +61,7 @@ pub fn evaluate(model: &Model, state: &State, belt_speed: f64) -> Evaluated {
 }
 
 /// [`evaluate`] into an existing buffer (the hot path: no copies of the result).
+#[inline(always)]
 pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Evaluated) {
     let q = &state.q;
     let v = &state.v;
@@ -137,12 +138,14 @@ pub fn evaluate_into(model: &Model, state: &State, belt_speed: f64, out: &mut Ev
 }
 
 /// Kinetic energy `1/2 q'^T M q'`, J.
+#[inline(always)]
 pub fn kinetic_energy(eval: &Evaluated, v: &VecN) -> f64 {
     0.5 * v.dot(&eval.mass.mul(v))
 }
 
 /// Gravitational potential energy of trunk and segments relative to z = 0, J: each leg's is
 /// `g (m_leg z_hip + sum_k D_k.z)`.
+#[inline(always)]
 pub fn potential_energy(model: &Model, eval: &Evaluated, state: &State) -> f64 {
     let mut e = model.trunk_mass * model.gravity * state.q[Z];
     for d in &eval.moments {

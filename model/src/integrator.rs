@@ -46,7 +46,7 @@ pub const MAX_STEP_RATIO: f64 = 2.0;
 /// one (which started at `q_1`, `v_1`): `x1 = ((1 + w)^2 x0 - w^2 x_1) / (1 + 2w) + b x1'` with
 /// `b = h (1 + w) / (1 + 2w)`. `w = 1` is computed as the constant-step formula
 /// `(4 x0 - x_1) / 3`, `b = 2h / 3`, which every step of a constant length takes.
-#[inline]
+#[inline(always)]
 fn bdf2_start(q0: &VecN, v0: &VecN, q_1: &VecN, v_1: &VecN, h: f64, w: f64) -> (VecN, VecN, f64) {
     if w == 1.0 {
         return ((q0 * 4.0 - q_1) / 3.0, (v0 * 4.0 - v_1) / 3.0, 2.0 * h / 3.0);
@@ -59,6 +59,7 @@ fn bdf2_start(q0: &VecN, v0: &VecN, q_1: &VecN, v_1: &VecN, h: f64, w: f64) -> (
 /// Advances `state` by `h` with generalised motor torques `tau`; `eval` is the evaluation at `state`
 /// and `previous` the one at `state.previous` (BDF2 when there is one, implicit Euler otherwise).
 /// Records the step in `state.previous`.
+#[inline(always)]
 pub fn step(
     model: &Model,
     eval: &Evaluated,
@@ -97,14 +98,14 @@ pub fn step(
 }
 
 /// The contact points in bit order (left heel, toe joint, toe tip, then the right's).
-#[inline]
+#[inline(always)]
 fn point(eval: &Evaluated, i: usize) -> (usize, &Site) {
     let side = i / 3;
     (side, eval.legs[side].contacts()[i % 3])
 }
 
 /// A point's vertical motion `gz . x` over (x, z | its leg), for a state change or a velocity `x`.
-#[inline]
+#[inline(always)]
 fn vertical(site: &Site, x: &VecN, side: usize) -> f64 {
     let (j, o) = (&site.jac, 2 + 4 * side);
     x[1] + j[(1, 0)] * x[o] + j[(1, 1)] * x[o + 1] + j[(1, 2)] * x[o + 2] + j[(1, 3)] * x[o + 3]
@@ -113,6 +114,7 @@ fn vertical(site: &Site, x: &VecN, side: usize) -> f64 {
 /// The one-sided elements that act (bits: contact points 0-5, then per leg and joint the lower and
 /// the upper stop, 6-21) when the state moves from `q0` by `dq` to the velocity `v1`, the points'
 /// kinematics linearised at the start.
+#[inline(always)]
 fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u32 {
     let mut bits = 0u32;
     for (side, leg) in eval.legs.iter().enumerate() {
@@ -146,6 +148,7 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
 
 /// Solves the step for `dv = v1 - v0` (see the module's equations), iterating the active set from
 /// `guess` (the last step's, else the elements pushing now); returns `dv` and the final set.
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn solve(
     model: &Model,

@@ -37,7 +37,7 @@ pub struct PassiveLeg {
 /// or `-k (q - q_max) - c q'` of the upper one, and whether it acts (the joint is past the stop and the
 /// torque pushes it back: the damper never pulls). The integrator applies it at the end of its step,
 /// and at the start of a step to find which stops push.
-#[inline]
+#[inline(always)]
 pub fn stop(model: &Model, joint: usize, lower: bool, q: f64, v: f64) -> (f64, bool) {
     if lower {
         let below = model.joint_min[joint] - q;
@@ -76,7 +76,7 @@ fn tendon<const N: usize>(
 }
 
 /// The springs' torques on one leg at joint angles `q` (hip, knee, ankle, toe), into `out`.
-#[inline]
+#[inline(always)]
 pub fn leg_into(model: &Model, q: [f64; 4], out: &mut PassiveLeg) {
     let s = &model.springs;
     let (knee, ankle, toe) = (q[1], q[2], q[3]);

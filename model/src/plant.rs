@@ -106,6 +106,9 @@ impl Plant {
         self.previous_fresh = false;
     }
 
+    /// The evaluation at the current state, computed if it is not yet (by outputs, then the next
+    /// step takes it as its first).
+    #[inline(always)]
     fn evaluated(&mut self) -> &Evaluated {
         if !self.fresh {
             dynamics::evaluate_into(&self.model, &self.state, self.inputs.belt_speed, &mut self.evals[self.now]);
@@ -124,6 +127,7 @@ impl Plant {
         self.inputs = inputs;
     }
 
+    #[inline(always)]
     fn motor_torques(&self) -> (VecN, [f64; 4]) {
         let mut tau = VecN::zeros();
         let mut currents = [0.0; 4];
@@ -140,6 +144,7 @@ impl Plant {
     /// [`GRID_TOLERANCE`]) is that many steps of exactly the model's length, so that a step passed as
     /// `t_(k+1) - t_k` of a master's clock, which differs from `h` in its last bits, gives the same
     /// steps, bit for bit; any other `h` is cut into equal steps no longer than the model's.
+    #[inline(always)]
     pub fn substeps(&self, h: f64) -> (usize, f64) {
         let dt = self.model.dt;
         let whole = (h / dt).round();
@@ -152,6 +157,19 @@ impl Plant {
 
     /// Advances by `h` seconds in the physics steps of [`Self::substeps`].
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
+        step_widest(self, h)
+    }
+
+    /// [`Self::step`] always in the build target's baseline instructions, whatever the CPU has: for
+    /// checking that the versions [`Self::step`] chooses from agree bit for bit.
+    pub fn step_portable(&mut self, h: f64) -> Result<(), StepError> {
+        self.steps(h)
+    }
+
+    /// [`Self::step`]'s work, inlined whole (with everything a physics step calls) into each of
+    /// [`step_widest`]'s versions and into [`Self::step_portable`].
+    #[inline(always)]
+    fn steps(&mut self, h: f64) -> Result<(), StepError> {
         if !self.inputs.currents.iter().all(|c| c.is_finite()) || !self.inputs.belt_speed.is_finite() {
             return Err(StepError::NonFiniteInput { t: self.state.t });
         }
@@ -186,6 +204,12 @@ impl Plant {
 
     /// The outputs at the current state and inputs.
     pub fn outputs(&mut self) -> Outputs {
+        outputs_widest(self)
+    }
+
+    /// [`Self::outputs`]' work, inlined whole into each of [`outputs_widest`]'s versions.
+    #[inline(always)]
+    fn outputs_in(&mut self) -> Outputs {
         self.evaluated();
         let (_, currents) = self.motor_torques();
         let model = &self.model;
@@ -237,6 +261,23 @@ impl Plant {
             mechanical_energy,
         }
     }
+}
+
+/// [`Plant::step`], compiled twice: for x86-64 with AVX and AVX2 (chosen at run time when the CPU
+/// has them; the plant's 4x4 blocks then take four doubles per instruction, a closed loop about a
+/// fifth faster, measured), and for the baseline of the build target. The two give the same results
+/// bit for bit: the same operations in the same order, only wider registers (Rust never fuses a
+/// multiply and an add on its own, and FMA is not enabled), as the tests check (`model/tests/simd.rs`).
+#[multiversion::multiversion(targets("x86_64+avx+avx2+bmi1+bmi2+lzcnt+popcnt"))]
+fn step_widest(plant: &mut Plant, h: f64) -> Result<(), StepError> {
+    plant.steps(h)
+}
+
+/// [`Plant::outputs`], compiled as [`step_widest`] is (a recorded walk evaluates each controller
+/// period's first physics step in its outputs).
+#[multiversion::multiversion(targets("x86_64+avx+avx2+bmi1+bmi2+lzcnt+popcnt"))]
+fn outputs_widest(plant: &mut Plant) -> Outputs {
+    plant.outputs_in()
 }
 
 /// A resting state with the given joint angles (per leg: hip, knee, ankle, toe), the trunk placed so

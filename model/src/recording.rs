@@ -91,6 +91,9 @@ pub mod channels {
         format!("{}_cpg_phase_rad", side.name())
     }
 
+    /// How many columns a simulated recording has ([`all`]'s length).
+    pub const COUNT: usize = 76;
+
     /// Every column of a simulated recording, in order.
     pub fn all() -> Vec<String> {
         let mut v: Vec<String> = [TIME, TRUNK_X, TRUNK_Z, TRUNK_VX, TRUNK_VZ, BELT].map(String::from).into();
@@ -184,16 +187,26 @@ impl Recording {
         channels::all().iter().map(|c| self.names.iter().position(|n| n == c)).collect()
     }
 
-    /// Appends one row to a recording of some of the simulated channels (`slots` from [`Recording::slots`]).
-    pub fn push_selected(&mut self, slots: &[Option<usize>], out: &Outputs, ctrl: &ControllerOutput) {
+    /// The pairs (channel of [`channels::all`], column of this recording) of the channels this
+    /// recording records, for [`Recording::push_selected`].
+    pub fn selection(&self) -> Vec<(usize, usize)> {
+        self.slots().iter().enumerate().filter_map(|(k, c)| c.map(|c| (k, c))).collect()
+    }
+
+    /// Appends one row to a recording of some of the simulated channels (`selected` from
+    /// [`Recording::selection`]).
+    pub fn push_selected(&mut self, selected: &[(usize, usize)], out: &Outputs, ctrl: &ControllerOutput) {
+        // The whole row on the stack, then only the chosen values: a test per channel and sample cost
+        // more than the row (a fifth of the channels, the analysis' columns, is the common case).
+        let mut row = [0.0; channels::COUNT];
         let mut k = 0;
-        let columns = &mut self.columns;
         sample_values(out, ctrl, |x| {
-            if let Some(c) = slots[k] {
-                columns[c].push(x);
-            }
+            row[k] = x;
             k += 1;
         });
+        for &(k, c) in selected {
+            self.columns[c].push(row[k]);
+        }
     }
 }
 
@@ -226,4 +239,32 @@ fn sample_values(out: &Outputs, ctrl: &ControllerOutput, mut put: impl FnMut(f64
         put(ctrl.phases[s]);
     }
     put(out.mechanical_energy);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+    use crate::simulate::Simulation;
+
+    #[test]
+    fn a_selected_recording_holds_the_full_recordings_columns() {
+        assert_eq!(channels::all().len(), channels::COUNT);
+        let mut sim = Simulation::new(&presets::preset("gas-sol").unwrap());
+        let mut full = Recording::simulated();
+        // Out of channel order, and not every channel.
+        let names =
+            vec![channels::MECHANICAL_ENERGY.to_string(), channels::TIME.to_string(), channels::grf_z(Side::Right)];
+        let mut some = Recording::with_columns(names.clone());
+        let selected = some.selection();
+        assert_eq!(selected.len(), 3);
+        for _ in 0..50 {
+            let (out, ctrl) = sim.tick(true).unwrap().unwrap();
+            full.push_sample(&out, &ctrl);
+            some.push_selected(&selected, &out, &ctrl);
+        }
+        for name in &names {
+            assert_eq!(some.get(name).unwrap(), full.get(name).unwrap(), "{name}");
+        }
+    }
 }

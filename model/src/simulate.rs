@@ -167,7 +167,8 @@ pub fn run_into(
     let period = sim.controller.settings.period;
     let ticks = (duration / period).round() as u64;
     let slots = recording.slots();
-    let filled = slots.iter().flatten().count();
+    let selected = recording.selection();
+    let filled = selected.len();
     assert_eq!(filled, recording.names.len(), "every column of the recording must be a simulated channel");
     let every_channel = filled == slots.len() && slots.iter().enumerate().all(|(k, c)| *c == Some(k));
     recording.clear();
@@ -180,7 +181,7 @@ pub fn run_into(
         done = n + 1;
         match sim.tick(filled > 0) {
             Ok(Some((out, ctrl))) if every_channel => recording.push_sample(&out, &ctrl),
-            Ok(Some((out, ctrl))) => recording.push_selected(&slots, &out, &ctrl),
+            Ok(Some((out, ctrl))) => recording.push_selected(&selected, &out, &ctrl),
             Ok(None) => {}
             Err(error) => {
                 outcome = Outcome::Diverged { t: sim.plant.state().t, error };

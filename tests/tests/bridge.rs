@@ -107,6 +107,14 @@ fn speed(recording: &Path) -> f64 {
     analyze_summary(recording, &["--transient", "13"])["speed_mps"].as_f64().unwrap()
 }
 
+/// The touch-downs (ms, both legs) that `ecowalker analyze` with `args` finds in the recording `csv`.
+fn touch_downs_ms(csv: &Path, args: &[&str]) -> Vec<i64> {
+    let json = csv.with_extension("curves.json");
+    run_ok(ecowalker().arg("analyze").arg(csv).args(args).arg("--curves-json").arg(&json));
+    let curves = read_json(&json);
+    curves["touch_down_s"].as_array().unwrap().iter().map(|t| (t.as_f64().unwrap() * 1000.0).round() as i64).collect()
+}
+
 /// How many times a session runs when the machine, not the code, ended it (see `retry_stalls`).
 const ATTEMPTS: u32 = 5;
 
@@ -237,10 +245,29 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     // (The motor-equation CoT: the bridge's comes from the measured current and rate, quantised by
     // the packets.)
     let motor_cot = own["analysis"]["motor_equation"]["cot_total"].as_f64().unwrap();
+    // The same cycles in both, each touch-down found at the same sample or the next: the encoders'
+    // quantisation (4e-8 rad in the knees, 3e-7 in the ankles) can move a crossing of the
+    // detection's threshold by one sample. Such a shift moves two cycles' time normalisation by a
+    // tenth of a percent of the cycle, and with it the pooled curve's sharp storage peak of the
+    // ankle power: 0.73 % for one shift among 29 touch-downs (seen in 2 of 12 sessions, where the
+    // speed and CoT still agreed to 0.2 %). The amplification is held to 0.5 % when every
+    // touch-down agrees, with 0.8 % more per shifted one.
+    let (own_td, truth_td) = (
+        touch_downs_ms(&rec, &["--config", "gas-sol", "--transient", "5"]),
+        touch_downs_ms(&truth, &["--transient", "5"]),
+    );
+    assert_eq!(own_td.len(), truth_td.len(), "touch-downs: bridge {own_td:?}, truth {truth_td:?}");
+    assert!(own_td.iter().zip(&truth_td).all(|(a, b)| (a - b).abs() <= 1), "bridge {own_td:?}, truth {truth_td:?}");
+    let shifted = own_td.iter().zip(&truth_td).filter(|(a, b)| a != b).count();
+    eprintln!("touch-downs: {} in each, {shifted} a sample apart", own_td.len());
     for (key, a, tolerance) in [
         ("speed_mps", own["speed_mps"].as_f64().unwrap(), 0.002),
         ("cot_total", motor_cot, 0.005),
-        ("ankle_power_amplification", own["ankle_power_amplification"].as_f64().unwrap(), 0.005),
+        (
+            "ankle_power_amplification",
+            own["ankle_power_amplification"].as_f64().unwrap(),
+            0.005 + 0.008 * shifted as f64,
+        ),
     ] {
         let b = truth_summary[key].as_f64().unwrap();
         eprintln!("{key}: bridge recording {a:.4}, robot's truth {b:.4} ({:+.2} %)", 100.0 * (a - b) / b);

@@ -31,12 +31,19 @@ pub fn touch_downs(knee: &[f64], ankle: &[f64], rise_rad: f64) -> Vec<usize> {
     out
 }
 
-/// The 5th and 95th percentiles of a signal.
+/// The 5th and 95th percentiles of a signal (the elements a sort would put at those ranks; selected,
+/// not sorted: a walk's signals are 10^5 samples long).
 fn percentiles_5_95(x: &[f64]) -> (f64, f64) {
-    let mut sorted: Vec<f64> = x.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    let pct = |p: f64| sorted[((sorted.len() - 1) as f64 * p) as usize];
-    (pct(0.05), pct(0.95))
+    let mut v: Vec<f64> = x.to_vec();
+    let rank = |p: f64| ((v.len() - 1) as f64 * p) as usize;
+    let (lo, hi) = (rank(0.05), rank(0.95));
+    let hi_value = *v.select_nth_unstable_by(hi, f64::total_cmp).1;
+    if lo == hi {
+        return (hi_value, hi_value);
+    }
+    // Everything below `hi` is now left of it: the low rank is selected among those.
+    let lo_value = *v[..hi].select_nth_unstable_by(lo, f64::total_cmp).1;
+    (lo_value, hi_value)
 }
 
 /// The distance between a signal's 5th and 95th percentiles (0 for an empty one).
@@ -76,8 +83,10 @@ pub fn knee_swing_peaks(knee: &[f64]) -> Vec<usize> {
 }
 
 /// Toe-off in the cycle `[td, next_td)`: with a vertical ground force, the last drop below
-/// `threshold` before the next swing peak of the knee; without one, the ankle's deepest
-/// plantarflexion in the cycle's second half.
+/// `threshold` before the next swing peak of the knee; without one (the robot's own recordings), the
+/// ankle's deepest plantarflexion between the cycle's middle and that knee peak: the end of
+/// push-off. (Not in the whole second half: a swing foot that hangs plantarflexed before it lands
+/// is deeper at the cycle's end, which put toe-off at 99.8 % of a cycle of the rocker-sole gait.)
 pub fn toe_off(td: usize, next_td: usize, knee: &[f64], ankle: &[f64], grf_z: Option<&[f64]>, threshold: f64) -> usize {
     let len = next_td - td;
     let knee_peak = (td + len / 4..next_td).max_by(|&a, &b| knee[a].total_cmp(&knee[b])).unwrap_or(next_td - 1);
@@ -87,7 +96,8 @@ pub fn toe_off(td: usize, next_td: usize, knee: &[f64], ankle: &[f64], grf_z: Op
             return i;
         }
     }
-    (td + len / 2..next_td).min_by(|&a, &b| ankle[a].total_cmp(&ankle[b])).unwrap_or(td + len / 2)
+    let middle = td + len / 2;
+    (middle..=knee_peak.max(middle)).min_by(|&a, &b| ankle[a].total_cmp(&ankle[b])).unwrap_or(middle)
 }
 
 /// One cycle `[a, b]` of `signal` resampled to `n` points from 0 to 100 % (linear interpolation).
@@ -179,6 +189,29 @@ mod tests {
         assert_eq!(toe_off(1050, 2050, &knee, &ankle, Some(&grf), 1.0), 1620);
         // Kinematic fallback: the ankle's deepest plantarflexion in the second half (first at 80 %).
         assert_eq!(toe_off(1050, 2050, &knee, &ankle, None, 1.0), 1800);
+        // A foot that plantarflexes further in late swing (from 90 %, to -0.5 rad at 100 %), before
+        // it lands: toe-off is still the end of push-off, not the cycle's end.
+        let hanging: Vec<f64> = (0..3000)
+            .map(|i| {
+                let p = (i % 1000) as f64 / 1000.0;
+                if p >= 0.9 { -0.38 - 1.2 * (p - 0.9) } else { ankle[i] }
+            })
+            .collect();
+        assert!(hanging[1999] < hanging[1800]);
+        assert_eq!(toe_off(1050, 2050, &knee, &hanging, None, 1.0), 1800);
+    }
+
+    #[test]
+    fn percentiles_are_the_sorted_signals_elements_at_those_ranks() {
+        for n in [1, 2, 3, 19, 20, 21, 1000, 4321] {
+            // Ties, both zeros and a spread of values, in a scrambled order.
+            let x: Vec<f64> = (0..n).map(|i| ((i * 7919 % 101) as f64 - 50.0).max(-0.0) * 0.5 - 3.0).collect();
+            let mut sorted = x.clone();
+            sorted.sort_by(f64::total_cmp);
+            let at = |p: f64| sorted[((n - 1) as f64 * p) as usize];
+            let (lo, hi) = super::percentiles_5_95(&x);
+            assert_eq!((lo.to_bits(), hi.to_bits()), (at(0.05).to_bits(), at(0.95).to_bits()), "n = {n}");
+        }
     }
 
     #[test]

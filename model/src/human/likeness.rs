@@ -45,18 +45,23 @@ fn stance_loop(ankle: &[f64], knee: &[f64], toe_off_percent: f64) -> Vec<[f64; 2
     (0..=last).map(|i| [ankle[i], knee[i]]).collect()
 }
 
-/// Nonzero winding number of the closed polygon `p` around `q` (a loop that crosses itself counts
-/// each enclosed region once).
-fn inside(p: &[[f64; 2]], q: [f64; 2]) -> bool {
+/// The closed polygon `p`'s edges that cross the row at height `y` (one end at or below it, the
+/// other above): the only edges that can wind around a point of that row.
+fn edges_crossing(p: &[[f64; 2]], y: f64) -> Vec<([f64; 2], [f64; 2])> {
+    (0..p.len()).map(|i| (p[i], p[(i + 1) % p.len()])).filter(|(a, b)| (a[1] <= y) != (b[1] <= y)).collect()
+}
+
+/// Nonzero winding number around `q` of a closed polygon, from its edges that cross `q`'s row (a
+/// loop that crosses itself counts each enclosed region once).
+fn inside(edges: &[([f64; 2], [f64; 2])], q: [f64; 2]) -> bool {
     let mut winding = 0i32;
-    for i in 0..p.len() {
-        let (a, b) = (p[i], p[(i + 1) % p.len()]);
+    for (a, b) in edges {
         let side = (b[0] - a[0]) * (q[1] - a[1]) - (q[0] - a[0]) * (b[1] - a[1]);
         if a[1] <= q[1] {
-            if b[1] > q[1] && side > 0.0 {
+            if side > 0.0 {
                 winding += 1;
             }
-        } else if b[1] <= q[1] && side < 0.0 {
+        } else if side < 0.0 {
             winding -= 1;
         }
     }
@@ -80,10 +85,13 @@ pub fn overlap(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
     let nx = ((hi[0] - lo[0]) / PHASE_CELL_DEG).ceil() as usize + 1;
     let ny = ((hi[1] - lo[1]) / PHASE_CELL_DEG).ceil() as usize + 1;
     let (mut both, mut either) = (0usize, 0usize);
-    for i in 0..nx {
-        for j in 0..ny {
-            let q = [lo[0] + (i as f64 + 0.5) * PHASE_CELL_DEG, lo[1] + (j as f64 + 0.5) * PHASE_CELL_DEG];
-            let (ia, ib) = (inside(a, q), inside(b, q));
+    // Row by row: only the few edges that cross a row are tested for its cells.
+    for j in 0..ny {
+        let y = lo[1] + (j as f64 + 0.5) * PHASE_CELL_DEG;
+        let (ea, eb) = (edges_crossing(a, y), edges_crossing(b, y));
+        for i in 0..nx {
+            let q = [lo[0] + (i as f64 + 0.5) * PHASE_CELL_DEG, y];
+            let (ia, ib) = (inside(&ea, q), inside(&eb, q));
             both += usize::from(ia && ib);
             either += usize::from(ia || ib);
         }
