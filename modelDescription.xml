@@ -122,7 +122,7 @@
     <ScalarVariable name="body.shank_mass_kg" valueReference="1012" description="Shank mass, each leg (derived: 1.76 foot units; minus 0.085 kg without one tendon set, assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="kg" start="0.138" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <ScalarVariable name="body.sole_radius_m" valueReference="1013" description="Radius of a rocker sole: a circular arc through the heel and the toe joint, bulging below them; its lowest point is the foot&apos;s contact from the heel to the toe joint (assumed; the paper gives the foot&apos;s lengths, not its shape; 0 = flat, the defaults; docs/calibration.md). Source: assumed, calibrated." causality="parameter" variability="fixed">
+    <ScalarVariable name="body.sole_radius_m" valueReference="1013" description="Radius of a rocker sole: a circular arc through the heel and the toe joint, bulging below them; its lowest point is the foot&apos;s contact from the heel to the toe joint (assumed; the paper gives the foot&apos;s lengths, not its shape; 0 = flat; fitted by the rocker searches of docs/calibration.md). Source: assumed, calibrated." causality="parameter" variability="fixed">
       <Real unit="m" start="0.10274" min="0" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="body.thigh_com_fraction" valueReference="1014" description="Thigh centre of mass as a fraction of its length from the hip (assumed; 0.5 = uniform; the knee motor of a SOLO-style leg sits near the hip, which moves it up). Source: assumed, calibrated." causality="parameter" variability="fixed">

@@ -229,6 +229,7 @@ impl Model {
             armature: m.rotor_inertia_kgm2 * m.gear_ratio * m.gear_ratio,
         };
         let st = &c.stops;
+        let ranges = st.ranges_rad();
         let control_period = 1.0 / c.controller.rate_hz;
         let substeps = (control_period / c.protocol.physics_dt_s).round().max(1.0) as usize;
         let joint_damping = [
@@ -252,8 +253,8 @@ impl Model {
             mass_z: b.trunk_mass_kg + b.boom_mass_z_kg,
             pitch: b.trunk_pitch_deg.to_radians(),
             gravity: b.gravity_mps2,
-            joint_min: st.ranges_rad().map(|r| r.0),
-            joint_max: st.ranges_rad().map(|r| r.1),
+            joint_min: ranges.map(|r| r.0),
+            joint_max: ranges.map(|r| r.1),
             stop_stiffness: st.stiffness_nm_per_rad,
             stop_damping: st.damping_nms_per_rad,
             viscous_friction,

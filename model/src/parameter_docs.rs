@@ -90,7 +90,7 @@ pub const PARAMETERS: &[ParameterDoc] = &[
     p("body.ankle_height_m", Derived, "Ankle axis above the sole (derived: foot height 1 unit = 27.5 mm)."),
     calibrated(
         "body.sole_radius_m",
-        "Radius of a rocker sole: a circular arc through the heel and the toe joint, bulging below them; its lowest point is the foot's contact from the heel to the toe joint (assumed; the paper gives the foot's lengths, not its shape; 0 = flat, the defaults; docs/calibration.md).",
+        "Radius of a rocker sole: a circular arc through the heel and the toe joint, bulging below them; its lowest point is the foot's contact from the heel to the toe joint (assumed; the paper gives the foot's lengths, not its shape; 0 = flat; fitted by the rocker searches of docs/calibration.md).",
     ),
     calibrated(
         "body.thigh_com_fraction",

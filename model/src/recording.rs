@@ -181,16 +181,15 @@ impl Recording {
         sample_values(out, ctrl, |x| row.next().expect("row matches channels::all").push(x));
     }
 
-    /// For each channel of [`channels::all`], the column of this recording that records it (a
-    /// recording of some of the simulated channels, in any order).
-    pub fn slots(&self) -> Vec<Option<usize>> {
-        channels::all().iter().map(|c| self.names.iter().position(|n| n == c)).collect()
-    }
-
-    /// The pairs (channel of [`channels::all`], column of this recording) of the channels this
-    /// recording records, for [`Recording::push_selected`].
+    /// The pairs (channel of [`channels::all`], column of this recording), in channel order, of the
+    /// channels this recording records (a recording of some of the simulated channels, in any
+    /// order), for [`Recording::push_selected`].
     pub fn selection(&self) -> Vec<(usize, usize)> {
-        self.slots().iter().enumerate().filter_map(|(k, c)| c.map(|c| (k, c))).collect()
+        channels::all()
+            .iter()
+            .enumerate()
+            .filter_map(|(k, c)| Some((k, self.names.iter().position(|n| n == c)?)))
+            .collect()
     }
 
     /// Appends one row to a recording of some of the simulated channels (`selected` from

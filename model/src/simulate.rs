@@ -10,7 +10,7 @@ use crate::conventions::{MOTORS, Side, q_index};
 use crate::error::StepError;
 use crate::model::Model;
 use crate::plant::{Inputs, Outputs, Plant, standing_state};
-use crate::recording::Recording;
+use crate::recording::{Recording, channels};
 
 /// The names of the ways a walk ends, as every output writes them (summaries, sweep tables, logs).
 pub mod outcome_names {
@@ -166,11 +166,11 @@ pub fn run_into(
     let mut sim = Simulation::new(config);
     let period = sim.controller.settings.period;
     let ticks = (duration / period).round() as u64;
-    let slots = recording.slots();
     let selected = recording.selection();
     let filled = selected.len();
     assert_eq!(filled, recording.names.len(), "every column of the recording must be a simulated channel");
-    let every_channel = filled == slots.len() && slots.iter().enumerate().all(|(k, c)| *c == Some(k));
+    // Every channel, each in its own column: the row is pushed whole.
+    let every_channel = filled == channels::COUNT && selected.iter().all(|&(k, c)| k == c);
     recording.clear();
     recording.reserve(ticks as usize + 1);
     let fall_height = config.protocol.fall_hip_height_m;

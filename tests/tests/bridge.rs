@@ -107,11 +107,9 @@ fn speed(recording: &Path) -> f64 {
     analyze_summary(recording, &["--transient", "13"])["speed_mps"].as_f64().unwrap()
 }
 
-/// The touch-downs (ms, both legs) that `ecowalker analyze` with `args` finds in the recording `csv`.
-fn touch_downs_ms(csv: &Path, args: &[&str]) -> Vec<i64> {
-    let json = csv.with_extension("curves.json");
-    run_ok(ecowalker().arg("analyze").arg(csv).args(args).arg("--curves-json").arg(&json));
-    let curves = read_json(&json);
+/// The touch-downs (ms, both legs) in the curves JSON `ecowalker analyze --curves-json` wrote.
+fn touch_downs_ms(curves_json: &Path) -> Vec<i64> {
+    let curves = read_json(curves_json);
     curves["touch_down_s"].as_array().unwrap().iter().map(|t| (t.as_f64().unwrap() * 1000.0).round() as i64).collect()
 }
 
@@ -240,8 +238,12 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     assert!((v - v0).abs() / v0 < 0.05, "speed through the bridge {v} vs simulate {v0}");
     // What the bridge itself recorded (the joints' motors, the ankle and boom encoders) is analysed
     // as a simulated walk is, and says what the robot's ground truth says.
-    let own = analyze_summary(&rec, &["--config", "gas-sol", "--transient", "5"]);
-    let truth_summary = analyze_summary(&truth, &["--transient", "5"]);
+    let (own_curves, truth_curves) = (rec.with_extension("curves.json"), truth.with_extension("curves.json"));
+    let own = analyze_summary(
+        &rec,
+        &["--config", "gas-sol", "--transient", "5", "--curves-json", own_curves.to_str().unwrap()],
+    );
+    let truth_summary = analyze_summary(&truth, &["--transient", "5", "--curves-json", truth_curves.to_str().unwrap()]);
     // (The motor-equation CoT: the bridge's comes from the measured current and rate, quantised by
     // the packets.)
     let motor_cot = own["analysis"]["motor_equation"]["cot_total"].as_f64().unwrap();
@@ -252,10 +254,7 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     // ankle power: 0.73 % for one shift among 29 touch-downs (seen in 2 of 12 sessions, where the
     // speed and CoT still agreed to 0.2 %). The amplification is held to 0.5 % when every
     // touch-down agrees, with 0.8 % more per shifted one.
-    let (own_td, truth_td) = (
-        touch_downs_ms(&rec, &["--config", "gas-sol", "--transient", "5"]),
-        touch_downs_ms(&truth, &["--transient", "5"]),
-    );
+    let (own_td, truth_td) = (touch_downs_ms(&own_curves), touch_downs_ms(&truth_curves));
     assert_eq!(own_td.len(), truth_td.len(), "touch-downs: bridge {own_td:?}, truth {truth_td:?}");
     assert!(own_td.iter().zip(&truth_td).all(|(a, b)| (a - b).abs() <= 1), "bridge {own_td:?}, truth {truth_td:?}");
     let shifted = own_td.iter().zip(&truth_td).filter(|(a, b)| a != b).count();
