@@ -287,7 +287,7 @@
     <ScalarVariable name="protocol.initial_speed_mps" valueReference="1067" description="Initial fore-aft trunk speed (assumed start state). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="m/s" start="0" min="-10" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="protocol.physics_dt_s" valueReference="1068" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README). Source: protocol." causality="parameter" variability="fixed">
+    <ScalarVariable name="protocol.physics_dt_s" valueReference="1068" description="Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %: docs/results.md). Source: protocol." causality="parameter" variability="fixed">
       <Real unit="s" start="0.0005" min="1e-6" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="start.left_hip_rad" valueReference="50" description="left hip angle at the start (the paper&apos;s signs); by default the configuration&apos;s documented start pose, the CPG&apos;s reference at its initial phase (as `ecowalker simulate` starts)" causality="parameter" variability="fixed">

@@ -37,22 +37,20 @@ export RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1
 export CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_STRIP=debuginfo
 # rustup's environment would make Debian's cargo call rustup's compiler.
 unset RUSTUP_TOOLCHAIN CARGO_BUILD_TARGET
-
-build() { # TARGET -> builds the cdylib
-  /usr/bin/cargo build --quiet --release --locked -p ecowalker-fmu --lib --target "$1" \
-    -Zbuild-std=std,panic_abort --target-dir "$target_dir" >&2
-}
+# test-all.sh's clippy-driver is rustup's and cannot drive Debian's compiler.
+unset RUSTC_WORKSPACE_WRAPPER CLIPPY_ARGS
 
 export CARGO_TARGET_X86_64_WIN7_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc
 export CC_x86_64_win7_windows_gnu=x86_64-w64-mingw32-gcc AR_x86_64_win7_windows_gnu=x86_64-w64-mingw32-ar
 export BINDGEN_EXTRA_CLANG_ARGS_x86_64_win7_windows_gnu="-isystem $clang_include --target=x86_64-w64-mingw32"
-echo "build-fmu-platforms: x86_64-win7-windows-gnu" >&2
-build x86_64-win7-windows-gnu
-
 export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
 export CC_aarch64_unknown_linux_gnu=aarch64-linux-gnu-gcc AR_aarch64_unknown_linux_gnu=aarch64-linux-gnu-ar
-echo "build-fmu-platforms: aarch64-unknown-linux-gnu" >&2
-build aarch64-unknown-linux-gnu
+# Both targets in one cargo call: the build scripts and proc macros (bindgen above all) are compiled
+# once for both, and the two standard libraries and crate graphs keep both cores busy.
+echo "build-fmu-platforms: x86_64-win7-windows-gnu and aarch64-unknown-linux-gnu" >&2
+/usr/bin/cargo build --quiet --release --locked -p ecowalker-fmu --lib \
+  --target x86_64-win7-windows-gnu --target aarch64-unknown-linux-gnu \
+  -Zbuild-std=std,panic_abort --target-dir "$target_dir" >&2
 
 echo "x86_64-windows=$target_dir/x86_64-win7-windows-gnu/release/ecowalker_fmu.dll"
 echo "aarch64-linux=$target_dir/aarch64-unknown-linux-gnu/release/libecowalker_fmu.so"

@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
 """Run an EcoWalker sweep's shards on a Dask cluster.
 
-Each shard is one Dask task that runs `ecowalker sweep --spec SPEC --out OUT --shard I/N` on a worker
+Each shard is one Dask task that runs `ecowalker sweep --spec SPEC --out-dir OUT --shard I/N` on a worker
 (the workers must see the same `ecowalker` program, spec and output folder: a laptop, or a cluster's
 shared file system). A failed task (a non-zero exit) is retried; because a shard computes only the
 points the folder is missing, a retry redoes only what was lost.
 
     # a laptop: a LocalCluster with one worker per core
-    python scripts/dask_sweep.py --spec sweep.json --out sweep-out --shards 8
+    python scripts/dask_sweep.py --spec sweep.json --out-dir sweep-out --shards 8
 
     # a running scheduler (e.g. `dask scheduler` plus `dask worker` processes)
-    python scripts/dask_sweep.py --spec sweep.json --out sweep-out --shards 8 --scheduler tcp://10.0.0.1:8786
+    python scripts/dask_sweep.py --spec sweep.json --out-dir sweep-out --shards 8 --scheduler tcp://10.0.0.1:8786
 
     # a batch cluster through dask-jobqueue (pip install dask-jobqueue), in your own script:
     #   from dask_jobqueue import SLURMCluster
@@ -33,7 +33,7 @@ from dask.distributed import Client, LocalCluster, as_completed
 
 def run_shard(program, spec, out, index, count, threads):
     """One shard, on a worker. Raises (so that Dask retries) when the program fails."""
-    cmd = [program, "sweep", "--spec", spec, "--out", out, "--shard", f"{index}/{count}"]
+    cmd = [program, "sweep", "--spec", spec, "--out-dir", out, "--shard", f"{index}/{count}"]
     if threads:
         cmd += ["--threads", str(threads)]
     done = subprocess.run(cmd, capture_output=True, text=True)
@@ -57,7 +57,7 @@ def run(client, spec, out, shards, threads=1, retries=2, program="ecowalker"):
             failed.append(str(e))
             print(f"FAILED: {e}", file=sys.stderr, flush=True)
     status = subprocess.run(
-        [program, "sweep", "status", "--spec", spec, "--out", out, "--json"], capture_output=True, text=True, check=True
+        [program, "sweep", "status", "--spec", spec, "--out-dir", out, "--json", "-"], capture_output=True, text=True, check=True
     )
     report = json.loads(status.stdout)
     report["failed_shards"] = failed
@@ -67,7 +67,7 @@ def run(client, spec, out, shards, threads=1, retries=2, program="ecowalker"):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--spec", required=True)
-    p.add_argument("--out", required=True)
+    p.add_argument("--out-dir", dest="out", required=True)
     p.add_argument("--shards", type=int, required=True)
     p.add_argument("--scheduler", help="address of a running Dask scheduler (default: start a LocalCluster)")
     p.add_argument("--workers", type=int, default=None, help="LocalCluster workers (default: one per core)")

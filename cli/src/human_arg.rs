@@ -4,14 +4,15 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use ecowalker_io::human_data;
+use ecowalker_io::{human_data, human_fetch};
 use ecowalker_model::human::HumanReference;
 
 #[derive(clap::Args, Debug, Clone)]
 pub struct HumanArgs {
-    /// The human reference walk's raw data (GaitAnalysisToolKit's rawdata.txt; default: where
-    /// scripts/fetch-human-reference.sh puts it). Without the default file the human comparison is
-    /// left out with a note; a file named here must exist.
+    /// The human reference walk's raw data (GaitAnalysisToolKit's rawdata.txt). Default: the copy
+    /// in the per-user data folder ($ECOWALKER_DATA_DIR, else ~/.local/share/ecowalker), fetched
+    /// from PyPI with pip on first use; when it cannot be fetched (offline) the comparison is left
+    /// out with a one-line note. A file named here must exist.
     #[arg(long, value_name = "RAWDATA_TXT")]
     pub human_data: Option<PathBuf>,
     /// The human subject's body mass, kg (the toolkit's subject: 67.2 kg).
@@ -49,16 +50,10 @@ impl HumanArgs {
         }
         let path = match &self.human_data {
             Some(p) => p.clone(),
-            None => {
-                let p = human_data::default_path(std::path::Path::new(""));
-                if !p.exists() {
-                    return Ok(Human::Missing(format!(
-                        "no human reference at {} (scripts/fetch-human-reference.sh fetches it)",
-                        p.display()
-                    )));
-                }
-                p
-            }
+            None => match fetched_reference() {
+                Ok(p) => p,
+                Err(e) => return Ok(Human::Missing(format!("left out: {e}"))),
+            },
         };
         Ok(Human::Loaded(Box::new(human_data::load_reference(
             &path,
@@ -75,4 +70,15 @@ impl HumanArgs {
             Human::Missing(why) => Err(crate::bad_input!("{why}")),
         }
     }
+}
+
+/// The human reference's raw data in the per-user data folder, fetched first when it is not there
+/// (saying so on stderr, as the download takes a few seconds once).
+pub fn fetched_reference() -> Result<PathBuf, human_fetch::FetchError> {
+    human_fetch::ensure(|dir| {
+        eprintln!(
+            "fetching the human reference walk (GaitAnalysisToolKit 0.2.0, from PyPI with pip) into {}",
+            dir.display()
+        )
+    })
 }

@@ -35,56 +35,94 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Walk the robot (the paper's protocol by default), print the paper-style table, write the recording.
+    #[command(after_help = "Examples:\n  \
+        ecowalker simulate                                  # GAS+SOL, 120 s, the table only\n  \
+        ecowalker simulate --config sol --out sol.csv --rrd sol.rrd --json sol.json\n  \
+        ecowalker simulate --set springs.k_sol_n_per_mm=5 --duration 40 --rerun")]
     Simulate(commands::simulate::Args),
     /// Analyse an existing recording (simulated or from the robot) as the paper's Methods say.
+    #[command(after_help = "Examples:\n  \
+        ecowalker analyze run.csv                           # the configuration saved beside it\n  \
+        ecowalker analyze robot.csv --config sol --transient 10 --json summary.json")]
     Analyze(commands::analyze::Args),
     /// Print steps per second and the real-time factor of the plant and of the closed loop.
+    #[command(after_help = "Examples:\n  \
+        ecowalker bench\n  \
+        ecowalker bench --config sol --repeat 3 --fmu-dir target/fmu")]
     Bench(commands::bench::Args),
     /// Print a configuration as JSON (a starting point for your own file).
+    #[command(after_help = "Examples:\n  \
+        ecowalker config --config sol > my-robot.json       # edit, then --config my-robot.json\n  \
+        ecowalker config --explain                          # every key: value, unit, range, source")]
     Config(commands::config::Args),
     /// Show recordings in Rerun (overlaid, in the paper's colours).
+    #[command(after_help = "Examples:\n  \
+        ecowalker view run.csv sol.csv                      # spawns a viewer\n  \
+        ecowalker view run.csv --out run.rrd                # then: rerun run.rrd\n  \
+        ecowalker view run.csv --rerun                      # to a running viewer")]
     View(commands::view::Args),
     /// Package the plant and the controller as FMI 2.0 / 3.0 co-simulation FMUs and an SSP system.
+    #[command(after_help = "Examples:\n  \
+        ecowalker fmu build                                 # target/fmu/fmi2, fmi3, EcoWalker.ssp\n  \
+        ecowalker fmu build --dist dist                     # every artifact, with sums and a README\n  \
+        ecowalker fmu cosim --duration 20\n  \
+        ecowalker fmu parameters --config tuned.json --component controller")]
     Fmu(commands::fmu::Args),
-    /// Run the controller FMU on the robot through the ODRI master board (raw Ethernet).
-    ///
-    /// Tested against the virtual robot only (`ecowalker virtual-robot`), never on hardware yet. For a
-    /// first run on the robot: lift it so the feet swing free, set a low current_limit_a (about 1 A)
-    /// in robot.json, hold it in the start pose that `ecowalker bridge-robot` prints (the zero-pose
-    /// calibration reads every offset there), run a few seconds with --rerun and check that every
-    /// joint follows its reference with the right sign; docs/hw-bridge.md lists the steps. Every
-    /// failure ends in the safe mode (zero current with damping, then disable) and exit code 3.
-    Bridge(commands::bridge::BridgeArgs),
-    /// Answer as the robot's master board, over the plant model (to try the bridge without hardware).
-    VirtualRobot(commands::bridge::VirtualArgs),
-    /// Print the default robot description (robot.json) for `bridge --robot`.
-    BridgeRobot(commands::bridge::RobotArgs),
+    /// The robot: run the controller FMU on it through the ODRI master board, a virtual robot that
+    /// answers in the board's place, and the robot description (robot.json).
+    #[command(subcommand)]
+    Bridge(commands::bridge::Command),
     /// Run a parameter sweep (grid, Sobol, Latin hypercube) on all cores, a shard of it, or on Slurm.
+    #[command(after_help = "Examples:\n  \
+        ecowalker sweep --spec sweeps/stiffness-map.json --out-dir map-out\n  \
+        ecowalker sweep status --out-dir map-out\n  \
+        ecowalker sweep map --out-dir map-out --png map.png")]
     Sweep(commands::sweep::Args),
-    /// Tune the CPG parameters for speed or cost of transport (CMA-ES with restarts).
+    /// Tune the CPG parameters for speed, cost of transport or human-likeness (CMA-ES with restarts).
+    #[command(after_help = "Examples:\n  \
+        ecowalker tune --config sol --objective speed --out tuned.json\n  \
+        ecowalker tune --config gas-sol --objective human-likeness --evals 500 --out human.json")]
     Tune(commands::tune::Args),
     /// Walk each configuration's robustness set: friction 0.5-1.2, perturbed starts, each assumed
     /// parameter -10 %/+10 %, physics steps 0.25 / 1 ms.
+    #[command(after_help = "Examples:\n  \
+        ecowalker robustness                                # the whole set, 291 walks\n  \
+        ecowalker robustness --configs sol --quick --json robustness.json")]
     Robustness(commands::robustness::Args),
     /// Print a generated table of the README or the docs (results, Table IV's errors, robustness,
     /// step, tuning, parameters) as Markdown; --check FILE fails when a table of FILE is stale,
-    /// --update FILE rewrites them.
+    /// --update FILE rewrites them. A maintainer's command: hidden from the help.
+    #[command(hide = true)]
     Figures(commands::figures::Args),
     /// Analyse the human reference walk (2D inverse dynamics of one person's markers and force
     /// plate, docs/human.md): its cycle-averaged figures, per-sample CSV and JSON.
+    #[command(after_help = "Examples:\n  \
+        ecowalker human                                     # fetches the data once, prints its figures\n  \
+        ecowalker human --out human.csv --json human.json\n  \
+        ecowalker human --fetch                             # only fetch; prints the folder")]
     Human(commands::human::Args),
     /// The gait's stability: Floquet multipliers of its return map on a section at a fixed CPG phase
     /// (with the step checked by halving) and a sampled basin of attraction (PNG, Rerun, JSON).
+    #[command(after_help = "Examples:\n  \
+        ecowalker stability --config sol --png basin.png\n  \
+        ecowalker stability --samples 0 --json multipliers.json    # no basin")]
     Stability(commands::stability::Args),
     /// Fit configuration parameters to targets (Table IV, a recording, the human reference) under
     /// hard constraints, with CMA-ES; a Parquet log (resumable, shardable), the fitted files, a report.
+    #[command(after_help = "Examples:\n  \
+        ecowalker calibrate --spec sweeps/calibration/planted.json --out-dir planted-out\n  \
+        ecowalker calibrate --spec my-robot.json --search 0/4   # one of four independent searches")]
     Calibrate(commands::calibrate::Args),
     /// Print the shell completions of this program (bash, zsh, fish, elvish, powershell).
+    #[command(after_help = "Examples:\n  \
+        ecowalker completions bash > ~/.local/share/bash-completion/completions/ecowalker")]
     Completions {
         #[arg(value_enum)]
         shell: clap_complete::Shell,
     },
     /// Write the manual pages of this program and of each command into a folder (man pages, roff).
+    #[command(after_help = "Examples:\n  \
+        ecowalker man --out-dir ~/.local/share/man/man1")]
     Man {
         #[arg(long, default_value = "target/man")]
         out_dir: std::path::PathBuf,
@@ -110,9 +148,7 @@ fn main() -> ExitCode {
         Command::Config(a) => commands::config::run(a),
         Command::View(a) => commands::view::run(a),
         Command::Fmu(a) => commands::fmu::run(a),
-        Command::Bridge(a) => commands::bridge::run_bridge(a),
-        Command::VirtualRobot(a) => commands::bridge::run_virtual(a),
-        Command::BridgeRobot(a) => commands::bridge::robot_json(a),
+        Command::Bridge(c) => commands::bridge::run(c),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Tune(a) => commands::tune::run(a),
         Command::Robustness(a) => commands::robustness::run(a),

@@ -1,6 +1,6 @@
 //! What every walking command does around its walk: a progress bar over simulated seconds, the
 //! recording written with its configuration beside it, the analysis printed as the paper's table
-//! and written as the JSON summary (`simulate`, `fmu cosim`, `virtual-robot`).
+//! and written as the JSON summary (`simulate`, `fmu cosim`, `bridge virtual-robot`).
 
 use std::path::Path;
 

@@ -7,10 +7,11 @@
 //! (FMI's state machine, once for both standards), `state_calls` (the FMU-state calls, likewise),
 //! [`fmi2`] / [`fmi3`] (the C ABIs), [`description`]
 //! (modelDescription.xml), [`platform`] (the binaries' platforms), [`package`] (the .fmu and .ssp
-//! archives).
+//! archives), [`dist`] (the downloadable set: archives, a README for FMU users, SHA-256 sums).
 
 pub mod controller;
 pub mod description;
+pub mod dist;
 mod ffi;
 pub mod fmi2;
 pub mod fmi3;

@@ -52,6 +52,12 @@ impl Library {
     /// Reads a library file and checks that it is built for `platform`.
     pub fn read(platform: Platform, path: &Path) -> Result<Library, PackageError> {
         let bytes = std::fs::read(path).map_err(|source| PackageError::Library { path: path.to_path_buf(), source })?;
+        Library::from_bytes(platform, bytes, path)
+    }
+
+    /// A library already in memory (the one built into the program); `origin` names it in errors.
+    pub fn from_bytes(platform: Platform, bytes: Vec<u8>, origin: &Path) -> Result<Library, PackageError> {
+        let path = origin;
         match Platform::of_library(&bytes) {
             Some(p) if p == platform => Ok(Library { platform, bytes }),
             other => Err(PackageError::WrongPlatform {
@@ -204,7 +210,7 @@ fn system_structure(plant: &Component, controller: &Component) -> String {
     text
 }
 
-fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PackageError> {
+pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PackageError> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|source| PackageError::Write { path: dir.to_path_buf(), source })?;
     }
@@ -213,16 +219,16 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PackageError> {
 
 /// Writes the four FMUs and the SSP under `out_dir`, each carrying the libraries given (one per
 /// platform); returns the paths written.
-pub fn build_all(libraries: &[(Platform, PathBuf)], out_dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
+pub fn build_all(libraries: Vec<Library>, out_dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
     if libraries.is_empty() {
         return Err(PackageError::NoLibrary);
     }
     let mut lib: Vec<Library> = Vec::new();
-    for (platform, path) in libraries {
-        if lib.iter().any(|l| l.platform == *platform) {
-            return Err(PackageError::DuplicatePlatform(platform.name()));
+    for library in libraries {
+        if lib.iter().any(|l| l.platform == library.platform) {
+            return Err(PackageError::DuplicatePlatform(library.platform.name()));
         }
-        lib.push(Library::read(*platform, path)?);
+        lib.push(library);
     }
     lib.sort_by_key(|l| l.platform);
     let mut written = Vec::new();

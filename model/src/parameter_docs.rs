@@ -251,7 +251,7 @@ pub const PARAMETERS: &[ParameterDoc] = &[
     p(
         "protocol.physics_dt_s",
         Protocol,
-        "Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %, README).",
+        "Physics step; the controller period must be a whole multiple of it (0.5 ms: halving it changes speed and CoT by under 1 %: docs/results.md).",
     ),
     p("protocol.duration_s", Paper, "Walk duration (paper: 120 s)."),
     p(

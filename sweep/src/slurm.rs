@@ -63,7 +63,7 @@ pub fn script(o: &ScriptOptions) -> Result<String, Error> {
     s.push_str("# whole array) computes only the points its shard still misses. Threads: $SLURM_CPUS_PER_TASK.\n");
     s.push_str("set -euo pipefail\n");
     s.push_str(&format!(
-        "exec {} sweep --spec {} --out {} --shard \"${{SLURM_ARRAY_TASK_ID}}/${{SLURM_ARRAY_TASK_COUNT}}\"\n",
+        "exec {} sweep --spec {} --out-dir {} --shard \"${{SLURM_ARRAY_TASK_ID}}/${{SLURM_ARRAY_TASK_COUNT}}\"\n",
         path(&o.program)?,
         path(&o.spec)?,
         path(&o.out)?

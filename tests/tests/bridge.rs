@@ -57,7 +57,7 @@ impl Link {
         Command::new("ip")
             .args(["netns", "exec", &self.b])
             .arg(exe())
-            .args(["virtual-robot", "--iface", "vb"])
+            .args(["bridge", "virtual-robot", "--iface", "vb"])
             .args(args)
             .stdout(Stdio::null())
             .stderr(Stdio::piped())
@@ -71,7 +71,7 @@ impl Link {
         Command::new("ip")
             .args(["netns", "exec", &self.a])
             .arg(exe())
-            .args(["bridge", "--fmu"])
+            .args(["bridge", "run", "--fmu"])
             .arg(fmu)
             .args(["--iface", "va"])
             .args(args)
@@ -223,8 +223,8 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     let (truth, rec, rrd) =
         (dir.path().join("truth.csv"), dir.path().join("bridge.csv"), dir.path().join("bridge.rrd"));
     let (bridge, robot) =
-        retry_stalls("walk", "w", &["--duration", "25", "--record", truth.to_str().unwrap()], &rec, |link| {
-            link.bridge(&["--duration", "20", "--record", rec.to_str().unwrap(), "--rrd", rrd.to_str().unwrap()])
+        retry_stalls("walk", "w", &["--duration", "25", "--out", truth.to_str().unwrap()], &rec, |link| {
+            link.bridge(&["--duration", "20", "--out", rec.to_str().unwrap(), "--rrd", rrd.to_str().unwrap()])
                 .wait_with_output()
                 .unwrap()
         });
@@ -334,7 +334,7 @@ fn faulty_bridge(
         args.extend(["--fault", f]);
     }
     let bridge = |link: &Link| {
-        let mut all = vec!["--duration", "4", "--record", rec.to_str().unwrap()];
+        let mut all = vec!["--duration", "4", "--out", rec.to_str().unwrap()];
         all.extend(bridge_args);
         let child = link.bridge(&all);
         std::thread::sleep(Duration::from_millis(1500));
@@ -423,7 +423,7 @@ fn the_fmi3_controller_fmu_drives_the_robot_too() {
     let (bridge, robot) = session("f", &["--duration", "24", "--lockstep"], |link| {
         link.bridge_with(
             &controller_fmu("fmi3"),
-            &["--robot", robot_file, "--duration", "20", "--record", rec.to_str().unwrap()],
+            &["--robot", robot_file, "--duration", "20", "--out", rec.to_str().unwrap()],
         )
         .wait_with_output()
         .unwrap()
@@ -454,12 +454,11 @@ fn a_lockstep_session_is_the_same_when_the_machine_stalls_both_programs() {
     let robot_file = lockstep_robot(dir.path(), "gas-sol");
     let run = |name: &str, stall: bool| {
         let (truth, rec) = (dir.path().join(format!("{name}-truth.csv")), dir.path().join(format!("{name}.csv")));
-        let robot_args = ["--duration", "12", "--lockstep", "--record", truth.to_str().unwrap()];
+        let robot_args = ["--duration", "12", "--lockstep", "--out", truth.to_str().unwrap()];
         let link = Link::new(&format!("s{name}"));
         let robot = link.robot(&robot_args);
         std::thread::sleep(Duration::from_millis(300));
-        let bridge_args =
-            ["--robot", robot_file.to_str().unwrap(), "--duration", "10", "--record", rec.to_str().unwrap()];
+        let bridge_args = ["--robot", robot_file.to_str().unwrap(), "--duration", "10", "--out", rec.to_str().unwrap()];
         let mut bridge = link.bridge(&bridge_args);
         let mut stalls = 0;
         // `ip netns exec` execs the program: these pids are the robot's and the bridge's.
@@ -491,13 +490,13 @@ fn a_lockstep_session_is_the_same_when_the_machine_stalls_both_programs() {
     assert!(rec == stalled_rec, "the bridge's recording differs after the stalls");
 }
 
-/// The robot description of `config` (`ecowalker bridge-robot`) for a lock-step session: the
+/// The robot description of `config` (`ecowalker bridge robot-json`) for a lock-step session: the
 /// bridge's deadline burst and sensor timeout raised so that the machine descheduling either program
 /// (seen: 8 s of hypervisor steal in a 25 s session, sessions after sessions) cannot end it. Never
 /// for the robot: there they are its safety.
 fn lockstep_robot(dir: &Path, config: &str) -> PathBuf {
-    let out = ecowalker().args(["bridge-robot", "--config", config]).output().unwrap();
-    assert!(out.status.success(), "bridge-robot: {}", text(&out));
+    let out = ecowalker().args(["bridge", "robot-json", "--config", config]).output().unwrap();
+    assert!(out.status.success(), "bridge robot-json: {}", text(&out));
     let mut robot: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     robot["deadline_miss_burst"] = 1_000_000.into();
     robot["sensor_timeout_s"] = 2.0.into();
@@ -536,7 +535,7 @@ fn sigint_mid_walk_stops_safely_with_a_complete_recording() {
     let dir = tempfile::tempdir().unwrap();
     let rec = dir.path().join("bridge.csv");
     let (out, robot) = retry_stalls("SIGINT", "c", &["--duration", "10"], &rec, |link| {
-        let bridge = link.bridge(&["--duration", "8", "--record", rec.to_str().unwrap()]);
+        let bridge = link.bridge(&["--duration", "8", "--out", rec.to_str().unwrap()]);
         std::thread::sleep(Duration::from_secs(3));
         // `ip netns exec` execs the program: this pid is the bridge.
         let status = Command::new("sh").args(["-c", &format!("kill -INT {}", bridge.id())]).status().unwrap();
@@ -560,31 +559,31 @@ fn bad_bridge_input_is_refused_with_a_message() {
         text(&out)
     };
     let fmu = controller_fmu("fmi2").to_str().unwrap().to_string();
-    let e = run(&["bridge", "--fmu", &fmu, "--iface", "nosuchif0", "--duration", "1"]);
+    let e = run(&["bridge", "run", "--fmu", &fmu, "--iface", "nosuchif0", "--duration", "1"]);
     assert!(e.contains("nosuchif0"), "{e}");
-    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--duration=-1"]);
+    let e = run(&["bridge", "run", "--fmu", &fmu, "--iface", "lo", "--duration=-1"]);
     assert!(e.contains("--duration"), "{e}");
     let dir = tempfile::tempdir().unwrap();
     let robot = dir.path().join("robot.json");
-    let out = ecowalker().arg("bridge-robot").output().unwrap();
+    let out = ecowalker().args(["bridge", "robot-json"]).output().unwrap();
     let mut json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     json["safe_damping_a_per_krpm"] = 5.0.into();
     std::fs::write(&robot, json.to_string()).unwrap();
-    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--robot", robot.to_str().unwrap()]);
+    let e = run(&["bridge", "run", "--fmu", &fmu, "--iface", "lo", "--robot", robot.to_str().unwrap()]);
     assert!(e.contains("safe_damping_a_per_krpm"), "{e}");
     json["safe_damping_a_per_krpm"] = 0.2.into();
     json["polarty"] = 1.into();
     std::fs::write(&robot, json.to_string()).unwrap();
-    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--robot", robot.to_str().unwrap()]);
+    let e = run(&["bridge", "run", "--fmu", &fmu, "--iface", "lo", "--robot", robot.to_str().unwrap()]);
     assert!(e.contains("polarty"), "{e}");
-    let e = run(&["virtual-robot", "--iface", "lo", "--fault", "meteor"]);
+    let e = run(&["bridge", "virtual-robot", "--iface", "lo", "--fault", "meteor"]);
     assert!(e.contains("meteor"), "{e}");
     // A parameter the controller FMU does not have, before anything is sent.
-    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--fmu-set", "controller.hip_gain_typo=1"]);
+    let e = run(&["bridge", "run", "--fmu", &fmu, "--iface", "lo", "--fmu-set", "controller.hip_gain_typo=1"]);
     assert!(e.contains("controller.hip_gain_typo"), "{e}");
-    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--fmu-set", "fault.step_error_at_s"]);
+    let e = run(&["bridge", "run", "--fmu", &fmu, "--iface", "lo", "--fmu-set", "fault.step_error_at_s"]);
     assert!(e.contains("NAME=VALUE"), "{e}");
-    let e = run(&["bridge", "--fmu", &fmu, "--iface", "lo", "--config", "/nonexistent/tuned.json"]);
+    let e = run(&["bridge", "run", "--fmu", &fmu, "--iface", "lo", "--config", "/nonexistent/tuned.json"]);
     assert!(e.contains("/nonexistent/tuned.json"), "{e}");
 }
 
@@ -689,9 +688,9 @@ fn a_configuration_file_runs_through_the_bridge_as_in_simulate() {
     // way through the bridge, not the machine's timing.
     let robot_file = lockstep_robot(dir.path(), tuned);
     let robot_file = robot_file.to_str().unwrap();
-    let robot_args = ["--duration", "25", "--config", tuned, "--record", truth.to_str().unwrap(), "--lockstep"];
+    let robot_args = ["--duration", "25", "--config", tuned, "--out", truth.to_str().unwrap(), "--lockstep"];
     let (bridge, robot) = session("t", &robot_args, |link| {
-        link.bridge(&["--robot", robot_file, "--duration", "20", "--config", tuned, "--record", rec.to_str().unwrap()])
+        link.bridge(&["--robot", robot_file, "--duration", "20", "--config", tuned, "--out", rec.to_str().unwrap()])
             .wait_with_output()
             .unwrap()
     });

@@ -19,7 +19,7 @@ fn repo() -> PathBuf {
 /// A local run of the spec, and the check that `folder` holds the same results.
 fn assert_same_as_local(dir: &Path, spec: &Path, folder: &Path) {
     let local = dir.join("local");
-    ok(ecowalker().args(["sweep", "--spec"]).arg(spec).arg("--out").arg(&local));
+    ok(ecowalker().args(["sweep", "--spec"]).arg(spec).arg("--out-dir").arg(&local));
     let (points, walked) = assert_same_sweep_results(&local, folder);
     assert_eq!(points, 6);
     eprintln!("{}: {points} points ({walked} walked) equal to the local run", folder.display());
@@ -48,11 +48,11 @@ fn a_slurm_job_array_equals_the_local_sweep() {
     ok(ecowalker()
         .args(["sweep", "slurm-script", "--shards", "3", "--cpus-per-task", "1", "--time", "00:10:00", "--spec"])
         .arg(&spec)
-        .arg("--out")
+        .arg("--out-dir")
         .arg(&out)
-        .arg("--logs")
+        .arg("--logs-dir")
         .arg(&logs)
-        .arg("--script")
+        .arg("--out")
         .arg(&job));
     let submitted =
         ok(Command::new("timeout").arg("300").args(["sbatch", "--wait"]).arg(&job).env("SLURM_CONF", &conf));
@@ -103,7 +103,7 @@ fn a_dask_scheduler_with_two_workers_equals_the_local_sweep() {
         .arg(repo().join("scripts/dask_sweep.py"))
         .arg("--spec")
         .arg(&spec)
-        .arg("--out")
+        .arg("--out-dir")
         .arg(&out)
         .args(["--shards", "4", "--wait-workers", "2", "--scheduler", &address, "--ecowalker"])
         .arg(ecowalker().get_program()));

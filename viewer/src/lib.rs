@@ -24,7 +24,7 @@ use ecowalker_model::{AnalysisError, Model, Recording};
 use rerun::RecordingStream;
 
 pub use live::LiveRun;
-pub use sink::{Destination, Output};
+pub use sink::{Destination, LOCAL_VIEWER_URL, Output};
 
 /// Why logging failed.
 #[derive(Debug, thiserror::Error)]

@@ -29,6 +29,21 @@ fn along(a: V2, b: V2, f: f64, off: f64) -> V2 {
     a + d * f + n * off
 }
 
+/// Where the four spring-tendons of a leg are drawn, from the leg's points (hip, knee, ankle, heel,
+/// toe joint, toe tip): SOL, GAS, VAS and the toe tendon, each between its two ends. A schematic
+/// (the model knows them by their pulley radii, not by attachment points), shared by the animation
+/// and the docs' drawing of the robot.
+pub fn tendon_ends(model: &Model, points: [V2; 6]) -> [(V2, V2); 4] {
+    let [h, k, a, heel, _, tip] = points;
+    let r = model.springs.r_sol;
+    [
+        (along(k, a, 0.55, -r), heel),               // SOL: back of the shank to the heel
+        (along(h, k, 0.85, -r), heel),               // GAS: back of the thigh, over the knee, to the heel
+        (along(h, k, 0.6, r), along(k, a, 0.15, r)), // VAS: front of the thigh to the shin
+        (along(h, k, 0.3, r), tip),                  // toe tendon: front of the thigh to the toe
+    ]
+}
+
 /// Sends `frames` frames of equally many strips each, with their colours and one radius; colours and
 /// radii travel with every frame, so that a viewer draws a frame fully as soon as it has it.
 fn send_frames(
@@ -104,13 +119,7 @@ pub fn log(
             body.push(LineStrip2D::from_iter([pt(h, dx), pt(k, dx), pt(a, dx), pt(heel, dx), pt(ball, dx), pt(a, dx)]));
             body.push(LineStrip2D::from_iter([pt(ball, dx), pt(tip, dx)]));
             body_colors.extend([shade, shade]);
-            let r = model.springs.r_sol;
-            let tendons = [
-                (along(k, a, 0.55, -r), heel),               // SOL: back of the shank to the heel
-                (along(h, k, 0.85, -r), heel),               // GAS: back of the thigh, over the knee, to the heel
-                (along(h, k, 0.6, r), along(k, a, 0.15, r)), // VAS: front of the thigh to the shin
-                (along(h, k, 0.3, r), tip),                  // toe tendon: front of the thigh to the toe
-            ];
+            let tendons = tendon_ends(model, [h, k, a, heel, ball, tip]);
             for (t, (p0, p1)) in tendons.iter().enumerate() {
                 springs.push(LineStrip2D::from_iter([pt(*p0, dx), pt(*p1, dx)]));
                 let f = forces[s].map_or(0.0, |f| f[t][i]);

@@ -12,6 +12,8 @@ use crate::ViewerError;
 
 /// Application id of every EcoWalker recording.
 pub const APP_ID: &str = "ecowalker";
+/// Where a viewer started with `rerun` on this machine listens: the `--rerun` flags' default.
+pub const LOCAL_VIEWER_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
 
 /// A destination for logged data.
 #[derive(Debug, Clone, PartialEq)]

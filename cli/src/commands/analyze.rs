@@ -20,13 +20,13 @@ pub struct Args {
     pub config: ConfigArgs,
     #[command(flatten)]
     pub human: HumanArgs,
-    /// Start-up transient to skip, s (default: the configuration's, 20 s, but at most a quarter of a
+    /// Start-up transient to skip, in seconds (default: the configuration's, 20 s, but at most a quarter of a
     /// shorter recording).
     #[arg(long)]
     pub transient: Option<f64>,
     /// JSON summary to write.
-    #[arg(long)]
-    pub summary_json: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.json")]
+    pub json: Option<PathBuf>,
     /// JSON of the cycle-averaged curves (mean and SD over 0-100 % of the cycle) to write.
     #[arg(long)]
     pub curves_json: Option<PathBuf>,
@@ -51,7 +51,7 @@ pub fn run(args: Args) -> Result<()> {
         None => Outcome::Walked,
     };
     table::print(&config, &a.summary, &human)?;
-    if let Some(path) = &args.summary_json {
+    if let Some(path) = &args.json {
         let duration = t[t.len() - 1] - t[0];
         write_json(path, &table::summary_json(&config, &outcome, duration, Some(&a.summary), None))?;
     }

@@ -1,5 +1,6 @@
-//! `ecowalker bridge` and `ecowalker virtual-robot`: the controller FMU on the robot through the ODRI
-//! master board, and the virtual robot that answers in the board's place.
+//! `ecowalker bridge run`, `bridge virtual-robot` and `bridge robot-json`: the controller FMU on the
+//! robot through the ODRI master board, the virtual robot that answers in the board's place, and the
+//! robot description both read.
 
 use std::path::PathBuf;
 
@@ -15,6 +16,39 @@ use ecowalker_viewer::{Destination, LiveRun};
 
 use crate::commands::simulate::write_json;
 
+/// The hardware commands, under one name.
+#[derive(clap::Subcommand)]
+pub enum Command {
+    /// Run the controller FMU on the robot through the ODRI master board (raw Ethernet).
+    ///
+    /// Tested against the virtual robot only (`ecowalker bridge virtual-robot`), never on hardware
+    /// yet. For a first run on the robot: lift it so the feet swing free, set a low current_limit_a
+    /// (about 1 A) in robot.json, hold it in the start pose that `ecowalker bridge robot-json`
+    /// prints (the zero-pose calibration reads every offset there), run a few seconds with --rerun
+    /// and check that every joint follows its reference with the right sign; docs/hw-bridge.md lists
+    /// the steps. Every failure ends in the safe mode (zero current with damping, then disable) and
+    /// exit code 3.
+    #[command(after_help = "Examples:\n  \
+        ecowalker bridge run --fmu target/fmu/fmi2/EcoWalkerController.fmu --iface eth0 --duration 5 --rerun\n  \
+        ecowalker bridge run --fmu EcoWalkerController.fmu --iface eth0 --robot robot.json --config sol --out run.csv")]
+    Run(BridgeArgs),
+    /// Answer as the robot's master board, over the plant model (to try the bridge without hardware).
+    #[command(after_help = "Example (two network namespaces joined by a veth pair, as the tests do):\n  \
+        ecowalker bridge virtual-robot --iface veth1 --duration 20 --out truth.csv")]
+    VirtualRobot(VirtualArgs),
+    /// Print the default robot description (robot.json) for `bridge run --robot`.
+    #[command(after_help = "Example:\n  ecowalker bridge robot-json > robot.json")]
+    RobotJson(RobotArgs),
+}
+
+pub fn run(command: Command) -> Result<()> {
+    match command {
+        Command::Run(a) => run_bridge(a),
+        Command::VirtualRobot(a) => run_virtual(a),
+        Command::RobotJson(a) => robot_json(a),
+    }
+}
+
 #[derive(clap::Args)]
 pub struct BridgeArgs {
     /// The controller FMU (FMI 2.0 or 3.0).
@@ -23,7 +57,7 @@ pub struct BridgeArgs {
     /// Network interface of the master board (raw Ethernet; needs root or CAP_NET_RAW).
     #[arg(long)]
     iface: String,
-    /// Wiring, calibration and limits (default: EcoWalker's, see `ecowalker bridge-robot`).
+    /// Wiring, calibration and limits (default: EcoWalker's, see `ecowalker bridge robot-json`).
     #[arg(long)]
     robot: Option<PathBuf>,
     /// The configuration whose controller section the FMU runs (its CPG and PD values), set on the
@@ -39,13 +73,13 @@ pub struct BridgeArgs {
     duration: f64,
     /// Recording to write while running (CSV, simulate's column names for what the bridge
     /// measures; loop statistics beside it as FILE.stats.json).
-    #[arg(long)]
-    record: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
     /// Also write a Rerun recording of the run's time series (open it with `rerun FILE.rrd`).
     #[arg(long, value_name = "FILE.rrd", conflicts_with = "rerun")]
     rrd: Option<PathBuf>,
     /// Stream the run's time series live to a running Rerun viewer.
-    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = "rerun+http://127.0.0.1:9876/proxy")]
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = ecowalker_viewer::LOCAL_VIEWER_URL)]
     rerun: Option<String>,
 }
 
@@ -57,15 +91,15 @@ pub struct VirtualArgs {
     /// The configuration of the simulated robot (a paper configuration or a file, as `simulate`).
     #[command(flatten)]
     config: ConfigArgs,
-    /// Wiring, calibration and limits (default: EcoWalker's, see `ecowalker bridge-robot`).
+    /// Wiring, calibration and limits (default: EcoWalker's, see `ecowalker bridge robot-json`).
     #[arg(long)]
     robot: Option<PathBuf>,
     /// Active-control duration, s.
     #[arg(long, default_value_t = 120.0)]
     duration: f64,
     /// The plant's own recording (ground truth, simulate's columns).
-    #[arg(long)]
-    record: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
     /// Faults for tests: stop-sending=S, wrong-session=S, wrong-version, driver-error=S,
     /// joint-past-limit=S, drop=FRACTION (times in s of active control; repeatable).
     #[arg(long = "fault", value_name = "FAULT")]
@@ -83,6 +117,11 @@ pub struct RobotArgs {
     /// The configuration whose start pose the description holds.
     #[command(flatten)]
     config: ConfigArgs,
+    /// For a lock-step session with the virtual robot (`bridge virtual-robot --lockstep`): the
+    /// bridge's deadline-miss burst and sensor timeout raised, so that a machine that stalls both
+    /// programs does not end the session. Never for the real robot.
+    #[arg(long)]
+    lockstep: bool,
 }
 
 /// `NAME=VALUE` pairs of `--fmu-set`.
@@ -125,13 +164,23 @@ fn open_link(iface: &str) -> Result<Link> {
     Ok(Link::open(iface)?)
 }
 
-pub fn robot_json(a: RobotArgs) -> Result<()> {
+fn robot_json(a: RobotArgs) -> Result<()> {
     let config = a.config.load()?;
-    outln!("{}", serde_json::to_string_pretty(&default_robot(&config))?)?;
+    let mut robot = default_robot(&config);
+    if a.lockstep {
+        robot.deadline_miss_burst = LOCKSTEP_DEADLINE_MISS_BURST;
+        robot.sensor_timeout_s = LOCKSTEP_SENSOR_TIMEOUT_S;
+    }
+    outln!("{}", serde_json::to_string_pretty(&robot)?)?;
     Ok(())
 }
 
-pub fn run_bridge(a: BridgeArgs) -> Result<()> {
+/// A lock-step tick waits for the bridge, so the bridge's deadline is no safety there; what is
+/// left is the sensor timeout, raised from the board's 20 ms to ride out a stalled machine.
+const LOCKSTEP_DEADLINE_MISS_BURST: u32 = 1_000_000;
+const LOCKSTEP_SENSOR_TIMEOUT_S: f64 = 2.0;
+
+fn run_bridge(a: BridgeArgs) -> Result<()> {
     if !(a.duration.is_finite() && a.duration > 0.0) {
         return Err(crate::bad_input!("--duration must be a positive number of seconds, got {}", a.duration));
     }
@@ -171,8 +220,7 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
         }
         _ => None,
     };
-    let spec =
-        BridgeSpec { fmu: a.fmu, config, robot, duration_s: a.duration, record: a.record.clone(), fmu_parameters };
+    let spec = BridgeSpec { fmu: a.fmu, config, robot, duration_s: a.duration, record: a.out.clone(), fmu_parameters };
     let mut handed = 0;
     let run = bridge::run(&link, &spec, &mut |m| eprintln!("bridge: {m}"), &mut |rec| {
         if viewer.is_some() && rec.len() > handed {
@@ -216,7 +264,7 @@ pub fn run_bridge(a: BridgeArgs) -> Result<()> {
     if s.ring_overflow_rows > 0 {
         eprintln!("bridge: the recorder fell behind and dropped {} rows", s.ring_overflow_rows);
     }
-    if let Some(path) = &a.record {
+    if let Some(path) = &a.out {
         if let Some(e) = &s.recording_error {
             eprintln!("bridge: the recording {} holds only the first {} rows: {e}", path.display(), s.rows_in_file);
         }
@@ -279,7 +327,7 @@ fn parse_faults(list: &[String]) -> Result<Faults> {
     Ok(f)
 }
 
-pub fn run_virtual(a: VirtualArgs) -> Result<()> {
+fn run_virtual(a: VirtualArgs) -> Result<()> {
     let config = a.config.load()?;
     let robot = load_robot(&a.robot, &config)?;
     let faults = parse_faults(&a.faults)?;
@@ -295,7 +343,7 @@ pub fn run_virtual(a: VirtualArgs) -> Result<()> {
     for line in &run.log {
         eprintln!("virtual robot: {line}");
     }
-    if let Some(path) = &a.record {
+    if let Some(path) = &a.out {
         crate::report::write_recording(&run.recording, &config, path)?;
     }
     Ok(())

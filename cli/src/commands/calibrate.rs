@@ -16,28 +16,33 @@ pub struct Args {
     spec: PathBuf,
     /// Folder of the log (Parquet), the fitted configurations and the report; a rerun resumes from its log.
     #[arg(long, default_value = "calibration-out", value_name = "DIR")]
-    out: PathBuf,
+    out_dir: PathBuf,
     #[command(flatten)]
     threads: crate::threads::Threads,
-    /// Run search I of N independent searches (seed + I), e.g. one per Slurm array task.
+    /// Run search I of N independent searches (each with its own seed, the spec's + I), e.g. one
+    /// per Slurm array task; not a subset of one search (a sweep's --shard is that).
     #[arg(long, value_name = "I/N")]
-    shard: Option<String>,
-    /// The report as JSON here too (it is always written into --out).
+    search: Option<String>,
+    /// The report as JSON here too (it is always written into --out-dir).
     #[arg(long, value_name = "FILE.json")]
     json: Option<PathBuf>,
 }
 
 pub fn run(a: Args) -> Result<()> {
     let cal = Calibration::read(&a.spec).map_err(|e| crate::bad_input!("{e}"))?;
-    let shard = match &a.shard {
+    let shard = match &a.search {
         Some(s) => Shard::parse(s).map_err(|e| crate::bad_input!("{e}"))?,
         None => Shard::ALL,
     };
-    let default_human = Some(ecowalker_io::human_data::default_path(std::path::Path::new("")));
+    // The per-user copy of the human reference, fetched only for a human target that names no file.
+    let default_human = match &cal.spec.targets.human {
+        Some(h) if h.data.is_none() => Some(crate::human_arg::fetched_reference()?),
+        _ => None,
+    };
     let o = CalibrateOptions {
         threads: a.threads.count()?,
         shard,
-        out_dir: a.out.clone(),
+        out_dir: a.out_dir.clone(),
         program: format!("ecowalker {}", env!("CARGO_PKG_VERSION")),
         default_human,
     };
@@ -67,7 +72,7 @@ pub fn run(a: Args) -> Result<()> {
     })?;
     progress.finish();
     out!("{}", render(&report))?;
-    let report_path = a.out.join(format!("{}-report.json", calibrate::file_stem(shard)));
+    let report_path = a.out_dir.join(format!("{}-report.json", calibrate::file_stem(shard)));
     crate::commands::simulate::write_json(&report_path, &report)?;
     eprintln!("wrote {} ({:.0} s)", report_path.display(), report.wall_time_s);
     for f in &report.fitted_files {
@@ -89,7 +94,7 @@ pub fn render(r: &Report) -> String {
     let mut t = String::new();
     let _ = writeln!(
         t,
-        "calibration {} (shard {}): {} candidates, {} restarts{}",
+        "calibration {} (search {}): {} candidates, {} restarts{}",
         r.name,
         r.shard,
         r.candidates,

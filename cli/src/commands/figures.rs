@@ -4,8 +4,11 @@
 //! (exit 1) when any of FILE's tables is not what the model gives now, `--update FILE` rewrites them.
 
 mod calibration;
+mod commands;
+mod first_run;
 mod human;
 mod results;
+mod robot_drawing;
 mod robustness;
 mod stability;
 mod step;
@@ -25,7 +28,7 @@ pub enum Table {
     /// Table IV's 15 numbers with the model's errors (the same three walks).
     #[value(name = "table-iv")]
     PaperErrors,
-    /// The robustness set of the three paper configurations (`ecowalker robustness`, 279 walks).
+    /// The robustness set of the three paper configurations (`ecowalker robustness`, 291 walks).
     Robustness,
     /// The three paper configurations at 1, 0.5, 0.25 and 0.125 ms physics steps (12 walks).
     Step,
@@ -38,7 +41,7 @@ pub enum Table {
     /// paper's CPG, with how many perturbed starts they walk from (about 130 walks).
     Tuning,
     /// The paper's three configurations and the human-likeness tuned file against the human
-    /// reference walk (4 walks; needs scripts/fetch-human-reference.sh's data).
+    /// reference walk (4 walks; the reference is fetched on first use).
     Human,
     /// The paper's three configurations' stability (`ecowalker stability`: multipliers, Lyapunov
     /// multiplier, basin of 256 perturbations; about 800 short walks).
@@ -50,6 +53,15 @@ pub enum Table {
     /// Markdown file's repository; about 260 walks of 40 s).
     #[value(name = "calibration-example")]
     CalibrationExample,
+    /// The beginning of what the README's main job prints (one 120 s walk).
+    #[value(name = "first-run")]
+    FirstRun,
+    /// Every command and its options, from the command-line definition (docs/cli.md).
+    Commands,
+    /// The labelled drawing of the robot (SVG, docs/img/robot.svg) from the model's geometry; not a
+    /// table: print it with --table and compare (a test does).
+    #[value(name = "robot-drawing")]
+    RobotDrawing,
 }
 
 impl Table {
@@ -74,6 +86,9 @@ impl Table {
             Table::Stability => stability::table(),
             Table::StabilityExample => stability::example(),
             Table::CalibrationExample => calibration::example(root),
+            Table::FirstRun => first_run::sample(),
+            Table::Commands => Ok(commands::list()),
+            Table::RobotDrawing => robot_drawing::svg(),
         }
     }
 }

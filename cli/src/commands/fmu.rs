@@ -1,12 +1,12 @@
 //! `ecowalker fmu build|description`: package the plant and the controller as FMUs (FMI 2.0 and
 //! 3.0) and an SSP system, or print a modelDescription.xml.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
 use ecowalker_fmu::description::{Standard, model_description};
-use ecowalker_fmu::package;
+use ecowalker_fmu::package::{self, Library};
 use ecowalker_fmu::platform::Platform;
 use ecowalker_fmu_host::cosim;
 use ecowalker_model::simulate::Outcome;
@@ -24,13 +24,22 @@ pub enum FmuCommand {
     /// Each FMU carries this machine's library and every --platform-lib given, under one
     /// modelDescription.xml; scripts/build-fmu-platforms.sh builds the Windows and ARM libraries
     /// and prints the --platform-lib arguments.
+    #[command(after_help = "Examples:\n  \
+        ecowalker fmu build\n  \
+        ecowalker fmu build --dist dist $(scripts/build-fmu-platforms.sh | sed 's/^/--platform-lib /')")]
     Build {
         /// Output directory.
-        #[arg(long, default_value = "target/fmu")]
+        #[arg(long, value_name = "DIR", default_value = "target/fmu")]
         out_dir: PathBuf,
-        /// This machine's FMU shared library (default: libecowalker_fmu.so next to this program,
-        /// which `cargo build --release` makes).
+        /// Write the downloadable set into DIR instead: the four FMUs, the SSP, a README for FMU
+        /// users, the closed loop in fmpy, and the SHA-256 sums of every file.
+        #[arg(long, value_name = "DIR", conflicts_with = "out_dir")]
+        dist: Option<PathBuf>,
+        /// Refuse to write FMUs without all three platforms (Linux x86-64, Windows x86-64, Linux aarch64).
         #[arg(long)]
+        require_all_platforms: bool,
+        /// This machine's FMU shared library (default: the one built into this program).
+        #[arg(long, value_name = "FILE")]
         lib: Option<PathBuf>,
         /// Another platform's library, as PLATFORM=PATH (x86_64-windows, aarch64-linux; or
         /// x86_64-linux in place of --lib). Repeatable. FMI 2.0 has no ARM platform: its FMUs
@@ -40,6 +49,10 @@ pub enum FmuCommand {
     },
     /// Co-simulate a controller FMU and a plant FMU (FMI 2.0 or 3.0) with the Rust `fmi` importer:
     /// the closed loop of `simulate`, through the FMUs; writes the same recording, table and summary.
+    #[command(after_help = "Examples:\n  \
+        ecowalker fmu cosim --duration 20\n  \
+        ecowalker fmu cosim --plant target/fmu/fmi3/EcoWalkerPlant.fmu \\\n      \
+        --controller target/fmu/fmi3/EcoWalkerController.fmu --config sol --out sol-fmu.csv")]
     Cosim(CosimArgs),
     /// Print the parameter values that make an FMU run a configuration, as JSON (name: value).
     ///
@@ -47,6 +60,9 @@ pub enum FmuCommand {
     /// configuration key the FMU has, and for the plant its start pose (`start.*`, the CPG's
     /// references at the file's initial phases). Set them before initialisation and the loop is the
     /// one `simulate --config FILE` walks.
+    #[command(
+        after_help = "Example:\n  ecowalker fmu parameters --config sweeps/tuned/tuned-sol-speed.json --component controller"
+    )]
     Parameters {
         #[command(flatten)]
         config: crate::config_arg::ConfigArgs,
@@ -54,6 +70,7 @@ pub enum FmuCommand {
         component: Which,
     },
     /// Print a component's modelDescription.xml (the root modelDescription.xml is the plant's FMI 2.0 one).
+    #[command(after_help = "Example:\n  ecowalker fmu description --component controller --fmi 3")]
     Description {
         #[arg(long, value_enum, default_value_t = Which::Plant)]
         component: Which,
@@ -87,8 +104,8 @@ pub struct CosimArgs {
     #[arg(long, conflicts_with = "out")]
     no_recording: bool,
     /// JSON summary to write.
-    #[arg(long)]
-    summary_json: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.json")]
+    json: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -108,26 +125,32 @@ fn parse_platform_lib(arg: &str) -> Result<(Platform, PathBuf), String> {
     Ok((platform, path))
 }
 
-fn default_library() -> Result<PathBuf> {
+/// The FMU library of the build that made this program, built into it (see cli/build.rs): so an
+/// installed `ecowalker` packages FMUs wherever it is. `None` only in a build without code
+/// generation (`cargo check`), which makes no program.
+const BUILT_IN_LIBRARY: Option<&[u8]> = ecowalker_embed::embedded_file!("ECOWALKER_FMU_CDYLIB");
+
+/// This machine's library: the one built into the program, else one next to it.
+fn default_library(host: Platform) -> Result<Library> {
+    if let Some(bytes) = BUILT_IN_LIBRARY {
+        return Ok(Library::from_bytes(host, bytes.to_vec(), Path::new("the library built into ecowalker"))?);
+    }
     let exe = std::env::current_exe().context("cannot locate this program")?;
     let dir = exe.parent().context("program has no directory")?;
-    // `cargo test` puts test binaries in deps/, next to the library's own copy.
     for candidate in [dir.join("libecowalker_fmu.so"), dir.join("deps/libecowalker_fmu.so")] {
         if candidate.is_file() {
-            return Ok(candidate);
+            return Ok(Library::read(host, &candidate)?);
         }
     }
-    bail!(
-        "no libecowalker_fmu.so next to {} (build it with `cargo build --release -p ecowalker-fmu`, or pass --lib)",
-        exe.display()
-    )
+    bail!("this program was built without the FMU library and none is next to {} (pass --lib)", exe.display())
 }
 
 pub fn run(args: Args) -> Result<()> {
     match args.command {
-        FmuCommand::Build { out_dir, lib, mut platform_libs } => {
+        FmuCommand::Build { out_dir, dist, require_all_platforms, lib, mut platform_libs } => {
             let host = Platform::host().context("this machine's platform has no FMU binary folder")?;
             let host_given = platform_libs.iter().any(|(p, _)| *p == host);
+            let mut libraries = Vec::new();
             match lib {
                 Some(_) if host_given => {
                     return Err(crate::bad_input!(
@@ -139,12 +162,27 @@ pub fn run(args: Args) -> Result<()> {
                     return Err(crate::bad_input!("--lib {}: no such file (the FMU shared library)", l.display()));
                 }
                 Some(l) => platform_libs.push((host, l)),
-                None if !host_given => platform_libs.push((host, default_library()?)),
+                None if !host_given => libraries.push(default_library(host)?),
                 None => {}
             }
-            let written = package::build_all(&platform_libs, &out_dir)?;
-            let mut platforms: Vec<&str> = platform_libs.iter().map(|(p, _)| p.name()).collect();
+            for (platform, path) in &platform_libs {
+                libraries.push(Library::read(*platform, path)?);
+            }
+            let mut platforms: Vec<&str> = libraries.iter().map(|l| l.platform.name()).collect();
             platforms.sort();
+            let missing: Vec<&str> =
+                Platform::ALL.iter().map(|p| p.name()).filter(|p| !platforms.contains(p)).collect();
+            if require_all_platforms && !missing.is_empty() {
+                return Err(crate::bad_input!(
+                    "--require-all-platforms: no library for {} (scripts/build-fmu-platforms.sh builds them; pass each \
+                     as --platform-lib PLATFORM=PATH)",
+                    missing.join(", ")
+                ));
+            }
+            let written = match &dist {
+                Some(dir) => ecowalker_fmu::dist::write(libraries, dir)?,
+                None => package::build_all(libraries, &out_dir)?,
+            };
             outln!("platforms: {}", platforms.join(", "))?;
             for path in written {
                 outln!("wrote {}", path.display())?;
@@ -241,7 +279,7 @@ fn cosim(a: CosimArgs) -> Result<()> {
         &outcome,
         run.simulated_s,
         None,
-        a.summary_json.as_deref(),
+        a.json.as_deref(),
         &crate::human_arg::Human::Off,
     )?;
     Ok(())

@@ -1,7 +1,7 @@
 //! `ecowalker human`: the human reference walk on its own: its 2D inverse dynamics and its
 //! cycle-averaged figures, beside the robot's units (docs/human.md).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::Result;
 use ecowalker_io::human_data;
@@ -12,10 +12,14 @@ use crate::commands::simulate::write_json;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The raw data (GaitAnalysisToolKit's rawdata.txt; default: where
-    /// scripts/fetch-human-reference.sh puts it).
+    /// The raw data (GaitAnalysisToolKit's rawdata.txt; default: the per-user data folder's copy,
+    /// fetched from PyPI with pip on first use).
     #[arg(long, value_name = "RAWDATA_TXT")]
     pub data: Option<PathBuf>,
+    /// Only fetch the reference into the per-user data folder (if it is not there yet) and print
+    /// its folder.
+    #[arg(long, conflicts_with_all = ["data", "out", "json"])]
+    pub fetch: bool,
     /// The subject's body mass, kg (the toolkit's subject: 67.2 kg).
     #[arg(long, default_value_t = human_data::TOOLKIT_SUBJECT_MASS_KG)]
     pub body_mass_kg: f64,
@@ -25,10 +29,10 @@ pub struct Args {
     pub cutoff_hz: f64,
     /// CSV of the inverse dynamics per sample (this project's sign conventions; angles in rad,
     /// moments and forces per kg of body mass).
-    #[arg(long)]
-    pub csv: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
     /// JSON of the cycle-averaged reference (curves and figures).
-    #[arg(long)]
+    #[arg(long, value_name = "FILE.json")]
     pub json: Option<PathBuf>,
 }
 
@@ -81,9 +85,15 @@ fn print(r: &HumanReference) -> Result<()> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let path = args.data.unwrap_or_else(|| human_data::default_path(Path::new("")));
+    let path = match args.data {
+        Some(p) => p,
+        None => crate::human_arg::fetched_reference()?,
+    };
+    if args.fetch {
+        return Ok(outln!("{}", path.parent().unwrap_or(&path).display())?);
+    }
     let (id, r) = human_data::analyse(&path, args.body_mass_kg, args.cutoff_hz)?;
-    if let Some(csv) = &args.csv {
+    if let Some(csv) = &args.out {
         ecowalker_io::recording_csv::write(&per_sample(&id), csv)?;
     }
     print(&r)?;

@@ -22,7 +22,7 @@ pub struct Args {
     /// Walk duration in seconds (default: the configuration's protocol, 120 s).
     #[arg(long, allow_hyphen_values = true)]
     pub duration: Option<f64>,
-    /// Start-up transient left out of the analysis, s (default: the configuration's, 20 s, but at
+    /// Start-up transient left out of the analysis, in seconds (default: the configuration's, 20 s, but at
     /// most a quarter of a shorter walk).
     #[arg(long)]
     pub transient: Option<f64>,
@@ -35,8 +35,8 @@ pub struct Args {
     #[arg(long, conflicts_with = "out")]
     pub no_recording: bool,
     /// JSON summary to write.
-    #[arg(long)]
-    pub summary_json: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.json")]
+    pub json: Option<PathBuf>,
     /// JSON of the cycle-averaged curves (mean and SD over 0-100 % of the cycle) to write.
     #[arg(long)]
     pub curves_json: Option<PathBuf>,
@@ -47,7 +47,7 @@ pub struct Args {
     #[arg(long, default_value_t = ecowalker_viewer::series::DEFAULT_RATE_HZ)]
     pub series_rate_hz: f64,
     /// Stream the walk live to a running Rerun viewer while it simulates.
-    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = "rerun+http://127.0.0.1:9876/proxy")]
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = ecowalker_viewer::LOCAL_VIEWER_URL)]
     pub rerun: Option<String>,
 }
 
@@ -63,7 +63,7 @@ pub fn run(args: Args) -> Result<()> {
     let duration = config.protocol.duration_s;
     // A named human reference that cannot be read is refused before the walk.
     let human = args.human.load()?;
-    let outputs = [args.out.as_ref(), args.summary_json.as_ref(), args.curves_json.as_ref(), args.rrd.as_ref()];
+    let outputs = [args.out.as_ref(), args.json.as_ref(), args.curves_json.as_ref(), args.rrd.as_ref()];
     for path in outputs.into_iter().flatten() {
         // Refused before a long walk, not after it.
         let dir = ecowalker_io::atomic::directory_of(path);
@@ -135,7 +135,7 @@ pub fn run(args: Args) -> Result<()> {
         &walk.outcome,
         duration,
         args.transient,
-        args.summary_json.as_deref(),
+        args.json.as_deref(),
         &human,
     )?;
     if let (Some(path), Ok(a)) = (&args.curves_json, &result) {

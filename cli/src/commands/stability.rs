@@ -21,9 +21,9 @@ pub struct Args {
     /// its most flexed).
     #[arg(long, default_value_t = 0.0, value_name = "CYCLES")]
     section_phase_cycles: f64,
-    /// Walked before the analysis, s (the start-up ramp and the approach to the gait).
-    #[arg(long, default_value_t = 60.0, value_name = "S")]
-    transient_s: f64,
+    /// Walked before the analysis, in seconds (the start-up ramp and the approach to the gait).
+    #[arg(long, default_value_t = 60.0, value_name = "SECONDS")]
+    transient: f64,
     /// The finite differences' step, a fraction of each coordinate's unit (1 rad, 0.1 m, 10 rad/s, 1 m/s).
     #[arg(long, default_value_t = 1e-6)]
     step: f64,
@@ -79,7 +79,7 @@ pub fn run(a: Args) -> Result<()> {
     let config = a.config.load()?;
     let options = Options {
         section_phase_cycles: a.section_phase_cycles,
-        transient_s: a.transient_s,
+        transient_s: a.transient,
         step: a.step,
         ..Options::default()
     };
@@ -99,7 +99,7 @@ pub fn run(a: Args) -> Result<()> {
         return Err(crate::bad_input!("--png draws the basin's grid: --grid must be 2 or more"));
     }
     let started = std::time::Instant::now();
-    eprintln!("stability: {} walked for {} s, then settled on the section", config.name, a.transient_s);
+    eprintln!("stability: {} walked for {} s, then settled on the section", config.name, a.transient);
     let progress = std::sync::Mutex::new(crate::report::BatchProgress::new("perturbed walks"));
     let update = |done: usize, total: usize| {
         progress.lock().expect("progress lock").update(done as u64, total as u64, || "perturbed walks".into())

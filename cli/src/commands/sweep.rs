@@ -19,10 +19,17 @@ pub struct Args {
 #[derive(clap::Subcommand)]
 enum Command {
     /// Say which points of a spec a folder holds and which are missing.
+    #[command(after_help = "Examples:\n  \
+        ecowalker sweep status --out-dir map-out --shards 4\n  \
+        ecowalker sweep status --out-dir map-out --json -")]
     Status(StatusArgs),
     /// Write an `sbatch --array` script whose tasks each run one shard.
+    #[command(after_help = "Example:\n  \
+        ecowalker sweep slurm-script --spec sweeps/stiffness-map.json --shards 8 --out-dir map-out --out map.sbatch")]
     SlurmScript(SlurmArgs),
     /// Draw a metric over two swept parameters: a heatmap PNG, and optionally a Rerun recording.
+    #[command(after_help = "Example:\n  \
+        ecowalker sweep map --out-dir map-out --metrics speed_mps,cot_total --png map.png --rrd map.rrd")]
     Map(MapArgs),
 }
 
@@ -35,8 +42,8 @@ struct RunArgs {
     #[arg(long, value_name = "I/N", value_parser = Shard::parse)]
     shard: Option<Shard>,
     /// Folder of the results (one Parquet file per shard).
-    #[arg(long, default_value = "sweep-out")]
-    out: PathBuf,
+    #[arg(long, value_name = "DIR", default_value = "sweep-out")]
+    out_dir: PathBuf,
     #[command(flatten)]
     threads: crate::threads::Threads,
     /// Save finished points after this many (or every 10 s): what an interruption can lose at most.
@@ -46,17 +53,18 @@ struct RunArgs {
 
 #[derive(clap::Args)]
 struct StatusArgs {
-    /// The sweep spec (default: the one the sweep saved in --out).
+    /// The sweep spec (default: the one the sweep saved in --out-dir).
     #[arg(long)]
     spec: Option<PathBuf>,
-    #[arg(long, default_value = "sweep-out")]
-    out: PathBuf,
+    /// Folder of the results.
+    #[arg(long, value_name = "DIR", default_value = "sweep-out")]
+    out_dir: PathBuf,
     /// Also say what is missing per shard of N.
     #[arg(long)]
     shards: Option<u64>,
-    /// Print the status as JSON.
-    #[arg(long)]
-    json: bool,
+    /// Also write the status as JSON to FILE (`-`: standard output, instead of the text).
+    #[arg(long, value_name = "FILE.json")]
+    json: Option<PathBuf>,
 }
 
 #[derive(clap::Args)]
@@ -66,8 +74,9 @@ struct SlurmArgs {
     /// Array tasks (shards).
     #[arg(long)]
     shards: u64,
-    #[arg(long, default_value = "sweep-out")]
-    out: PathBuf,
+    /// Folder of the results, which the tasks write.
+    #[arg(long, value_name = "DIR", default_value = "sweep-out")]
+    out_dir: PathBuf,
     /// CPUs per task.
     #[arg(long, default_value_t = 2)]
     cpus_per_task: u32,
@@ -78,20 +87,21 @@ struct SlurmArgs {
     #[arg(long)]
     partition: Option<String>,
     /// Folder of the tasks' logs.
-    #[arg(long, default_value = "sweep-logs")]
-    logs: PathBuf,
-    /// Script to write (default: stdout).
-    #[arg(long)]
-    script: Option<PathBuf>,
+    #[arg(long, value_name = "DIR", default_value = "sweep-logs")]
+    logs_dir: PathBuf,
+    /// Script to write (default: standard output).
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 #[derive(clap::Args)]
 struct MapArgs {
-    /// The sweep spec (default: the one the sweep saved in --out).
+    /// The sweep spec (default: the one the sweep saved in --out-dir).
     #[arg(long)]
     spec: Option<PathBuf>,
-    #[arg(long, default_value = "sweep-out")]
-    out: PathBuf,
+    /// Folder of the results.
+    #[arg(long, value_name = "DIR", default_value = "sweep-out")]
+    out_dir: PathBuf,
     /// Metrics to draw, one panel each.
     #[arg(long, value_delimiter = ',', default_value = "speed_mps,cot_total,ankle_power_amplification")]
     metrics: Vec<String>,
@@ -169,8 +179,8 @@ fn sweep(a: RunArgs) -> Result<()> {
         return Err(crate::bad_input!("--save-every must be at least 1"));
     }
     let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(a.threads.count()?, &program()) };
-    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
-    crate::commands::simulate::write_json(&a.out.join(SAVED_SPEC), &text)?;
+    std::fs::create_dir_all(&a.out_dir).with_context(|| format!("creating {}", a.out_dir.display()))?;
+    crate::commands::simulate::write_json(&a.out_dir.join(SAVED_SPEC), &text)?;
     eprintln!(
         "sweep {}: {} points over {}, shard {}/{}, results in {}",
         sweep.name,
@@ -178,10 +188,10 @@ fn sweep(a: RunArgs) -> Result<()> {
         sweep.parameters.join(" x "),
         shard.index,
         shard.count,
-        a.out.display()
+        a.out_dir.display()
     );
     let mut progress = crate::report::BatchProgress::new("points");
-    let report = runner::run_shard(&sweep, &a.out, shard, &options, &mut |p: &Progress| {
+    let report = runner::run_shard(&sweep, &a.out_dir, shard, &options, &mut |p: &Progress| {
         let status = || format!("points: computed {}, walked {}, fell {}", p.computed, p.walked, p.fell);
         progress.update(p.already_done + p.computed, p.total, status);
     })?;
@@ -219,8 +229,8 @@ struct ShardStatus {
 }
 
 fn status(a: StatusArgs) -> Result<()> {
-    let sweep = load_or_saved(a.spec.as_deref(), &a.out)?;
-    let contents = store::scan(&a.out, &sweep)?;
+    let sweep = load_or_saved(a.spec.as_deref(), &a.out_dir)?;
+    let contents = store::scan(&a.out_dir, &sweep)?;
     let missing: Vec<u64> = (0..sweep.len()).filter(|id| !contents.done.contains(id)).collect();
     let shards = match a.shards {
         Some(0) => return Err(crate::bad_input!("--shards must be at least 1")),
@@ -244,9 +254,13 @@ fn status(a: StatusArgs) -> Result<()> {
         files: contents.files.iter().map(|f| f.path.display().to_string()).collect(),
         shards,
     };
-    if a.json {
-        outln!("{}", serde_json::to_string_pretty(&report)?)?;
-        return Ok(());
+    match a.json.as_deref() {
+        Some(p) if p == Path::new("-") => {
+            outln!("{}", serde_json::to_string_pretty(&report)?)?;
+            return Ok(());
+        }
+        Some(p) => crate::commands::simulate::write_json(p, &report)?,
+        None => {}
     }
     outln!("sweep {} ({} points, spec {})", report.sweep, report.points, &report.spec_hash[..12])?;
     outln!("done {} / {}, missing {}", report.done, report.points, report.missing)?;
@@ -284,8 +298,8 @@ fn slurm_script(a: SlurmArgs) -> Result<()> {
     let script = slurm::script(&slurm::ScriptOptions {
         program: abs(&exe),
         spec: abs(&a.spec),
-        out: abs(&a.out),
-        logs: abs(&a.logs),
+        out: abs(&a.out_dir),
+        logs: abs(&a.logs_dir),
         shards: a.shards,
         cpus_per_task: a.cpus_per_task,
         time: a.time,
@@ -293,8 +307,8 @@ fn slurm_script(a: SlurmArgs) -> Result<()> {
         job_name: "ecowalker-sweep".into(),
     })?;
     // Slurm does not create the folder of the tasks' logs.
-    std::fs::create_dir_all(&a.logs).with_context(|| format!("creating {}", a.logs.display()))?;
-    match &a.script {
+    std::fs::create_dir_all(&a.logs_dir).with_context(|| format!("creating {}", a.logs_dir.display()))?;
+    match &a.out {
         Some(path) => {
             ecowalker_io::atomic::write_bytes(path, script.as_bytes())?;
             eprintln!("wrote {} (submit it with: sbatch {})", path.display(), path.display());
@@ -305,8 +319,8 @@ fn slurm_script(a: SlurmArgs) -> Result<()> {
 }
 
 fn map(a: MapArgs) -> Result<()> {
-    let sweep = load_or_saved(a.spec.as_deref(), &a.out)?;
-    let table = store::read_all(&a.out, &sweep)?;
+    let sweep = load_or_saved(a.spec.as_deref(), &a.out_dir)?;
+    let table = store::read_all(&a.out_dir, &sweep)?;
     let maps = ecowalker_sweep::heatmap::maps(&sweep, &table, &a.metrics)?;
     ecowalker_sweep::heatmap::draw_png(&maps, &sweep.name, &a.png)
         .with_context(|| format!("drawing {}", a.png.display()))?;

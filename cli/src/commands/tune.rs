@@ -21,7 +21,8 @@ pub struct Args {
     /// Budget of walks (candidates x start states).
     #[arg(long, default_value_t = 2000)]
     evals: usize,
-    #[arg(long, default_value_t = 0)]
+    /// Seed of the search and of its perturbed starts (every command's seeds default to 1).
+    #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Start states each candidate walks from (the documented one, then seeded perturbations).
     #[arg(long, default_value_t = 3)]
@@ -29,7 +30,7 @@ pub struct Args {
     /// Walk of each candidate, s (the final check uses the configuration's full protocol).
     #[arg(long, default_value_t = 40.0)]
     duration: f64,
-    /// Transient removed from each candidate's walk, s.
+    /// Transient removed from each candidate's walk, in seconds.
     #[arg(long, default_value_t = 10.0)]
     transient: f64,
     #[command(flatten)]
@@ -41,8 +42,8 @@ pub struct Args {
     #[arg(long)]
     log: Option<PathBuf>,
     /// JSON summary (default: beside --out, `.summary.json`).
-    #[arg(long)]
-    summary_json: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.json")]
+    json: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -91,7 +92,7 @@ pub fn run(a: Args) -> Result<()> {
         human,
     };
     let log_path = a.log.clone().unwrap_or_else(|| a.out.with_extension("log.parquet"));
-    let summary_path = a.summary_json.clone().unwrap_or_else(|| a.out.with_extension("summary.json"));
+    let summary_path = a.json.clone().unwrap_or_else(|| a.out.with_extension("summary.json"));
     eprintln!(
         "tuning {} for {} with CMA-ES: {} walks of {} s from {} start states",
         base.name,

@@ -17,7 +17,7 @@ pub struct Args {
     pub recordings: Vec<PathBuf>,
     #[command(flatten)]
     pub config: ConfigArgs,
-    /// Start-up transient left out of the cycle analysis, s (default: the configuration's, but at
+    /// Start-up transient left out of the cycle analysis, in seconds (default: the configuration's, but at
     /// most a quarter of a shorter recording).
     #[arg(long)]
     pub transient: Option<f64>,
@@ -27,18 +27,15 @@ pub struct Args {
     pub human: HumanArgs,
 }
 
-/// Where the Rerun data goes (default: a viewer spawned for it).
+/// Where the Rerun data goes (default: a viewer spawned for it, the `rerun` program on the PATH).
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct DestinationArgs {
-    /// Write an .rrd file (open it with `rerun FILE.rrd`).
-    #[arg(long, value_name = "FILE.rrd", conflicts_with_all = ["connect", "spawn"])]
-    pub save: Option<PathBuf>,
-    /// Stream to a running viewer, e.g. rerun+http://127.0.0.1:9876/proxy.
-    #[arg(long, value_name = "URL", conflicts_with = "spawn")]
-    pub connect: Option<String>,
-    /// Start a Rerun viewer (the `rerun` program on the PATH) and stream to it.
-    #[arg(long)]
-    pub spawn: bool,
+    /// Write a Rerun file instead of showing it (open it with `rerun FILE.rrd`).
+    #[arg(long, value_name = "FILE.rrd", conflicts_with = "rerun")]
+    pub out: Option<PathBuf>,
+    /// Stream to a running viewer (default URL: the local viewer's, rerun+http://127.0.0.1:9876/proxy).
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = ecowalker_viewer::LOCAL_VIEWER_URL)]
+    pub rerun: Option<String>,
     /// Rate of the time series sent to Rerun, Hz (the recording's rate at most; 1000 for every sample
     /// of a 1 kHz recording, about 95 MB for 120 s). Cycle averages always use every sample.
     #[arg(long, default_value_t = ecowalker_viewer::series::DEFAULT_RATE_HZ)]
@@ -61,7 +58,7 @@ impl DestinationArgs {
 
 impl DestinationArgs {
     pub fn destination(&self) -> Destination {
-        match (&self.save, &self.connect) {
+        match (&self.out, &self.rerun) {
             (Some(p), _) => Destination::Save(p.clone()),
             (None, Some(url)) => Destination::Connect(url.clone()),
             (None, None) => Destination::Spawn,

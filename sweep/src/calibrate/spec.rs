@@ -130,7 +130,7 @@ fn default_power_tolerance() -> f64 {
 pub struct HumanTarget {
     pub config: String,
     pub tolerance: f64,
-    /// The reference's data file (default: scripts/fetch-human-reference.sh's).
+    /// The reference's data file (default: the per-user copy, `ecowalker human --fetch`).
     #[serde(default)]
     pub data: Option<String>,
 }

@@ -55,7 +55,7 @@ pub fn load(cal: &Calibration, default_human: Option<PathBuf>) -> Result<Loaded,
                 ecowalker_io::human_data::TOOLKIT_SUBJECT_MASS_KG,
                 ecowalker_model::human::CUTOFF_HZ,
             )
-            .map_err(|e| format!("the human target: {e} (scripts/fetch-human-reference.sh fetches the data)"))?;
+            .map_err(|e| format!("the human target: {e}"))?;
             Some((h.clone(), reference))
         }
     };

@@ -47,7 +47,7 @@ fn planted_dir(candidates: usize) -> tempfile::TempDir {
 
 fn calibrate(dir: &Path) -> Command {
     let mut c = ecowalker();
-    c.args(["calibrate", "--spec"]).arg(dir.join("spec.json")).arg("--out").arg(dir.join("out"));
+    c.args(["calibrate", "--spec"]).arg(dir.join("spec.json")).arg("--out-dir").arg(dir.join("out"));
     c
 }
 
@@ -137,7 +137,7 @@ fn the_fitted_file_reproduces_the_report_in_simulate() {
     let fitted = dir.path().join("out/fitted-sol.json");
     assert!(out.contains("fitted-sol.json"), "{out}");
     let summary = dir.path().join("s.json");
-    run_ok(ecowalker().args(["simulate", "--config"]).arg(&fitted).arg("--summary-json").arg(&summary));
+    run_ok(ecowalker().args(["simulate", "--config"]).arg(&fitted).arg("--json").arg(&summary));
     let s = read_json(&summary);
     let after = r["terms"][0]["after"].as_f64().unwrap();
     assert_eq!(
@@ -167,7 +167,7 @@ fn the_fitted_file_reproduces_the_report_in_simulate() {
     }
     assert!(checks.contains("'ok'") && checks.trim().ends_with("True"), "{checks}");
     // Shard 1 of 2: its own log and files, another seed's search.
-    run_ok(calibrate(dir.path()).args(["--shard", "1/2"]));
+    run_ok(calibrate(dir.path()).args(["--search", "1/2"]));
     let shard = dir.path().join("out/calibration-shard-0001-of-0002.parquet");
     assert!(shard.exists() && dir.path().join("out/fitted-sol-shard-0001-of-0002.json").exists());
     let seeds = python_stdout(&format!(
@@ -192,9 +192,8 @@ fn the_human_reference_is_a_calibration_target() {
             "search": {"candidates": 10, "sigma0": 0.3, "seed": 1}}"#,
     )
     .unwrap();
-    // The default data are found from the repository's root (scripts/fetch-human-reference.sh).
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    run_ok(calibrate(dir.path()).current_dir(&root));
+    // The default data are the per-user copy, found from any working directory.
+    run_ok(calibrate(dir.path()).current_dir(dir.path()));
     let r = read_json(&dir.path().join("out/calibration-report.json"));
     let t = &r["terms"][0];
     assert_eq!(t["name"], "gas-sol human-likeness error");
@@ -244,6 +243,6 @@ fn bad_calibration_specs_are_refused_with_the_key_named() {
     let err = run_err(ecowalker().args(["calibrate", "--spec"]).arg(dir.path().join("none.json")));
     assert!(err.contains("none.json"), "{err}");
     std::fs::write(dir.path().join("spec.json"), spec(ok_param, ok_target, "")).unwrap();
-    let err = run_err(calibrate(dir.path()).args(["--shard", "2/2"]));
-    assert!(err.contains("--shard"), "{err}");
+    let err = run_err(calibrate(dir.path()).args(["--search", "2/2"]));
+    assert!(err.contains("--search"), "{err}");
 }

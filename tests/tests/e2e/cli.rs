@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::util::{ecowalker, run_err, run_ok};
+use crate::util::{ecowalker, run_err, run_ok, run_stdout};
 
 /// A short walk: 12 s with the first 5 s dropped.
 fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, serde_json::Value) {
@@ -21,7 +21,7 @@ fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, se
         .args(extra)
         .arg("--out")
         .arg(&csv)
-        .arg("--summary-json")
+        .arg("--json")
         .arg(&json)
         .output()
         .unwrap();
@@ -45,8 +45,7 @@ fn simulate_writes_recording_and_summary_and_analyze_agrees() {
     }
     // The same analysis from the written file gives the same numbers.
     let json2 = dir.path().join("again.json");
-    let out =
-        ecowalker().arg("analyze").arg(&csv).args(["--transient", "5", "--summary-json"]).arg(&json2).output().unwrap();
+    let out = ecowalker().arg("analyze").arg(&csv).args(["--transient", "5", "--json"]).arg(&json2).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let again: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json2).unwrap()).unwrap();
     for key in ["speed_mps", "cot_total", "ankle_power_amplification", "cycles"] {
@@ -185,7 +184,7 @@ fn the_paper_column_stands_only_beside_the_paper_configuration() {
         let out = ecowalker()
             .args(["simulate", "--duration", "12", "--no-recording"])
             .args(extra)
-            .arg("--summary-json")
+            .arg("--json")
             .arg(&json)
             .output()
             .unwrap();
@@ -318,25 +317,39 @@ fn completions_and_man_pages_are_generated_from_the_commands() {
     assert!(simulate.contains("transient"), "the simulate page lists its options");
 }
 
-/// Every generated table of the README is the model's: `figures --check` regenerates them (the
-/// results and Table IV from the three 120 s walks, the robustness set, the step study, the tuned
-/// files walked) and fails on any figure that moved past the digits shown; and it can fail: a
-/// results table with one figure changed is refused, and `--update` restores it.
+/// Every generated table of the README and the docs is the model's: one `figures --check` over the
+/// files regenerates them all (the results and Table IV from the three 120 s walks, the robustness
+/// set, the step study, the stiffness map, the tuned files walked, the human table, stability,
+/// the calibration example, the first run's output, the command list) and fails on any figure that
+/// moved past the digits shown; and it can fail: a results table with one figure changed is
+/// refused, and `--update` restores it.
 #[test]
-fn the_readmes_generated_tables_are_not_stale() {
-    let readme = Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md");
-    let out = ecowalker().args(["figures", "--check"]).arg(&readme).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let text = std::fs::read_to_string(&readme).unwrap();
-    for table in ["results", "table-iv", "robustness", "step", "stiffness-map", "tuning", "human"] {
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(&format!("the {table} table is up to date")), "{table} not checked: {err}");
+fn the_generated_tables_are_not_stale() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let expected: [(&str, &[&str]); 8] = [
+        ("README.md", &["first-run", "human"]),
+        ("docs/results.md", &["results", "table-iv", "robustness", "step"]),
+        ("docs/sweeps.md", &["stiffness-map", "tuning"]),
+        ("docs/stability.md", &["stability-example", "stability"]),
+        ("docs/calibration.md", &["calibration-example"]),
+        ("docs/human.md", &["human"]),
+        ("docs/cli.md", &["commands"]),
+        ("docs/parameters.md", &["parameters"]),
+    ];
+    let files: Vec<_> = expected.iter().map(|(f, _)| root.join(f)).collect();
+    let out = ecowalker().args(["figures", "--check"]).args(&files).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    for (file, tables) in expected {
+        for table in tables {
+            assert!(
+                err.contains(&format!("{file}: the {table} table is up to date")),
+                "{file}: {table} not checked: {err}"
+            );
+        }
     }
-    // docs/human.md carries the human-likeness table too.
-    let human = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/human.md");
-    let err = run_ok(ecowalker().args(["figures", "--check"]).arg(&human));
-    assert!(err.contains("the human table is up to date"), "{err}");
     // The results table alone, in a file of its own, with one figure moved by its last digit.
+    let text = std::fs::read_to_string(root.join("docs/results.md")).unwrap();
     let begin = text.find("<!-- figures:results begin").unwrap();
     let end_marker = "<!-- figures:results end -->";
     let end = text.find(end_marker).unwrap() + end_marker.len();
@@ -346,13 +359,71 @@ fn the_readmes_generated_tables_are_not_stale() {
     let moved = format!("{:.3}", cell.parse::<f64>().unwrap() + 0.001);
     let stale = section.replacen(speed, &speed.replacen(&cell, &moved, 1), 1);
     let dir = tempfile::tempdir().unwrap();
-    let copy = dir.path().join("README.md");
+    let copy = dir.path().join("results.md");
     std::fs::write(&copy, stale).unwrap();
     let err = crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 1);
     assert!(err.contains("is stale") && err.contains(&moved), "{err}");
     // --update repairs it.
     run_ok(ecowalker().args(["figures", "--update"]).arg(&copy));
     assert_eq!(std::fs::read_to_string(&copy).unwrap(), section);
+}
+
+/// docs/model.md's drawing of the robot is the model's geometry: the committed SVG is what
+/// `figures --table robot-drawing` draws now.
+#[test]
+fn the_robot_drawing_is_the_models() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let now = run_stdout(ecowalker().args(["figures", "--table", "robot-drawing"]));
+    let committed = std::fs::read_to_string(root.join("docs/img/robot.svg")).unwrap();
+    assert!(
+        now == committed,
+        "docs/img/robot.svg is stale: ecowalker figures --table robot-drawing > docs/img/robot.svg"
+    );
+    for label in
+        ["SOL", "GAS", "VAS", "toe tendon", "toe spring", "heel", "toe tip", "rocker sole", "hip", "knee", "ankle"]
+    {
+        assert!(now.contains(label), "the drawing names {label}");
+    }
+}
+
+/// Every command a user runs shows an example in its help, and the maintainers' `figures` is not
+/// in the user's help.
+#[test]
+fn every_users_command_shows_an_example() {
+    let top = run_stdout(ecowalker().arg("--help"));
+    assert!(!top.contains("figures"), "{top}");
+    let commands: [&[&str]; 25] = [
+        &["simulate"],
+        &["analyze"],
+        &["bench"],
+        &["config"],
+        &["view"],
+        &["fmu"],
+        &["fmu", "build"],
+        &["fmu", "cosim"],
+        &["fmu", "parameters"],
+        &["fmu", "description"],
+        &["bridge", "run"],
+        &["bridge", "virtual-robot"],
+        &["bridge", "robot-json"],
+        &["sweep"],
+        &["sweep", "status"],
+        &["sweep", "slurm-script"],
+        &["sweep", "map"],
+        &["tune"],
+        &["robustness"],
+        &["human"],
+        &["stability"],
+        &["calibrate"],
+        &["completions"],
+        &["man"],
+        &["bridge"],
+    ];
+    for args in commands {
+        let help = run_stdout(ecowalker().args(args).arg("--help"));
+        let listed = args.len() == 1 && help.contains("Commands:");
+        assert!(help.contains("Example") || listed, "ecowalker {} --help shows no example:\n{help}", args.join(" "));
+    }
 }
 
 /// docs/parameters.md's table is generated from the model's parameter table: `figures --check`

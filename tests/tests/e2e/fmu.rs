@@ -24,7 +24,7 @@ fn native() -> &'static (Csv, serde_json::Value) {
     NATIVE.get_or_init(|| {
         let dir = fixture_dir("e2e-native");
         let (csv, json) = (dir.join("native.csv"), dir.join("native.json"));
-        run_ok(ecowalker().args(["simulate", "--out"]).arg(&csv).arg("--summary-json").arg(&json));
+        run_ok(ecowalker().args(["simulate", "--out"]).arg(&csv).arg("--json").arg(&json));
         (read_csv(&csv), read_json(&json))
     })
 }
@@ -293,7 +293,7 @@ fn native_latency_1() -> &'static (Csv, serde_json::Value) {
             ecowalker()
                 .args(["simulate", "--set", "protocol.command_latency_samples=1", "--out"])
                 .arg(&csv)
-                .arg("--summary-json")
+                .arg("--json")
                 .arg(&json),
         );
         (read_csv(&csv), read_json(&json))
@@ -409,10 +409,10 @@ fn cosim_without_a_recording_still_writes_its_summary() {
             .arg(d.join("EcoWalkerPlant.fmu"))
             .arg("--controller")
             .arg(d.join("EcoWalkerController.fmu"))
-            .arg("--summary-json")
+            .arg("--json")
             .arg(&cosim),
     );
-    run_ok(ecowalker().args(["simulate", "--duration", "12", "--summary-json"]).arg(&native));
+    run_ok(ecowalker().args(["simulate", "--duration", "12", "--json"]).arg(&native));
     let (a, b) = (read_json(&cosim), read_json(&native));
     for key in ["outcome", "speed_mps", "cot_total", "ankle_power_amplification", "cycles"] {
         assert_eq!(a[key], b[key], "{key}");

@@ -1,18 +1,19 @@
 //! The human reference (docs/human.md): its 2D inverse dynamics against GaitAnalysisToolKit's own
 //! reference results, and its figures through `ecowalker human`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use ecowalker_model::human::{self, Anthropometry};
 
 use crate::util::*;
 
-/// The fetched data's folder (scripts/test-all.sh runs scripts/fetch-human-reference.sh first).
+/// The fetched data's folder, the per-user one every command uses (scripts/test-all.sh runs
+/// `ecowalker human --fetch` first).
 pub fn data_dir() -> PathBuf {
-    let d = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/human-reference/gaitanalysistoolkit-0.2.0");
+    let d = ecowalker_io::human_fetch::reference_dir().unwrap();
     assert!(
         d.join("rawdata.txt").exists() && d.join("refresults.mat").exists(),
-        "{} is missing: run scripts/fetch-human-reference.sh (scripts/test-all.sh does)",
+        "{} is missing: run `ecowalker human --fetch` (scripts/test-all.sh does)",
         d.display()
     );
     d
@@ -103,7 +104,7 @@ fn the_human_reference_is_a_human_gait() {
             .arg(data_dir().join("rawdata.txt"))
             .arg("--json")
             .arg(&json)
-            .arg("--csv")
+            .arg("--out")
             .arg(&csv),
     );
     assert!(out.contains("ankle push-off peak [W/kg]"), "{out}");
@@ -138,7 +139,7 @@ fn simulate_reports_the_human_likeness() {
     let json = dir.path().join("s.json");
     let data = data_dir().join("rawdata.txt");
     let out = run_stdout(
-        ecowalker().args(["simulate", "--duration", "30", "--human-data"]).arg(&data).arg("--summary-json").arg(&json),
+        ecowalker().args(["simulate", "--duration", "30", "--human-data"]).arg(&data).arg("--json").arg(&json),
     );
     assert!(out.contains("beside a human") && out.contains("human-likeness error"), "{out}");
     let h = &read_json(&json)["analysis"]["human_likeness"];
@@ -147,14 +148,29 @@ fn simulate_reports_the_human_likeness() {
     let overlap = h["phase_overlap"].as_f64().unwrap();
     assert!((0.0..=1.0).contains(&overlap), "{h}");
 
-    let out =
-        run_stdout(ecowalker().args(["simulate", "--duration", "30", "--no-human"]).arg("--summary-json").arg(&json));
+    let out = run_stdout(ecowalker().args(["simulate", "--duration", "30", "--no-human"]).arg("--json").arg(&json));
     assert!(!out.contains("human"), "{out}");
     assert!(read_json(&json)["analysis"].get("human_likeness").is_none());
 
-    // From a folder without the fetched data: a note, not an error.
+    // From any other working directory the per-user copy is found.
     let out = run_stdout(ecowalker().current_dir(dir.path()).args(["simulate", "--duration", "30"]));
-    assert!(out.contains("scripts/fetch-human-reference.sh"), "{out}");
+    assert!(out.contains("human-likeness error"), "{out}");
+    // Where the reference is not there and cannot be fetched (here: no Python), one line says so and
+    // the rest of the table is the same.
+    let empty = dir.path().join("empty-data");
+    let offline = run_stdout(
+        ecowalker()
+            .current_dir(dir.path())
+            .env("ECOWALKER_DATA_DIR", &empty)
+            .env("ECOWALKER_PYTHON", dir.path().join("no-python"))
+            .args(["simulate", "--duration", "30"]),
+    );
+    let notes: Vec<&str> = offline.lines().filter(|l| l.contains("human")).collect();
+    assert_eq!(notes.len(), 1, "{offline}");
+    assert!(notes[0].contains("left out") && notes[0].contains("pip"), "{offline}");
+    let robot = |t: &str| t.lines().take_while(|l| !l.contains("human")).collect::<Vec<_>>().join("\n");
+    assert_eq!(robot(&offline), robot(&out), "the robot's table does not depend on the reference");
+    assert!(!empty.join("human-reference").exists(), "nothing half-fetched is left: {}", empty.display());
 
     let err = run_code(ecowalker().args(["simulate", "--human-data"]).arg(dir.path().join("none.txt")), 2);
     assert!(err.contains("none.txt"), "{err}");
@@ -176,7 +192,7 @@ fn the_viewer_draws_the_human_in_gray_unless_told_not_to() {
     run_ok(ecowalker().args(["simulate", "--duration", "12", "--no-human", "--out"]).arg(d.join("run.csv")));
     let entities = |extra: &[&str], name: &str| {
         let rrd = d.join(name);
-        run_ok(ecowalker().arg("view").arg(d.join("run.csv")).args(extra).arg("--save").arg(&rrd));
+        run_ok(ecowalker().arg("view").arg(d.join("run.csv")).args(extra).arg("--out").arg(&rrd));
         let print = std::process::Command::new(rerun_cli()).args(["rrd", "print"]).arg(&rrd).output().unwrap();
         String::from_utf8_lossy(&print.stdout).into_owned() + &String::from_utf8_lossy(&print.stderr)
     };

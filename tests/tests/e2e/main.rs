@@ -2,10 +2,13 @@
 
 mod calibrate;
 mod cli;
+mod dist;
 mod fmu;
 mod human;
+mod install;
 mod platforms;
 mod stability;
 mod sweep;
+mod tutorial;
 mod util;
 mod viewer;

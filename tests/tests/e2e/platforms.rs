@@ -11,32 +11,18 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use crate::util::{ecowalker, fixture_dir, python, run_ok, run_stdout, venv_bin};
+use crate::util::{ecowalker, fixture_dir, foreign_platform_libs, python, repo, run_ok, run_stdout, venv_bin};
 
 const WINE: &str = "/usr/lib/wine/wine64";
 /// The closed loop's length: 10 s of walking (the robot is on its feet and stepping from about 1 s).
 const DURATION_S: &str = "10";
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
 /// The FMUs with every platform's binary, built once for all tests.
 fn fmu_dir() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
-        let libs = run_stdout(&mut Command::new(repo().join("scripts/build-fmu-platforms.sh")));
         let dir = fixture_dir("platform-fmus");
-        let mut cmd = ecowalker();
-        cmd.args(["fmu", "build", "--out-dir"]).arg(&dir);
-        let mut n = 0;
-        for line in libs.lines().filter(|l| l.contains('=')) {
-            let (platform, path) = line.split_once('=').unwrap();
-            cmd.arg("--platform-lib").arg(format!("{platform}={}", repo().join(path).display()));
-            n += 1;
-        }
-        assert_eq!(n, 2, "build-fmu-platforms.sh printed {libs}");
-        run_ok(&mut cmd);
+        run_ok(ecowalker().args(["fmu", "build", "--out-dir"]).arg(&dir).args(foreign_platform_libs()));
         dir
     })
 }

@@ -23,7 +23,7 @@ fn sweep_parquet_is_read_by_pandas_and_polars_and_matches_simulate() {
     let dir = tempfile::tempdir().unwrap();
     let spec = write_spec(dir.path(), SPEC);
     let out = dir.path().join("out");
-    run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out").arg(&out));
+    run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out-dir").arg(&out));
     let check = py(&format!(
         r#"
 import json, pandas as pd, polars as pl, pyarrow.parquet as pq
@@ -64,7 +64,7 @@ print(json.dumps({{"columns": list(df.columns), "meta": keys, "row4": {{k: (None
             .args(["simulate", "--config", "sol", "--duration", "12", "--no-recording"])
             .args(["--set", "protocol.transient_s=6", "--set", "controller.startup_ramp_s=9.3293"])
             .args(["--set", "springs.k_sol_n_per_mm=5.25"])
-            .args(["--set", "springs.k_gas_n_per_mm=1.75", "--summary-json"])
+            .args(["--set", "springs.k_gas_n_per_mm=1.75", "--json"])
             .arg(&summary),
     );
     let s = read_json(&summary);
@@ -84,7 +84,7 @@ fn an_interrupted_sweep_resumes_where_it_stopped() {
     let mut child = ecowalker()
         .args(["sweep", "--threads", "1", "--save-every", "2", "--spec"])
         .arg(&spec)
-        .arg("--out")
+        .arg("--out-dir")
         .arg(&out)
         .stderr(Stdio::null())
         .stdout(Stdio::null())
@@ -107,9 +107,9 @@ fn an_interrupted_sweep_resumes_where_it_stopped() {
 
     let status = |extra: &[&str]| {
         let o = ecowalker()
-            .args(["sweep", "status", "--json", "--spec"])
+            .args(["sweep", "status", "--json", "-", "--spec"])
             .arg(&spec)
-            .arg("--out")
+            .arg("--out-dir")
             .arg(&out)
             .args(extra)
             .output()
@@ -123,7 +123,7 @@ fn an_interrupted_sweep_resumes_where_it_stopped() {
     assert!((2..18).contains(&done), "{s}");
     assert_eq!(s["missing"].as_u64().unwrap(), 18 - done);
 
-    let log = run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out").arg(&out));
+    let log = run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out-dir").arg(&out));
     assert!(log.contains(&format!("computed {} points", 18 - done)), "{log}");
     assert!(log.contains(&format!("({done} already done)")), "{log}");
     assert_eq!(status(&[])["missing"], 0);
@@ -132,7 +132,7 @@ fn an_interrupted_sweep_resumes_where_it_stopped() {
     // The folder alone is enough: the sweep saved its spec there (the spec file may have moved).
     let moved = dir.path().join("moved.json");
     std::fs::rename(&spec, &moved).unwrap();
-    let o = ecowalker().args(["sweep", "status", "--json", "--out"]).arg(&out).output().unwrap();
+    let o = ecowalker().args(["sweep", "status", "--json", "-", "--out-dir"]).arg(&out).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let from_folder: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(from_folder["spec_hash"], per_shard["spec_hash"]);
@@ -141,7 +141,7 @@ fn an_interrupted_sweep_resumes_where_it_stopped() {
 
     // The resumed folder holds what an uninterrupted run gives (all but the wall time).
     let whole = dir.path().join("whole");
-    run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out").arg(&whole));
+    run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out-dir").arg(&whole));
     let (points, _) = assert_same_sweep_results(&out, &whole);
     assert_eq!(points, 18);
 }
@@ -154,7 +154,7 @@ fn bad_specs_and_arguments_fail_with_the_key_named() {
         ecowalker()
             .args(["sweep", "--spec"])
             .arg(write_spec(dir.path(), &SPEC.replace("sol_fraction", "sol_fractoin")))
-            .arg("--out")
+            .arg("--out-dir")
             .arg(&out),
     );
     assert!(e.contains("ankle.sol_fractoin"), "{e}");
@@ -176,7 +176,7 @@ fn slurm_script_runs_the_shards_of_an_array() {
     let o = ecowalker()
         .args(["sweep", "slurm-script", "--shards", "4", "--cpus-per-task", "3", "--spec"])
         .arg(&spec)
-        .arg("--out")
+        .arg("--out-dir")
         .arg(&out)
         .output()
         .unwrap();
@@ -204,13 +204,13 @@ fn the_map_is_drawn_as_png_and_in_rerun() {
     let dir = tempfile::tempdir().unwrap();
     let spec = write_spec(dir.path(), SPEC);
     let out = dir.path().join("out");
-    run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out").arg(&out));
+    run_ok(ecowalker().args(["sweep", "--spec"]).arg(&spec).arg("--out-dir").arg(&out));
     let (png, rrd) = (dir.path().join("map.png"), dir.path().join("map.rrd"));
     run_ok(
         ecowalker()
             .args(["sweep", "map", "--spec"])
             .arg(&spec)
-            .arg("--out")
+            .arg("--out-dir")
             .arg(&out)
             .arg("--png")
             .arg(&png)
@@ -225,7 +225,7 @@ fn the_map_is_drawn_as_png_and_in_rerun() {
         ecowalker()
             .args(["sweep", "map", "--metrics", "speed", "--spec"])
             .arg(&spec)
-            .arg("--out")
+            .arg("--out-dir")
             .arg(&out)
             .arg("--png")
             .arg(&png),
@@ -265,7 +265,7 @@ fn a_small_tuning_run_gives_a_configuration_simulate_accepts() {
         ecowalker()
             .args(["simulate", "--duration", "12", "--no-recording", "--config"])
             .arg(&tuned)
-            .arg("--summary-json")
+            .arg("--json")
             .arg(&s),
     );
     let e = run_err(

@@ -70,10 +70,10 @@ pub fn read_json(path: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap()
 }
 
-/// `ecowalker analyze CSV ARGS... --summary-json`: the summary, written beside the recording.
+/// `ecowalker analyze CSV ARGS... --json`: the summary, written beside the recording.
 pub fn analyze_summary(csv: &Path, args: &[&str]) -> serde_json::Value {
     let json = csv.with_extension("json");
-    run_ok(ecowalker().arg("analyze").arg(csv).args(args).arg("--summary-json").arg(&json));
+    run_ok(ecowalker().arg("analyze").arg(csv).args(args).arg("--json").arg(&json));
     read_json(&json)
 }
 
@@ -121,4 +121,37 @@ print(len(a), (a.outcome == "walked").sum())
     ));
     let n: Vec<usize> = printed.split_whitespace().map(|x| x.parse().unwrap()).collect();
     (n[0], n[1])
+}
+
+/// The repository's root.
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// `--platform-lib PLATFORM=PATH` arguments for the Windows and Linux aarch64 FMU libraries, built
+/// once per run by scripts/build-fmu-platforms.sh (a no-op when they are fresh; scripts/test-all.sh
+/// runs it before the suite).
+pub fn foreign_platform_libs() -> &'static [String] {
+    static ARGS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    ARGS.get_or_init(|| {
+        let libs = run_stdout(&mut Command::new(repo().join("scripts/build-fmu-platforms.sh")));
+        let mut args = Vec::new();
+        for line in libs.lines().filter(|l| l.contains('=')) {
+            let (platform, path) = line.split_once('=').unwrap();
+            args.push("--platform-lib".to_string());
+            args.push(format!("{platform}={}", repo().join(path).display()));
+        }
+        assert_eq!(args.len(), 4, "build-fmu-platforms.sh printed {libs}");
+        args
+    })
+}
+
+/// A pinned version of tests/requirements.txt (one source for the version a test installs).
+pub fn pinned(package: &str) -> String {
+    let text = std::fs::read_to_string(repo().join("tests/requirements.txt")).unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.split("==").next() == Some(package))
+        .unwrap_or_else(|| panic!("{package} is not pinned in tests/requirements.txt"));
+    line.trim().to_string()
 }

@@ -1,4 +1,4 @@
-//! The viewer end to end: `simulate --rrd` and `view --save` produce files that Rerun's own
+//! The viewer end to end: `simulate --rrd` and `view --out` produce files that Rerun's own
 //! `rerun rrd verify` accepts; bad input fails cleanly and leaves nothing behind.
 
 use std::process::Command;
@@ -20,7 +20,7 @@ fn simulate_rrd_and_view_overlay_pass_rerun_verify() {
         );
     }
     run_ok(
-        ecowalker().arg("view").arg(d.join("gas-sol.csv")).arg(d.join("gas.csv")).arg("--save").arg(d.join("both.rrd")),
+        ecowalker().arg("view").arg(d.join("gas-sol.csv")).arg(d.join("gas.csv")).arg("--out").arg(d.join("both.rrd")),
     );
     for f in ["gas-sol.rrd", "both.rrd"] {
         let out = Command::new(rerun_cli()).args(["rrd", "verify"]).arg(d.join(f)).output().unwrap();
@@ -44,21 +44,21 @@ fn bad_input_to_view_fails_cleanly() {
     let d = dir.path();
     let rrd = d.join("out.rrd");
     // A missing file.
-    let e = run_err(ecowalker().arg("view").arg(d.join("missing.csv")).arg("--save").arg(&rrd));
+    let e = run_err(ecowalker().arg("view").arg(d.join("missing.csv")).arg("--out").arg(&rrd));
     assert!(e.contains("missing.csv"), "{e}");
     // Missing and non-numeric columns.
     std::fs::write(d.join("cols.csv"), "time_s,trunk_x_m\n0,0\n0.001,0\n").unwrap();
-    let e = run_err(ecowalker().arg("view").arg(d.join("cols.csv")).arg("--save").arg(&rrd));
+    let e = run_err(ecowalker().arg("view").arg(d.join("cols.csv")).arg("--out").arg(&rrd));
     assert!(e.contains("left_hip_angle_rad"), "{e}");
     std::fs::write(d.join("text.csv"), "time_s,trunk_x_m\n0,x\n").unwrap();
-    let e = run_err(ecowalker().arg("view").arg(d.join("text.csv")).arg("--save").arg(&rrd));
+    let e = run_err(ecowalker().arg("view").arg(d.join("text.csv")).arg("--out").arg(&rrd));
     assert!(e.contains("not a number"), "{e}");
     // An unreachable viewer (a port nothing listens on).
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
     let csv = d.join("walk.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "4"]).arg("--out").arg(&csv));
     let e = crate::util::run_code(
-        ecowalker().arg("view").arg(&csv).args(["--connect", &format!("rerun+http://127.0.0.1:{port}/proxy")]),
+        ecowalker().arg("view").arg(&csv).args(["--rerun", &format!("rerun+http://127.0.0.1:{port}/proxy")]),
         1,
     );
     // (A runtime failure, exit code 1: the viewer is not there.)
@@ -76,9 +76,9 @@ fn bad_input_to_view_fails_cleanly() {
     );
     assert!(e.contains("cannot reach a Rerun viewer"), "{e}");
     // An unknown tab, and a save into a folder that does not exist.
-    let e = run_err(ecowalker().arg("view").arg(&csv).args(["--tab", "Nope", "--save"]).arg(&rrd));
+    let e = run_err(ecowalker().arg("view").arg(&csv).args(["--tab", "Nope", "--out"]).arg(&rrd));
     assert!(e.contains("no tab `Nope`"), "{e}");
-    let e = run_err(ecowalker().arg("view").arg(&csv).arg("--save").arg(d.join("no/such/dir/x.rrd")));
+    let e = run_err(ecowalker().arg("view").arg(&csv).arg("--out").arg(d.join("no/such/dir/x.rrd")));
     assert!(e.contains("no directory"), "{e}");
     assert!(!rrd.exists(), "a failed view left {}", rrd.display());
     let leftovers: Vec<_> = std::fs::read_dir(d)

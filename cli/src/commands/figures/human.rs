@@ -13,10 +13,10 @@ use ecowalker_sweep::evaluate::{PointOutcome, evaluate_against};
 /// The tuned file the table shows beside the paper's three, relative to the repository.
 pub const TUNED: &str = "sweeps/tuned/tuned-gas-sol-human-likeness.json";
 
-/// The human reference of the repository `root` (fetched by scripts/fetch-human-reference.sh).
-fn reference(root: &Path) -> Result<HumanReference> {
+/// The human reference, from the per-user data folder (fetched there on first use).
+fn reference() -> Result<HumanReference> {
     Ok(human_data::load_reference(
-        &human_data::default_path(root),
+        &crate::human_arg::fetched_reference()?,
         human_data::TOOLKIT_SUBJECT_MASS_KG,
         ecowalker_model::human::CUTOFF_HZ,
     )?)
@@ -24,7 +24,7 @@ fn reference(root: &Path) -> Result<HumanReference> {
 
 /// The Markdown table.
 pub fn table(root: &Path) -> Result<String> {
-    let human = reference(root)?;
+    let human = reference()?;
     let tuned_path = root.join(TUNED);
     let tuned = presets::from_json_str(
         &std::fs::read_to_string(&tuned_path).with_context(|| format!("reading {}", tuned_path.display()))?,

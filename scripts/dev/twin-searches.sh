@@ -6,10 +6,10 @@
 # twin asks of the paper's figures, before (the spec's start, pinned in its sets) and after (the
 # fitted values, each base's 120 s protocol, from the calibration's report).
 #
-#   scripts/twin-searches.sh [OUT=twin-searches-out] [NAME...]   (3-6 minutes per search on 2 cores;
+#   scripts/dev/twin-searches.sh [OUT=twin-searches-out] [NAME...]   (3-6 minutes per search on 2 cores;
 #                                                                 a finished search is read back, not walked)
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 out=${1:-twin-searches-out}
 bin=${ECOWALKER:-target/release/ecowalker}
 [[ -x $bin ]] || cargo build --release -p ecowalker
@@ -17,7 +17,7 @@ shift $(( $# > 0 ? 1 : 0 ))
 names=${*:-rocker rocker-cot rocker-knee rocker-knee2 rocker-sym}
 for name in $names; do
   echo "twin-searches: $name" >&2
-  "$bin" calibrate --spec "sweeps/calibration/twin-$name.json" --out "$out/$name" >"$out-$name.log" 2>&1 \
+  "$bin" calibrate --spec "sweeps/calibration/twin-$name.json" --out-dir "$out/$name" >"$out-$name.log" 2>&1 \
     || { cat "$out-$name.log" >&2; exit 1; }
 done
 python3 - "$out" $names <<'EOF'

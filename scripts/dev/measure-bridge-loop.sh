@@ -5,9 +5,9 @@
 # Prints, per condition, the loop's median / p99 / max, the deadline misses and the recorder's ring
 # overflow, from the bridge's statistics file. Needs root (namespaces, raw sockets).
 #
-#   sudo scripts/measure-bridge-loop.sh [ECOWALKER] [CONTROLLER.fmu] [SECONDS=20] [WRITE_GB=4]
+#   sudo scripts/dev/measure-bridge-loop.sh [ECOWALKER] [CONTROLLER.fmu] [SECONDS=20] [WRITE_GB=4]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 exe=$(realpath "${1:-target/release/ecowalker}")
 fmu=$(realpath "${2:-target/fmu/fmi2/EcoWalkerController.fmu}")
 seconds=${3:-20}
@@ -33,11 +33,11 @@ ip -n "$a" link set lo up
 session() { # label, extra bridge arguments...
     local label=$1
     shift
-    ip netns exec "$b" "$exe" virtual-robot --iface vb --duration "$((seconds + 4))" 2>"$work/$label.robot.log" &
+    ip netns exec "$b" "$exe" bridge virtual-robot --iface vb --duration "$((seconds + 4))" 2>"$work/$label.robot.log" &
     local robot=$!
     sleep 0.3
-    ip netns exec "$a" "$exe" bridge --fmu "$fmu" --iface va --duration "$seconds" \
-        --record "$work/$label.csv" "$@" 2>"$work/$label.bridge.log" || true
+    ip netns exec "$a" "$exe" bridge run --fmu "$fmu" --iface va --duration "$seconds" \
+        --out "$work/$label.csv" "$@" 2>"$work/$label.bridge.log" || true
     wait "$robot" || true
     python3 - "$label" "$work/$label.stats.json" <<'EOF'
 import json, sys

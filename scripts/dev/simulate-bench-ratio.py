@@ -2,7 +2,7 @@
 """The whole `ecowalker simulate --no-recording` against its own `ecowalker bench` closed loop, on one
 core, for one or more binaries (e.g. this build and a build of an older commit), interleaved.
 
-    python3 scripts/simulate-bench-ratio.py target/release/ecowalker [OTHER_BINARY ...] [--rounds N]
+    python3 scripts/dev/simulate-bench-ratio.py target/release/ecowalker [OTHER_BINARY ...] [--rounds N]
 
 Each round runs, for each binary in turn, the command three times (timed from spawn to exit) and
 `bench --repeat 3`; the best of each is reported, with their ratio. A benchmark, not a test: the
