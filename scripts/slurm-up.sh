@@ -56,7 +56,8 @@ stop "$dir/slurmctld.pid"
 stop "$dir/munge/munged.pid"
 
 mkdir -p "$dir"/state "$dir"/spool "$dir"/log "$dir"/munge
-chmod 700 "$dir" "$dir"/munge
+# munged wants the socket's folder searchable by all, and guards the key by its own mode.
+chmod 711 "$dir" "$dir"/munge
 if [[ ! -s $dir/munge/munge.key ]]; then
   dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
   chmod 400 "$dir/munge/munge.key"

@@ -11,8 +11,8 @@ use ecowalker_model::simulate::Outcome;
 use ecowalker_model::{Config, Model, Recording};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::commands::simulate::write_json;
 use crate::human_arg::Human;
+use crate::output::write_json;
 use crate::{config_arg, table};
 use ecowalker_model::human::add_likeness;
 

@@ -36,9 +36,8 @@ impl BlockArrow {
     #[inline(always)]
     pub fn extrapolate(&self, previous: &BlockArrow, w: f64) -> BlockArrow {
         // [`ahead`]'s two forms with one test of `w` for the whole matrix and each block written
-        // out: the step's hottest copy. Per-block tests through `array::map` cost the closed loop
-        // about 5 %, and so did `ahead` itself on BlockArrow operators (406.6 M instructions per
-        // 30 s walk against 401.3 M: each operator a pass of its own).
+        // out: the step's hottest copy. A test per block, or `ahead` on BlockArrow operators (a pass
+        // over the matrix per operator), is measurably slower here.
         let (b, l) = (&self.b, &self.l);
         let (pb, pl) = (&previous.b, &previous.l);
         if w == 1.0 {

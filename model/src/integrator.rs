@@ -120,8 +120,8 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
     for (side, leg) in eval.legs.iter().enumerate() {
         for (n, site) in leg.contacts().into_iter().enumerate() {
             let z1 = site.pos.y + vertical(site, dq, side);
-            // Only a point below the ground can push (the law checks it again); skipping the
-            // others' velocity saves 2.6 % of a walk's instructions.
+            // Only a point below the ground can push (the law checks it again); the others'
+            // velocity is not worth computing.
             if z1 < 0.0 && contact::normal(model, z1, vertical(site, v1, side)).1 {
                 bits |= 1 << (3 * side + n);
             }
@@ -139,7 +139,7 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
         }
     }
     // A rocker sole's point (the heel's slot) stands for its toe joint too. Cleared here, not
-    // skipped in the loop: a test in it kept the loop from unrolling (7 M instructions a 30 s walk).
+    // skipped in the loop: a test in it keeps the loop from unrolling.
     if model.seg.is_rocker() {
         bits &= !(1 << 1 | 1 << 4);
     }

@@ -1,9 +1,10 @@
-"""The README's viewer screenshots: the three paper configurations' 120 s walks overlaid, one picture
+"""The docs' viewer screenshots: the three paper configurations' 120 s walks overlaid, one picture
 per tab, taken from a headless Rerun viewer (Mesa's software Vulkan driver will do).
 
     .venv/bin/python scripts/dev/viewer_screenshots.py [--ecowalker target/release/ecowalker] [--out docs/img]
 
-Each tab is sent to the viewer with `ecowalker view --rerun URL --tab TAB`, and the picture is taken
+Each tab is sent to the viewer with `ecowalker view --rerun URL --tab TAB --views-only` (the viewer's
+panels hidden, and with them the top bar's notices of a software renderer), and the picture is taken
 through Rerun's viewer client once the viewer's start-up notifications have gone (they cover the
 views in `rerun --screenshot-to`'s pictures, which are taken at once).
 """
@@ -51,7 +52,7 @@ def main() -> None:
             try:
                 time.sleep(4)
                 client = ViewerClient.connect(url)
-                subprocess.run([exe, "view", *runs, "--rerun", url, "--tab", tab], check=True)
+                subprocess.run([exe, "view", *runs, "--rerun", url, "--tab", tab, "--views-only"], check=True)
                 time.sleep(a.settle_s)
                 path = os.path.abspath(os.path.join(a.out, name))
                 client.save_screenshot(path)

@@ -28,11 +28,11 @@ impl Shard {
 
     /// `I/N`, 0 <= I < N (Slurm's `$SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT` for `--array=0-(N-1)`).
     pub fn parse(text: &str) -> Result<Shard, String> {
-        let (i, n) = text.split_once('/').ok_or_else(|| format!("--shard {text}: expected I/N, e.g. 0/4"))?;
-        let index: u64 = i.trim().parse().map_err(|_| format!("--shard {text}: `{i}` is not a whole number"))?;
-        let count: u64 = n.trim().parse().map_err(|_| format!("--shard {text}: `{n}` is not a whole number"))?;
+        let (i, n) = text.split_once('/').ok_or_else(|| format!("`{text}`: expected I/N, e.g. 0/4"))?;
+        let index: u64 = i.trim().parse().map_err(|_| format!("`{text}`: `{i}` is not a whole number"))?;
+        let count: u64 = n.trim().parse().map_err(|_| format!("`{text}`: `{n}` is not a whole number"))?;
         if count == 0 || index >= count {
-            return Err(format!("--shard {text}: needs 0 <= I < N"));
+            return Err(format!("`{text}`: needs 0 <= I < N"));
         }
         Ok(Shard { index, count })
     }

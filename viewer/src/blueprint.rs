@@ -12,8 +12,10 @@ use rerun::blueprint::components::{
 use rerun::datatypes::{TimeInt, TimeRange, TimeRangeBoundary};
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, RecordingId};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, ViewBlueprint, ViewContents, ViewportBlueprint, VisibleTimeRanges,
+    ContainerBlueprint, PanelBlueprint, TimePanelBlueprint, ViewBlueprint, ViewContents, ViewportBlueprint,
+    VisibleTimeRanges,
 };
+use rerun::external::re_sdk_types::blueprint::components::PanelState;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 
 use crate::ViewerError;
@@ -114,21 +116,30 @@ fn log(stream: &RecordingStream, node: &Node) -> Result<(String, uuid::Uuid), Vi
     }
 }
 
-/// The blueprint of `root` as the messages of a blueprint store of its own.
-pub fn messages(root: &Node) -> Result<Vec<LogMsg>, ViewerError> {
+/// The blueprint of `root` as the messages of a blueprint store of its own; with `views_only`, the
+/// viewer's panels (top bar, blueprint, selection, time) hidden, so that only the views show.
+pub fn messages(root: &Node, views_only: bool) -> Result<Vec<LogMsg>, ViewerError> {
     let (stream, storage) =
         RecordingStreamBuilder::new(crate::sink::APP_ID).recording_id(RecordingId::random()).blueprint().memory()?;
     // The viewer tells blueprint data by this timeline.
     stream.set_time_sequence("blueprint", 0);
     let (_, root_id) = log(&stream, root)?;
     stream.log("viewport", &ViewportBlueprint::new().with_root_container(RootContainer(root_id.into())))?;
+    if views_only {
+        // The panels' entity paths are the viewer's own (the Python SDK's TopPanel, BlueprintPanel,
+        // SelectionPanel and TimePanel log there).
+        for panel in ["top_panel", "blueprint_panel", "selection_panel"] {
+            stream.log(panel, &PanelBlueprint::new().with_state(PanelState::Hidden))?;
+        }
+        stream.log("time_panel", &TimePanelBlueprint::new().with_state(PanelState::Hidden))?;
+    }
     stream.flush_blocking().map_err(|e| ViewerError::Io(format!("the blueprint: {e}")))?;
     Ok(storage.take())
 }
 
 /// Sends `root` to `rec`'s viewer and makes it the active and default blueprint.
-pub fn send(rec: &RecordingStream, root: &Node) -> Result<(), ViewerError> {
-    let msgs = messages(root)?;
+pub fn send(rec: &RecordingStream, root: &Node, views_only: bool) -> Result<(), ViewerError> {
+    let msgs = messages(root, views_only)?;
     let blueprint_id = msgs
         .iter()
         .find_map(|m| match m {

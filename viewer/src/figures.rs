@@ -78,8 +78,14 @@ pub const HUMAN: &str = "human";
 pub const HUMAN_COLOR: [u8; 3] = [150, 150, 150];
 
 /// The human reference in gray, in every figure: its ankle power per kg times the robot's mass
-/// `robot_mass_kg` (so that the peaks compare per kg, as the paper compares them).
-pub fn log_human(rec: &RecordingStream, h: &HumanReference, robot_mass_kg: f64) -> Result<(), ViewerError> {
+/// `robot_mass_kg` (so that the peaks compare per kg, as the paper compares them); `slot` is its
+/// row in the figures' legends.
+pub fn log_human(
+    rec: &RecordingStream,
+    h: &HumanReference,
+    robot_mass_kg: f64,
+    slot: usize,
+) -> Result<(), ViewerError> {
     let scaled = |c: &CycleCurve| CycleCurve {
         mean: c.mean.iter().map(|v| v * robot_mass_kg).collect(),
         sd: c.sd.iter().map(|v| v * robot_mass_kg).collect(),
@@ -94,7 +100,7 @@ pub fn log_human(rec: &RecordingStream, h: &HumanReference, robot_mass_kg: f64) 
         ankle_cycles_deg: h.ankle_cycles_deg.clone(),
         touch_down_s: h.initial_contact_s.clone(),
     };
-    log_curves(rec, &curves, h.toe_off_percent, HUMAN, HUMAN_COLOR)
+    log_curves(rec, &curves, h.toe_off_percent, HUMAN, HUMAN_COLOR, slot)
 }
 
 /// Axes of the figures (once, whatever the runs).
@@ -151,9 +157,33 @@ pub fn log_axes(rec: &RecordingStream) -> Result<(), ViewerError> {
     Ok(())
 }
 
-/// The cycle-averaged curves and figures of one run.
-pub fn log_run(rec: &RecordingStream, a: &Analysis, run: &str, color: [u8; 3]) -> Result<(), ViewerError> {
-    log_curves(rec, &a.curves, a.summary.toe_off_percent, run, color)
+/// The cycle-averaged curves and figures of one run; `slot` is its row in the figures' legends.
+pub fn log_run(rec: &RecordingStream, a: &Analysis, run: &str, color: [u8; 3], slot: usize) -> Result<(), ViewerError> {
+    log_curves(rec, &a.curves, a.summary.toe_off_percent, run, color, slot)
+}
+
+/// Drawing units between two rows of a figure's legend.
+const LEGEND_ROW: f64 = 7.0;
+
+/// A run's entry in a figure's legend: its name beside a dot of its colour, right of the drawing at
+/// `(x, top)`, `slot` rows down, so that names never sit on the curves.
+fn log_legend(
+    rec: &RecordingStream,
+    figure: &str,
+    run: &str,
+    color: [u8; 3],
+    x: f64,
+    top: f64,
+    slot: usize,
+) -> Result<(), ViewerError> {
+    rec.log_static(
+        paths::figure(figure, run, "legend"),
+        &rerun::Points2D::new([pt(x, top - LEGEND_ROW * slot as f64)])
+            .with_colors([style::rgb(color)])
+            .with_radii([1.2])
+            .with_labels([run]),
+    )?;
+    Ok(())
 }
 
 /// Averaged curves with their toe-off, as one run's figures.
@@ -163,6 +193,7 @@ fn log_curves(
     toe_off: f64,
     run: &str,
     color: [u8; 3],
+    slot: usize,
 ) -> Result<(), ViewerError> {
     let percent = rerun::TimeColumn::new_sequence(paths::GAIT_PERCENT, 0..curves.percent.len() as i64);
     for f in &FIGURES {
@@ -200,12 +231,10 @@ fn log_curves(
         )?;
         rec.log_static(
             paths::figure(f.name, run, "mean"),
-            &rerun::LineStrips2D::new([line(&c.mean)])
-                .with_colors([style::rgb(color)])
-                .with_radii([0.5])
-                .with_labels([run]),
+            &rerun::LineStrips2D::new([line(&c.mean)]).with_colors([style::rgb(color)]).with_radii([0.5]),
         )?;
         let (lo, hi) = (f.y_range.0 * f.y_scale, f.y_range.1 * f.y_scale);
+        log_legend(rec, f.name, run, color, 112.0, hi, slot)?;
         let dashes: Vec<LineStrip2D> = (0..12)
             .map(|k| {
                 let y0 = lo + (hi - lo) * k as f64 / 12.0;
@@ -217,7 +246,7 @@ fn log_curves(
             &rerun::LineStrips2D::new(dashes).with_colors([style::rgba(color, 200)]).with_radii([0.25]),
         )?;
     }
-    log_phase_plot(rec, curves, toe_off, run, color)
+    log_phase_plot(rec, curves, toe_off, run, color, slot)
 }
 
 /// Knee (y) against ankle (x) from touch-down (circle) to toe-off (triangle): each cycle faint, the mean bold.
@@ -227,8 +256,10 @@ fn log_phase_plot(
     toe_off: f64,
     run: &str,
     color: [u8; 3],
+    slot: usize,
 ) -> Result<(), ViewerError> {
     let k = PHASE_SCALE;
+    log_legend(rec, "phase", run, color, 30.0 * k, 40.0 * k, slot)?;
     let last = ((toe_off.round() as usize) + 1).min(c.percent.len());
     let stance = |ankle: &[f64], knee: &[f64]| {
         LineStrip2D::from_iter(ankle[..last].iter().zip(&knee[..last]).map(|(&x, &y)| pt(k * x, k * y)))
@@ -242,10 +273,7 @@ fn log_phase_plot(
     let (ankle, knee) = (&c.ankle_deg.mean, &c.knee_deg.mean);
     rec.log_static(
         paths::figure("phase", run, "mean"),
-        &rerun::LineStrips2D::new([stance(ankle, knee)])
-            .with_colors([style::rgb(color)])
-            .with_radii([0.6])
-            .with_labels([run]),
+        &rerun::LineStrips2D::new([stance(ankle, knee)]).with_colors([style::rgb(color)]).with_radii([0.6]),
     )?;
     rec.log_static(
         paths::figure("phase", run, "touch_down"),

@@ -134,14 +134,15 @@ pub fn blueprint(first: Option<&str>) -> Node {
     Node::Container { kind: ContainerKind::Tabs, name: None, children: tabs, column_shares: None, grid_columns: None }
 }
 
-/// Sends the blueprint, opening on tab `first` (default: the first of [`TABS`]).
-pub fn send(rec: &RecordingStream, first: Option<&str>) -> Result<(), ViewerError> {
+/// Sends the blueprint, opening on tab `first` (default: the first of [`TABS`]); with `views_only`
+/// the viewer's panels hidden.
+pub fn send(rec: &RecordingStream, first: Option<&str>, views_only: bool) -> Result<(), ViewerError> {
     if let Some(f) = first
         && !TABS.iter().any(|t| t.eq_ignore_ascii_case(f))
     {
         return Err(ViewerError::Input(format!("no tab `{f}` (tabs: {})", TABS.join(", "))));
     }
-    crate::blueprint::send(rec, &blueprint(first))
+    crate::blueprint::send(rec, &blueprint(first), views_only)
 }
 
 #[cfg(test)]
@@ -170,6 +171,6 @@ mod tests {
         assert!(series.iter().all(|v| matches!(v, Node::View { window_s: Some(w), .. } if *w == SERIES_WINDOW_S)));
         let moved = blueprint(Some("robot"));
         assert_eq!(moved.views()[0].name(), Some("robot (tendons blue slack to red loaded)"));
-        assert!(crate::blueprint::messages(&root).unwrap().len() > 1);
+        assert!(crate::blueprint::messages(&root, false).unwrap().len() > 1);
     }
 }

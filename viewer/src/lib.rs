@@ -68,27 +68,30 @@ pub struct Options {
     pub first_tab: Option<String>,
     /// A human reference to draw in gray in the cycle figures (Figs. 2-4), as the paper does.
     pub human: Option<HumanReference>,
+    /// Hide the viewer's panels (top bar, blueprint, selection, time): only the views, for
+    /// screenshots and talks.
+    pub views_only: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { series_rate_hz: series::DEFAULT_RATE_HZ, first_tab: None, human: None }
+        Options { series_rate_hz: series::DEFAULT_RATE_HZ, first_tab: None, human: None, views_only: false }
     }
 }
 
 /// Logs runs, with the blueprint, figures and summary.
 pub fn log_runs(rec: &RecordingStream, runs: &[RunView], options: &Options) -> Result<(), ViewerError> {
     let series_rate_hz = options.series_rate_hz;
-    layout::send(rec, options.first_tab.as_deref())?;
+    layout::send(rec, options.first_tab.as_deref(), options.views_only)?;
     // The small static parts first (a viewer opening the file shows them at once), then the animation
     // and the long time series.
     figures::log_axes(rec)?;
     if let (Some(h), Some(run)) = (&options.human, runs.first()) {
-        figures::log_human(rec, h, run.model.total_mass_kg())?;
+        figures::log_human(rec, h, run.model.total_mass_kg(), runs.len())?;
     }
-    for run in runs {
+    for (slot, run) in runs.iter().enumerate() {
         if let Some(a) = run.analysis {
-            figures::log_run(rec, a, &run.name, run.color)?;
+            figures::log_run(rec, a, &run.name, run.color, slot)?;
         }
     }
     log_summary(rec, runs)?;

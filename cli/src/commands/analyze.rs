@@ -7,9 +7,9 @@ use ecowalker_model::recording::channels;
 use ecowalker_model::simulate::Outcome;
 use ecowalker_model::{Model, analysis};
 
-use crate::commands::simulate::write_json;
 use crate::config_arg::ConfigArgs;
 use crate::human_arg::HumanArgs;
+use crate::output::write_json;
 use crate::table;
 
 #[derive(clap::Args)]

@@ -14,7 +14,7 @@ use ecowalker_model::Config;
 use crate::config_arg::ConfigArgs;
 use ecowalker_viewer::{Destination, LiveRun};
 
-use crate::commands::simulate::write_json;
+use crate::output::write_json;
 
 /// The hardware commands, under one name.
 #[derive(clap::Subcommand)]

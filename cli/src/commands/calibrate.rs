@@ -31,7 +31,7 @@ pub struct Args {
 pub fn run(a: Args) -> Result<()> {
     let cal = Calibration::read(&a.spec).map_err(|e| crate::bad_input!("{e}"))?;
     let shard = match &a.search {
-        Some(s) => Shard::parse(s).map_err(|e| crate::bad_input!("{e}"))?,
+        Some(s) => Shard::parse(s).map_err(|e| crate::bad_input!("--search {s}: {e}"))?,
         None => Shard::ALL,
     };
     // The per-user copy of the human reference, fetched only for a human target that names no file.
@@ -73,13 +73,13 @@ pub fn run(a: Args) -> Result<()> {
     progress.finish();
     out!("{}", render(&report))?;
     let report_path = a.out_dir.join(format!("{}-report.json", calibrate::file_stem(shard)));
-    crate::commands::simulate::write_json(&report_path, &report)?;
+    crate::output::write_json(&report_path, &report)?;
     eprintln!("wrote {} ({:.0} s)", report_path.display(), report.wall_time_s);
     for f in &report.fitted_files {
         eprintln!("wrote {} (ecowalker simulate --config {})", f.display(), f.display());
     }
     if let Some(p) = &a.json {
-        crate::commands::simulate::write_json(p, &report).with_context(|| format!("writing {}", p.display()))?;
+        crate::output::write_json(p, &report).with_context(|| format!("writing {}", p.display()))?;
     }
     Ok(())
 }

@@ -8,7 +8,7 @@ use ecowalker_io::human_data;
 use ecowalker_model::Recording;
 use ecowalker_model::human::{self, HumanReference};
 
-use crate::commands::simulate::write_json;
+use crate::output::write_json;
 
 #[derive(clap::Args)]
 pub struct Args {

@@ -140,7 +140,7 @@ pub fn run(a: Args) -> Result<()> {
                 })
                 .collect(),
         };
-        crate::commands::simulate::write_json(path, &report)?;
+        crate::output::write_json(path, &report)?;
     }
     Ok(())
 }

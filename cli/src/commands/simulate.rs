@@ -10,6 +10,7 @@ use ecowalker_model::{Model, Recording};
 use crate::commands::view::{Loaded, show};
 use crate::config_arg::ConfigArgs;
 use crate::human_arg::HumanArgs;
+use crate::output::write_json;
 use crate::report;
 use ecowalker_viewer::{Destination, LiveRun};
 
@@ -155,17 +156,12 @@ pub fn run(args: Args) -> Result<()> {
         if let Some(path) = &args.rrd {
             let options = ecowalker_viewer::Options {
                 series_rate_hz: args.series_rate_hz,
-                first_tab: None,
                 human: human.reference().cloned(),
+                ..Default::default()
             };
             show(std::slice::from_ref(&loaded), &Destination::Save(path.clone()), &options)?;
             eprintln!("rerun recording: {} (open it with: rerun {})", path.display(), path.display());
         }
     }
     Ok(())
-}
-
-/// Writes JSON whole or not at all.
-pub fn write_json(path: &std::path::Path, value: &impl serde::Serialize) -> Result<()> {
-    Ok(ecowalker_io::atomic::write_with(path, |file| Ok(serde_json::to_writer_pretty(file, value)?))?)
 }

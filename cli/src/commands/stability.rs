@@ -129,7 +129,7 @@ pub fn run(a: Args) -> Result<()> {
         }
     }
     if let Some(path) = &a.json {
-        crate::commands::simulate::write_json(path, &Output { report: &report, wall_time_s })?;
+        crate::output::write_json(path, &Output { report: &report, wall_time_s })?;
     }
     eprintln!("{wall_time_s:.1} s");
     Ok(())

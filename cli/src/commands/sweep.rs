@@ -180,7 +180,7 @@ fn sweep(a: RunArgs) -> Result<()> {
     }
     let options = RunOptions { save_every_points: a.save_every, ..RunOptions::new(a.threads.count()?, &program()) };
     std::fs::create_dir_all(&a.out_dir).with_context(|| format!("creating {}", a.out_dir.display()))?;
-    crate::commands::simulate::write_json(&a.out_dir.join(SAVED_SPEC), &text)?;
+    crate::output::write_json(&a.out_dir.join(SAVED_SPEC), &text)?;
     eprintln!(
         "sweep {}: {} points over {}, shard {}/{}, results in {}",
         sweep.name,
@@ -259,7 +259,7 @@ fn status(a: StatusArgs) -> Result<()> {
             outln!("{}", serde_json::to_string_pretty(&report)?)?;
             return Ok(());
         }
-        Some(p) => crate::commands::simulate::write_json(p, &report)?,
+        Some(p) => crate::output::write_json(p, &report)?,
         None => {}
     }
     outln!("sweep {} ({} points, spec {})", report.sweep, report.points, &report.spec_hash[..12])?;

@@ -109,7 +109,7 @@ pub fn run(a: Args) -> Result<()> {
     })?;
     progress.finish();
     result.log.write(&log_path).with_context(|| format!("writing {}", log_path.display()))?;
-    crate::commands::simulate::write_json(&a.out, &result.config)?;
+    crate::output::write_json(&a.out, &result.config)?;
     let summary = SummaryJson {
         config: &base.name,
         objective: objective.name(),
@@ -122,7 +122,7 @@ pub fn run(a: Args) -> Result<()> {
         tuned_config: a.out.display().to_string(),
         log: log_path.display().to_string(),
     };
-    crate::commands::simulate::write_json(&summary_path, &summary)?;
+    crate::output::write_json(&summary_path, &summary)?;
 
     outln!("{:<34} {:>10} {:>10}", format!("{} ({})", base.name, objective.name()), "paper", "tuned")?;
     outln!("{:-<56}", "")?;

@@ -43,6 +43,10 @@ pub struct DestinationArgs {
     /// The tab the viewer opens with: "Gait cycle" (the default), "Ankle power", Joints, "Motors & forces", Robot.
     #[arg(long, value_name = "TAB")]
     pub tab: Option<String>,
+    /// Hide the viewer's panels (top bar, blueprint, selection, time): only the views, for
+    /// screenshots and talks.
+    #[arg(long)]
+    pub views_only: bool,
 }
 
 impl DestinationArgs {
@@ -52,6 +56,7 @@ impl DestinationArgs {
             series_rate_hz: self.series_rate_hz,
             first_tab: self.tab.clone(),
             human: human.reference().cloned(),
+            views_only: self.views_only,
         }
     }
 }

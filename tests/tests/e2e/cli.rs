@@ -244,7 +244,7 @@ fn threads_is_refused_at_zero_everywhere() {
     for args in [
         &["robustness", "--quick", "--threads", "0"][..],
         &["tune", "--config", "gas", "--objective", "cot", "--out", "/tmp/never.json", "--threads", "0"][..],
-        &["sweep", "--spec", SPEC, "--out", "/tmp/never-swept", "--threads", "0"][..],
+        &["sweep", "--spec", SPEC, "--out-dir", "/tmp/never-swept", "--threads", "0"][..],
     ] {
         let e = run_err(ecowalker().args(args));
         assert!(e.contains("--threads must be at least 1"), "{args:?}: {e}");
@@ -391,7 +391,7 @@ fn the_robot_drawing_is_the_models() {
 #[test]
 fn every_users_command_shows_an_example() {
     let top = run_stdout(ecowalker().arg("--help"));
-    assert!(!top.contains("figures"), "{top}");
+    assert!(!top.lines().any(|l| l.trim_start().starts_with("figures ")), "{top}");
     let commands: [&[&str]; 25] = [
         &["simulate"],
         &["analyze"],

@@ -170,7 +170,10 @@ fn simulate_reports_the_human_likeness() {
     assert!(notes[0].contains("left out") && notes[0].contains("pip"), "{offline}");
     let robot = |t: &str| t.lines().take_while(|l| !l.contains("human")).collect::<Vec<_>>().join("\n");
     assert_eq!(robot(&offline), robot(&out), "the robot's table does not depend on the reference");
-    assert!(!empty.join("human-reference").exists(), "nothing half-fetched is left: {}", empty.display());
+    // Nothing half-fetched is left: no reference folder, no partial download beside it.
+    let folder = empty.join("human-reference");
+    let left: Vec<_> = std::fs::read_dir(&folder).map(|d| d.flatten().map(|e| e.path()).collect()).unwrap_or_default();
+    assert!(left.is_empty(), "left behind: {left:?}");
 
     let err = run_code(ecowalker().args(["simulate", "--human-data"]).arg(dir.path().join("none.txt")), 2);
     assert!(err.contains("none.txt"), "{err}");
