@@ -60,9 +60,14 @@ pub struct GridAxis {
 pub struct Sample {
     pub method: SampleMethod,
     pub points: usize,
-    #[serde(default)]
+    /// The sample's seed (default 1, as every seed of the program).
+    #[serde(default = "default_seed")]
     pub seed: u32,
     pub parameters: Vec<Range>,
+}
+
+fn default_seed() -> u32 {
+    1
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -162,23 +162,20 @@ pub fn log_run(rec: &RecordingStream, a: &Analysis, run: &str, color: [u8; 3], s
     log_curves(rec, &a.curves, a.summary.toe_off_percent, run, color, slot)
 }
 
-/// Drawing units between two rows of a figure's legend.
-const LEGEND_ROW: f64 = 7.0;
-
-/// A run's entry in a figure's legend: its name beside a dot of its colour, right of the drawing at
-/// `(x, top)`, `slot` rows down, so that names never sit on the curves.
+/// A run's entry in a figure's legend: its name on a dot of its colour, the `slot`-th entry from
+/// `at` on, `step` drawing units apart, away from the curves so that names never sit on them.
 fn log_legend(
     rec: &RecordingStream,
     figure: &str,
-    run: &str,
-    color: [u8; 3],
-    x: f64,
-    top: f64,
+    (run, color): (&str, [u8; 3]),
+    at: (f64, f64),
+    step: (f64, f64),
     slot: usize,
 ) -> Result<(), ViewerError> {
+    let n = slot as f64;
     rec.log_static(
         paths::figure(figure, run, "legend"),
-        &rerun::Points2D::new([pt(x, top - LEGEND_ROW * slot as f64)])
+        &rerun::Points2D::new([pt(at.0 + step.0 * n, at.1 + step.1 * n)])
             .with_colors([style::rgb(color)])
             .with_radii([1.2])
             .with_labels([run]),
@@ -234,7 +231,8 @@ fn log_curves(
             &rerun::LineStrips2D::new([line(&c.mean)]).with_colors([style::rgb(color)]).with_radii([0.5]),
         )?;
         let (lo, hi) = (f.y_range.0 * f.y_scale, f.y_range.1 * f.y_scale);
-        log_legend(rec, f.name, run, color, 112.0, hi, slot)?;
+        // A row above the figure: its width holds the curves.
+        log_legend(rec, f.name, (run, color), (8.0, hi + 6.0), (22.0, 0.0), slot)?;
         let dashes: Vec<LineStrip2D> = (0..12)
             .map(|k| {
                 let y0 = lo + (hi - lo) * k as f64 / 12.0;
@@ -259,7 +257,8 @@ fn log_phase_plot(
     slot: usize,
 ) -> Result<(), ViewerError> {
     let k = PHASE_SCALE;
-    log_legend(rec, "phase", run, color, 30.0 * k, 40.0 * k, slot)?;
+    // A column right of the stance loops.
+    log_legend(rec, "phase", (run, color), (30.0 * k, 40.0 * k), (0.0, -10.0), slot)?;
     let last = ((toe_off.round() as usize) + 1).min(c.percent.len());
     let stance = |ankle: &[f64], knee: &[f64]| {
         LineStrip2D::from_iter(ankle[..last].iter().zip(&knee[..last]).map(|(&x, &y)| pt(k * x, k * y)))
