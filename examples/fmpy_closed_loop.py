@@ -1,11 +1,11 @@
 """EcoWalker's controller and plant FMUs (FMI 2.0) in a closed loop with fmpy, 20 s in 1 ms steps.
 Usage: python3 fmpy_closed_loop.py FOLDER (the one holding EcoWalkerController.fmu and EcoWalkerPlant.fmu)"""
-import sys
+import sys, tempfile
 from fmpy import extract, instantiate_fmu, read_model_description
-
+unpacked = tempfile.TemporaryDirectory()  # the FMUs' files, removed when the script ends
 def load(name):
     md = read_model_description(f"{sys.argv[1]}/EcoWalker{name}.fmu")
-    fmu = instantiate_fmu(extract(f"{sys.argv[1]}/EcoWalker{name}.fmu"), md)
+    fmu = instantiate_fmu(extract(f"{sys.argv[1]}/EcoWalker{name}.fmu", f"{unpacked.name}/{name}"), md)
     fmu.setupExperiment(startTime=0.0); fmu.enterInitializationMode(); fmu.exitInitializationMode()
     return fmu, {v.name: v.valueReference for v in md.modelVariables}, {v.name for v in md.modelVariables if v.causality == "input"}
 (ctrl, c_vr, c_in), (plant, p_vr, p_in) = load("Controller"), load("Plant")

@@ -90,7 +90,7 @@ phase "human reference, Wine prefix, Slurm"
 # a tool it drives) that leaves files behind fills the disk over many runs, so that is a failure.
 # Removed in any case at exit (after the listing below), so that a failed run does not leave it either.
 suite_tmp=$(mktemp -d "${TMPDIR:-/tmp}/ecowalker-tests.XXXXXX")
-trap 'rm -rf "$suite_tmp"; scripts/slurm-up.sh --down' EXIT
+trap 'rm -rf "$suite_tmp"; scripts/slurm-up.sh --down; report' EXIT
 TMPDIR=$suite_tmp cargo test --release --workspace
 phase "the suite"
 if [[ -n $(find "$suite_tmp" -mindepth 1 -maxdepth 1) ]]; then
@@ -98,4 +98,3 @@ if [[ -n $(find "$suite_tmp" -mindepth 1 -maxdepth 1) ]]; then
   find "$suite_tmp" -mindepth 1 -maxdepth 2 | head -20 >&2
   exit 1
 fi
-report

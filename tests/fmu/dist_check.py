@@ -6,6 +6,7 @@ usage: dist_check.py DIST_DIR SECONDS
 Prints one line per check; exits non-zero on the first failure.
 """
 import sys
+import tempfile
 import zipfile
 
 from fmpy import extract, instantiate_fmu, read_model_description
@@ -13,6 +14,9 @@ from fmpy.ssp.ssd import read_ssd
 from fmpy.validation import validate_fmu
 
 dist, seconds = sys.argv[1], float(sys.argv[2])
+# The FMUs' unpacked files (and fmpy's validation's), removed when the script ends.
+unpacked = tempfile.TemporaryDirectory()
+tempfile.tempdir = unpacked.name
 BINARIES = {"2": {"linux64", "win64"}, "3": {"x86_64-linux", "x86_64-windows", "aarch64-linux"}}
 
 for standard in ("2", "3"):
@@ -34,7 +38,7 @@ print(f"EcoWalker.ssp: {len(ssd.system.connections)} connections between {', '.j
 def load(standard, name):
     path = f"{dist}/fmi{standard}/EcoWalker{name}.fmu"
     md = read_model_description(path)
-    fmu = instantiate_fmu(extract(path), md)
+    fmu = instantiate_fmu(extract(path, f"{unpacked.name}/fmi{standard}-{name}"), md)
     if standard == "2":
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
