@@ -35,7 +35,9 @@ pub enum ViewerError {
     Serialization(#[from] rerun::SerializationError),
     #[error("{0}")]
     Recording(#[from] AnalysisError),
-    #[error("cannot reach a Rerun viewer at {url}: {why} (start one with `rerun`, or write a file instead: --out FILE.rrd, or --rrd for simulate)")]
+    #[error(
+        "cannot reach a Rerun viewer at {url}: {why} (start one with `rerun`, or write a file instead: --out FILE.rrd, or --rrd for simulate)"
+    )]
     Unreachable { url: String, why: String },
     #[error("{0}")]
     Io(String),
