@@ -1,5 +1,5 @@
-//! The set a user of the FMUs downloads: the four FMUs and the SSP (as [`package::build_all`]
-//! writes them), a README for FMU users generated from the variable tables, the closed loop in
+//! The set a user of the FMUs downloads: the four FMUs and the SSP (as [`package::archives`]
+//! makes them), a README for FMU users generated from the variable tables, the closed loop in
 //! fmpy as a script of its own, and the SHA-256 sums of every file.
 
 use std::fmt::Write as _;
@@ -18,17 +18,16 @@ pub const SUMS: &str = "SHA256SUMS";
 /// Writes the whole set into `dir`; returns the paths written, the sums last.
 pub fn write(libraries: Vec<Library>, dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
     let platforms: Vec<&'static str> = libraries.iter().map(|l| l.platform.name()).collect();
-    let mut written = package::build_all(libraries, dir)?;
-    for (name, text) in [("README.md", readme(&platforms)), ("fmpy_closed_loop.py", CLOSED_LOOP_PY.to_string())] {
-        let path = dir.join(name);
-        write_atomic(&path, text.as_bytes())?;
-        written.push(path);
-    }
+    let mut files = package::archives(libraries)?;
+    files.push((PathBuf::from("README.md"), readme(&platforms).into_bytes()));
+    files.push((PathBuf::from("fmpy_closed_loop.py"), CLOSED_LOOP_PY.as_bytes().to_vec()));
     let mut sums = String::new();
-    for path in &written {
-        let bytes = std::fs::read(path).map_err(|source| PackageError::Write { path: path.clone(), source })?;
-        let relative = path.strip_prefix(dir).unwrap_or(path);
-        let _ = writeln!(sums, "{:x}  {}", Sha256::digest(&bytes), relative.display());
+    let mut written = Vec::new();
+    for (relative, bytes) in &files {
+        let _ = writeln!(sums, "{:x}  {}", Sha256::digest(bytes), relative.display());
+        let path = dir.join(relative);
+        write_atomic(&path, bytes)?;
+        written.push(path);
     }
     let path = dir.join(SUMS);
     write_atomic(&path, sums.as_bytes())?;

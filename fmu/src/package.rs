@@ -55,9 +55,8 @@ impl Library {
         Library::from_bytes(platform, bytes, path)
     }
 
-    /// A library already in memory (the one built into the program); `origin` names it in errors.
-    pub fn from_bytes(platform: Platform, bytes: Vec<u8>, origin: &Path) -> Result<Library, PackageError> {
-        let path = origin;
+    /// A library already in memory (the one built into the program); `path` names it in errors.
+    pub fn from_bytes(platform: Platform, bytes: Vec<u8>, path: &Path) -> Result<Library, PackageError> {
         match Platform::of_library(&bytes) {
             Some(p) if p == platform => Ok(Library { platform, bytes }),
             other => Err(PackageError::WrongPlatform {
@@ -217,9 +216,9 @@ pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), PackageError
     ecowalker_io::atomic::write_bytes(path, bytes).map_err(|e| PackageError::Write { path: e.path, source: e.source })
 }
 
-/// Writes the four FMUs and the SSP under `out_dir`, each carrying the libraries given (one per
-/// platform); returns the paths written.
-pub fn build_all(libraries: Vec<Library>, out_dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
+/// The four FMUs and the SSP, each carrying the libraries given (one per platform), in memory:
+/// each archive's path relative to the output folder and its bytes.
+pub fn archives(libraries: Vec<Library>) -> Result<Vec<(PathBuf, Vec<u8>)>, PackageError> {
     if libraries.is_empty() {
         return Err(PackageError::NoLibrary);
     }
@@ -231,22 +230,30 @@ pub fn build_all(libraries: Vec<Library>, out_dir: &Path) -> Result<Vec<PathBuf>
         lib.push(library);
     }
     lib.sort_by_key(|l| l.platform);
-    let mut written = Vec::new();
+    let mut files = Vec::new();
     let mut fmi2 = Vec::new();
     for component in crate::components() {
         for standard in Standard::BOTH {
             let bytes = fmu_bytes(&component, standard, &lib)?;
-            let path = out_dir.join(standard.dir()).join(format!("{}.fmu", component.model_identifier));
-            write_atomic(&path, &bytes)?;
-            written.push(path);
+            let path = Path::new(standard.dir()).join(format!("{}.fmu", component.model_identifier));
             if standard == Standard::Fmi2 {
-                fmi2.push(bytes);
+                fmi2.push(files.len());
             }
+            files.push((path, bytes));
         }
     }
-    let ssp = ssp_bytes(&fmi2[0], &fmi2[1])?;
-    let path = out_dir.join("EcoWalker.ssp");
-    write_atomic(&path, &ssp)?;
-    written.push(path);
-    Ok(written)
+    let ssp = ssp_bytes(&files[fmi2[0]].1, &files[fmi2[1]].1)?;
+    files.push((PathBuf::from("EcoWalker.ssp"), ssp));
+    Ok(files)
+}
+
+/// Writes [`archives`] under `out_dir`; returns the paths written.
+pub fn build_all(libraries: Vec<Library>, out_dir: &Path) -> Result<Vec<PathBuf>, PackageError> {
+    archives(libraries)?
+        .into_iter()
+        .map(|(relative, bytes)| {
+            let path = out_dir.join(relative);
+            write_atomic(&path, &bytes).map(|()| path)
+        })
+        .collect()
 }

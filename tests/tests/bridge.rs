@@ -495,13 +495,10 @@ fn a_lockstep_session_is_the_same_when_the_machine_stalls_both_programs() {
 /// (seen: 8 s of hypervisor steal in a 25 s session, sessions after sessions) cannot end it. Never
 /// for the robot: there they are its safety.
 fn lockstep_robot(dir: &Path, config: &str) -> PathBuf {
-    let out = ecowalker().args(["bridge", "robot-json", "--config", config]).output().unwrap();
+    let out = ecowalker().args(["bridge", "robot-json", "--lockstep", "--config", config]).output().unwrap();
     assert!(out.status.success(), "bridge robot-json: {}", text(&out));
-    let mut robot: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    robot["deadline_miss_burst"] = 1_000_000.into();
-    robot["sensor_timeout_s"] = 2.0.into();
     let path = dir.join("lockstep-robot.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&robot).unwrap()).unwrap();
+    std::fs::write(&path, &out.stdout).unwrap();
     path
 }
 

@@ -126,8 +126,9 @@ fn parse_platform_lib(arg: &str) -> Result<(Platform, PathBuf), String> {
 }
 
 /// The FMU library of the build that made this program, built into it (see cli/build.rs): so an
-/// installed `ecowalker` packages FMUs wherever it is. `None` only in a build without code
-/// generation (`cargo check`), which makes no program.
+/// installed `ecowalker` packages FMUs wherever it is. `None` where the build made no library
+/// where cargo puts it (`cargo check`, or a build folder laid out otherwise): then one next to the
+/// program is used.
 const BUILT_IN_LIBRARY: Option<&[u8]> = ecowalker_embed::embedded_file!("ECOWALKER_FMU_CDYLIB");
 
 /// This machine's library: the one built into the program, else one next to it.

@@ -325,7 +325,7 @@ fn completions_and_man_pages_are_generated_from_the_commands() {
 /// refused, and `--update` restores it.
 #[test]
 fn the_generated_tables_are_not_stale() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let root = crate::util::repo();
     let expected: [(&str, &[&str]); 8] = [
         ("README.md", &["first-run", "human"]),
         ("docs/results.md", &["results", "table-iv", "robustness", "step"]),
@@ -372,7 +372,7 @@ fn the_generated_tables_are_not_stale() {
 /// `figures --table robot-drawing` draws now.
 #[test]
 fn the_robot_drawing_is_the_models() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let root = crate::util::repo();
     let now = run_stdout(ecowalker().args(["figures", "--table", "robot-drawing"]));
     let committed = std::fs::read_to_string(root.join("docs/img/robot.svg")).unwrap();
     assert!(
