@@ -152,7 +152,7 @@ fn main() -> ExitCode {
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Tune(a) => commands::tune::run(a),
         Command::Robustness(a) => commands::robustness::run(a),
-        Command::Figures(a) => commands::figures::run(a),
+        Command::Figures(a) => commands::figures::run(a, &<Cli as clap::CommandFactory>::command()),
         Command::Human(a) => commands::human::run(a),
         Command::Stability(a) => commands::stability::run(a),
         Command::Calibrate(a) => commands::calibrate::run(a),

@@ -196,7 +196,7 @@ impl Core for ControllerCore {
             return Ok(self.time);
         }
         if let Some(p) = params_vars::param(&self.table.params, vr) {
-            return Ok(self.params.get(&p.key));
+            return Ok(self.params.value(p));
         }
         if let Some(m @ 0..4) = vr.checked_sub(FIRST_INPUT_VR) {
             return Ok(self.measured[m as usize]);

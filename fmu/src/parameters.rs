@@ -1,15 +1,13 @@
-//! The configuration as FMU parameters: every numeric or boolean key of a configuration section
-//! becomes one parameter named by its key (`springs.k_sol_n_per_mm`), with the unit its suffix
-//! names and the meaning and source of the model's parameter table (`parameter_docs`, from which
-//! docs/parameters.md is generated). An integer parameter `configuration` selects the paper
-//! configuration the others start from; a parameter set explicitly overrides it, whatever the order.
+//! The configuration as FMU parameters: every key of a configuration section becomes one
+//! parameter named by its key (`springs.k_sol_n_per_mm`), with the unit, range, meaning and source
+//! of the model's key table (`ecowalker_model::keys`, from which docs/parameters.md is generated). An
+//! integer parameter `configuration` selects the paper configuration the others start from; a
+//! parameter set explicitly overrides it, whatever the order.
 
 use std::collections::BTreeMap;
 
-use ecowalker_model::{Config, ConfigError, parameter_docs, presets};
-use serde_json::Value;
-
-use ecowalker_model::units;
+use ecowalker_model::keys::{self, Key};
+use ecowalker_model::{Config, ConfigError, presets};
 
 /// Whether a parameter is a number or a switch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -25,41 +23,49 @@ pub struct Param {
     pub kind: ParamKind,
     pub unit: Option<&'static str>,
     pub description: String,
+    /// Its place in the key table, so that a get or set goes straight to its field.
+    index: usize,
 }
 
-/// The configuration keys of `sections`, except `excluded`, in the configuration's order.
+impl Param {
+    fn key(&self) -> &'static Key<Config> {
+        &keys::all::<Config>()[self.index]
+    }
+
+    /// The key's range on its own (what the FMU accepts, declared as min and max).
+    pub fn bounds(&self) -> (f64, f64) {
+        self.key().range.bounds()
+    }
+}
+
+/// The configuration keys of `sections`, except `excluded`: section by section in the order given,
+/// each section's keys in alphabetical order (the FMUs' value references, which importers keep,
+/// were numbered in that order).
 pub fn table(sections: &[&str], excluded: &[&str]) -> Vec<Param> {
-    let base = serde_json::to_value(preset(1)).expect("a configuration serialises");
+    let all = keys::all::<Config>();
     let mut out = Vec::new();
     for &section in sections {
-        let Some(Value::Object(fields)) = base.get(section) else { continue };
-        for (field, value) in fields {
-            let key = format!("{section}.{field}");
-            if excluded.contains(&key.as_str()) {
-                continue;
-            }
-            let kind = if value.is_boolean() { ParamKind::Boolean } else { ParamKind::Real };
-            let unit = if kind == ParamKind::Real { units::of_config_key(field) } else { None };
-            out.push(Param { description: documented(&key), key, kind, unit });
-        }
+        let mut of: Vec<(usize, &Key<Config>)> = all
+            .iter()
+            .enumerate()
+            .filter(|(_, k)| k.path.split('.').next() == Some(section) && !excluded.contains(&k.path))
+            .collect();
+        of.sort_by_key(|(_, k)| k.path);
+        out.extend(of.into_iter().map(|(index, k)| Param {
+            key: k.path.to_string(),
+            kind: if k.is_switch() { ParamKind::Boolean } else { ParamKind::Real },
+            unit: k.unit(),
+            description: format!("{} Source: {}.", k.meaning(), k.origin.text()),
+            index,
+        }));
     }
     out
 }
 
-/// "meaning Source: ..." from the model's parameter table.
-fn documented(key: &str) -> String {
-    parameter_docs::doc(key).map(|d| format!("{} Source: {}.", d.meaning, d.source_text())).unwrap_or_default()
-}
-
 /// The built-in configuration with FMU index `index` (1 = gas-sol, 2 = sol, 3 = gas).
-fn preset(index: i32) -> Config {
-    let name = presets::PRESET_NAMES[(index.clamp(1, 3) - 1) as usize];
-    presets::preset(name).expect("built-in configurations are valid")
-}
-
-/// The `configuration` index of a paper configuration (1 = gas-sol, 2 = sol, 3 = gas).
-pub fn configuration_index(name: &str) -> Option<i32> {
-    presets::PRESET_NAMES.iter().position(|n| *n == name).map(|i| i as i32 + 1)
+fn preset(index: i32) -> Result<Config, String> {
+    presets::by_number(index)
+        .ok_or_else(|| format!("configuration must be 1, 2 or 3 ({}), got {index}", configuration_description()))
 }
 
 /// The text of the `configuration` parameter's description.
@@ -76,32 +82,24 @@ pub fn configuration_description() -> String {
 #[derive(Debug, Clone)]
 pub struct ParamValues {
     configuration: i32,
-    overrides: BTreeMap<String, Value>,
-    /// Every key's value now (a cache: importers read all parameters at every step).
-    effective: BTreeMap<String, f64>,
+    overrides: BTreeMap<String, f64>,
+    /// The selected configuration with the overrides set (each checked against its key's range;
+    /// the whole is validated by [`ParamValues::config`]).
+    config: Config,
 }
 
 impl PartialEq for ParamValues {
     fn eq(&self, other: &Self) -> bool {
-        self.configuration == other.configuration && self.overrides == other.overrides
+        self.configuration == other.configuration
+            && self.overrides.len() == other.overrides.len()
+            && self.overrides.iter().zip(&other.overrides).all(|(a, b)| a.0 == b.0 && a.1.to_bits() == b.1.to_bits())
     }
 }
 
 impl Default for ParamValues {
     fn default() -> Self {
-        let mut p = ParamValues { configuration: 1, overrides: BTreeMap::new(), effective: BTreeMap::new() };
-        p.validate_and_refresh().expect("the built-in configuration is valid");
-        p
+        ParamValues { configuration: 1, overrides: BTreeMap::new(), config: preset(1).expect("1 is gas-sol") }
     }
-}
-
-fn number(v: &Value) -> f64 {
-    v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))).unwrap_or(f64::NAN)
-}
-
-/// Every numeric (and boolean) leaf of a configuration's JSON by its dotted key.
-fn flatten(v: &Value) -> BTreeMap<String, f64> {
-    ecowalker_model::parameter_docs::leaves(v).iter().map(|(k, x)| (k.clone(), number(x))).collect()
 }
 
 impl ParamValues {
@@ -109,45 +107,26 @@ impl ParamValues {
         self.configuration
     }
 
+    /// Selects the paper configuration `index`; the keys set explicitly keep their values.
     pub fn set_configuration(&mut self, index: i32) -> Result<(), String> {
-        if !(1..=3).contains(&index) {
-            return Err(format!("configuration must be 1, 2 or 3 ({}), got {index}", configuration_description()));
+        let mut config = preset(index)?;
+        for (key, v) in &self.overrides {
+            keys::set(&mut config, key, *v).map_err(|e| e.to_string())?;
         }
         self.configuration = index;
-        // Not validated here: the overrides were valid keys, and the whole is checked at initialisation.
-        let value = self.value().map_err(|e| e.to_string())?;
-        self.effective = flatten(&value);
-        Ok(())
-    }
-
-    /// The selected preset with the overrides written in, as JSON; an override naming no key is an error.
-    fn value(&self) -> Result<Value, ConfigError> {
-        let mut value = serde_json::to_value(preset(self.configuration)).expect("a configuration serialises");
-        for (key, v) in &self.overrides {
-            let slot = key.split('.').try_fold(&mut value, |node, part| node.get_mut(part));
-            *slot.ok_or_else(|| ConfigError::UnknownKey(key.clone()))? = v.clone();
-        }
-        Ok(value)
-    }
-
-    /// Validates the configuration now and, when it is valid, refreshes the cached values from the
-    /// same JSON (one round trip for both).
-    fn validate_and_refresh(&mut self) -> Result<(), ConfigError> {
-        let value = self.value()?;
-        presets::from_value(value.clone())?;
-        self.effective = flatten(&value);
+        self.config = config;
         Ok(())
     }
 
     /// What these values are, for the log: the configuration and every parameter set away from it.
     pub fn describe(&self) -> String {
-        let base = preset(self.configuration);
-        let defaults = flatten(&serde_json::to_value(&base).expect("a configuration serialises"));
+        let base = preset(self.configuration).expect("a selected configuration exists");
         let changed: Vec<String> = self
-            .overrides()
-            .filter(|(k, v, _)| defaults.get(*k).is_none_or(|d| d.to_bits() != v.to_bits()))
-            .map(|(k, v, _)| {
-                format!("{k} = {v} (the configuration's {})", defaults.get(k).copied().unwrap_or(f64::NAN))
+            .overrides
+            .iter()
+            .filter_map(|(k, v)| {
+                let default = keys::get(&base, k).unwrap_or(f64::NAN);
+                (default.to_bits() != v.to_bits()).then(|| format!("{k} = {v} (the configuration's {default})"))
             })
             .collect();
         let set = if changed.is_empty() {
@@ -158,60 +137,44 @@ impl ParamValues {
         format!("configuration {} ({}); {set}", self.configuration, base.name)
     }
 
-    /// The effective configuration: the selected preset with the overrides, validated.
+    /// The effective configuration: the selected preset with the overrides, validated as a whole.
     pub fn config(&self) -> Result<Config, ConfigError> {
-        presets::from_value(self.value()?)
+        self.config.validate()?;
+        Ok(self.config.clone())
     }
 
-    /// The value of `key` now (an override, or the selected configuration's).
+    /// The value of `param` now (an override, or the selected configuration's).
+    pub fn value(&self, param: &Param) -> f64 {
+        (param.key().get)(&self.config)
+    }
+
+    /// The value of the key `key` now, NaN for a path that names none.
     pub fn get(&self, key: &str) -> f64 {
-        self.effective.get(key).copied().unwrap_or(f64::NAN)
+        keys::get(&self.config, key).unwrap_or(f64::NAN)
     }
 
-    /// Sets `key`; refused (and not kept) when the value makes the configuration invalid.
+    /// Sets `param`, checked against its key's range; a refused value is not kept.
     pub fn set(&mut self, param: &Param, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!("parameter {}: value must be finite, got {value}", param.key));
-        }
-        let new = match param.kind {
-            ParamKind::Real => serde_json::Number::from_f64(value).map(Value::Number).expect("finite"),
-            ParamKind::Boolean => Value::Bool(value != 0.0),
-        };
-        let old = self.overrides.insert(param.key.clone(), new);
-        if let Err(e) = self.validate_and_refresh() {
-            match old {
-                Some(v) => self.overrides.insert(param.key.clone(), v),
-                None => self.overrides.remove(&param.key),
-            };
-            return Err(format!("parameter {} = {value} refused: {e}", param.key));
-        }
+        keys::set(&mut self.config, &param.key, value)
+            .map_err(|e| format!("parameter {} = {value} refused: {e}", param.key))?;
+        self.overrides.insert(param.key.clone(), value);
         Ok(())
     }
 
-    /// The overrides, for serialisation: (key, value as f64, is boolean).
+    /// The overrides, for serialisation: (key, value, is a switch).
     pub fn overrides(&self) -> impl Iterator<Item = (&str, f64, bool)> {
-        self.overrides.iter().map(|(k, v)| {
-            (
-                k.as_str(),
-                v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))).unwrap_or(0.0),
-                v.is_boolean(),
-            )
-        })
+        self.overrides.iter().map(|(k, v)| (k.as_str(), *v, keys::find::<Config>(k).is_ok_and(|k| k.is_switch())))
     }
 
     /// Restores from serialised parts (validated).
     pub fn from_parts(configuration: i32, overrides: Vec<(String, f64, bool)>) -> Result<Self, String> {
         let mut p = ParamValues::default();
         p.set_configuration(configuration)?;
-        for (key, value, boolean) in overrides {
-            let v = if boolean {
-                Value::Bool(value != 0.0)
-            } else {
-                Value::Number(serde_json::Number::from_f64(value).ok_or("non-finite parameter in saved state")?)
-            };
-            p.overrides.insert(key, v);
+        for (key, value, _) in overrides {
+            keys::set(&mut p.config, &key, value).map_err(|e| format!("saved state has an invalid parameter: {e}"))?;
+            p.overrides.insert(key, value);
         }
-        p.validate_and_refresh().map_err(|e| format!("saved state has an invalid configuration: {e}"))?;
+        p.config().map_err(|e| format!("saved state has an invalid configuration: {e}"))?;
         Ok(p)
     }
 }
@@ -225,7 +188,7 @@ mod tests {
         for p in table(&["body", "springs", "stops", "contact", "motor", "controller", "protocol"], &[]) {
             assert!(!p.description.is_empty(), "{} has no description", p.key);
             if let Some(u) = p.unit {
-                assert!(units::lookup(u).is_some(), "{}: unit {u} not defined", p.key);
+                assert!(ecowalker_model::units::lookup(u).is_some(), "{}: unit {u} not defined", p.key);
             }
         }
     }

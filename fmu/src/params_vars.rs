@@ -24,16 +24,15 @@ pub fn rows(params: &[Param]) -> Vec<Variable> {
         depends_on: Vec::new(),
     }];
     let defaults = ParamValues::default();
-    // Each key's range on its own, declared so that an importer knows what the FMU accepts.
-    let ranges: std::collections::HashMap<String, (f64, f64)> =
-        ecowalker_model::Config::ranges().into_iter().map(|(k, lo, hi)| (k, (lo, hi))).collect();
     for (i, p) in params.iter().enumerate() {
         let mut v = Variable::real(p.key.clone(), FIRST_PARAM_VR + i as u32, Causality::Parameter, p.unit)
             .describe(p.description.clone())
-            .start(defaults.get(&p.key));
+            .start(defaults.value(p));
         if p.kind == ParamKind::Boolean {
             v.ty = VarType::Boolean;
-        } else if let Some(&(lo, hi)) = ranges.get(&p.key) {
+        } else {
+            // Each key's range on its own, declared so that an importer knows what the FMU accepts.
+            let (lo, hi) = p.bounds();
             v.min = Some(lo);
             v.max = (hi < f64::MAX).then_some(hi);
         }
@@ -59,7 +58,7 @@ pub fn set_integer(values: &mut ParamValues, vr: u32, value: i32) -> Result<(), 
 
 /// `getBoolean` of a switch among the configuration keys.
 pub fn get_boolean(params: &[Param], values: &ParamValues, vr: u32) -> Result<bool, String> {
-    param(params, vr).map(|p| values.get(&p.key) != 0.0).ok_or_else(|| format!("unknown boolean {vr}"))
+    param(params, vr).map(|p| values.value(p) != 0.0).ok_or_else(|| format!("unknown boolean {vr}"))
 }
 
 /// `setBoolean` of a switch among the configuration keys.

@@ -5,14 +5,14 @@
 //! the configuration's documented start). A communication step that is a whole number of physics steps (to a
 //! millionth of a step: a master's `t_(k+1) - t_k` rounding does not matter) is taken as that many
 //! steps of exactly `protocol.physics_dt_s`; any other in equal sub-steps no longer than it, with the
-//! variable-step BDF2 coefficients (`ecowalker_model::plant::Plant::substeps`).
+//! variable-step BDF2 coefficients (`ecowalker_model::physics::plant::Plant::substeps`).
 
 use std::sync::Arc;
 
 use ecowalker_model::conventions::{Joint, MOTORS, Side, X, Z, q_index};
+use ecowalker_model::physics::state::Previous;
 use ecowalker_model::recording::channels;
 use ecowalker_model::simulate::{plant_in_pose, start_joints};
-use ecowalker_model::state::Previous;
 use ecowalker_model::{Inputs, Outputs, Plant, State};
 
 use crate::instance::Core;
@@ -348,7 +348,7 @@ impl Core for PlantCore {
             return Ok(self.time());
         }
         if let Some(p) = params_vars::param(&self.table.params, vr) {
-            return Ok(self.params.get(&p.key));
+            return Ok(self.params.value(p));
         }
         if let Some(i) = start_index(vr) {
             let documented = match self.documented_pose {

@@ -12,8 +12,9 @@ use std::time::{Duration, Instant};
 
 use ecowalker_fmu_host::{Slave, configure};
 use ecowalker_model::conventions::MOTORS;
+use ecowalker_model::physics::actuation;
 use ecowalker_model::recording::channels;
-use ecowalker_model::{Config, Model, Recording, actuation};
+use ecowalker_model::{Config, Model, Recording};
 
 use crate::link::Link;
 use crate::protocol::{self, Command, Init, Payload, Sensor, mode, q, status};

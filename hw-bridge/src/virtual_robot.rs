@@ -21,8 +21,9 @@
 use std::time::{Duration, Instant};
 
 use ecowalker_model::controller::ControllerOutput;
+use ecowalker_model::physics::actuation;
 use ecowalker_model::simulate::start_plant;
-use ecowalker_model::{Config, Inputs, Recording, actuation};
+use ecowalker_model::{Config, Inputs, Recording};
 
 use crate::link::Link;
 use crate::protocol::{self, Ack, Command, DriverSensor, Payload, Sensor, mode, q, status};

@@ -1,4 +1,4 @@
-//! Error types of the model library.
+//! Error types of the model library. A leaf: what a message needs travels inside the error.
 
 use thiserror::Error;
 
@@ -11,15 +11,11 @@ pub enum ConfigError {
     Json(String),
     #[error("configuration key `{path}`: {message}")]
     Field { path: String, message: String },
-    #[error("unknown configuration key `{0}`{hint}", hint = did_you_mean(.0))]
-    UnknownKey(String),
+    /// A path that names no key, with the key nearest to it, if one is near.
+    #[error("unknown configuration key `{key}`{}", nearest.as_ref().map_or(String::new(), |k| format!(" (did you mean `{k}`?)")))]
+    UnknownKey { key: String, nearest: Option<String> },
     #[error("{}", format_ranges(.0))]
     OutOfRange(Vec<(String, String)>),
-}
-
-/// " (did you mean `KEY`?)" for the configuration key nearest to `key`, if one is near.
-fn did_you_mean(key: &str) -> String {
-    crate::presets::nearest_key(key).map_or(String::new(), |k| format!(" (did you mean `{k}`?)"))
 }
 
 fn format_ranges(errors: &[(String, String)]) -> String {
@@ -52,8 +48,7 @@ pub enum StepError {
     #[error("non-finite input at t = {t} s")]
     NonFiniteInput { t: f64 },
     #[error(
-        "the state diverged at t = {t} s (a generalised velocity of {rate:.3e} exceeds {} m/s or rad/s: physics step too coarse for the stiffness?)",
-        crate::plant::DIVERGED_RATE
+        "the state diverged at t = {t} s (a generalised velocity of {rate:.3e} exceeds {limit} m/s or rad/s: physics step too coarse for the stiffness?)"
     )]
-    Diverged { t: f64, rate: f64 },
+    Diverged { t: f64, rate: f64, limit: f64 },
 }

@@ -2,39 +2,36 @@
 //! ground contact and motors; the paper's CPG + PD controller; the paper's three configurations; and
 //! the gait analysis of the paper's Methods. Pure and deterministic: no I/O, no FMI, no Rerun.
 //!
-//! Pipeline of one physics step (one file per stage): [`kinematics`] → [`passive`] → [`contact`] →
-//! [`actuation`] → [`dynamics`] → [`integrator`]. [`plant::Plant`] holds model, state and inputs;
-//! [`simulate`] closes the loop with [`controller`]; [`analysis`] turns a [`recording`] into the
-//! paper's measures. Sign conventions are defined once, in [`conventions`].
+//! Data flows one way through the modules:
+//! - [`config`] (the parameters as data, with [`keys`] reading and writing them by dotted key) and
+//!   [`presets`] (the paper's three configurations) →
+//! - [`physics`] (a static model built once from the configuration, a state, and one file per stage
+//!   of a step; [`physics::plant::Plant`] is what is stepped) and [`controller`] (CPG and PD) →
+//! - [`simulate`] (the closed loop at the controller's rate) → a [`recording`] →
+//! - [`analysis`] (the paper's measures), [`human`] (the human reference and likeness) and
+//!   [`stability`] (return maps and Floquet multipliers of the closed loop).
+//!
+//! Sign conventions are defined once, in [`conventions`]; units at the configuration's edge in [`units`].
 
-pub mod actuation;
 pub mod analysis;
-pub mod block;
 pub mod config;
-pub mod contact;
 pub mod controller;
 pub mod conventions;
-pub mod dynamics;
 pub mod error;
 pub mod human;
-pub mod integrator;
-pub mod kinematics;
-pub mod model;
+pub mod keys;
 pub mod paper;
-pub mod parameter_docs;
-pub mod passive;
-pub mod plant;
+pub mod physics;
 pub mod presets;
 pub mod recording;
 pub mod simulate;
 pub mod stability;
-pub mod state;
 pub mod trig;
 pub mod units;
 
 pub use config::Config;
 pub use error::{AnalysisError, ConfigError, StepError};
-pub use model::Model;
-pub use plant::{Inputs, Outputs, Plant};
+pub use physics::plant::{Inputs, Outputs, Plant};
+pub use physics::state::State;
+pub use physics::static_model::Model;
 pub use recording::Recording;
-pub use state::State;

@@ -1,12 +1,14 @@
 //! The paper's three configurations, built into the library, and user overrides on top of them.
 //!
 //! A user's JSON file is either a whole configuration, or a partial one with `"base": "gas-sol"`
-//! (or `sol`, `gas`) whose keys replace the base's. `--set section.key=value` overrides one key.
+//! (or `sol`, `gas`) whose keys replace the base's. `--set section.key=value` overrides one key
+//! ([`crate::keys`] checks it).
 
 use serde_json::Value;
 
 use crate::config::Config;
 use crate::error::ConfigError;
+use crate::keys;
 
 /// The names of the built-in configurations, in the paper's order.
 pub const PRESET_NAMES: [&str; 3] = ["gas-sol", "sol", "gas"];
@@ -44,7 +46,19 @@ pub fn from_json_str(text: &str) -> Result<Config, ConfigError> {
     from_value(value)
 }
 
-/// Applies `section.key=value` overrides; the value is JSON (a number, `true`, a quoted string) or a bare string.
+/// The built-in configuration numbered `number` in the paper's order (1 = gas-sol, 2 = sol,
+/// 3 = gas), as the FMUs' `configuration` parameter numbers them.
+pub fn by_number(number: i32) -> Option<Config> {
+    let name = PRESET_NAMES.get(usize::try_from(number).ok()?.checked_sub(1)?)?;
+    Some(preset(name).expect("the built-in configurations are valid"))
+}
+
+/// The number of the built-in configuration `name` (1 = gas-sol, 2 = sol, 3 = gas).
+pub fn number_of(name: &str) -> Option<i32> {
+    PRESET_NAMES.iter().position(|n| *n == name).map(|i| i as i32 + 1)
+}
+
+/// Applies `section.key=value` overrides (a number, or `true`/`false` for a switch), then validates.
 pub fn apply_overrides(config: &Config, sets: &[String]) -> Result<Config, ConfigError> {
     let values = sets
         .iter()
@@ -52,68 +66,20 @@ pub fn apply_overrides(config: &Config, sets: &[String]) -> Result<Config, Confi
             let (path, raw) = set
                 .split_once('=')
                 .ok_or_else(|| ConfigError::Field { path: set.clone(), message: "expected NAME=VALUE".into() })?;
-            let new: Value = serde_json::from_str(raw.trim()).unwrap_or_else(|_| Value::String(raw.trim().to_string()));
-            Ok((path.trim().to_string(), new))
+            let (path, raw) = (path.trim(), raw.trim());
+            let key = keys::find::<Config>(path)?;
+            let value = match raw {
+                "true" if key.is_switch() => 1.0,
+                "false" if key.is_switch() => 0.0,
+                _ => raw.parse::<f64>().map_err(|_| ConfigError::Field {
+                    path: path.to_string(),
+                    message: format!("`{raw}` is not {}", if key.is_switch() { "true or false" } else { "a number" }),
+                })?,
+            };
+            Ok((path.to_string(), value))
         })
         .collect::<Result<Vec<_>, ConfigError>>()?;
-    apply_values(config, &values)
-}
-
-/// Every key of a configuration, as `section.field` paths.
-pub fn key_paths() -> Vec<String> {
-    let mut out = Vec::new();
-    if let Ok(Value::Object(sections)) = preset("gas-sol").map(|c| serde_json::to_value(c).unwrap_or(Value::Null)) {
-        for (section, fields) in sections {
-            match fields {
-                Value::Object(fields) => out.extend(fields.keys().map(|f| format!("{section}.{f}"))),
-                _ => out.push(section),
-            }
-        }
-    }
-    out
-}
-
-/// The configuration key most like `key` (a misspelling, a missing section), if one is close.
-pub fn nearest_key(key: &str) -> Option<String> {
-    let field = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
-    key_paths()
-        .into_iter()
-        .map(|k| {
-            // The whole path, or the field alone (for a key given without its section).
-            let score = strsim::jaro_winkler(key, &k).max(strsim::jaro_winkler(&field(key), &field(&k)) - 0.02);
-            (score, k)
-        })
-        .filter(|(score, _)| *score > 0.85)
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, k)| k)
-}
-
-/// A number as the JSON value [`apply_values`] takes (null for a non-finite one, which the
-/// configuration's validation then refuses with the key named).
-pub fn json_number(v: f64) -> Value {
-    serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
-}
-
-/// The number at a `section.key` path of `config`, if the path names one.
-pub fn number_at(config: &Config, path: &str) -> Option<f64> {
-    let value = serde_json::to_value(config).ok()?;
-    path.split('.').try_fold(&value, |v, part| v.get(part)).and_then(Value::as_f64)
-}
-
-/// Sets `section.key` paths to JSON values, then validates; an unknown path is an error that names it.
-pub fn apply_values(config: &Config, values: &[(String, Value)]) -> Result<Config, ConfigError> {
-    let mut value = serde_json::to_value(config).map_err(|e| ConfigError::Json(e.to_string()))?;
-    for (path, new) in values {
-        let slot = path
-            .split('.')
-            .try_fold(&mut value, |v, part| v.get_mut(part))
-            .ok_or_else(|| ConfigError::UnknownKey(path.to_string()))?;
-        if slot.is_object() {
-            return Err(ConfigError::Field { path: path.clone(), message: "names a section, not a value".into() });
-        }
-        *slot = new.clone();
-    }
-    from_value(value)
+    keys::with_values(config, &values)
 }
 
 /// Builds and validates a configuration from a JSON value (a whole configuration).
@@ -132,7 +98,7 @@ fn merge(base: &mut Value, over: Value, prefix: &str) -> Result<(), ConfigError>
         (Value::Object(b), Value::Object(o)) => {
             for (k, v) in o {
                 let path = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
-                let slot = b.get_mut(&k).ok_or_else(|| ConfigError::UnknownKey(path.clone()))?;
+                let slot = b.get_mut(&k).ok_or_else(|| keys::unknown::<Config>(&path))?;
                 merge(slot, v, &path)?;
             }
             Ok(())
@@ -151,11 +117,12 @@ mod tests {
         let base = preset("gas-sol").unwrap();
         let e = apply_overrides(&base, &["springs.k_sol_n_per_m=4".into()]).unwrap_err().to_string();
         assert!(e.contains("did you mean `springs.k_sol_n_per_mm`?"), "{e}");
-        assert_eq!(nearest_key("k_gas_n_per_mm").as_deref(), Some("springs.k_gas_n_per_mm"));
-        assert_eq!(nearest_key("controller.hip_kp").as_deref(), Some("controller.hip_kp_a_per_rad"));
+        let nearest = keys::nearest::<Config>;
+        assert_eq!(nearest("k_gas_n_per_mm"), Some("springs.k_gas_n_per_mm"));
+        assert_eq!(nearest("controller.hip_kp"), Some("controller.hip_kp_a_per_rad"));
         // Nothing near: no guess.
-        assert_eq!(nearest_key("motor.foo"), None);
-        assert_eq!(nearest_key("weather.rain_mm"), None);
+        assert_eq!(nearest("motor.foo"), None);
+        assert_eq!(nearest("weather.rain_mm"), None);
     }
 
     use super::*;

@@ -5,7 +5,7 @@
 use crate::controller::ControllerOutput;
 use crate::conventions::{Joint, MOTORS, Side};
 use crate::error::AnalysisError;
-use crate::plant::Outputs;
+use crate::physics::plant::Outputs;
 
 /// Column names, in recording order.
 pub mod channels {

@@ -8,8 +8,8 @@ use crate::config::Config;
 use crate::controller::{Controller, ControllerOutput, ControllerSettings, quantise};
 use crate::conventions::{MOTORS, Side, q_index};
 use crate::error::StepError;
-use crate::model::Model;
-use crate::plant::{Inputs, Outputs, Plant, standing_state};
+use crate::physics::plant::{Inputs, Outputs, Plant, standing_state};
+use crate::physics::static_model::Model;
 use crate::recording::{Recording, channels};
 
 /// The names of the ways a walk ends, as every output writes them (summaries, sweep tables, logs).

@@ -112,7 +112,7 @@ fn dropped_robot_hits_the_ground_at_free_fall_time() {
     let ankle = c.springs.sol_rest_ankle_deg.to_radians();
     // The knee on its extension stop: a knee outside its range would be pushed in by the stop in flight.
     let knee = c.stops.knee_min_deg.to_radians();
-    let state = ecowalker_model::plant::standing_state(&model, [[0.0, knee, ankle, 0.0]; 2], drop, 0.0);
+    let state = ecowalker_model::physics::plant::standing_state(&model, [[0.0, knee, ankle, 0.0]; 2], drop, 0.0);
     let mut plant = Plant::new(model, state);
     plant.set_inputs(Inputs::default());
     let dt = 1e-4;

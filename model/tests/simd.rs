@@ -2,7 +2,7 @@
 //! (x86-64 with AVX and AVX2) and one for the build target's baseline; both must give the same walk
 //! bit for bit, or results would depend on the machine.
 
-use ecowalker_model::plant::Plant;
+use ecowalker_model::physics::plant::Plant;
 use ecowalker_model::presets;
 use ecowalker_model::simulate::{Simulation, start_plant};
 

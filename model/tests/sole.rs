@@ -2,8 +2,8 @@
 //! the end it has rolled past, and that one point carries the rear foot (the toe joint is not
 //! counted twice).
 
-use ecowalker_model::dynamics::evaluate;
-use ecowalker_model::kinematics::{LegKinematics, V2, leg_into, leg_points, perp};
+use ecowalker_model::physics::dynamics::evaluate;
+use ecowalker_model::physics::kinematics::{LegKinematics, V2, leg_into, leg_points, perp};
 use ecowalker_model::{Model, presets};
 
 fn model_with(radius_m: f64) -> Model {
@@ -84,7 +84,7 @@ fn kinematics_at_rest(model: &Model, hip: V2, q: [f64; 4]) -> LegKinematics {
 fn a_rocker_rolled_onto_its_toe_joint_carries_the_same_force_once() {
     let (flat, rocker) = (model_with(0.0), model_with(0.12));
     let joints = [[0.0, 0.0, -0.5, 0.8], [0.6, 0.0, 0.0, 0.0]];
-    let mut state = ecowalker_model::plant::standing_state(&flat, joints, -0.002, 0.0);
+    let mut state = ecowalker_model::physics::plant::standing_state(&flat, joints, -0.002, 0.0);
     state.v.fill(0.0);
     let (f, r) = (evaluate(&flat, &state, 0.0), evaluate(&rocker, &state, 0.0));
     let (flat_heel, flat_ball) = (f.contacts[0][0].force, f.contacts[0][1].force);
@@ -101,7 +101,7 @@ fn a_standing_start_puts_the_rocker_on_the_ground() {
     let rocker = model_with(0.12);
     // Feet level enough that the arc's middle is lowest.
     let joints = [[0.0, 0.05, 0.0, 0.0], [0.0, 0.05, 0.0, 0.0]];
-    let state = ecowalker_model::plant::standing_state(&rocker, joints, 0.0, 0.0);
+    let state = ecowalker_model::physics::plant::standing_state(&rocker, joints, 0.0, 0.0);
     let e = evaluate(&rocker, &state, 0.0);
     let sole = e.legs[0].heel.pos;
     let [_, _, _, h, b, _] = leg_points(

@@ -2,7 +2,8 @@
 //! the paper's numbers (docs/parameters.md) (one source of force at a time), and the ankle power's two definitions.
 
 use approx::assert_relative_eq;
-use ecowalker_model::{Model, passive, presets};
+use ecowalker_model::physics::passive;
+use ecowalker_model::{Model, presets};
 
 const G: f64 = 9.81;
 

@@ -8,15 +8,14 @@
 //! through pulleys of the same radius in the paper's robot, so this split is also the split of the
 //! ankle's rotational stiffness.
 
-use ecowalker_model::{Config, presets};
-use serde_json::Value;
+use ecowalker_model::{Config, key_path};
 
 use crate::error::SpecError;
 
 pub const K_TOTAL: &str = "ankle.k_total_n_per_mm";
 pub const SOL_FRACTION: &str = "ankle.sol_fraction";
-const K_SOL: &str = "springs.k_sol_n_per_mm";
-const K_GAS: &str = "springs.k_gas_n_per_mm";
+const K_SOL: &str = key_path!(springs.k_sol_n_per_mm);
+const K_GAS: &str = key_path!(springs.k_gas_n_per_mm);
 
 fn is_derived(p: &str) -> bool {
     p == K_TOTAL || p == SOL_FRACTION
@@ -43,11 +42,7 @@ pub fn check<'a>(parameters: &[String], fixed: impl Iterator<Item = &'a str>) ->
 }
 
 /// The configuration keys and values of one point.
-pub fn to_config_values(
-    base: &Config,
-    parameters: &[String],
-    values: &[f64],
-) -> Result<Vec<(String, Value)>, SpecError> {
+pub fn to_config_values(base: &Config, parameters: &[String], values: &[f64]) -> Result<Vec<(String, f64)>, SpecError> {
     let mut out = Vec::with_capacity(parameters.len() + 1);
     let s = &base.springs;
     let mut total = s.k_sol_n_per_mm + s.k_gas_n_per_mm;
@@ -72,12 +67,12 @@ pub fn to_config_values(
                 fraction = v;
                 any_derived = true;
             }
-            _ => out.push((p.clone(), presets::json_number(v))),
+            _ => out.push((p.clone(), v)),
         }
     }
     if any_derived {
-        out.push((K_SOL.into(), presets::json_number(fraction * total)));
-        out.push((K_GAS.into(), presets::json_number((1.0 - fraction) * total)));
+        out.push((K_SOL.into(), fraction * total));
+        out.push((K_GAS.into(), (1.0 - fraction) * total));
     }
     Ok(out)
 }

@@ -1,12 +1,36 @@
 //! The points of a design, each a function of the design and its id alone (never of threads or
 //! shards): grids by mixed-radix counting, Sobol by index, Latin hypercubes from seeded shuffles.
+//! The spec (`spec`) resolves into a [`Design`]; this file knows nothing of specs.
 
 use rand::Rng;
 use rand::SeedableRng;
 use rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
 
-use crate::spec::{Design, SampleMethod};
+use serde::{Deserialize, Serialize};
+
+/// How a sample spreads its points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SampleMethod {
+    /// Owen-scrambled Sobol sequence (Burley 2020), seeded.
+    Sobol,
+    /// Latin hypercube: one point per stratum of every axis, strata shuffled per axis, seeded.
+    LatinHypercube,
+}
+
+/// The design, resolved.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Design {
+    /// Axis values; point id = mixed-radix number, last axis fastest.
+    Grid(Vec<Vec<f64>>),
+    Sample {
+        method: SampleMethod,
+        points: usize,
+        seed: u32,
+        ranges: Vec<[f64; 2]>,
+    },
+}
 
 /// Dimensions of `sobol_burley`'s direction numbers.
 pub const SOBOL_MAX_DIMENSIONS: usize = sobol_burley::NUM_DIMENSIONS as usize;

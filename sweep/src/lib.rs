@@ -7,8 +7,8 @@
 //! configuration's robustness set (friction, perturbed starts, assumed parameters, physics steps).
 //! [`basin`] samples a gait's basin of attraction (docs/stability.md).
 
-pub mod basin;
-pub mod calibrate;
+pub mod basin_sampling;
+pub mod calibration;
 pub mod cmaes;
 pub mod convergence;
 pub mod derived;
@@ -16,14 +16,14 @@ pub mod design;
 pub mod error;
 pub mod evaluate;
 pub mod heatmap;
+pub mod parquet_table;
 pub mod robustness;
 pub mod runner;
 pub mod slurm;
 pub mod spec;
-pub mod stability;
+pub mod stability_study;
 pub mod store;
-pub mod table;
-pub mod tune;
+pub mod tuning;
 
 pub use error::{Error, SpecError, StoreError};
 pub use spec::{Spec, Sweep};

@@ -9,50 +9,21 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use ecowalker_model::Config;
-use ecowalker_model::presets;
+use ecowalker_model::{Config, key_path, keys, presets};
 
 use crate::evaluate::evaluate;
 
-/// The assumed physical parameters (the parameter table's *assumed* values, without the start state,
-/// which (b) perturbs, and without the PD gains, whose values are the paper's and only their unit is
-/// assumed). A test keeps this list equal to the document's.
-pub const ASSUMED_PARAMETERS: [&str; 34] = [
-    "body.shank_mass_kg",
-    "body.toe_mass_fraction",
-    "body.heel_behind_ankle_m",
-    "body.ankle_to_toe_joint_m",
-    "body.sole_radius_m",
-    "body.thigh_com_fraction",
-    "body.shank_com_fraction",
-    "body.gyration_ratio",
-    "body.trunk_pitch_deg",
-    "body.boom_mass_x_kg",
-    "body.boom_mass_z_kg",
-    "body.boom_friction_x_ns_per_m",
-    "body.boom_friction_z_ns_per_m",
-    "springs.gas_rest_knee_deg",
-    "springs.toe_tendon_r_knee_m",
-    "springs.toe_tendon_r_toe_m",
-    "springs.toe_tendon_r_ankle_m",
-    "stops.hip_min_deg",
-    "stops.hip_max_deg",
-    "stops.knee_min_deg",
-    "stops.knee_max_deg",
-    "stops.toe_min_deg",
-    "stops.stiffness_nm_per_rad",
-    "stops.damping_nms_per_rad",
-    "stops.actuated_joint_damping_nms_per_rad",
-    "stops.ankle_damping_nms_per_rad",
-    "stops.toe_damping_nms_per_rad",
-    "contact.stiffness_n_per_m",
-    "contact.damping_ns_per_m",
-    "contact.friction_coefficient",
-    "contact.friction_regularisation_mps",
-    "motor.rotor_inertia_kgm2",
-    "controller.startup_ramp_s",
-    "controller.startup_amplitude_fraction",
-];
+/// The assumed physical parameters: the keys of origin *assumed* or *calibrated*, without the start
+/// state, which (b) perturbs, and without the PD gains, whose values are the paper's and only their
+/// unit is assumed. In the configuration's order.
+pub fn assumed_parameters() -> Vec<&'static str> {
+    keys::all::<Config>()
+        .iter()
+        .filter(|k| k.origin.is_assumed())
+        .map(|k| k.path)
+        .filter(|k| !k.contains("initial_") && !k.contains("_kp_") && !k.contains("_kd_"))
+        .collect()
+}
 
 /// Which part of the set a case belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -120,15 +91,14 @@ pub fn perturbed_start(base: &Config, seed: u64, k: usize) -> [(&'static str, f6
     let ankle = p.initial_ankle_deg + rng.random_range(-5.0..5.0);
     let r = |x: f64, d: i32| (x * 10f64.powi(d)).round() / 10f64.powi(d);
     [
-        ("controller.left_initial_phase_cycles", r(left.rem_euclid(1.0), 4)),
-        ("controller.right_initial_phase_cycles", r(right.rem_euclid(1.0), 4)),
-        ("protocol.initial_speed_mps", r(speed, 4)),
-        ("protocol.initial_ankle_deg", r(ankle, 3)),
+        (key_path!(controller.left_initial_phase_cycles), r(left.rem_euclid(1.0), 4)),
+        (key_path!(controller.right_initial_phase_cycles), r(right.rem_euclid(1.0), 4)),
+        (key_path!(protocol.initial_speed_mps), r(speed, 4)),
+        (key_path!(protocol.initial_ankle_deg), r(ankle, 3)),
     ]
 }
 
-/// The cases of `base`'s set. Parameters whose value is 0 are not moved (-10 % of 0 is 0), and a
-/// key missing from the configuration is an error.
+/// The cases of `base`'s set. Parameters whose value is 0 are not moved (-10 % of 0 is 0).
 pub fn cases(base: &Config, o: &SetOptions) -> Result<Vec<Case>, String> {
     let mut out = Vec::new();
     let frictions: Vec<f64> =
@@ -149,13 +119,10 @@ pub fn cases(base: &Config, o: &SetOptions) -> Result<Vec<Case>, String> {
             sets: start.iter().map(|(key, v)| format!("{key}={}", number(*v))).collect(),
         });
     }
-    let values = serde_json::to_value(base).map_err(|e| e.to_string())?;
-    let parameters: &[&str] = if o.quick { &QUICK_PARAMETERS } else { &ASSUMED_PARAMETERS };
+    let assumed = assumed_parameters();
+    let parameters: &[&str] = if o.quick { &QUICK_PARAMETERS } else { &assumed };
     for key in parameters {
-        let (section, name) = key.split_once('.').expect("section.key");
-        let Some(value) = values.get(section).and_then(|s| s.get(name)).and_then(|v| v.as_f64()) else {
-            return Err(format!("the configuration has no number `{key}`"));
-        };
+        let value = keys::get(base, key).map_err(|e| e.to_string())?;
         if value == 0.0 {
             continue;
         }
@@ -179,7 +146,7 @@ pub fn cases(base: &Config, o: &SetOptions) -> Result<Vec<Case>, String> {
 
 /// The parameters of the quick subset: the contact and foot values a gait is most sensitive to.
 pub const QUICK_PARAMETERS: [&str; 3] =
-    ["contact.stiffness_n_per_m", "springs.toe_tendon_r_ankle_m", "body.trunk_pitch_deg"];
+    [key_path!(contact.stiffness_n_per_m), key_path!(springs.toe_tendon_r_ankle_m), key_path!(body.trunk_pitch_deg)];
 
 /// What one case gave.
 #[derive(Debug, Clone, Serialize)]
@@ -251,19 +218,13 @@ pub fn tally(results: &[CaseResult], family: Family) -> (usize, usize) {
 mod tests {
     use super::*;
 
-    /// The list is the parameter table's assumed values, less the start state and the PD gains.
+    /// The 34 assumed values the document lists (docs/stability.md's robustness set).
     #[test]
-    fn the_assumed_parameters_are_the_documents() {
-        let mut documented: Vec<String> = ecowalker_model::parameter_docs::PARAMETERS
-            .iter()
-            .filter(|d| d.source == ecowalker_model::parameter_docs::Source::Assumed)
-            .map(|d| d.key.to_string())
-            .filter(|k| !k.contains("initial_") && !k.contains("_kp_") && !k.contains("_kd_"))
-            .collect();
-        let mut listed: Vec<String> = ASSUMED_PARAMETERS.iter().map(|s| s.to_string()).collect();
-        documented.sort();
-        listed.sort();
-        assert_eq!(listed, documented);
+    fn the_assumed_parameters_are_the_tables_assumed_values() {
+        let listed = assumed_parameters();
+        assert_eq!(listed.len(), 34, "{listed:?}");
+        assert!(listed.contains(&"stops.knee_min_deg") && listed.contains(&"body.sole_radius_m"));
+        assert!(!listed.contains(&"controller.hip_kp_a_per_rad") && !listed.contains(&"protocol.initial_speed_mps"));
     }
 
     #[test]
@@ -280,7 +241,7 @@ mod tests {
             presets::apply_overrides(&base, &c.sets).unwrap_or_else(|e| panic!("{}: {e}", c.label));
         }
         // Every assumed value of the list that is not 0, moved both ways.
-        let moved = ASSUMED_PARAMETERS.len() - 4;
+        let moved = assumed_parameters().len() - 4;
         assert_eq!(count(Family::Parameter), 2 * moved);
         let other = cases(&base, &SetOptions { seed: 2, ..Default::default() }).unwrap();
         assert_ne!(format!("{a:?}"), format!("{other:?}"), "another seed, other starts");

@@ -6,12 +6,13 @@
 
 use std::path::Path;
 
-use ecowalker_model::{Config, presets};
+use ecowalker_model::{Config, keys, presets};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
 use crate::derived;
+pub use crate::design::{Design, SampleMethod};
 use crate::error::SpecError;
 
 /// The JSON file, as the user writes it.
@@ -70,15 +71,6 @@ fn default_seed() -> u32 {
     1
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SampleMethod {
-    /// Owen-scrambled Sobol sequence (Burley 2020), seeded.
-    Sobol,
-    /// Latin hypercube: one point per stratum of every axis, strata shuffled per axis, seeded.
-    LatinHypercube,
-}
-
 /// A parameter's range in a sample, `from` <= value < `to`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -86,19 +78,6 @@ pub struct Range {
     pub parameter: String,
     pub from: f64,
     pub to: f64,
-}
-
-/// The design, resolved.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub enum Design {
-    /// Axis values; point id = mixed-radix number, last axis fastest.
-    Grid(Vec<Vec<f64>>),
-    Sample {
-        method: SampleMethod,
-        points: usize,
-        seed: u32,
-        ranges: Vec<[f64; 2]>,
-    },
 }
 
 /// A resolved sweep: what every point runs.
@@ -143,8 +122,17 @@ impl Spec {
     /// configuration of every point, so that a bad spec fails before any point runs.
     pub fn resolve(&self, dir: &Path) -> Result<Sweep, SpecError> {
         let config = resolve_config(&self.config, dir)?;
-        let fixed: Vec<(String, Value)> = self.set.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
-        let base = presets::apply_values(&config, &fixed).map_err(|e| SpecError::config("set", e))?;
+        let fixed = self
+            .set
+            .iter()
+            .map(|(k, v)| match v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b)))) {
+                Some(x) => Ok((k.clone(), x)),
+                None => {
+                    Err(SpecError::Key { key: format!("set.{k}"), message: format!("{v} is not a number or a switch") })
+                }
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let base = keys::with_values(&config, &fixed).map_err(|e| SpecError::config("set", e))?;
 
         let (parameters, design) = match (&self.grid, &self.sample) {
             (Some(_), Some(_)) => {
@@ -196,7 +184,7 @@ impl Sweep {
     /// The configuration of point `id`.
     pub fn config(&self, id: u64) -> Result<Config, SpecError> {
         let sets = derived::to_config_values(&self.base, &self.parameters, self.values(id))?;
-        let mut config = presets::apply_values(&self.base, &sets).map_err(|e| SpecError::config("point", e))?;
+        let mut config = keys::with_values(&self.base, &sets).map_err(|e| SpecError::config("point", e))?;
         config.name = format!("{}#{id}", self.base.name);
         Ok(config)
     }

@@ -2,9 +2,9 @@
 
 use std::path::Path;
 
+use ecowalker_sweep::parquet_table::{Cell, Table};
 use ecowalker_sweep::runner::{RunOptions, run_shard};
 use ecowalker_sweep::store::{self, WALL_TIME};
-use ecowalker_sweep::table::{Cell, Table};
 use ecowalker_sweep::{Shard, Spec, Sweep};
 
 /// A 3 x 3 grid of short walks (12 s, the last 6 analysed, the 9.33 s start-up ramp they were written with): a few seconds in all.

@@ -1,1 +1,3 @@
-//! End-to-end tests live in tests/; this crate has no library code.
+//! Helpers that the workspace's end-to-end tests share (the tests themselves are in tests/tests/).
+
+pub mod source_layout;

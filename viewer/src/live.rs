@@ -3,7 +3,7 @@
 
 use ecowalker_model::Recording;
 
-use crate::{Destination, Output, RunView, ViewerError, figures, layout, log_summary, robot, series};
+use crate::{Destination, Output, RunView, ViewerError, layout, log_summary, paper_plots, robot, series};
 
 /// An open live stream of one run.
 pub struct LiveRun {
@@ -20,7 +20,7 @@ impl LiveRun {
     pub fn start(destination: &Destination, name: &str, color: [u8; 3], stride: usize) -> Result<Self, ViewerError> {
         let out = Output::open(destination)?;
         layout::send(out.stream(), None, false)?;
-        figures::log_axes(out.stream())?;
+        paper_plots::log_axes(out.stream())?;
         Ok(LiveRun { out, name: name.to_string(), color, stride: stride.max(1), sent: 0, human: None })
     }
 
@@ -46,10 +46,10 @@ impl LiveRun {
         self.push(run.recording)?;
         let rec = self.out.stream();
         if let Some(h) = &self.human {
-            figures::log_human(rec, h, run.model.total_mass_kg(), 1)?;
+            paper_plots::log_human(rec, h, run.model.total_mass_kg(), 1)?;
         }
         if let Some(a) = run.analysis {
-            figures::log_run(rec, a, &self.name, self.color, 0)?;
+            paper_plots::log_run(rec, a, &self.name, self.color, 0)?;
         }
         robot::log(rec, run.recording, run.model, &self.name, self.color, 0)?;
         log_summary(rec, std::slice::from_ref(run))?;
@@ -61,7 +61,7 @@ impl LiveRun {
     /// which has no trunk height, toe angles or forces to draw the robot from.
     pub fn finish_series(self, analysis: Option<&ecowalker_model::analysis::Analysis>) -> Result<(), ViewerError> {
         if let Some(a) = analysis {
-            figures::log_run(self.out.stream(), a, &self.name, self.color, 0)?;
+            paper_plots::log_run(self.out.stream(), a, &self.name, self.color, 0)?;
         }
         self.out.finish()
     }

@@ -48,3 +48,8 @@ pub fn robot(run: &str, part: &str) -> String {
     format!("/robot/{run}/{part}")
 }
 pub const SUMMARY: &str = "/summary";
+
+/// A name usable in an entity path: `/` and spaces replaced.
+pub fn path_safe(name: &str) -> String {
+    name.chars().map(|c| if c == '/' || c.is_whitespace() { '_' } else { c }).collect()
+}

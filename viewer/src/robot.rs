@@ -3,7 +3,7 @@
 //! Drawn relative to the trunk's fore-aft position, so that a long walk stays in view.
 
 use ecowalker_model::conventions::{Joint, Side};
-use ecowalker_model::kinematics::{self, V2};
+use ecowalker_model::physics::kinematics::{self, V2};
 use ecowalker_model::recording::channels;
 use ecowalker_model::{Model, Recording};
 use rerun::RecordingStream;

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use ecowalker_sweep::Shard;
-use ecowalker_sweep::calibrate::{self, CalibrateOptions, Report, spec::Calibration};
+use ecowalker_sweep::calibration::{self, CalibrateOptions, Report, spec::Calibration};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -46,7 +46,7 @@ pub fn run(a: Args) -> Result<()> {
         program: format!("ecowalker {}", env!("CARGO_PKG_VERSION")),
         default_human,
     };
-    let walks_per = calibrate::walks::walks_per_candidate(&cal);
+    let walks_per = calibration::walks::walks_per_candidate(&cal);
     eprintln!(
         "calibrate {}: {} parameters, {} base configurations, up to {} candidates of up to {walks_per} walks of {} s",
         cal.spec.name,
@@ -57,7 +57,7 @@ pub fn run(a: Args) -> Result<()> {
     );
     let mut progress = crate::report::BatchProgress::new("candidates");
     let total = cal.spec.search.candidates as u64;
-    let report = calibrate::calibrate(&cal, &o, &mut |g| {
+    let report = calibration::calibrate(&cal, &o, &mut |g| {
         progress.update(g.candidates_used as u64, total, || {
             let resumed = if g.resumed > 0 { format!(", {} from the log", g.resumed) } else { String::new() };
             format!(
@@ -72,7 +72,7 @@ pub fn run(a: Args) -> Result<()> {
     })?;
     progress.finish();
     out!("{}", render(&report))?;
-    let report_path = a.out_dir.join(format!("{}-report.json", calibrate::file_stem(shard)));
+    let report_path = a.out_dir.join(format!("{}-report.json", calibration::file_stem(shard)));
     crate::output::write_json(&report_path, &report)?;
     eprintln!("wrote {} ({:.0} s)", report_path.display(), report.wall_time_s);
     for f in &report.fitted_files {

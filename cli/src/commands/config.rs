@@ -4,6 +4,7 @@
 use std::io::Write;
 
 use anyhow::Result;
+use ecowalker_model::{Config, keys};
 
 use crate::config_arg::ConfigArgs;
 
@@ -25,28 +26,17 @@ pub fn run(args: Args) -> Result<()> {
         writeln!(out, "{}", serde_json::to_string_pretty(&c)?)?;
         return Ok(());
     }
-    let json = serde_json::to_value(&c)?;
-    let ranges: std::collections::HashMap<String, (f64, f64)> =
-        ecowalker_model::Config::ranges().into_iter().map(|(k, lo, hi)| (k, (lo, hi))).collect();
     writeln!(out, "configuration {}", c.name)?;
-    for p in ecowalker_model::parameter_docs::PARAMETERS {
-        let value = p.key.split('.').try_fold(&json, |v, part| v.get(part)).map_or("-".into(), |v| v.to_string());
-        let unit = ecowalker_model::units::of_config_key(p.key).unwrap_or("");
-        let range = match ranges.get(p.key) {
-            Some(&(lo, hi)) if hi < f64::MAX && lo > f64::MIN_POSITIVE => format!("[{lo}, {hi}]"),
-            Some(&(lo, _)) if lo == f64::MIN_POSITIVE => "> 0".to_string(),
-            Some(&(lo, _)) => format!(">= {lo}"),
-            None => String::new(),
-        };
+    for k in keys::all::<Config>() {
         writeln!(
             out,
             "{:<44} {:>12} {:<8} {:<14} {} Source: {}.",
-            p.key,
-            value,
-            unit,
-            range,
-            p.meaning,
-            p.source_text()
+            k.path,
+            k.value_text(&c),
+            k.unit().unwrap_or(""),
+            k.range_text(),
+            k.meaning(),
+            k.origin.text()
         )?;
     }
     Ok(())

@@ -73,21 +73,21 @@ impl Table {
 
     /// The table, for a Markdown file of the repository `root` (the tables of sweeps read
     /// `root/sweeps/`, the human table the data fetched into `root/target/`).
-    fn generate(self, root: &Path) -> Result<String> {
+    fn generate(self, root: &Path, cli: &clap::Command) -> Result<String> {
         match self {
             Table::Results => results::table(),
             Table::PaperErrors => results::table_iv(),
             Table::Robustness => robustness::table(),
             Table::Step => step::table(),
             Table::StiffnessMap => stiffness_map::table(root),
-            Table::Parameters => Ok(ecowalker_model::parameter_docs::markdown_table()),
+            Table::Parameters => parameters_table(),
             Table::Tuning => tuning::table(&root.join("sweeps/tuned")),
             Table::Human => human::table(root),
             Table::Stability => stability::table(),
             Table::StabilityExample => stability::example(),
             Table::CalibrationExample => calibration::example(root),
             Table::FirstRun => first_run::sample(),
-            Table::Commands => Ok(commands::list()),
+            Table::Commands => Ok(commands::list(cli)),
             Table::RobotDrawing => robot_drawing::svg(),
         }
     }
@@ -106,16 +106,17 @@ pub struct Args {
     update: Vec<PathBuf>,
 }
 
-pub fn run(args: Args) -> Result<()> {
+/// Prints or updates the tables; `cli` is the program's command tree (for the commands' table).
+pub fn run(args: Args, cli: &clap::Command) -> Result<()> {
     if args.check.is_empty() && args.update.is_empty() {
-        out!("{}", args.table.generate(Path::new("."))?)?;
+        out!("{}", args.table.generate(Path::new("."), cli)?)?;
         return Ok(());
     }
     let mut stale = Vec::new();
     for path in args.check.iter().chain(&args.update) {
         let mut text = read(path)?;
         for (table, range) in sections(&text, path)?.into_iter().rev() {
-            let now = table.generate(repository(ecowalker_io::atomic::directory_of(path)))?;
+            let now = table.generate(repository(ecowalker_io::atomic::directory_of(path)), cli)?;
             let committed = &text[range.clone()];
             if committed.trim_end() == now.trim_end() {
                 eprintln!("{}: the {} table is up to date", path.display(), table.name());
@@ -184,4 +185,14 @@ fn sections(text: &str, path: &Path) -> Result<Vec<(Table, std::ops::Range<usize
         ));
     }
     Ok(out)
+}
+
+/// docs/parameters.md's table: every key with its value in the three paper configurations.
+fn parameters_table() -> Result<String> {
+    let configs = ecowalker_model::presets::PRESET_NAMES
+        .iter()
+        .map(|n| Ok((*n, ecowalker_model::presets::preset(n)?)))
+        .collect::<Result<Vec<_>>>()?;
+    let columns: Vec<(&str, &ecowalker_model::Config)> = configs.iter().map(|(n, c)| (*n, c)).collect();
+    Ok(ecowalker_model::keys::markdown_table(&columns))
 }

@@ -199,7 +199,6 @@ pub fn run(args: Args) -> Result<()> {
                 Which::Controller => controller,
             };
             let index = ecowalker_fmu_host::configure::configuration_index(&config);
-            let json = serde_json::to_value(&config)?;
             let start = ecowalker_fmu_host::configure::start_pose(&config);
             let mut out = serde_json::Map::new();
             for v in c.variables.iter().filter(|v| v.causality == ecowalker_fmu::variables::Causality::Parameter) {
@@ -208,7 +207,10 @@ pub fn run(args: Args) -> Result<()> {
                 } else if let Some((_, deg)) = start.iter().find(|(n, _)| *n == v.name) {
                     Some(serde_json::Value::from(*deg))
                 } else {
-                    v.name.split('.').try_fold(&json, |node, part| node.get(part)).cloned()
+                    ecowalker_model::keys::find::<ecowalker_model::Config>(&v.name).ok().map(|k| {
+                        let x = (k.get)(&config);
+                        if k.is_switch() { serde_json::Value::from(x != 0.0) } else { serde_json::Value::from(x) }
+                    })
                 };
                 // Fault injection and the like are no configuration's.
                 if let Some(value) = value {

@@ -7,8 +7,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use ecowalker_model::stability::{self, Options};
-use ecowalker_sweep::basin::{self, BasinOptions};
-use ecowalker_sweep::stability::Report;
+use ecowalker_sweep::basin_sampling::{self, BasinOptions};
+use ecowalker_sweep::stability_study::Report;
 use serde::Serialize;
 
 use crate::config_arg::ConfigArgs;
@@ -104,7 +104,7 @@ pub fn run(a: Args) -> Result<()> {
     let update = |done: usize, total: usize| {
         progress.lock().expect("progress lock").update(done as u64, total as u64, || "perturbed walks".into())
     };
-    let report = ecowalker_sweep::stability::analyse(
+    let report = ecowalker_sweep::stability_study::analyse(
         &config,
         a.with_encoders,
         &options,
@@ -117,7 +117,7 @@ pub fn run(a: Args) -> Result<()> {
     let wall_time_s = started.elapsed().as_secs_f64();
     print(&report)?;
     if let (Some(png), Some(b)) = (&a.png, &report.basin) {
-        let map = basin::grid_map(b).expect("a grid was asked for");
+        let map = basin_sampling::grid_map(b).expect("a grid was asked for");
         let title = format!("{}: basin of the gait (ankles unmoved; x: fell or no return)", report.config);
         ecowalker_sweep::heatmap::draw_png(std::slice::from_ref(&map), &title, png)
             .with_context(|| format!("drawing {}", png.display()))?;
@@ -198,7 +198,7 @@ pub fn render(r: &Report) -> String {
         );
     }
     if let Some(b) = &r.basin {
-        let (returned, fell, away) = basin::tally(b);
+        let (returned, fell, away) = basin_sampling::tally(b);
         let o = &b.options;
         row(
             "basin",

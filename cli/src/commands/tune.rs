@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use ecowalker_sweep::tune::{self, Generation, Objective, TuneOptions};
+use ecowalker_sweep::tuning::{self, Generation, Objective, TuneOptions};
 
 use crate::config_arg::ConfigArgs;
 
@@ -61,8 +61,8 @@ struct SummaryJson<'a> {
     restarts: usize,
     wall_s: f64,
     improved: bool,
-    paper: &'a tune::Check,
-    tuned: &'a tune::Check,
+    paper: &'a tuning::Check,
+    tuned: &'a tuning::Check,
     tuned_config: String,
     log: String,
 }
@@ -102,7 +102,7 @@ pub fn run(a: Args) -> Result<()> {
         a.starts
     );
     let mut progress = crate::report::BatchProgress::new("walks");
-    let result = tune::tune(&base, &options, &mut |g: &Generation| {
+    let result = tuning::tune(&base, &options, &mut |g: &Generation| {
         let best = g.best_objective.map_or("no walk yet".to_string(), |v| format!("best {v:.4}"));
         let status = || format!("walks, restart {}, generation {}: {best}", g.restart, g.generation);
         progress.update(g.evals_used as u64, a.evals as u64, status);

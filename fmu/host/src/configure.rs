@@ -4,10 +4,10 @@
 //! and compared bit for bit. A key of a section the FMU must hold that it lacks, refuses or changes
 //! is an error: the FMU would not run that configuration.
 
-use ecowalker_model::Config;
 use ecowalker_model::conventions::{Joint, Side};
+use ecowalker_model::keys;
 use ecowalker_model::recording::channels;
-use serde_json::Value;
+use ecowalker_model::{Config, presets};
 
 use crate::slave::{HostError, Slave};
 
@@ -24,25 +24,21 @@ pub struct Settings {
 /// of `slave`.
 pub fn set_configuration(slave: &mut Slave, config: &Config, required: &[&str]) -> Result<Settings, HostError> {
     slave.set_integer("configuration", configuration_index(config))?;
-    let json = serde_json::to_value(config).map_err(|e| mismatch(slave, format!("configuration: {e}")))?;
-    let Value::Object(sections) = json else { return Err(mismatch(slave, "configuration is not an object".into())) };
     let (mut reals, mut bools) = (Vec::new(), Vec::new());
-    for (section, fields) in &sections {
-        let Value::Object(fields) = fields else { continue };
-        for (field, value) in fields {
-            let key = format!("{section}.{field}");
-            let vr = match slave.var(&key) {
-                Ok(v) if v.causality == "parameter" => v.vr,
-                _ if required.contains(&section.as_str()) => {
-                    return Err(mismatch(slave, format!("no parameter `{key}`: it cannot run this configuration")));
-                }
-                _ => continue,
-            };
-            match value {
-                Value::Bool(b) => bools.push((key, vr, *b)),
-                Value::Number(n) => reals.push((key, vr, n.as_f64().unwrap_or(f64::NAN))),
-                _ => {}
+    for key in keys::all::<Config>() {
+        let section = key.path.split('.').next().unwrap_or_default();
+        let vr = match slave.var(key.path) {
+            Ok(v) if v.causality == "parameter" => v.vr,
+            _ if required.contains(&section) => {
+                return Err(mismatch(slave, format!("no parameter `{}`: it cannot run this configuration", key.path)));
             }
+            _ => continue,
+        };
+        let value = (key.get)(config);
+        if key.is_switch() {
+            bools.push((key.path.to_string(), vr, value != 0.0));
+        } else {
+            reals.push((key.path.to_string(), vr, value));
         }
     }
     set_reals(slave, &reals)?;
@@ -100,7 +96,7 @@ impl Settings {
 /// The FMUs' `configuration` for `config`: its paper configuration (1 = gas-sol, 2 = sol, 3 = gas),
 /// else gas-sol (every key is set after it, so it only decides where the FMU starts from).
 pub fn configuration_index(config: &Config) -> i32 {
-    ecowalker_model::presets::PRESET_NAMES.iter().position(|n| *n == config.name).map_or(1, |i| i as i32 + 1)
+    presets::number_of(&config.name).unwrap_or(1)
 }
 
 /// The plant FMU's start angles for `config`: its documented start pose (the CPG's references at

@@ -7,21 +7,21 @@
 //! legs' cycles pooled (the paper-style table), each leg's are in [`Summary::legs`], and
 //! [`Summary::symmetry_index_percent`] compares them. Ankle power is the paper's formula evaluated on
 //! the recorded angles, with the ankle velocity differentiated from the ankle angle (as from real
-//! encoders). The amplification is push-off over the storage peak in stance (`figures`); the swing's
+//! encoders). The amplification is push-off over the storage peak in stance (`cycle_figures`); the swing's
 //! ankle power is reported apart. With ground forces and foot heights in the recording, the swing
 //! clearance of each foot is measured (`clearance`).
 
 pub mod clearance;
+pub mod cycle_figures;
 pub mod cycles;
-pub mod figures;
 pub mod resample;
 
 use serde::{Deserialize, Serialize};
 
 use crate::conventions::{Joint, MOTORS, Side};
 use crate::error::AnalysisError;
-use crate::model::Model;
-use crate::passive;
+use crate::physics::passive;
+use crate::physics::static_model::Model;
 use crate::recording::{Recording, channels};
 pub use clearance::SwingClearance;
 
@@ -96,7 +96,24 @@ pub struct Summary {
     /// Against a human reference walk, when one was given (`human::human_likeness`; the analysis
     /// itself leaves it `None`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub human_likeness: Option<crate::human::HumanLikeness>,
+    pub human_likeness: Option<HumanLikeness>,
+}
+
+/// The human-likeness of one walk (computed by `human::human_likeness` against a reference).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct HumanLikeness {
+    /// RMS over the cycle (101 points) of robot minus human mean curve, deg.
+    pub hip_rms_deg: f64,
+    pub knee_rms_deg: f64,
+    pub ankle_rms_deg: f64,
+    /// RMS of robot minus human ankle power, each per kg of its own body mass, W/kg.
+    pub ankle_power_rms_w_per_kg: f64,
+    /// The knee-vs-ankle stance loops' overlap: area of their intersection over area of their
+    /// union (0: disjoint, 1: the same loop).
+    pub phase_overlap: f64,
+    /// The mean of the four RMS values, each divided by the human curve's range over the cycle, and
+    /// of 1 - `phase_overlap`: 0 for the human's own curves, lower is more human-like.
+    pub error: f64,
 }
 
 /// Where a summary's power figures come from.
@@ -127,7 +144,7 @@ pub struct LegSummary {
     pub toe_off_percent: f64,
     /// The figures of the leg's averaged cycle (the same names as in [`Summary`]).
     #[serde(flatten)]
-    pub figures: figures::CycleFigures,
+    pub figures: cycle_figures::CycleFigures,
     /// Mean positive electrical power of this leg's hip and knee motors over the window, W.
     pub hip_motor_power_w: f64,
     pub knee_motor_power_w: f64,
@@ -224,8 +241,13 @@ fn curves_of(legs: &[&LegCycles], t: &[f64]) -> Curves {
 }
 
 /// The figures of averaged `curves` whose cycles have their toe-off at `toe_off_percent` on average.
-fn figures_of(curves: &Curves, toe_off_percent: f64) -> figures::CycleFigures {
-    figures::cycle_figures(&curves.ankle_power_w.mean, &curves.ankle_deg.mean, &curves.knee_deg.mean, toe_off_percent)
+fn figures_of(curves: &Curves, toe_off_percent: f64) -> cycle_figures::CycleFigures {
+    cycle_figures::cycle_figures(
+        &curves.ankle_power_w.mean,
+        &curves.ankle_deg.mean,
+        &curves.knee_deg.mean,
+        toe_off_percent,
+    )
 }
 
 /// Analyses a recording with the robot described by `model`, skipping the first `transient_s`.

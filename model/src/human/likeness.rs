@@ -3,31 +3,12 @@
 //! per kg of body mass (W/kg), and the overlap of their knee-vs-ankle stance loops (the paper's
 //! Fig. 4). One number for searches, `error`, combines them (docs/human.md).
 
-use serde::{Deserialize, Serialize};
-
 use super::reference::HumanReference;
-use crate::analysis::Analysis;
-use crate::model::Model;
+use crate::analysis::{Analysis, HumanLikeness};
+use crate::physics::static_model::Model;
 
 /// Cell size of the raster on which the phase loops' areas are measured, deg.
 const PHASE_CELL_DEG: f64 = 0.25;
-
-/// The human-likeness of one walk.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct HumanLikeness {
-    /// RMS over the cycle (101 points) of robot minus human mean curve, deg.
-    pub hip_rms_deg: f64,
-    pub knee_rms_deg: f64,
-    pub ankle_rms_deg: f64,
-    /// RMS of robot minus human ankle power, each per kg of its own body mass, W/kg.
-    pub ankle_power_rms_w_per_kg: f64,
-    /// The knee-vs-ankle stance loops' overlap: area of their intersection over area of their
-    /// union (0: disjoint, 1: the same loop).
-    pub phase_overlap: f64,
-    /// The mean of the four RMS values, each divided by the human curve's range over the cycle, and
-    /// of 1 - `phase_overlap`: 0 for the human's own curves, lower is more human-like.
-    pub error: f64,
-}
 
 /// The RMS difference of two curves on the same grid.
 pub fn rms(a: &[f64], b: &[f64]) -> f64 {

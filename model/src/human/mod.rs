@@ -8,8 +8,9 @@ pub mod inverse_dynamics;
 pub mod likeness;
 pub mod reference;
 
+pub use crate::analysis::HumanLikeness;
 pub use inverse_dynamics::{Anthropometry, HumanDataError, InverseDynamics, MarkerWalk, inverse_dynamics};
-pub use likeness::{HumanLikeness, add_likeness, human_likeness};
+pub use likeness::{add_likeness, human_likeness};
 pub use reference::{HumanFigures, HumanReference, reference};
 
 /// The low-pass cut-off of markers and force plate, Hz (the toolkit's test of its 2D inverse

@@ -10,7 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::inverse_dynamics::{GRAVITY, HumanDataError, InverseDynamics};
-use crate::analysis::figures::cycle_figures;
+use crate::analysis::cycle_figures::cycle_figures;
 use crate::analysis::resample::interpolate;
 use crate::analysis::{CYCLE_POINTS, CycleCurve, GRID_HZ, TOE_OFF_SHARE_OF_WEIGHT, curve, cycles};
 
@@ -36,7 +36,7 @@ pub struct HumanReference {
     pub figures: HumanFigures,
 }
 
-/// The paper's figures of the human's averaged cycle, as the robot's (`analysis::figures`).
+/// The paper's figures of the human's averaged cycle, as the robot's (`analysis::cycle_figures`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HumanFigures {
     pub positive_ankle_power_peak_w_per_kg: f64,

@@ -8,8 +8,8 @@ use std::collections::VecDeque;
 use crate::controller::ControllerState;
 use crate::controller::cpg::{CpgParams, wrap_pi, wrap_tau};
 use crate::conventions::{Joint, MOTORS, NQ, Side, X, Z, q_index};
+use crate::physics::state::State;
 use crate::simulate::{Outcome, Simulation};
-use crate::state::State;
 
 /// A clocked system: `clock` is the phase that defines the section (rad, in `[0, 2 pi)`), the
 /// coordinates are everything else that the next ticks depend on.

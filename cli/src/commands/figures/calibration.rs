@@ -7,7 +7,7 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use ecowalker_model::{presets, simulate};
 use ecowalker_sweep::Shard;
-use ecowalker_sweep::calibrate::{self, CalibrateOptions, spec::Calibration};
+use ecowalker_sweep::calibration::{self, CalibrateOptions, spec::Calibration};
 
 pub fn example(root: &Path) -> Result<String> {
     let dir = tempfile::tempdir()?;
@@ -28,7 +28,7 @@ pub fn example(root: &Path) -> Result<String> {
         program: "ecowalker figures".into(),
         default_human: None,
     };
-    let report = calibrate::calibrate(&cal, &o, &mut |_| {})?;
+    let report = calibration::calibrate(&cal, &o, &mut |_| {})?;
     let text = crate::commands::calibrate::render(&report);
     Ok(format!(
         "    $ ecowalker simulate --config sweeps/calibration/planted-sol.json --duration 40 --transient 20 \\\n          --out sweeps/calibration/planted-walk.csv\n    $ ecowalker calibrate --spec sweeps/calibration/planted.json\n{}",

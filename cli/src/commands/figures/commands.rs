@@ -1,14 +1,11 @@
 //! docs/cli.md's list of commands and options, from the program's own command-line definition, so
 //! that the docs cannot drift from `--help`.
 
-use clap::CommandFactory;
-
-/// Every visible command (and subcommand) with what it does and its options.
-pub fn list() -> String {
-    let root = crate::Cli::command();
+/// Every visible command (and subcommand) of `root` with what it does and its options.
+pub fn list(root: &clap::Command) -> String {
     let mut summary = String::from("| command | what it does |\n|---|---|\n");
     let mut details = String::new();
-    for (path, cmd) in visible(&root, "ecowalker") {
+    for (path, cmd) in visible(root, "ecowalker") {
         let about = cmd.get_about().map(|a| a.to_string()).unwrap_or_default();
         summary.push_str(&format!("| [`{path}`](#{}) | {} |\n", anchor(&path), about.replace('|', "\\|")));
         if cmd.has_subcommands() && cmd.get_arguments().all(|a| a.get_id() == "help") {

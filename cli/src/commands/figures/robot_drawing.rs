@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 
 use anyhow::Result;
-use ecowalker_model::kinematics::{self, V2};
+use ecowalker_model::physics::kinematics::{self, V2};
 use ecowalker_model::{Model, presets};
 
 /// Pixels per metre, and the picture's size.

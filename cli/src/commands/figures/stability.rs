@@ -6,7 +6,7 @@
 use std::sync::OnceLock;
 
 use anyhow::Result;
-use ecowalker_sweep::stability::{Report, markdown_table, paper_reports};
+use ecowalker_sweep::stability_study::{Report, markdown_table, paper_reports};
 
 /// The three configurations' reports (SOL's with the grid), once per `figures` run.
 fn reports() -> Result<&'static [Report]> {

@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use ecowalker_model::presets;
 use ecowalker_sweep::evaluate::{Evaluation, evaluate};
 use ecowalker_sweep::robustness::{self, Family, SetOptions};
-use ecowalker_sweep::tune::BOUNDS;
+use ecowalker_sweep::tuning::BOUNDS;
 
 const CONFIGS: [&str; 3] = ["gas-sol", "sol", "gas"];
 const OBJECTIVES: [&str; 2] = ["speed", "cot"];

@@ -8,7 +8,7 @@
 
 use nalgebra::Matrix4;
 
-use crate::model::Model;
+use crate::physics::static_model::Model;
 
 /// Forces of the elastic elements of one leg (N; the toe spring's in N m).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

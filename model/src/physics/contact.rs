@@ -8,8 +8,8 @@
 //! point then meets an implicit damper that stops it at zero slip instead of a force fixed over the
 //! step, which overshot and flipped the friction every step after a landing.
 
-use crate::kinematics::{Site, V2};
-use crate::model::Model;
+use crate::physics::kinematics::{Site, V2};
+use crate::physics::static_model::Model;
 
 /// Force on one contact point.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use ecowalker_model::{Config, ConfigError, presets};
+use ecowalker_model::{Config, keys, presets};
 
 use crate::error::SpecError;
 use crate::evaluate::METRICS;
@@ -278,12 +278,9 @@ impl Calibration {
         if spec.parameters.is_empty() {
             return Err(key_err("parameters", "names no parameter to fit"));
         }
-        let keys = presets::key_paths();
         for (i, p) in spec.parameters.iter().enumerate() {
             let at = format!("parameters[{i}]");
-            if !keys.contains(&p.key) {
-                return Err(SpecError::config(&format!("{at}.key"), ConfigError::UnknownKey(p.key.clone())));
-            }
+            keys::find::<Config>(&p.key).map_err(|e| SpecError::config(&format!("{at}.key"), e))?;
             if !(p.lo.is_finite() && p.hi.is_finite() && p.lo < p.hi) {
                 return Err(key_err(&at, format!("bounds [{}, {}]: need lo < hi, both finite", p.lo, p.hi)));
             }
@@ -444,8 +441,8 @@ mod tests {
         ] {
             let cal = Calibration::read(&repo().join(format!("sweeps/calibration/twin-{name}.json"))).unwrap();
             for p in &cal.spec.parameters {
-                let doc = ecowalker_model::parameter_docs::doc(&p.key).unwrap();
-                assert_eq!(doc.source, ecowalker_model::parameter_docs::Source::Assumed, "{name}: {}", p.key);
+                let key = ecowalker_model::keys::find::<Config>(&p.key).unwrap();
+                assert!(key.origin.is_assumed(), "{name}: {}", p.key);
             }
             // rocker-sym also holds each configuration's two legs' hip power equal.
             let terms = if name == "rocker-sym" { 24 } else { 21 };

@@ -3,10 +3,8 @@
 //! same at the other physics steps and from the perturbed starts). A candidate that breaks one is
 //! failed with the reason, never scored as a walk.
 
-use serde_json::Value;
-
 use ecowalker_model::analysis::Curves;
-use ecowalker_model::{Config, presets};
+use ecowalker_model::{Config, keys};
 
 use super::spec::{Calibration, SearchProtocol};
 use super::targets::{self, Loaded};
@@ -62,18 +60,13 @@ pub fn configure(
 ) -> Result<Config, String> {
     let mut c = match values {
         Some(values) => {
-            let sets: Vec<(String, Value)> = cal
-                .spec
-                .parameters
-                .iter()
-                .zip(values)
-                .map(|(p, v)| (p.key.clone(), presets::json_number(*v)))
-                .collect();
-            presets::apply_values(base, &sets).map_err(|e| e.to_string())?
+            let sets: Vec<(&str, f64)> =
+                cal.spec.parameters.iter().zip(values).map(|(p, v)| (p.key.as_str(), *v)).collect();
+            keys::with_values(base, &sets).map_err(|e| e.to_string())?
         }
         None => base.clone(),
     };
-    // `apply_values` validated the values; the search's protocol is checked here.
+    // `with_values` validated the values; the search's protocol is checked here.
     if let Some(p) = protocol {
         c.protocol.duration_s = p.duration_s;
         c.protocol.transient_s = p.transient_s;
@@ -162,10 +155,8 @@ pub fn walk(
             }
             for k in 0..c.perturbed_starts {
                 let start = crate::robustness::perturbed_start(config, c.seed, k);
-                let sets: Vec<(String, Value)> =
-                    start.iter().map(|(key, v)| (key.to_string(), presets::json_number(*v))).collect();
                 let label = format!("{name} from perturbed start {}", k + 1);
-                results[at] = match presets::apply_values(config, &sets) {
+                results[at] = match keys::with_values(config, &start) {
                     Ok(pushed) => verdict(broken(&crate::evaluate::evaluate(&pushed), &label, c.no_swing_contact)),
                     Err(e) => format!("{label}: {e}"),
                 };

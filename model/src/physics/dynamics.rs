@@ -4,7 +4,7 @@
 //!
 //! The mass matrix and forces are the closed form of a planar chain (docs/model.md#equations-of-motion).
 //! Over a leg's absolute segment angles `a_k` (thigh, shank, foot, toe), with segment k's vector `e_k`
-//! to the next segment and its carried mass moment `D_k` ([`crate::model::Chain`]):
+//! to the next segment and its carried mass moment `D_k` ([`crate::physics::static_model::Chain`]):
 //! - mass: `A_kk = sum_b m_b |c_bk|^2 + I_k` (constant), `A_kl = e_k . D_l` for `k < l`;
 //!   trunk-leg coupling `perp(D_k)`; trunk `m_total` on x and z;
 //! - gravity: `-g D_k.x` on `a_k`, `m g` on the trunk;
@@ -21,13 +21,13 @@
 
 use nalgebra::{Matrix2x4, Matrix4, Vector4};
 
-use crate::block::BlockArrow;
-use crate::contact::{self, ContactForce};
 use crate::conventions::{NQ, Side, VecN, X, Z};
-use crate::kinematics::{self, LegKinematics, V2, joint_columns, perp};
-use crate::model::Model;
-use crate::passive::{self, PassiveLeg};
-use crate::state::State;
+use crate::physics::block_arrow::BlockArrow;
+use crate::physics::contact::{self, ContactForce};
+use crate::physics::kinematics::{self, LegKinematics, V2, joint_columns, perp};
+use crate::physics::passive::{self, PassiveLeg};
+use crate::physics::state::State;
+use crate::physics::static_model::Model;
 
 /// Everything that depends on the state alone, evaluated once per step and reused for outputs.
 #[derive(Debug, Clone, Default)]

@@ -192,7 +192,7 @@ fn finish(
                 lo: p.lo,
                 hi: p.hi,
                 log: p.log,
-                before: ecowalker_model::presets::number_at(&cal.bases[0], &p.key),
+                before: ecowalker_model::keys::get(&cal.bases[0], &p.key).ok(),
                 fitted: *v,
             })
             .collect(),

@@ -7,16 +7,15 @@
 
 use std::time::Instant;
 
-use ecowalker_model::{Config, presets};
+use ecowalker_model::{Config, key_path, keys};
 use nalgebra::DVector;
 use rayon::prelude::*;
 use serde::Serialize;
-use serde_json::Value;
 
 use crate::cmaes::{Cmaes, Stop};
 use crate::error::Error;
 use crate::evaluate::{Evaluation, PointOutcome, evaluate_against};
-use crate::table::{Cell, Kind, Table};
+use crate::parquet_table::{Cell, Kind, Table};
 use ecowalker_model::human::HumanReference;
 
 /// A tuned parameter and its bounds.
@@ -30,14 +29,14 @@ pub struct Bound {
 /// The CPG parameters tuned (Table III) and their bounds: the paper's values of all three
 /// configurations lie well inside, and so does a walk-like gait (0.6-1.6 strides per second).
 pub const BOUNDS: [Bound; 8] = [
-    Bound { key: "controller.frequency_hz", lo: 0.6, hi: 1.6 },
-    Bound { key: "controller.hip_duty_factor", lo: 0.5, hi: 0.8 },
-    Bound { key: "controller.knee_duty_factor", lo: 0.45, hi: 0.8 },
-    Bound { key: "controller.hip_amplitude_deg", lo: 15.0, hi: 40.0 },
-    Bound { key: "controller.knee_amplitude_deg", lo: 40.0, hi: 90.0 },
-    Bound { key: "controller.hip_offset_deg", lo: -5.0, hi: 12.0 },
-    Bound { key: "controller.knee_offset_deg", lo: 0.0, hi: 10.0 },
-    Bound { key: "controller.hip_swing_steady", lo: 0.0, hi: 0.15 },
+    Bound { key: key_path!(controller.frequency_hz), lo: 0.6, hi: 1.6 },
+    Bound { key: key_path!(controller.hip_duty_factor), lo: 0.5, hi: 0.8 },
+    Bound { key: key_path!(controller.knee_duty_factor), lo: 0.45, hi: 0.8 },
+    Bound { key: key_path!(controller.hip_amplitude_deg), lo: 15.0, hi: 40.0 },
+    Bound { key: key_path!(controller.knee_amplitude_deg), lo: 40.0, hi: 90.0 },
+    Bound { key: key_path!(controller.hip_offset_deg), lo: -5.0, hi: 12.0 },
+    Bound { key: key_path!(controller.knee_offset_deg), lo: 0.0, hi: 10.0 },
+    Bound { key: key_path!(controller.hip_swing_steady), lo: 0.0, hi: 0.15 },
 ];
 
 /// What to optimise.
@@ -184,16 +183,13 @@ pub struct Tuning {
 /// perturbed starts are (`robustness::perturbed_start`: phases +-0.1 cycle, a push of +-0.2 m/s,
 /// ankles +-5 deg), so that a tuned gait is one that walks from the starts the robustness check
 /// walks it from (with its own seed, so that check stays a held-out one).
-pub fn starts(base: &Config, count: usize, seed: u64) -> Vec<Vec<(String, Value)>> {
+pub fn starts(base: &Config, count: usize, seed: u64) -> Vec<Vec<(String, f64)>> {
     (0..count)
         .map(|k| {
             if k == 0 {
                 return Vec::new();
             }
-            crate::robustness::perturbed_start(base, seed, k - 1)
-                .iter()
-                .map(|(key, v)| (key.to_string(), presets::json_number(*v)))
-                .collect()
+            crate::robustness::perturbed_start(base, seed, k - 1).iter().map(|(key, v)| (key.to_string(), *v)).collect()
         })
         .collect()
 }
@@ -203,8 +199,7 @@ pub fn scaled(config: &Config) -> Result<Vec<f64>, Error> {
     BOUNDS
         .iter()
         .map(|b| {
-            let v = presets::number_at(config, b.key)
-                .ok_or_else(|| Error::Other(format!("no {} in the configuration", b.key)))?;
+            let v = keys::get(config, b.key).map_err(|e| Error::Other(e.to_string()))?;
             Ok(((v - b.lo) / (b.hi - b.lo)).clamp(0.0, 1.0))
         })
         .collect()
@@ -215,10 +210,9 @@ pub fn unscaled(x: &[f64]) -> Vec<(String, f64)> {
     BOUNDS.iter().zip(x).map(|(b, &u)| (b.key.to_string(), b.lo + (b.hi - b.lo) * u.clamp(0.0, 1.0))).collect()
 }
 
-fn with_values(base: &Config, values: &[(String, f64)], extra: &[(String, Value)]) -> Result<Config, Error> {
-    let mut sets: Vec<(String, Value)> = values.iter().map(|(k, v)| (k.clone(), presets::json_number(*v))).collect();
-    sets.extend(extra.iter().cloned());
-    presets::apply_values(base, &sets).map_err(|e| Error::Other(e.to_string()))
+fn with_values(base: &Config, values: &[(String, f64)], extra: &[(String, f64)]) -> Result<Config, Error> {
+    let sets: Vec<(String, f64)> = values.iter().chain(extra).cloned().collect();
+    keys::with_values(base, &sets).map_err(|e| Error::Other(e.to_string()))
 }
 
 fn log_columns() -> Vec<(String, Kind)> {
@@ -414,6 +408,7 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ecowalker_model::presets;
 
     #[test]
     fn the_paper_values_lie_inside_the_bounds() {

@@ -5,7 +5,7 @@
 //! drive against the back-EMF: `|R i + k_e w_m| <= V_bus / sqrt 3`, `w_m = N q'`.
 //! Joint torque `tau = N k_t i`. Electrical power `P = N k_t i q' + 1.5 R i^2` (FOC, amplitude-invariant).
 
-use crate::model::Motor;
+use crate::physics::static_model::Motor;
 
 /// The current the driver achieves for `command` at joint velocity `joint_rate`, A.
 #[inline(always)]

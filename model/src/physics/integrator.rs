@@ -21,17 +21,17 @@
 //!   the step it touches in, and never pulls at the end of a step.
 //!
 //! The matrix `M - b D - b^2 K` plus the elements' terms keeps the robot's block-arrow shape; friction
-//! makes it unsymmetric, so each leg's block is solved by LU (`block::Arrow`).
+//! makes it unsymmetric, so each leg's block is solved by LU (`block_arrow::Arrow`).
 
-use crate::block::{Arrow, BlockArrow, ahead};
-use crate::contact;
 use crate::conventions::VecN;
-use crate::dynamics::Evaluated;
 use crate::error::StepError;
-use crate::kinematics::Site;
-use crate::model::Model;
-use crate::passive;
-use crate::state::{Previous, State, all_finite};
+use crate::physics::block_arrow::{Arrow, BlockArrow, ahead};
+use crate::physics::contact;
+use crate::physics::dynamics::Evaluated;
+use crate::physics::kinematics::Site;
+use crate::physics::passive;
+use crate::physics::state::{Previous, State, all_finite};
+use crate::physics::static_model::Model;
 
 /// Active-set passes per step before the last one is accepted (it settles or alternates between two
 /// sets within 1-3 passes).

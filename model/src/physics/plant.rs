@@ -2,15 +2,15 @@
 //! (MuJoCo's `mj_step1`/`mj_step2` split: the native loop, the FMU and the virtual robot all set
 //! motor currents at the same point).
 
-use crate::actuation;
 use crate::conventions::{MOTORS, Side, VecN, X, Z, q_index};
-use crate::dynamics::{self, Evaluated};
 use crate::error::StepError;
-use crate::integrator;
-use crate::kinematics::{self, V2};
-use crate::model::Model;
-use crate::passive::{self, SpringForces};
-use crate::state::State;
+use crate::physics::actuation;
+use crate::physics::dynamics::{self, Evaluated};
+use crate::physics::integrator;
+use crate::physics::kinematics::{self, V2};
+use crate::physics::passive::{self, SpringForces};
+use crate::physics::state::State;
+use crate::physics::static_model::Model;
 
 /// A generalised velocity beyond this (m/s or rad/s) means the integration blew up: finite, but not
 /// physics (the fastest joint of a walk turns at tens of rad/s).
@@ -197,7 +197,7 @@ impl Plant {
         self.state.t = t0 + h;
         // Once per call (a controller period), not per physics step.
         if let Some(&rate) = self.state.v.iter().find(|v| v.abs() > DIVERGED_RATE) {
-            return Err(StepError::Diverged { t: self.state.t, rate });
+            return Err(StepError::Diverged { t: self.state.t, rate, limit: DIVERGED_RATE });
         }
         Ok(())
     }

@@ -7,7 +7,7 @@ use serde::Serialize;
 use ecowalker_model::Config;
 use ecowalker_model::stability::{self, Options, Stability, StabilityError, linearisable, walk_to_gait};
 
-use crate::basin::{self, Basin, BasinOptions};
+use crate::basin_sampling::{self, Basin, BasinOptions};
 
 /// The analysis of one configuration.
 #[derive(Debug, Clone, Serialize)]
@@ -57,7 +57,8 @@ pub fn analyse(
     if basin_options.samples > 0 || basin_options.grid > 0 {
         match walk_to_gait(config, options) {
             Ok(gait) => {
-                report.basin = Some(basin::run(&gait, options.section_phase_rad(), basin_options, threads, progress)?);
+                report.basin =
+                    Some(basin_sampling::run(&gait, options.section_phase_rad(), basin_options, threads, progress)?);
             }
             Err(StabilityError::NoGait(why)) => report.no_gait = Some(format!("with its encoders: {why}")),
             Err(e) => return Err(fatal(e)),
@@ -105,7 +106,7 @@ pub fn markdown_table(reports: &[Report]) -> String {
         };
         let basin = match &r.basin {
             Some(b) => {
-                let (returned, fell, away) = basin::tally(b);
+                let (returned, fell, away) = basin_sampling::tally(b);
                 format!("**{:.0} %** ({returned}/{}; {fell} fell, {away} away)", 100.0 * b.fraction, b.samples.len())
             }
             None => "-".into(),

@@ -17,7 +17,7 @@ use super::targets::Loaded;
 use super::walks::{self, Outcome};
 use crate::cmaes::Cmaes;
 use crate::error::Error;
-use crate::table::{Cell, Kind, Table};
+use crate::parquet_table::{Cell, Kind, Table};
 
 /// The log's columns: ids, the parameters' values, each term's value, each constraint check's
 /// result (`ok`, `skipped`, or why it broke), the score, the first broken constraint (null when
@@ -163,7 +163,7 @@ pub fn search(
     let first: Vec<f64> = params
         .iter()
         .map(|p| {
-            let v = ecowalker_model::presets::number_at(&cal.bases[0], &p.key).unwrap_or(0.5 * (p.lo + p.hi));
+            let v = ecowalker_model::keys::get(&cal.bases[0], &p.key).ok().unwrap_or(0.5 * (p.lo + p.hi));
             p.unit(v)
         })
         .collect();

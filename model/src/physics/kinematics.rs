@@ -10,7 +10,7 @@
 use nalgebra::{Matrix2x4, Vector2};
 
 use crate::conventions::segment_angles;
-use crate::model::{Model, Segments};
+use crate::physics::static_model::{Model, Segments};
 
 pub type V2 = Vector2<f64>;
 
