@@ -149,6 +149,7 @@ fn print_human(
     outln!("  (one person's {} cycles: a thin reference)", h.cycles)
 }
 
+/// The walk's figures beside the paper's (Table IV and the text), then each leg's.
 fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
     let p = paper_for(config);
     let modified = p.is_none() && paper::results(&config.name).is_some();
@@ -210,7 +211,11 @@ fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
     row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into())?;
     outln!("{:<38} {:>10}", "cycles analysed", s.cycles)?;
     outln!("{:<38} {:>10}", "window [s]", format!("{:.1}-{:.1}", s.window_s[0], s.window_s[1]))?;
+    print_legs(s)
+}
 
+/// Each leg's figures side by side, with their symmetry indices and the swing's clearance.
+fn print_legs(s: &Summary) -> std::io::Result<()> {
     let [l, r] = &s.legs;
     let y = &s.symmetry_index_percent;
     outln!()?;

@@ -59,6 +59,7 @@ pub fn model_description(component: &Component, standard: Standard) -> String {
     text
 }
 
+// Long because: the description's elements are written in the order the standard gives them.
 fn write(
     w: &mut Writer<Vec<u8>>,
     c: &Component,

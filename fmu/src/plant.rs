@@ -10,7 +10,6 @@
 use std::sync::Arc;
 
 use ecowalker_model::conventions::{Joint, MOTORS, Side, X, Z, q_index};
-use ecowalker_model::physics::state::Previous;
 use ecowalker_model::recording::channels;
 use ecowalker_model::simulate::{plant_in_pose, start_joints};
 use ecowalker_model::{Inputs, Outputs, Plant, State};
@@ -485,17 +484,9 @@ impl Core for PlantCore {
                 w.u8(1);
                 w.params(KIND, built);
                 write_pose(&mut w, pose);
-                let s = plant.state();
-                w.f64(s.t).f64s(s.q.as_slice()).f64s(s.v.as_slice());
-                // The two-step integrator's memory: without it a restored run would differ.
-                match &s.previous {
-                    Some(p) => {
-                        w.u8(1).f64s(p.q.as_slice()).f64s(p.v.as_slice()).f64(p.h).u64(u64::from(p.active));
-                    }
-                    None => {
-                        w.u8(0);
-                    }
-                }
+                // The two-step integrator's memory is part of the state: without it a restored run
+                // would differ.
+                w.state(plant.state());
             }
             None => {
                 w.u8(0);
@@ -514,24 +505,7 @@ impl Core for PlantCore {
             let built = r.params(KIND)?;
             let pose = read_pose(&mut r)?;
             let mut plant = Self::build(&built, &pose, start_time)?;
-            let mut state = plant.state().clone();
-            state.t = r.f64()?;
-            state.q.copy_from_slice(&r.f64s::<10>()?);
-            state.v.copy_from_slice(&r.f64s::<10>()?);
-            state.previous = if r.u8()? == 1 {
-                let (q, v) = (r.f64s::<10>()?, r.f64s::<10>()?);
-                let (h, active) = (r.f64()?, r.u64()?);
-                let active = u32::try_from(active)
-                    .ok()
-                    .filter(|a| a >> 22 == 0)
-                    .ok_or("saved state has an invalid active set")?;
-                Some(Previous { q: q.into(), v: v.into(), h, active })
-            } else {
-                None
-            };
-            if !state.is_finite() {
-                return Err("saved state is not finite".into());
-            }
+            let state = r.state()?;
             plant.set_state(state);
             plant.set_inputs(inputs);
             Some((plant, built, pose))

@@ -1,6 +1,8 @@
 //! A small little-endian byte format for serialised FMU states: exact (f64 bits), versioned by the
 //! instance's header, and checked on reading (a short or foreign buffer is an error, never a panic).
 
+use ecowalker_model::State;
+
 use crate::parameters::ParamValues;
 
 #[derive(Default)]
@@ -28,6 +30,11 @@ impl Writer {
     pub fn str(&mut self, s: &str) -> &mut Self {
         self.u64(s.len() as u64);
         self.0.extend(s.as_bytes());
+        self
+    }
+    /// The plant's state, in the model's own layout ([`State::write_bytes`]).
+    pub fn state(&mut self, s: &State) -> &mut Self {
+        s.write_bytes(&mut self.0);
         self
     }
     /// The component kind tag and the parameter values.
@@ -95,6 +102,12 @@ impl<'a> Reader<'a> {
             overrides.push((self.str()?, self.f64()?, self.u8()? != 0));
         }
         ParamValues::from_parts(configuration, overrides)
+    }
+    /// A plant state written by [`Writer::state`].
+    pub fn state(&mut self) -> Result<State, String> {
+        let (state, n) = State::read_bytes(self.bytes).map_err(|e| e.to_string())?;
+        self.bytes = &self.bytes[n..];
+        Ok(state)
     }
     pub fn finish(&self) -> Result<(), String> {
         if self.bytes.is_empty() { Ok(()) } else { Err("saved state has trailing bytes".into()) }

@@ -292,44 +292,11 @@ fn walk(
 ) -> Result<(Ending, LoopStats), BridgeError> {
     let robot = &spec.robot;
     let model = Model::from_config(&spec.config);
-    // Handshake.
     let session = session_now();
     let mut buf = vec![0u8; 2048];
-    let started = Instant::now();
     let timeout = Duration::from_secs_f64(robot.startup_timeout_s);
     say(&format!("handshake on {} (session {session})", link.iface));
-    'handshake: loop {
-        if started.elapsed() > timeout {
-            return Err(BridgeError::Handshake(format!(
-                "no ack from the master board within {:.1} s",
-                robot.startup_timeout_s
-            )));
-        }
-        link.send(&Init { version: protocol::PROTOCOL_VERSION, session }.encode())?;
-        let until = Instant::now() + Duration::from_millis(20);
-        while let Some(p) = link.recv(until.saturating_duration_since(Instant::now()), &mut buf)? {
-            if let Ok(Payload::Ack(ack)) = Payload::decode(p) {
-                if ack.session != session {
-                    continue;
-                }
-                if ack.version != protocol::PROTOCOL_VERSION {
-                    return Err(BridgeError::Handshake(format!(
-                        "the master board speaks protocol v{}, this bridge v{}",
-                        ack.version,
-                        protocol::PROTOCOL_VERSION
-                    )));
-                }
-                let needed = robot.drivers_mask();
-                if ack.spi_connected & needed != needed {
-                    return Err(BridgeError::Handshake(format!(
-                        "drivers not connected: board reports SPI mask {:#08b}, robot.json needs {needed:#08b}",
-                        ack.spi_connected
-                    )));
-                }
-                break 'handshake;
-            }
-        }
-    }
+    handshake(link, robot, session, &mut buf, timeout)?;
     say("ack: protocol v4, drivers connected; enabling the drivers");
 
     // From the first enable on, every way out goes through the safe mode and the disable.
@@ -348,17 +315,7 @@ fn walk(
     let ending = match enable(&mut board, robot, &mut buf, timeout) {
         Err(why) => Ending::Safety(why),
         Ok(first) => {
-            let mut robot = robot.clone();
-            if robot.calibration == Calibration::ZeroPose {
-                let turns = read_motors(&robot, &first).turns;
-                for (j, &t) in robot.joints.iter_mut().zip(&turns) {
-                    j.calibrate(t);
-                }
-                for sensor in robot.sensors.iter_mut() {
-                    sensor.calibrate(sensor_turns(sensor, &first));
-                }
-                say("motors ready; calibrated in the start pose (zero-pose mode)");
-            }
+            let robot = calibrated(robot, &first, say);
             let mut lp = Loop { robot: &robot, model: &model, ctrl, angle_vrs, out_vrs, recorder, row: &mut row };
             lp.run(&mut board, &mut buf, steps, &mut collector, &mut last, say)
         }
@@ -369,6 +326,80 @@ fn walk(
             robot.safe_damping_a_per_krpm
         ));
     }
+    safe_stop(&mut board, robot, &model, &ending, &mut last, &mut buf, recorder, &mut row, say);
+    Ok((ending, collector.finish()))
+}
+
+/// Sends the init until the board acknowledges this session with the protocol's version and the
+/// drivers robot.json needs.
+fn handshake(link: &Link, robot: &Robot, session: u16, buf: &mut [u8], timeout: Duration) -> Result<(), BridgeError> {
+    let started = Instant::now();
+    loop {
+        if started.elapsed() > timeout {
+            return Err(BridgeError::Handshake(format!(
+                "no ack from the master board within {:.1} s",
+                robot.startup_timeout_s
+            )));
+        }
+        link.send(&Init { version: protocol::PROTOCOL_VERSION, session }.encode())?;
+        let until = Instant::now() + Duration::from_millis(20);
+        while let Some(p) = link.recv(until.saturating_duration_since(Instant::now()), buf)? {
+            if let Ok(Payload::Ack(ack)) = Payload::decode(p) {
+                if ack.session != session {
+                    continue;
+                }
+                if ack.version != protocol::PROTOCOL_VERSION {
+                    return Err(BridgeError::Handshake(format!(
+                        "the master board speaks protocol v{}, this bridge v{}",
+                        ack.version,
+                        protocol::PROTOCOL_VERSION
+                    )));
+                }
+                let needed = robot.drivers_mask();
+                if ack.spi_connected & needed != needed {
+                    return Err(BridgeError::Handshake(format!(
+                        "drivers not connected: board reports SPI mask {:#08b}, robot.json needs {needed:#08b}",
+                        ack.spi_connected
+                    )));
+                }
+                return Ok(());
+            }
+        }
+    }
+}
+
+/// The robot as the walk reads it: in zero-pose mode, its encoders calibrated in the start pose of
+/// the first ready packet.
+fn calibrated(robot: &Robot, first: &Sensor, say: &mut dyn FnMut(&str)) -> Robot {
+    let mut robot = robot.clone();
+    if robot.calibration == Calibration::ZeroPose {
+        let turns = read_motors(&robot, first).turns;
+        for (j, &t) in robot.joints.iter_mut().zip(&turns) {
+            j.calibrate(t);
+        }
+        for sensor in robot.sensors.iter_mut() {
+            sensor.calibrate(sensor_turns(sensor, first));
+        }
+        say("motors ready; calibrated in the start pose (zero-pose mode)");
+    }
+    robot
+}
+
+/// The way out of every walk: after a safety ending, the safe mode (zero current, on-board
+/// damping) for `safe_hold_s`, recorded; then the disable, whatever the ending.
+// The walk's parts it stops, each borrowed where the walk owns it.
+#[allow(clippy::too_many_arguments)]
+fn safe_stop(
+    board: &mut Board,
+    robot: &Robot,
+    model: &Model,
+    ending: &Ending,
+    last: &mut Last,
+    buf: &mut [u8],
+    recorder: &mut Recorder,
+    row: &mut Row,
+    say: &mut dyn FnMut(&str),
+) {
     // The safe mode ends every run that did not complete: a completed run has nothing to hold.
     let mut send_failures = 0u64;
     let mut first_failure = None;
@@ -393,11 +424,11 @@ fn walk(
                 bus: last.bus,
                 safe_mode: true,
             }
-            .write(&mut row);
-            recorder.push(&row);
+            .write(row);
+            recorder.push(row);
             // A dead link answers at once: wait out the millisecond either way.
             let tick = Instant::now() + Duration::from_millis(1);
-            let _ = link.recv(Duration::from_millis(1), &mut buf);
+            let _ = board.link.recv(Duration::from_millis(1), buf);
             std::thread::sleep(tick.saturating_duration_since(Instant::now()));
         }
     }
@@ -411,7 +442,6 @@ fn walk(
              20 ms command timeout leaves the motors limp"
         ));
     }
-    Ok((ending, collector.finish()))
 }
 
 /// Sends the enable command until every motor reports ready; the first sensor packet that says so.
@@ -455,9 +485,36 @@ struct Loop<'a> {
     row: &'a mut Row,
 }
 
+/// What the loop carries from one cycle to the next.
+struct LoopState {
+    last_arrival: Option<Instant>,
+    last_sensor_index: Option<u16>,
+    last_packet_time: Instant,
+    misses_in_row: u32,
+    wrong_session_seen: Option<u16>,
+    /// The controller FMU's time, s.
+    t: f64,
+    cycles: u64,
+    /// The board's millisecond of this packet.
+    board_ms: u64,
+    /// A power board that reads no voltage is not there: its columns stay NaN.
+    power_board: bool,
+    power_board_checked: bool,
+}
+
+/// One sensor packet read as the joints' state.
+struct Readings {
+    angles: [f64; 4],
+    rates: [f64; 4],
+    /// The drivers' measured currents, motor side, A.
+    iq: [f64; 4],
+}
+
 impl Loop<'_> {
-    /// The 1 kHz loop until `steps` cycles ran or something ended it; how it ended. Nothing in it
-    /// returns early: every failure becomes the ending, so that the caller's safe mode follows.
+    /// The 1 kHz loop until `steps` cycles ran or something ended it; how it ended. Each cycle:
+    /// receive a sensor packet, read it (with the safety checks), let the controller FMU decide,
+    /// send the command, record the row, step the FMU. Every failure becomes the ending, so that
+    /// the caller's safe mode follows.
     fn run(
         &mut self,
         board: &mut Board,
@@ -467,153 +524,200 @@ impl Loop<'_> {
         last: &mut Last,
         say: &mut dyn FnMut(&str),
     ) -> Ending {
-        let robot = self.robot;
-        let session = board.session;
-        let period = 1e-3;
-        let mut last_arrival: Option<Instant> = None;
-        let mut last_sensor_index: Option<u16> = None;
-        let mut last_packet_time = Instant::now();
-        let mut misses_in_row = 0u32;
-        let mut wrong_session_seen = None;
-        let mut t = 0.0;
-        let mut angles = [0.0; 4];
-        let mut outs = [0.0; 10];
-        let mut cycles = 0u64;
-        // The board's millisecond of this packet; `last.board_ms` is the last recorded row's, so that
-        // the safe mode's rows follow the walk's without a gap.
-        let mut board_ms = last.board_ms;
-        // A power board that reads no voltage is not there: its columns stay NaN.
-        let mut power_board = robot.power_board;
-        let mut power_board_checked = false;
-        while cycles < steps {
-            if signals::stop_requested() {
-                return Ending::Safety("stopped by a signal (Ctrl-C / SIGINT or SIGTERM)".into());
-            }
-            if let Some(why) = self.recorder.failure() {
-                return Ending::Safety(format!("the recording failed: {why}"));
-            }
-            let wait = Duration::from_secs_f64(robot.sensor_timeout_s).saturating_sub(last_packet_time.elapsed());
-            let p = match board.link.recv(wait, buf) {
-                Ok(p) => p,
-                Err(e) => return Ending::Safety(format!("the link failed: {e}")),
-            };
-            let Some(p) = p else {
-                if last_packet_time.elapsed() >= Duration::from_secs_f64(robot.sensor_timeout_s) {
-                    let why = match wrong_session_seen {
-                        Some(s) => format!("sensor packets carry session {s}, expected {session}"),
-                        None => "no sensor packet".into(),
-                    };
-                    return Ending::Safety(format!("{why} for {:.0} ms", robot.sensor_timeout_s * 1e3));
-                }
-                continue;
-            };
-            let arrival = Instant::now();
-            // Decoded in place (no allocation in the loop); anything else than a sensor packet is skipped.
-            let Ok(s) = Sensor::decode(p) else { continue };
-            if s.session != session {
-                collector.stats.wrong_session_packets += 1;
-                wrong_session_seen = Some(s.session);
-                continue;
-            }
-            last_packet_time = arrival;
-            match last_sensor_index {
-                Some(prev) => {
-                    collector.stats.sensor_packets_lost += u64::from(s.index.wrapping_sub(prev).saturating_sub(1));
-                    // The board counts its milliseconds: the recording's time base, whatever was lost or late.
-                    board_ms += u64::from(s.index.wrapping_sub(prev));
-                }
-                // The board's count since its session became active (unwrapped from here on).
-                None => board_ms = u64::from(s.index),
-            }
-            last_sensor_index = Some(s.index);
-            if !power_board_checked {
-                power_board_checked = true;
-                if power_board && q::vbus_v(s.vbus) < 1.0 {
-                    power_board = false;
-                    say(&format!(
-                        "warning: robot.json says power_board, but the board reads {:.2} V: no bus power recorded",
-                        q::vbus_v(s.vbus)
-                    ));
-                }
-            }
-            collector.stats.commands_lost_reported = u64::from(s.packet_loss);
-            let MotorReadings { turns, krpm, iq, error } = read_motors(robot, &s);
-            if let Some((driver, code)) = error {
-                return Ending::Safety(format!("driver {driver} reports error code {code} ({})", error_meaning(code)));
-            }
-            let mut rates = [0.0; 4];
-            for (k, j) in robot.joints.iter().enumerate() {
-                angles[k] = j.joint_angle(turns[k]);
-                rates[k] = j.joint_rate(krpm[k]);
-                if !(j.min_rad..=j.max_rad).contains(&angles[k]) {
-                    return Ending::Safety(format!(
-                        "{} at {:.1} deg, outside its limits [{:.1}, {:.1}] deg",
-                        j.name,
-                        angles[k].to_degrees(),
-                        j.min_rad.to_degrees(),
-                        j.max_rad.to_degrees()
-                    ));
-                } else if rates[k].abs() > robot.velocity_limit_radps {
-                    return Ending::Safety(format!(
-                        "{} at {:.1} rad/s, over its limit {} rad/s",
-                        j.name, rates[k], robot.velocity_limit_radps
-                    ));
-                }
-            }
-            last.angles = angles;
-            if power_board {
-                let (v, i) = (q::vbus_v(s.vbus), q::bus_current_a(s.vshunt));
-                last.bus = [v, i, v * i, q::energy_j(s.energy)];
-            }
-            for (k, sensor) in robot.sensors.iter().enumerate() {
-                last.sensed[k] = sensor.value(sensor_turns(sensor, &s));
-            }
-            if let Err(e) = self.ctrl.set_reals(self.angle_vrs, &angles) {
-                return Ending::Safety(e.to_string());
-            }
-            if let Err(e) = self.ctrl.get_reals(self.out_vrs, &mut outs) {
-                return Ending::Safety(e.to_string());
-            }
-            let currents = [outs[0], outs[1], outs[2], outs[3]];
-            if !outs.iter().all(|c| c.is_finite()) {
-                return Ending::Safety(format!("the controller FMU gave non-finite outputs (currents {currents:?})"));
-            }
-            last.outs = outs;
-            if let Err(e) = board.send(|se, i| current_command(robot, se, i, currents, true)) {
-                return Ending::Safety(format!("the link failed: {e}"));
-            }
-            let compute = arrival.elapsed().as_secs_f64() * 1e6;
-            collector.cycle(last_arrival.map(|a| (arrival - a).as_secs_f64() * 1e6), compute);
-            last_arrival = Some(arrival);
-            misses_in_row = if compute > 1000.0 { misses_in_row + 1 } else { 0 };
-            // The row of this cycle, before the step that may fail: the recording has every cycle
-            // whose command was sent.
-            let motors: [[f64; 6]; 4] = std::array::from_fn(|k| {
-                let i = robot.joints[k].joint_current(iq[k]);
-                let p = actuation::electrical_power(&self.model.motor, i, rates[k]);
-                [angles[k], rates[k], outs[4 + k], i, currents[k], p]
-            });
-            RowValues {
-                t: board_ms as f64 * 1e-3,
-                sensed: &last.sensed,
-                motors,
-                total_power: motors.iter().fold(self.model.motor.standby_power, |sum, m| sum + m[5]),
-                phases: [outs[8], outs[9]],
-                bus: last.bus,
-                safe_mode: false,
-            }
-            .write(self.row);
-            self.recorder.push(self.row);
-            last.board_ms = board_ms;
-            if let Err(e) = self.ctrl.do_step(t, period) {
-                return Ending::Safety(e.to_string());
-            }
-            t += period;
-            cycles += 1;
-            if misses_in_row >= robot.deadline_miss_burst {
-                return Ending::Safety(format!("{misses_in_row} deadlines missed in a row (loop over 1 ms)"));
+        let mut st = LoopState {
+            last_arrival: None,
+            last_sensor_index: None,
+            last_packet_time: Instant::now(),
+            misses_in_row: 0,
+            wrong_session_seen: None,
+            t: 0.0,
+            cycles: 0,
+            // `last.board_ms` is the last recorded row's, so that the safe mode's rows follow the
+            // walk's without a gap.
+            board_ms: last.board_ms,
+            power_board: self.robot.power_board,
+            power_board_checked: false,
+        };
+        while st.cycles < steps {
+            if let Err(ending) = self.cycle(board, buf, &mut st, collector, last, say) {
+                return ending;
             }
         }
         Ending::Completed
+    }
+
+    /// One cycle; a packet that is not this session's sensor packet is skipped.
+    fn cycle(
+        &mut self,
+        board: &mut Board,
+        buf: &mut [u8],
+        st: &mut LoopState,
+        collector: &mut Collector,
+        last: &mut Last,
+        say: &mut dyn FnMut(&str),
+    ) -> Result<(), Ending> {
+        let Some((s, arrival)) = self.receive(board, buf, st, collector)? else { return Ok(()) };
+        self.check_power_board(&s, st, say);
+        collector.stats.commands_lost_reported = u64::from(s.packet_loss);
+        let r = self.read(&s, st, last)?;
+        let (currents, outs) = self.decide(&r.angles)?;
+        last.outs = outs;
+        board
+            .send(|se, i| current_command(self.robot, se, i, currents, true))
+            .map_err(|e| Ending::Safety(format!("the link failed: {e}")))?;
+        let compute = arrival.elapsed().as_secs_f64() * 1e6;
+        collector.cycle(st.last_arrival.map(|a| (arrival - a).as_secs_f64() * 1e6), compute);
+        st.last_arrival = Some(arrival);
+        st.misses_in_row = if compute > 1000.0 { st.misses_in_row + 1 } else { 0 };
+        // The row of this cycle, before the step that may fail: the recording has every cycle
+        // whose command was sent.
+        self.record(&r, &currents, &outs, st.board_ms, last);
+        let period = 1e-3;
+        self.ctrl.do_step(st.t, period).map_err(|e| Ending::Safety(e.to_string()))?;
+        st.t += period;
+        st.cycles += 1;
+        if st.misses_in_row >= self.robot.deadline_miss_burst {
+            return Err(Ending::Safety(format!("{} deadlines missed in a row (loop over 1 ms)", st.misses_in_row)));
+        }
+        Ok(())
+    }
+
+    /// The next sensor packet of this session and when it arrived (None: nothing to act on yet),
+    /// with the stop requests, the recorder's failure and the sensor timeout checked.
+    fn receive(
+        &mut self,
+        board: &mut Board,
+        buf: &mut [u8],
+        st: &mut LoopState,
+        collector: &mut Collector,
+    ) -> Result<Option<(Sensor, Instant)>, Ending> {
+        let robot = self.robot;
+        if signals::stop_requested() {
+            return Err(Ending::Safety("stopped by a signal (Ctrl-C / SIGINT or SIGTERM)".into()));
+        }
+        if let Some(why) = self.recorder.failure() {
+            return Err(Ending::Safety(format!("the recording failed: {why}")));
+        }
+        let timeout = Duration::from_secs_f64(robot.sensor_timeout_s);
+        let wait = timeout.saturating_sub(st.last_packet_time.elapsed());
+        let p = board.link.recv(wait, buf).map_err(|e| Ending::Safety(format!("the link failed: {e}")))?;
+        let Some(p) = p else {
+            if st.last_packet_time.elapsed() >= timeout {
+                let why = match st.wrong_session_seen {
+                    Some(s) => format!("sensor packets carry session {s}, expected {}", board.session),
+                    None => "no sensor packet".into(),
+                };
+                return Err(Ending::Safety(format!("{why} for {:.0} ms", robot.sensor_timeout_s * 1e3)));
+            }
+            return Ok(None);
+        };
+        let arrival = Instant::now();
+        // Anything else than a sensor packet is skipped.
+        let Ok(s) = Sensor::decode(p) else { return Ok(None) };
+        if s.session != board.session {
+            collector.stats.wrong_session_packets += 1;
+            st.wrong_session_seen = Some(s.session);
+            return Ok(None);
+        }
+        st.last_packet_time = arrival;
+        match st.last_sensor_index {
+            Some(prev) => {
+                collector.stats.sensor_packets_lost += u64::from(s.index.wrapping_sub(prev).saturating_sub(1));
+                // The board counts its milliseconds: the recording's time base, whatever was lost or late.
+                st.board_ms += u64::from(s.index.wrapping_sub(prev));
+            }
+            // The board's count since its session became active (unwrapped from here on).
+            None => st.board_ms = u64::from(s.index),
+        }
+        st.last_sensor_index = Some(s.index);
+        Ok(Some((s, arrival)))
+    }
+
+    /// On the first packet: a power board that robot.json declares but that reads no voltage is
+    /// taken as absent, with a warning.
+    fn check_power_board(&self, s: &Sensor, st: &mut LoopState, say: &mut dyn FnMut(&str)) {
+        if st.power_board_checked {
+            return;
+        }
+        st.power_board_checked = true;
+        if st.power_board && q::vbus_v(s.vbus) < 1.0 {
+            st.power_board = false;
+            say(&format!(
+                "warning: robot.json says power_board, but the board reads {:.2} V: no bus power recorded",
+                q::vbus_v(s.vbus)
+            ));
+        }
+    }
+
+    /// The joints' angles and rates, the drivers' errors and the joints' limits checked; the
+    /// encoder-only channels and the bus kept in `last`.
+    fn read(&self, s: &Sensor, st: &LoopState, last: &mut Last) -> Result<Readings, Ending> {
+        let robot = self.robot;
+        let MotorReadings { turns, krpm, iq, error } = read_motors(robot, s);
+        if let Some((driver, code)) = error {
+            return Err(Ending::Safety(format!("driver {driver} reports error code {code} ({})", error_meaning(code))));
+        }
+        let (mut angles, mut rates) = ([0.0; 4], [0.0; 4]);
+        for (k, j) in robot.joints.iter().enumerate() {
+            angles[k] = j.joint_angle(turns[k]);
+            rates[k] = j.joint_rate(krpm[k]);
+            if !(j.min_rad..=j.max_rad).contains(&angles[k]) {
+                return Err(Ending::Safety(format!(
+                    "{} at {:.1} deg, outside its limits [{:.1}, {:.1}] deg",
+                    j.name,
+                    angles[k].to_degrees(),
+                    j.min_rad.to_degrees(),
+                    j.max_rad.to_degrees()
+                )));
+            } else if rates[k].abs() > robot.velocity_limit_radps {
+                return Err(Ending::Safety(format!(
+                    "{} at {:.1} rad/s, over its limit {} rad/s",
+                    j.name, rates[k], robot.velocity_limit_radps
+                )));
+            }
+        }
+        last.angles = angles;
+        if st.power_board {
+            let (v, i) = (q::vbus_v(s.vbus), q::bus_current_a(s.vshunt));
+            last.bus = [v, i, v * i, q::energy_j(s.energy)];
+        }
+        for (k, sensor) in robot.sensors.iter().enumerate() {
+            last.sensed[k] = sensor.value(sensor_turns(sensor, s));
+        }
+        Ok(Readings { angles, rates, iq })
+    }
+
+    /// The controller FMU's currents for `angles`, and all its outputs (currents, references,
+    /// phases); non-finite outputs end the walk.
+    fn decide(&mut self, angles: &[f64; 4]) -> Result<([f64; 4], [f64; 10]), Ending> {
+        let mut outs = [0.0; 10];
+        self.ctrl.set_reals(self.angle_vrs, angles).map_err(|e| Ending::Safety(e.to_string()))?;
+        self.ctrl.get_reals(self.out_vrs, &mut outs).map_err(|e| Ending::Safety(e.to_string()))?;
+        let currents = [outs[0], outs[1], outs[2], outs[3]];
+        if !outs.iter().all(|c| c.is_finite()) {
+            return Err(Ending::Safety(format!("the controller FMU gave non-finite outputs (currents {currents:?})")));
+        }
+        Ok((currents, outs))
+    }
+
+    /// The recording's row of this cycle.
+    fn record(&mut self, r: &Readings, currents: &[f64; 4], outs: &[f64; 10], board_ms: u64, last: &mut Last) {
+        let motors: [[f64; 6]; 4] = std::array::from_fn(|k| {
+            let i = self.robot.joints[k].joint_current(r.iq[k]);
+            let p = actuation::electrical_power(&self.model.motor, i, r.rates[k]);
+            [r.angles[k], r.rates[k], outs[4 + k], i, currents[k], p]
+        });
+        RowValues {
+            t: board_ms as f64 * 1e-3,
+            sensed: &last.sensed,
+            motors,
+            total_power: motors.iter().fold(self.model.motor.standby_power, |sum, m| sum + m[5]),
+            phases: [outs[8], outs[9]],
+            bus: last.bus,
+            safe_mode: false,
+        }
+        .write(self.row);
+        self.recorder.push(self.row);
+        last.board_ms = board_ms;
     }
 }

@@ -1,7 +1,8 @@
 //! The ODRI master board's protocol v4 payloads (docs/hw-bridge.md, from the ODRI master-board SDK): init, ack, command and sensor
-//! packets with their exact layouts (little-endian, packed), and the fixed-point scalings, which
-//! clamp at their limits instead of wrapping. Decoding never panics: a payload of the wrong length is
-//! an error.
+//! packets with their exact layouts (little-endian, packed; each packet's fields and offsets
+//! declared once, in a `layout!` table that both encoding and decoding read), and the fixed-point
+//! scalings of its raw fields (`q`), which clamp at their limits instead of wrapping. Decoding never
+//! panics: a payload of the wrong length is an error.
 
 /// Protocol version this side speaks.
 pub const PROTOCOL_VERSION: u16 = 4;
@@ -119,17 +120,81 @@ pub mod status {
     pub const ERROR_MASK: u16 = 0x0F;
 }
 
-fn u16_at(b: &[u8], o: usize) -> u16 {
-    u16::from_le_bytes([b[o], b[o + 1]])
+/// A field of a packet: its little-endian bytes. Arrays are packed, element after element.
+pub trait Wire: Sized {
+    const SIZE: usize;
+    fn put(&self, b: &mut [u8]);
+    fn get(b: &[u8]) -> Self;
 }
-fn i16_at(b: &[u8], o: usize) -> i16 {
-    i16::from_le_bytes([b[o], b[o + 1]])
+
+macro_rules! wire_number {
+    ($($t:ty),*) => {$(
+        impl Wire for $t {
+            const SIZE: usize = std::mem::size_of::<$t>();
+            fn put(&self, b: &mut [u8]) {
+                b[..Self::SIZE].copy_from_slice(&self.to_le_bytes());
+            }
+            fn get(b: &[u8]) -> Self {
+                <$t>::from_le_bytes(b[..Self::SIZE].try_into().expect("the field's bytes"))
+            }
+        }
+    )*};
 }
-fn i32_at(b: &[u8], o: usize) -> i32 {
-    i32::from_le_bytes([b[o], b[o + 1], b[o + 2], b[o + 3]])
+wire_number!(u8, i8, u16, i16, i32, f32);
+
+impl<T: Wire + Copy + Default, const N: usize> Wire for [T; N] {
+    const SIZE: usize = N * T::SIZE;
+    fn put(&self, b: &mut [u8]) {
+        for (k, x) in self.iter().enumerate() {
+            x.put(&mut b[k * T::SIZE..]);
+        }
+    }
+    fn get(b: &[u8]) -> Self {
+        std::array::from_fn(|k| T::get(&b[k * T::SIZE..]))
+    }
 }
+
+/// A packet's layout, declared once: each field at its byte offset. `put` and `get` (encode and
+/// decode) and the table [`Layout::FIELDS`] (name, offset, size; a test checks that they tile
+/// the packet) all come from the one list.
+macro_rules! layout {
+    ($name:ident, $size:expr, { $($field:ident @ $off:expr),* $(,)? }) => {
+        impl Wire for $name {
+            const SIZE: usize = $size;
+            fn put(&self, b: &mut [u8]) {
+                $( self.$field.put(&mut b[$off..]); )*
+            }
+            fn get(b: &[u8]) -> Self {
+                $name { $( $field: Wire::get(&b[$off..]), )* }
+            }
+        }
+        impl Layout for $name {
+            const FIELDS: &'static [(&'static str, usize, usize)] = &[
+                $( (stringify!($field), $off, field_size(&|x: &$name| x.$field)), )*
+            ];
+        }
+    };
+}
+
+/// The size of the field a getter returns (a `const` helper of [`layout!`]).
+const fn field_size<S, T: Wire>(_: &dyn Fn(&S) -> T) -> usize {
+    T::SIZE
+}
+
+/// A packet's fields: name, byte offset, size.
+pub trait Layout {
+    const FIELDS: &'static [(&'static str, usize, usize)];
+}
+
 fn check(what: &'static str, b: &[u8], expected: usize) -> Result<(), DecodeError> {
     if b.len() == expected { Ok(()) } else { Err(DecodeError::Length { what, expected, got: b.len() }) }
+}
+
+/// The payload of a packet of `T`.
+fn encode<T: Wire, const N: usize>(x: &T) -> [u8; N] {
+    let mut b = [0; N];
+    x.put(&mut b);
+    b
 }
 
 /// PC → master board: start a session.
@@ -139,16 +204,14 @@ pub struct Init {
     pub session: u16,
 }
 
+layout!(Init, INIT_SIZE, { version @ 0, session @ 2 });
+
 impl Init {
     pub fn encode(&self) -> [u8; INIT_SIZE] {
-        let mut b = [0; INIT_SIZE];
-        b[0..2].copy_from_slice(&self.version.to_le_bytes());
-        b[2..4].copy_from_slice(&self.session.to_le_bytes());
-        b
+        encode(self)
     }
     pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("init", b, INIT_SIZE)?;
-        Ok(Init { version: u16_at(b, 0), session: u16_at(b, 2) })
+        check("init", b, INIT_SIZE).map(|()| Init::get(b))
     }
 }
 
@@ -161,17 +224,14 @@ pub struct Ack {
     pub spi_connected: u8,
 }
 
+layout!(Ack, ACK_SIZE, { version @ 0, session @ 2, spi_connected @ 4 });
+
 impl Ack {
     pub fn encode(&self) -> [u8; ACK_SIZE] {
-        let mut b = [0; ACK_SIZE];
-        b[0..2].copy_from_slice(&self.version.to_le_bytes());
-        b[2..4].copy_from_slice(&self.session.to_le_bytes());
-        b[4] = self.spi_connected;
-        b
+        encode(self)
     }
     pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("ack", b, ACK_SIZE)?;
-        Ok(Ack { version: u16_at(b, 0), session: u16_at(b, 2), spi_connected: b[4] })
+        check("ack", b, ACK_SIZE).map(|()| Ack::get(b))
     }
 }
 
@@ -195,42 +255,24 @@ pub struct Command {
     pub index: u16,
 }
 
+layout!(DriverCommand, DRIVER_CMD_SIZE, {
+    mode @ 0,
+    pos_ref @ 2,
+    vel_ref @ 10,
+    iq_ref @ 14,
+    kp @ 18,
+    kd @ 22,
+    i_sat @ 26,
+});
+
+layout!(Command, COMMAND_SIZE, { session @ 0, drivers @ 2, index @ 170 });
+
 impl Command {
     pub fn encode(&self) -> [u8; COMMAND_SIZE] {
-        let mut b = [0; COMMAND_SIZE];
-        b[0..2].copy_from_slice(&self.session.to_le_bytes());
-        for (i, d) in self.drivers.iter().enumerate() {
-            let o = 2 + i * DRIVER_CMD_SIZE;
-            b[o..o + 2].copy_from_slice(&d.mode.to_le_bytes());
-            for m in 0..2 {
-                b[o + 2 + 4 * m..o + 6 + 4 * m].copy_from_slice(&d.pos_ref[m].to_le_bytes());
-                b[o + 10 + 2 * m..o + 12 + 2 * m].copy_from_slice(&d.vel_ref[m].to_le_bytes());
-                b[o + 14 + 2 * m..o + 16 + 2 * m].copy_from_slice(&d.iq_ref[m].to_le_bytes());
-                b[o + 18 + 2 * m..o + 20 + 2 * m].copy_from_slice(&d.kp[m].to_le_bytes());
-                b[o + 22 + 2 * m..o + 24 + 2 * m].copy_from_slice(&d.kd[m].to_le_bytes());
-                b[o + 26 + m] = d.i_sat[m] as u8;
-            }
-        }
-        b[170..172].copy_from_slice(&self.index.to_le_bytes());
-        b
+        encode(self)
     }
-
     pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("command", b, COMMAND_SIZE)?;
-        let mut c = Command { session: u16_at(b, 0), index: u16_at(b, 170), ..Default::default() };
-        for (i, d) in c.drivers.iter_mut().enumerate() {
-            let o = 2 + i * DRIVER_CMD_SIZE;
-            d.mode = u16_at(b, o);
-            for m in 0..2 {
-                d.pos_ref[m] = i32_at(b, o + 2 + 4 * m);
-                d.vel_ref[m] = i16_at(b, o + 10 + 2 * m);
-                d.iq_ref[m] = i16_at(b, o + 14 + 2 * m);
-                d.kp[m] = i16_at(b, o + 18 + 2 * m);
-                d.kd[m] = i16_at(b, o + 22 + 2 * m);
-                d.i_sat[m] = b[o + 26 + m] as i8;
-            }
-        }
-        Ok(c)
+        check("command", b, COMMAND_SIZE).map(|()| Command::get(b))
     }
 }
 
@@ -267,62 +309,34 @@ pub struct Sensor {
     pub last_command_index: u16,
 }
 
+layout!(DriverSensor, DRIVER_SENSOR_SIZE, {
+    status @ 0,
+    timestamp @ 2,
+    position @ 4,
+    velocity @ 12,
+    iq @ 16,
+    coil_resistance @ 20,
+    adc @ 24,
+});
+
+layout!(Sensor, SENSOR_SIZE, {
+    session @ 0,
+    drivers @ 2,
+    imu @ 170,
+    vbus @ 194,
+    vshunt @ 196,
+    energy @ 198,
+    index @ 202,
+    packet_loss @ 204,
+    last_command_index @ 206,
+});
+
 impl Sensor {
     pub fn encode(&self) -> [u8; SENSOR_SIZE] {
-        let mut b = [0; SENSOR_SIZE];
-        b[0..2].copy_from_slice(&self.session.to_le_bytes());
-        for (i, d) in self.drivers.iter().enumerate() {
-            let o = 2 + i * DRIVER_SENSOR_SIZE;
-            b[o..o + 2].copy_from_slice(&d.status.to_le_bytes());
-            b[o + 2..o + 4].copy_from_slice(&d.timestamp.to_le_bytes());
-            for m in 0..2 {
-                b[o + 4 + 4 * m..o + 8 + 4 * m].copy_from_slice(&d.position[m].to_le_bytes());
-                b[o + 12 + 2 * m..o + 14 + 2 * m].copy_from_slice(&d.velocity[m].to_le_bytes());
-                b[o + 16 + 2 * m..o + 18 + 2 * m].copy_from_slice(&d.iq[m].to_le_bytes());
-                b[o + 20 + 2 * m..o + 22 + 2 * m].copy_from_slice(&d.coil_resistance[m].to_le_bytes());
-                b[o + 24 + 2 * m..o + 26 + 2 * m].copy_from_slice(&d.adc[m].to_le_bytes());
-            }
-        }
-        for (k, v) in self.imu.iter().enumerate() {
-            b[170 + 2 * k..172 + 2 * k].copy_from_slice(&v.to_le_bytes());
-        }
-        b[194..196].copy_from_slice(&self.vbus.to_le_bytes());
-        b[196..198].copy_from_slice(&self.vshunt.to_le_bytes());
-        b[198..202].copy_from_slice(&self.energy.to_le_bytes());
-        b[202..204].copy_from_slice(&self.index.to_le_bytes());
-        b[204..206].copy_from_slice(&self.packet_loss.to_le_bytes());
-        b[206..208].copy_from_slice(&self.last_command_index.to_le_bytes());
-        b
+        encode(self)
     }
-
     pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("sensor", b, SENSOR_SIZE)?;
-        let mut s = Sensor {
-            session: u16_at(b, 0),
-            vbus: u16_at(b, 194),
-            vshunt: i16_at(b, 196),
-            energy: f32::from_le_bytes([b[198], b[199], b[200], b[201]]),
-            index: u16_at(b, 202),
-            packet_loss: u16_at(b, 204),
-            last_command_index: u16_at(b, 206),
-            ..Default::default()
-        };
-        for (i, d) in s.drivers.iter_mut().enumerate() {
-            let o = 2 + i * DRIVER_SENSOR_SIZE;
-            d.status = u16_at(b, o);
-            d.timestamp = u16_at(b, o + 2);
-            for m in 0..2 {
-                d.position[m] = i32_at(b, o + 4 + 4 * m);
-                d.velocity[m] = i16_at(b, o + 12 + 2 * m);
-                d.iq[m] = i16_at(b, o + 16 + 2 * m);
-                d.coil_resistance[m] = u16_at(b, o + 20 + 2 * m);
-                d.adc[m] = u16_at(b, o + 24 + 2 * m);
-            }
-        }
-        for (k, v) in s.imu.iter_mut().enumerate() {
-            *v = i16_at(b, 170 + 2 * k);
-        }
-        Ok(s)
+        check("sensor", b, SENSOR_SIZE).map(|()| Sensor::get(b))
     }
 }
 

@@ -193,3 +193,25 @@ fn no_byte_sequence_makes_a_parser_panic() {
         }
     }
 }
+
+/// Each packet's field table tiles it: the fields follow each other without gap or overlap and end
+/// at the packet's size (so encode and decode, both made from the table, cover every byte).
+#[test]
+fn each_layout_tiles_its_packet() {
+    fn tiles<T: Layout + Wire>(what: &str) {
+        let mut fields: Vec<_> = T::FIELDS.to_vec();
+        fields.sort_by_key(|f| f.1);
+        let mut at = 0;
+        for (name, offset, size) in fields {
+            assert_eq!(offset, at, "{what}.{name} starts at {offset}, the previous field ends at {at}");
+            at += size;
+        }
+        assert_eq!(at, T::SIZE, "{what}: the fields end at {at}, the packet at {}", T::SIZE);
+    }
+    tiles::<Init>("init");
+    tiles::<Ack>("ack");
+    tiles::<DriverCommand>("driver command");
+    tiles::<Command>("command");
+    tiles::<DriverSensor>("driver sensor");
+    tiles::<Sensor>("sensor");
+}

@@ -38,6 +38,10 @@ pub enum AnalysisError {
     NoCycles(String),
 }
 
+/// A generalised velocity beyond this (m/s or rad/s) means the integration blew up: finite, but not
+/// physics (the fastest joint of a walk turns at tens of rad/s). Defined with the error it names.
+pub const DIVERGED_RATE: f64 = 1e4;
+
 /// Why a physics step failed; the state is no longer usable.
 #[derive(Debug, Error, Clone, Copy, PartialEq)]
 pub enum StepError {
@@ -48,7 +52,20 @@ pub enum StepError {
     #[error("non-finite input at t = {t} s")]
     NonFiniteInput { t: f64 },
     #[error(
-        "the state diverged at t = {t} s (a generalised velocity of {rate:.3e} exceeds {limit} m/s or rad/s: physics step too coarse for the stiffness?)"
+        "the state diverged at t = {t} s (a generalised velocity of {rate:.3e} exceeds {DIVERGED_RATE} m/s or rad/s: physics step too coarse for the stiffness?)"
     )]
-    Diverged { t: f64, rate: f64, limit: f64 },
+    Diverged { t: f64, rate: f64 },
+}
+
+/// Why saved state bytes could not be read back.
+#[derive(Debug, Error, Clone, Copy, PartialEq, Eq)]
+pub enum StateBytesError {
+    #[error("saved state is truncated")]
+    Truncated,
+    #[error("saved state has an invalid active set")]
+    ActiveSet,
+    #[error("saved state is corrupt (a previous-step flag other than 0 or 1)")]
+    Flag,
+    #[error("saved state is not finite")]
+    NonFinite,
 }

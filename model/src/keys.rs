@@ -72,6 +72,9 @@ impl Range {
     /// Why `v` is not accepted, if it is not.
     pub fn refuse(self, v: f64) -> Option<String> {
         match self {
+            Range::Between(..) if !v.is_finite() => {
+                Some(format!("{v} must be finite, within the range [{}, {}]", self.bounds().0, self.bounds().1))
+            }
             Range::Between(lo, hi) if !v.is_finite() || v < lo || v > hi => {
                 Some(format!("{v} is outside [{lo}, {hi}]"))
             }

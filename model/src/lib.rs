@@ -30,7 +30,7 @@ pub mod trig;
 pub mod units;
 
 pub use config::Config;
-pub use error::{AnalysisError, ConfigError, StepError};
+pub use error::{AnalysisError, ConfigError, StateBytesError, StepError};
 pub use physics::plant::{Inputs, Outputs, Plant};
 pub use physics::state::State;
 pub use physics::static_model::Model;

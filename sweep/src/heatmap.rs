@@ -9,8 +9,8 @@ use plotters::style::FontStyle;
 use crate::error::Error;
 use crate::evaluate::{METRICS, PointOutcome};
 use crate::parquet_table::{Cell, Table};
-use crate::spec::{Design, Sweep};
 use crate::store::{OUTCOME, POINT_ID};
+use crate::sweep_spec::{Design, Sweep};
 
 /// One metric over a two-axis grid: `values[iy][ix]` (None where the robot did not walk).
 #[derive(Debug, Clone, PartialEq)]

@@ -1,11 +1,17 @@
-//! Parameter sweeps and controller tuning over the EcoWalker model.
+//! The studies that walk the EcoWalker model many times, each on all cores:
 //!
-//! A sweep is a spec ([`spec`]) resolved into points ([`design`]), each walked and analysed
-//! ([`evaluate`]) on all cores ([`runner`]) and stored as Parquet ([`table`], [`store`]), one file per
-//! shard, resumable. [`slurm`] writes job-array scripts for clusters, [`tune`] optimises the CPG with
-//! CMA-ES ([`cmaes`]), [`heatmap`] draws a two-parameter map as a PNG, and [`robustness`] walks a
-//! configuration's robustness set (friction, perturbed starts, assumed parameters, physics steps).
-//! [`basin`] samples a gait's basin of attraction (docs/stability.md).
+//! - **sweeps**: a spec ([`sweep_spec`]) resolved into points ([`design`], [`derived`]), each walked and
+//!   analysed ([`evaluate`]) on all cores ([`runner`]) and stored as Parquet ([`parquet_table`],
+//!   [`store`]), one file per shard, resumable; [`slurm`] writes job-array scripts for clusters and
+//!   [`heatmap`] draws a two-parameter map as a PNG;
+//! - **tuning**: [`tuning`] optimises the CPG with CMA-ES ([`cmaes`]) against speed, CoT or
+//!   human-likeness;
+//! - **calibration**: [`calibration`] fits the assumed values to the paper's figures under the
+//!   robustness constraint, with its identifiability (docs/calibration.md);
+//! - **robustness**: [`robustness`] walks a configuration's robustness set (friction, perturbed
+//!   starts, assumed parameters, physics steps);
+//! - **stability**: [`basin_sampling`] samples a gait's basin of attraction and [`stability_study`]
+//!   runs the whole analysis of `ecowalker stability` (docs/stability.md).
 
 pub mod basin_sampling;
 pub mod calibration;
@@ -20,11 +26,11 @@ pub mod parquet_table;
 pub mod robustness;
 pub mod runner;
 pub mod slurm;
-pub mod spec;
 pub mod stability_study;
 pub mod store;
+pub mod sweep_spec;
 pub mod tuning;
 
 pub use error::{Error, SpecError, StoreError};
-pub use spec::{Spec, Sweep};
 pub use store::Shard;
+pub use sweep_spec::{Spec, Sweep};

@@ -10,8 +10,8 @@ use rayon::prelude::*;
 use crate::error::{Error, StoreError};
 use crate::evaluate::{PointOutcome, evaluate};
 use crate::parquet_table::{Cell, Table};
-use crate::spec::Sweep;
 use crate::store::{self, Shard};
+use crate::sweep_spec::Sweep;
 
 #[derive(Debug, Clone)]
 pub struct RunOptions {

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use crate::error::StoreError;
 use crate::evaluate::{Evaluation, METRICS};
 use crate::parquet_table::{Cell, Kind, Table};
-use crate::spec::Sweep;
+use crate::sweep_spec::Sweep;
 
 pub const PROGRESS_DIR: &str = ".progress";
 pub const POINT_ID: &str = "point_id";

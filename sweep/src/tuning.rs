@@ -243,7 +243,6 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
     short.protocol.duration_s = o.duration_s;
     short.protocol.transient_s = o.transient_s;
     short.validate().map_err(|e| Error::Input(format!("the tuning protocol: {e}")))?;
-    let start_sets = starts(base, o.starts, o.seed);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(o.threads)
         .build()
@@ -255,99 +254,180 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
         ("ecowalker.seed".into(), o.seed.to_string()),
         ("ecowalker.starts".into(), o.starts.to_string()),
     ];
-    let mut log = Table::new(log_columns(), metadata);
-    let first = DVector::from_vec(scaled(base)?);
-    let mut best: Vec<(f64, Vec<f64>)> = Vec::new(); // (fitness, scaled x), all candidates
-    let mut evals_used = 0;
-    let mut restart = 0;
-    let mut lambda = 0;
-    'restarts: loop {
-        let mean =
-            best.iter().min_by(|a, b| a.0.total_cmp(&b.0)).map_or(first.clone(), |b| DVector::from_vec(b.1.clone()));
-        let mut es = Cmaes::new(mean, o.sigma0, lambda, o.seed.wrapping_add(restart as u64));
-        es.tol_sigma = 1e-3;
-        lambda = es.lambda;
-        loop {
-            if evals_used + es.lambda * o.starts > o.evals {
-                break 'restarts;
-            }
-            let xs = es.ask();
-            let jobs: Vec<(usize, usize)> = (0..xs.len()).flat_map(|c| (0..o.starts).map(move |s| (c, s))).collect();
-            let results: Vec<Walk> = pool.install(|| {
-                jobs.par_iter()
-                    .map(|&(c, s)| {
-                        let values = unscaled(xs[c].as_slice());
-                        let walk = with_values(&short, &values, &start_sets[s])
-                            .map(|cfg| evaluate_against(&cfg, o.human.as_ref()));
-                        (c, s, values, walk.map_err(|e| e.to_string()))
-                    })
-                    .collect()
-            });
-            let mut fitness = vec![0.0; xs.len()];
-            for (c, x) in xs.iter().enumerate() {
-                let outside: f64 = x.iter().map(|u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
-                fitness[c] = 10.0 * outside;
-            }
-            let scores: Vec<f64> =
-                results.iter().map(|(_, _, _, r)| o.objective.score(r.as_ref().ok(), o.duration_s)).collect();
-            for ((c, _, _, _), score) in results.iter().zip(&scores) {
-                fitness[*c] += score / o.starts as f64;
-            }
-            for ((c, s, values, r), score) in results.iter().zip(&scores) {
-                let mut row = vec![
-                    Cell::Int((evals_used + c * o.starts + s) as i64),
-                    Cell::Int(restart as i64),
-                    Cell::Int(es.generation as i64),
-                    Cell::Int(*c as i64),
-                    Cell::Int(*s as i64),
-                ];
-                row.extend(values.iter().map(|(_, v)| Cell::Float(*v)));
-                let (outcome, fall, summary, wall) = match r {
-                    Ok(e) => (e.outcome.name().to_string(), e.fall_time_s, e.summary.clone(), e.wall_time_s),
-                    Err(_) => ("invalid".to_string(), None, None, 0.0),
-                };
-                row.push(Cell::Text(outcome));
-                row.push(Cell::OptFloat(fall));
-                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.speed_mps)));
-                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.cot_total)));
-                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.cot_net)));
-                row.push(Cell::OptFloat(summary.as_ref().map(|s| s.ankle_power_amplification)));
-                row.push(Cell::Float(*score));
-                row.push(Cell::Float(fitness[*c]));
-                row.push(Cell::Float(wall));
-                log.rows.push(row);
-            }
-            evals_used += jobs.len();
-            for (x, f) in xs.iter().zip(&fitness) {
-                best.push((*f, x.iter().map(|u| u.clamp(0.0, 1.0)).collect()));
-            }
-            let stop = es.tell(&fitness);
-            let (bf, _) = best.iter().min_by(|a, b| a.0.total_cmp(&b.0)).expect("one candidate at least");
-            let best_objective = o.objective.objective_of(*bf);
-            on_generation(&Generation {
-                restart,
-                generation: es.generation,
-                evals_used,
-                best_fitness: *bf,
-                best_objective,
-            });
-            if let Some(Stop::Converged | Stop::Stagnated | Stop::Conditioning) = stop {
-                break;
-            }
-        }
-        restart += 1;
-        lambda *= 2;
-    }
-    if best.is_empty() {
+    let mut search = Search {
+        o,
+        short: &short,
+        start_sets: starts(base, o.starts, o.seed),
+        pool: &pool,
+        log: Table::new(log_columns(), metadata),
+        best: Vec::new(),
+        evals_used: 0,
+    };
+    let restarts = search.run(&DVector::from_vec(scaled(base)?), on_generation);
+    if search.best.is_empty() {
         return Err(Error::Input(format!("--evals {} is too small for one generation", o.evals)));
     }
 
     // The finalists (best distinct candidates) and the paper's values, full protocol, same starts.
+    let mut best = std::mem::take(&mut search.best);
     best.sort_by(|a, b| a.0.total_cmp(&b.0));
     best.dedup_by(|a, b| a.1 == b.1);
-    let check = |values: &[(String, f64)]| -> Result<Check, Error> {
-        let walks: Vec<Result<Evaluation, Error>> = pool.install(|| {
-            start_sets
+    let paper = search.check(base, &unscaled(&scaled(base)?))?;
+    let mut tuned: Option<Check> = None;
+    for (_, x) in best.iter().take(FINALISTS) {
+        let c = search.check(base, &unscaled(x))?;
+        if tuned.as_ref().is_none_or(|t| better(o.objective, c.mean, t.mean)) {
+            tuned = Some(c);
+        }
+    }
+    let tuned = tuned.expect("one finalist at least");
+    let improved = tuned.falls == 0 && better(o.objective, tuned.mean, paper.mean);
+    let mut config = with_values(base, &tuned.parameters, &[])?;
+    config.name = format!("{}-tuned-{}", base.name, o.objective.name());
+    Ok(Tuning {
+        config,
+        paper,
+        tuned,
+        improved,
+        log: search.log,
+        evals_used: search.evals_used,
+        restarts,
+        wall_s: started.elapsed().as_secs_f64(),
+    })
+}
+
+/// Whether objective value `a` beats `b` (a value beats none).
+fn better(objective: Objective, a: Option<f64>, b: Option<f64>) -> bool {
+    match (a, b) {
+        (Some(a), Some(b)) => {
+            if objective.maximised() {
+                a > b
+            } else {
+                a < b
+            }
+        }
+        (Some(_), None) => true,
+        _ => false,
+    }
+}
+
+/// The CMA-ES search with restarts: what it walks and what it found.
+struct Search<'a> {
+    o: &'a TuneOptions,
+    /// The base configuration with the search's short protocol.
+    short: &'a Config,
+    start_sets: Vec<Vec<(String, f64)>>,
+    pool: &'a rayon::ThreadPool,
+    log: Table,
+    /// Every candidate: (fitness, scaled x clamped into the box).
+    best: Vec<(f64, Vec<f64>)>,
+    evals_used: usize,
+}
+
+impl Search<'_> {
+    /// Runs CMA-ES from `first`, restarting with twice the population each time it converges,
+    /// until the budget of walks is spent; the number of restarts.
+    fn run(&mut self, first: &DVector<f64>, on_generation: &mut dyn FnMut(&Generation)) -> usize {
+        let o = self.o;
+        let (mut restart, mut lambda) = (0, 0);
+        loop {
+            let mean = self
+                .best
+                .iter()
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .map_or(first.clone(), |b| DVector::from_vec(b.1.clone()));
+            let mut es = Cmaes::new(mean, o.sigma0, lambda, o.seed.wrapping_add(restart as u64));
+            es.tol_sigma = 1e-3;
+            lambda = es.lambda;
+            loop {
+                if self.evals_used + es.lambda * o.starts > o.evals {
+                    return restart;
+                }
+                let xs = es.ask();
+                let fitness = self.generation(&xs, restart, es.generation);
+                for (x, f) in xs.iter().zip(&fitness) {
+                    self.best.push((*f, x.iter().map(|u| u.clamp(0.0, 1.0)).collect()));
+                }
+                let stop = es.tell(&fitness);
+                let (bf, _) = self.best.iter().min_by(|a, b| a.0.total_cmp(&b.0)).expect("one candidate at least");
+                on_generation(&Generation {
+                    restart,
+                    generation: es.generation,
+                    evals_used: self.evals_used,
+                    best_fitness: *bf,
+                    best_objective: o.objective.objective_of(*bf),
+                });
+                if let Some(Stop::Converged | Stop::Stagnated | Stop::Conditioning) = stop {
+                    break;
+                }
+            }
+            restart += 1;
+            lambda *= 2;
+        }
+    }
+
+    /// Walks every candidate of a generation from every start on all cores, logs each walk, and
+    /// returns each candidate's fitness (its mean score plus a penalty for leaving the box).
+    fn generation(&mut self, xs: &[DVector<f64>], restart: usize, generation: usize) -> Vec<f64> {
+        let o = self.o;
+        let jobs: Vec<(usize, usize)> = (0..xs.len()).flat_map(|c| (0..o.starts).map(move |s| (c, s))).collect();
+        let (short, start_sets) = (self.short, &self.start_sets);
+        let results: Vec<Walk> = self.pool.install(|| {
+            jobs.par_iter()
+                .map(|&(c, s)| {
+                    let values = unscaled(xs[c].as_slice());
+                    let walk =
+                        with_values(short, &values, &start_sets[s]).map(|cfg| evaluate_against(&cfg, o.human.as_ref()));
+                    (c, s, values, walk.map_err(|e| e.to_string()))
+                })
+                .collect()
+        });
+        let mut fitness: Vec<f64> =
+            xs.iter().map(|x| 10.0 * x.iter().map(|u| (u - u.clamp(0.0, 1.0)).powi(2)).sum::<f64>()).collect();
+        let scores: Vec<f64> =
+            results.iter().map(|(_, _, _, r)| o.objective.score(r.as_ref().ok(), o.duration_s)).collect();
+        for ((c, _, _, _), score) in results.iter().zip(&scores) {
+            fitness[*c] += score / o.starts as f64;
+        }
+        for (walk, score) in results.iter().zip(&scores) {
+            self.log_walk(walk, *score, fitness[walk.0], restart, generation);
+        }
+        self.evals_used += jobs.len();
+        fitness
+    }
+
+    /// The log's row of one walk.
+    fn log_walk(&mut self, walk: &Walk, score: f64, fitness: f64, restart: usize, generation: usize) {
+        let (c, s, values, r) = walk;
+        let mut row = vec![
+            Cell::Int((self.evals_used + c * self.o.starts + s) as i64),
+            Cell::Int(restart as i64),
+            Cell::Int(generation as i64),
+            Cell::Int(*c as i64),
+            Cell::Int(*s as i64),
+        ];
+        row.extend(values.iter().map(|(_, v)| Cell::Float(*v)));
+        let (outcome, fall, summary, wall) = match r {
+            Ok(e) => (e.outcome.name().to_string(), e.fall_time_s, e.summary.clone(), e.wall_time_s),
+            Err(_) => ("invalid".to_string(), None, None, 0.0),
+        };
+        row.push(Cell::Text(outcome));
+        row.push(Cell::OptFloat(fall));
+        row.push(Cell::OptFloat(summary.as_ref().map(|s| s.speed_mps)));
+        row.push(Cell::OptFloat(summary.as_ref().map(|s| s.cot_total)));
+        row.push(Cell::OptFloat(summary.as_ref().map(|s| s.cot_net)));
+        row.push(Cell::OptFloat(summary.as_ref().map(|s| s.ankle_power_amplification)));
+        row.push(Cell::Float(score));
+        row.push(Cell::Float(fitness));
+        row.push(Cell::Float(wall));
+        self.log.rows.push(row);
+    }
+
+    /// `values` on `base` with the full protocol, from the same starts as the search.
+    fn check(&self, base: &Config, values: &[(String, f64)]) -> Result<Check, Error> {
+        let o = self.o;
+        let walks: Vec<Result<Evaluation, Error>> = self.pool.install(|| {
+            self.start_sets
                 .par_iter()
                 .map(|extra| with_values(base, values, extra).map(|c| evaluate_against(&c, o.human.as_ref())))
                 .collect()
@@ -368,41 +448,7 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
             falls,
             mean,
         })
-    };
-    let paper_values = unscaled(&scaled(base)?);
-    let paper = check(&paper_values)?;
-    let better = |a: Option<f64>, b: Option<f64>| match (a, b) {
-        (Some(a), Some(b)) => {
-            if o.objective.maximised() {
-                a > b
-            } else {
-                a < b
-            }
-        }
-        (Some(_), None) => true,
-        _ => false,
-    };
-    let mut tuned: Option<Check> = None;
-    for (_, x) in best.iter().take(FINALISTS) {
-        let c = check(&unscaled(x))?;
-        if tuned.as_ref().is_none_or(|t| better(c.mean, t.mean)) {
-            tuned = Some(c);
-        }
     }
-    let tuned = tuned.expect("one finalist at least");
-    let improved = tuned.falls == 0 && better(tuned.mean, paper.mean);
-    let mut config = with_values(base, &tuned.parameters, &[])?;
-    config.name = format!("{}-tuned-{}", base.name, o.objective.name());
-    Ok(Tuning {
-        config,
-        paper,
-        tuned,
-        improved,
-        log,
-        evals_used,
-        restarts: restart,
-        wall_s: started.elapsed().as_secs_f64(),
-    })
 }
 
 #[cfg(test)]

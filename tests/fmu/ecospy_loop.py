@@ -13,7 +13,7 @@ import csv
 import os
 import tempfile
 
-import scratch  # noqa: F401  (first: the importers' temporary files go into its directory)
+import private_tmpdir  # noqa: F401  (first: the importers' temporary files go into its directory)
 from ecospy import EcosSimulation
 
 

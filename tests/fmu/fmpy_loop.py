@@ -21,102 +21,7 @@ import csv
 import json
 import sys
 
-import scratch  # noqa: F401  (first: the importers' temporary files go into its directory)
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
-from fmpy.fmi3 import FMU3Slave
-
-
-class Slave:
-    def __init__(self, path, name):
-        self.path, self.name = path, name
-        self.md = read_model_description(path)
-        self.dir = extract(path)
-        cls = FMU3Slave if self.md.fmiVersion.startswith("3") else FMU2Slave
-        self.fmi3 = cls is FMU3Slave
-        self.fmu = cls(guid=self.md.guid, unzipDirectory=self.dir,
-                       modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.var = {v.name: v for v in self.md.modelVariables}
-        self.fmu.instantiate()
-
-    def outputs(self):
-        return [v.name for v in self.md.modelVariables if v.causality == "output"]
-
-    def inputs(self):
-        return [v.name for v in self.md.modelVariables if v.causality == "input"]
-
-    def set_int(self, name, value):
-        if self.fmi3:
-            self.fmu.setInt32([self.vr[name]], [value])
-        else:
-            self.fmu.setInteger([self.vr[name]], [value])
-
-    def set_parameters(self, values):
-        """Sets every parameter `values` (name: value) names; `configuration` first, as the FMU
-        wants it (the others then override it). Returns how many."""
-        for name in sorted(values, key=lambda n: n != "configuration"):
-            v = self.var.get(name)
-            if v is None or v.causality != "parameter":
-                sys.exit(f"{self.name}: no parameter {name}")
-            value = values[name]
-            if v.type in ("Real", "Float64"):
-                self.set([v.valueReference], [float(value)])
-            elif v.type in ("Integer", "Int32"):
-                self.set_int(v.name, int(value))
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                sys.exit(f"{v.name}: parameter of type {v.type} not handled")
-        return len(values)
-
-    def get(self, vrs):
-        return self.fmu.getFloat64(vrs) if self.fmi3 else self.fmu.getReal(vrs)
-
-    def set(self, vrs, values):
-        if self.fmi3:
-            self.fmu.setFloat64(vrs, values)
-        else:
-            self.fmu.setReal(vrs, values)
-
-    def serialized_state(self):
-        if self.fmi3:
-            state = self.fmu.getFMUState()
-            data = self.fmu.serializeFMUState(state)
-            self.fmu.freeFMUState(state)
-        else:
-            state = self.fmu.getFMUstate()
-            data = self.fmu.serializeFMUstate(state)
-            self.fmu.freeFMUstate(state)
-        return data
-
-    def restore(self, data):
-        if self.fmi3:
-            state = self.fmu.deserializeFMUState(data)
-            self.fmu.setFMUState(state)
-            self.fmu.freeFMUState(state)
-        else:
-            state = self.fmu.deSerializeFMUstate(data)
-            self.fmu.setFMUstate(state)
-            self.fmu.freeFMUstate(state)
-
-    def restarted(self, stop):
-        """A new instance of the same FMU in this one's serialised state; this one is freed."""
-        data = self.serialized_state()
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        fresh = Slave(self.path, self.name)
-        fresh.init(stop)
-        fresh.restore(data)
-        return fresh
-
-    def init(self, stop):
-        if self.fmi3:
-            self.fmu.enterInitializationMode(startTime=0.0, stopTime=stop)
-        else:
-            self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
-            self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
+from fmu_instance import Fmu
 
 
 def main():
@@ -132,8 +37,8 @@ def main():
     ap.add_argument("--stepping", choices=["constant", "grid"], default="constant")
     ap.add_argument("--restart-at", type=float, help="serialise both states at this time and go on in new instances")
     a = ap.parse_args()
-    plant = Slave(a.plant, "plant")
-    ctrl = Slave(a.controller, "controller")
+    plant = Fmu(a.plant, "plant")
+    ctrl = Fmu(a.controller, "controller")
     for s in (plant, ctrl):
         s.set_int("configuration", a.configuration)
     for s, path in ((plant, a.plant_parameters), (ctrl, a.controller_parameters)):
@@ -182,19 +87,19 @@ def main():
             t = k * h
             if k == restart:
                 plant, ctrl = plant.restarted(stop), ctrl.restarted(stop)
-            ctrl.set(c_angles, plant.get(p_angles))
-            plant.set(p_currents, ctrl.get(c_currents))
-            pv = iter(plant.get(p_rec))
-            cv = iter(ctrl.get(c_rec))
+            ctrl.set_vr(c_angles, plant.get_vr(p_angles))
+            plant.set_vr(p_currents, ctrl.get_vr(c_currents))
+            pv = iter(plant.get_vr(p_rec))
+            cv = iter(ctrl.get_vr(c_rec))
             w.writerow([repr(t)] + [repr(next(pv) if s == "p" else next(cv)) for s in order])
             step = (k + 1) * h - t if a.stepping == "grid" else h
             for s in (ctrl, plant):
-                s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-            if plant.get([plant.vr["trunk_z_m"]])[0] < 0.0:
+                s.f.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+            if plant.get(["trunk_z_m"])[0] < 0.0:
                 break
     for s in (plant, ctrl):
-        s.fmu.terminate()
-        s.fmu.freeInstance()
+        s.f.terminate()
+        s.f.freeInstance()
 
 
 if __name__ == "__main__":

@@ -12,108 +12,21 @@ usage: fmu_checks.py state|bad-calls|instances FMU_DIR
              step, each input alone is set and the outputs that move are its dependants
 Exits non-zero with a message on the first failed check.
 """
+import functools
 import math
 import os
 import sys
-from ctypes import POINTER, byref, c_double, c_uint, cast
 
-import scratch  # noqa: F401  (first: the importers' temporary files go into its directory)
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
-
-MESSAGES = []
-
-
-CATEGORIES = []
-
-
-def log2(env, name, status, category, message):
-    MESSAGES.append((status, message.decode() if message else ""))
-    CATEGORIES.append(category.decode() if category else "")
-
-
-def log3(env, status, category, message):
-    MESSAGES.append((status, message.decode() if message else ""))
-    CATEGORIES.append(category.decode() if category else "")
-
-
-def callbacks2():
-    from fmpy import calloc, free
-    from fmpy.logging import addLoggerProxy
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(log2)
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(cb))
-    return cb
-
-
-CALLBACKS2 = None
+import fmu_instance
+from fmu_instance import CATEGORIES, MESSAGES
 
 
 def fail(msg):
     sys.exit(f"FAILED: {msg}")
 
 
-class Fmu:
-    """One instance, FMI 2.0 or 3.0, with the calls the checks need."""
-
-    def __init__(self, path, name="instance", guid=None, logging=False):
-        global CALLBACKS2
-        self.md = read_model_description(path, validate=False)
-        self.fmi3 = self.md.fmiVersion.startswith("3")
-        self.dir = extract(path)
-        cls = FMU3Slave if self.fmi3 else FMU2Slave
-        self.f = cls(guid=guid or self.md.guid, unzipDirectory=self.dir,
-                     modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        if self.fmi3:
-            self.f.instantiate(loggingOn=logging, logMessage=log3)
-        else:
-            if CALLBACKS2 is None:
-                CALLBACKS2 = callbacks2()
-            self.f.instantiate(callbacks=CALLBACKS2, loggingOn=logging)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.t = 0.0
-
-    def init(self, stop=None):
-        if self.fmi3:
-            self.f.enterInitializationMode(startTime=0.0, stopTime=stop)
-        else:
-            self.f.setupExperiment(startTime=0.0, stopTime=stop)
-            self.f.enterInitializationMode()
-        self.f.exitInitializationMode()
-
-    def set(self, names, values):
-        vrs = [self.vr[n] for n in names]
-        (self.f.setFloat64 if self.fmi3 else self.f.setReal)(vrs, values)
-
-    def get(self, names):
-        vrs = [self.vr[n] for n in names]
-        return (self.f.getFloat64 if self.fmi3 else self.f.getReal)(vrs)
-
-    def set_int(self, name, v):
-        (self.f.setInt32 if self.fmi3 else self.f.setInteger)([self.vr[name]], [v])
-
-    def step(self, h=1e-3):
-        self.f.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
-        self.t += h
-
-    def get_state(self):
-        return self.f.getFMUState() if self.fmi3 else self.f.getFMUstate()
-
-    def set_state(self, s):
-        (self.f.setFMUState if self.fmi3 else self.f.setFMUstate)(s)
-
-    def serialize(self, s):
-        return self.f.serializeFMUState(s) if self.fmi3 else self.f.serializeFMUstate(s)
-
-    def deserialize(self, b):
-        return self.f.deserializeFMUState(b) if self.fmi3 else self.f.deSerializeFMUstate(b)
-
-    def free(self):
-        self.f.freeInstance()
+# Every instance of the checks reads its log, and the wrong platforms' FMUs are not validated.
+Fmu = functools.partial(fmu_instance.Fmu, validate=False, capture=True)
 
 
 STATES = {}

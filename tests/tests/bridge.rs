@@ -8,11 +8,8 @@ use std::process::{Child, Command, Output, Stdio};
 use std::sync::{Mutex, OnceLock};
 use std::time::Duration;
 
-// The end-to-end helpers, shared with the e2e binary (the bridge's timing tests run in their own).
-#[allow(dead_code)]
-#[path = "e2e/util.rs"]
-mod util;
-use util::{analyze_summary, ecowalker, fixture_dir, read_json, run_ok, venv_bin};
+// The bridge's timing tests run in a binary of their own.
+use ecowalker_tests::{analyze_summary, ecowalker, fixture_dir, read_json, read_recording, run_ok, venv_bin};
 
 static SERIAL: Mutex<()> = Mutex::new(());
 
@@ -94,8 +91,8 @@ fn text(o: &Output) -> String {
 }
 
 /// A recording's column names and its rows.
-fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let rec = ecowalker_io::recording_csv::read(path).unwrap_or_else(|e| panic!("{e}"));
+fn names_and_rows(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let rec = read_recording(path);
     let rows = (0..rec.len()).map(|i| rec.columns.iter().map(|c| c[i]).collect()).collect();
     (rec.names, rows)
 }
@@ -280,7 +277,7 @@ fn the_bridge_drives_the_virtual_robot_and_it_walks_as_in_simulate() {
     eprintln!("CoT from the bus power {bus_cot:.4}, from the motor equation {motor_cot:.4}");
     assert!(bus_cot < motor_cot && bus_cot > 0.9 * motor_cot, "bus CoT {bus_cot} vs motor equation {motor_cot}");
     // The bridge's recording has every cycle and its statistics beside it.
-    let (names, rows) = read_csv(&rec);
+    let (names, rows) = names_and_rows(&rec);
     assert!(rows.len() >= 20_000, "{} rows", rows.len());
     assert!(names.contains(&"left_knee_angle_rad".to_string()));
     // Row by row, the bus carries the four motors' electrical power and the standby, as the
@@ -361,7 +358,7 @@ fn assert_robot_saw_safe_then_disable(what: &str, robot: &str) {
 /// The rows of the bridge's recording are consecutive milliseconds, the walk's (`safe_mode` 0) then
 /// the safe mode's (1), and how many of the walk's there are.
 fn walk_rows(what: &str, rec: &Path) -> usize {
-    let (names, rows) = read_csv(rec);
+    let (names, rows) = names_and_rows(rec);
     let safe = names.iter().position(|n| n == "safe_mode").unwrap();
     let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     assert!(t.windows(2).all(|w| (w[1] - w[0] - 1e-3).abs() < 1e-9), "{what}: rows must be consecutive milliseconds");
@@ -373,7 +370,7 @@ fn walk_rows(what: &str, rec: &Path) -> usize {
 fn assert_safe_stop(what: &str, out: &Output, rec: &Path, needle: &str) {
     assert_eq!(out.status.code(), Some(3), "{what}: expected the safety exit code 3: {}", text(out));
     assert!(text(out).contains(needle), "{what}: message should say {needle:?}: {}", text(out));
-    let (names, rows) = read_csv(rec);
+    let (names, rows) = names_and_rows(rec);
     let safe = names.iter().position(|n| n == "safe_mode").unwrap();
     assert_eq!(rows.last().unwrap()[safe], 1.0, "{what}: the recording ends in the safe mode");
 }
@@ -540,7 +537,7 @@ fn sigint_mid_walk_stops_safely_with_a_complete_recording() {
         bridge.wait_with_output().unwrap()
     });
     assert_safe_stop("SIGINT", &out, &rec, "stopped by a signal");
-    let (_, rows) = read_csv(&rec);
+    let (_, rows) = names_and_rows(&rec);
     // Complete: one row per millisecond up to the stop, then the safe mode (0.2 s).
     let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     assert!(t.windows(2).all(|w| (w[1] - w[0] - 1e-3).abs() < 1e-9), "rows must be consecutive milliseconds");

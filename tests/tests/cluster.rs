@@ -3,18 +3,12 @@
 //! with two workers on loopback running the shards through scripts/dask_sweep.py. Each result folder
 //! must equal a local run of the same spec (every column but the wall time).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Child, Command, Stdio};
 
-// The end-to-end helpers, shared with the e2e binary.
-#[allow(dead_code)]
-#[path = "e2e/util.rs"]
-mod util;
-use util::{SWEEP_SPEC as SPEC, assert_same_sweep_results, ecowalker, run_stdout as ok, venv_bin as venv};
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+use ecowalker_tests::{
+    SWEEP_SPEC as SPEC, assert_same_sweep_results, ecowalker, repo, run_stdout as ok, venv_bin as venv,
+};
 
 /// A local run of the spec, and the check that `folder` holds the same results.
 fn assert_same_as_local(dir: &Path, spec: &Path, folder: &Path) {

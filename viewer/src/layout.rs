@@ -49,6 +49,7 @@ pub const TABS: [&str; 5] = ["Gait cycle", "Ankle power", "Joints", "Motors & fo
 
 /// The layout: Gait cycle (Figs. 2 and 4), Ankle power (Fig. 3), Joints, Motors & forces, Robot;
 /// `first` (one of [`TABS`], case-insensitive) moves that tab to the front, where the viewer opens.
+// Long because: the blueprint is a declaration of every tab and view, in the order shown.
 pub fn blueprint(first: Option<&str>) -> Node {
     let mut joint_views = Vec::new();
     for joint in Joint::ALL {

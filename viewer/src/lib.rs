@@ -6,13 +6,13 @@
 //! Entity paths and timelines are defined once in [`paths`]. Several runs overlay, each in its
 //! colour ([`style`]). The model knows nothing of Rerun; this crate only reads its types.
 
+pub mod animation;
 pub mod blueprint;
 pub mod error;
 pub mod layout;
 pub mod live;
 pub mod paper_plots;
 pub mod paths;
-pub mod robot;
 pub mod runs;
 pub mod series;
 pub mod sink;

@@ -3,7 +3,7 @@
 
 use ecowalker_model::Recording;
 
-use crate::{Destination, Output, RunView, ViewerError, layout, log_summary, paper_plots, robot, series};
+use crate::{Destination, Output, RunView, ViewerError, animation, layout, log_summary, paper_plots, series};
 
 /// An open live stream of one run.
 pub struct LiveRun {
@@ -34,7 +34,7 @@ impl LiveRun {
     pub fn push(&mut self, recording: &Recording) -> Result<(), ViewerError> {
         if self.sent == 0 {
             series::log_styles(self.out.stream(), recording, &self.name, self.color)?;
-            robot::log_label(self.out.stream(), &self.name, self.color, 0)?;
+            animation::log_label(self.out.stream(), &self.name, self.color, 0)?;
         }
         series::log(self.out.stream(), recording, &self.name, self.sent..recording.len(), self.stride)?;
         self.sent = recording.len();
@@ -51,7 +51,7 @@ impl LiveRun {
         if let Some(a) = run.analysis {
             paper_plots::log_run(rec, a, &self.name, self.color, 0)?;
         }
-        robot::log(rec, run.recording, run.model, &self.name, self.color, 0)?;
+        animation::log(rec, run.recording, run.model, &self.name, self.color, 0)?;
         log_summary(rec, std::slice::from_ref(run))?;
         self.out.finish()
     }

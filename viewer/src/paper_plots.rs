@@ -86,20 +86,7 @@ pub fn log_human(
     robot_mass_kg: f64,
     slot: usize,
 ) -> Result<(), ViewerError> {
-    let scaled = |c: &CycleCurve| CycleCurve {
-        mean: c.mean.iter().map(|v| v * robot_mass_kg).collect(),
-        sd: c.sd.iter().map(|v| v * robot_mass_kg).collect(),
-    };
-    let curves = Curves {
-        percent: h.percent.clone(),
-        hip_deg: h.hip_deg.clone(),
-        knee_deg: h.knee_deg.clone(),
-        ankle_deg: h.ankle_deg.clone(),
-        ankle_power_w: scaled(&h.ankle_power_w_per_kg),
-        knee_cycles_deg: h.knee_cycles_deg.clone(),
-        ankle_cycles_deg: h.ankle_cycles_deg.clone(),
-        touch_down_s: h.initial_contact_s.clone(),
-    };
+    let curves = h.curves_for(robot_mass_kg);
     log_curves(rec, &curves, h.toe_off_percent, HUMAN, HUMAN_COLOR, slot)
 }
 

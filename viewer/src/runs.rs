@@ -7,7 +7,7 @@ use ecowalker_model::{Model, Recording};
 use rerun::RecordingStream;
 
 use crate::error::ViewerError;
-use crate::{layout, paper_plots, robot, series, summary};
+use crate::{animation, layout, paper_plots, series, summary};
 
 /// One run to show.
 pub struct RunView<'a> {
@@ -62,11 +62,11 @@ pub fn log_runs(rec: &RecordingStream, runs: &[RunView], options: &Options) -> R
     log_summary(rec, runs)?;
     for (i, run) in runs.iter().enumerate() {
         series::log_styles(rec, run.recording, &run.name, run.color)?;
-        robot::log_label(rec, &run.name, run.color, i)?;
+        animation::log_label(rec, &run.name, run.color, i)?;
     }
     rec.flush_blocking().map_err(|e| ViewerError::Io(format!("flushing the recording: {e}")))?;
     for (i, run) in runs.iter().enumerate() {
-        robot::log(rec, run.recording, run.model, &run.name, run.color, i)?;
+        animation::log(rec, run.recording, run.model, &run.name, run.color, i)?;
     }
     for run in runs {
         let stride = series::stride(run.recording, series_rate_hz);

@@ -3,10 +3,10 @@
 use std::time::Instant;
 
 use anyhow::Result;
-use ecowalker_model::Inputs;
 use ecowalker_model::conventions::MOTORS;
 use ecowalker_model::recording::channels;
 use ecowalker_model::simulate::{self, Simulation};
+use ecowalker_model::{Config, Inputs, Recording};
 
 use crate::config_arg::ConfigArgs;
 
@@ -90,15 +90,19 @@ pub fn run(args: Args) -> Result<()> {
             }
         }
     }
-    // The plant alone, replaying the walk's currents (no controller, no outputs).
+    report("plant alone:", plant_alone(&config, &reference.recording, args.repeat)?)?;
+    Ok(())
+}
+
+/// The plant alone, replaying a walk's currents (no controller, no outputs): the best wall time.
+fn plant_alone(config: &Config, r: &Recording, repeat: usize) -> Result<f64> {
     let currents: Vec<[f64; 4]> = {
-        let r = &reference.recording;
         let cols: Vec<&[f64]> =
             MOTORS.iter().map(|&(s, j)| r.get(&channels::current(s, j))).collect::<Result<_, _>>()?;
         (0..r.len()).map(|i| [cols[0][i], cols[1][i], cols[2][i], cols[3][i]]).collect()
     };
-    let wall = best(args.repeat, || {
-        let mut sim = Simulation::new(&config);
+    let wall = best(repeat, || {
+        let mut sim = Simulation::new(config);
         let period = sim.controller.settings.period;
         let belt = config.protocol.belt_speed_mps;
         let t = Instant::now();
@@ -110,6 +114,5 @@ pub fn run(args: Args) -> Result<()> {
         }
         t.elapsed().as_secs_f64()
     });
-    report("plant alone:", wall)?;
-    Ok(())
+    Ok(wall)
 }

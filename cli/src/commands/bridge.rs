@@ -199,25 +199,7 @@ fn run_bridge(a: BridgeArgs) -> Result<()> {
     // disturb the loop at all (the Rerun SDK's allocations contend with the locked real-time loop).
     let (tx, rx) = std::sync::mpsc::channel::<(Vec<String>, Vec<Vec<f64>>)>();
     let viewer = match &destination {
-        Some(d @ Destination::Connect(_)) => {
-            let color = ecowalker_viewer::style::run_color(&config.name, 0);
-            let stride = ecowalker_viewer::series::stride_for(1000.0, ecowalker_viewer::series::DEFAULT_RATE_HZ);
-            let mut live = LiveRun::start(d, &name, color, stride)?;
-            Some(std::thread::spawn(move || -> Result<()> {
-                let mut all = ecowalker_model::Recording::default();
-                for (names, columns) in rx {
-                    if all.names.is_empty() {
-                        all = ecowalker_model::Recording::with_columns(names);
-                    }
-                    for (c, new) in all.columns.iter_mut().zip(columns) {
-                        c.extend(new);
-                    }
-                    live.push(&all)?;
-                }
-                live.finish_series(None)?;
-                Ok(())
-            }))
-        }
+        Some(d @ Destination::Connect(_)) => Some(live_viewer(d, &name, &config, rx)?),
         _ => None,
     };
     let spec = BridgeSpec { fmu: a.fmu, config, robot, duration_s: a.duration, record: a.out.clone(), fmu_parameters };
@@ -246,6 +228,41 @@ fn run_bridge(a: BridgeArgs) -> Result<()> {
             Err(e) => eprintln!("bridge: the rerun recording {} could not be written: {e:#}", path.display()),
         }
     }
+    report(&run, a.out.as_deref());
+    match run.ending {
+        Ending::Completed => Ok(()),
+        Ending::Safety(why) => Err(crate::exit::SafetyStop(why).into()),
+    }
+}
+
+/// A live viewer on its own thread (normal priority), fed the recording's new rows.
+fn live_viewer(
+    d: &Destination,
+    name: &str,
+    config: &Config,
+    rx: std::sync::mpsc::Receiver<(Vec<String>, Vec<Vec<f64>>)>,
+) -> Result<std::thread::JoinHandle<Result<()>>> {
+    let color = ecowalker_viewer::style::run_color(&config.name, 0);
+    let stride = ecowalker_viewer::series::stride_for(1000.0, ecowalker_viewer::series::DEFAULT_RATE_HZ);
+    let mut live = LiveRun::start(d, name, color, stride)?;
+    Ok(std::thread::spawn(move || -> Result<()> {
+        let mut all = ecowalker_model::Recording::default();
+        for (names, columns) in rx {
+            if all.names.is_empty() {
+                all = ecowalker_model::Recording::with_columns(names);
+            }
+            for (c, new) in all.columns.iter_mut().zip(columns) {
+                c.extend(new);
+            }
+            live.push(&all)?;
+        }
+        live.finish_series(None)?;
+        Ok(())
+    }))
+}
+
+/// The loop's statistics, and the recording's and statistics' files.
+fn report(run: &bridge::BridgeRun, out: Option<&std::path::Path>) {
     let s = &run.stats;
     eprintln!(
         "bridge: {} cycles; period median {:.0} us (jitter p99 {:.0} us, max {:.0} us); own loop median {:.1} us, p99 {:.1} us, max {:.1} us; {} deadline misses; {} sensor packets lost, {} commands lost (board), {} packets with a wrong session",
@@ -264,7 +281,7 @@ fn run_bridge(a: BridgeArgs) -> Result<()> {
     if s.ring_overflow_rows > 0 {
         eprintln!("bridge: the recorder fell behind and dropped {} rows", s.ring_overflow_rows);
     }
-    if let Some(path) = &a.out {
+    if let Some(path) = out {
         if let Some(e) = &s.recording_error {
             eprintln!("bridge: the recording {} holds only the first {} rows: {e}", path.display(), s.rows_in_file);
         }
@@ -275,10 +292,6 @@ fn run_bridge(a: BridgeArgs) -> Result<()> {
             Ok(()) => eprintln!("bridge: recording {}, statistics {}", path.display(), stats.display()),
             Err(e) => eprintln!("bridge: recording {}; the statistics could not be written: {e:#}", path.display()),
         }
-    }
-    match run.ending {
-        Ending::Completed => Ok(()),
-        Ending::Safety(why) => Err(crate::exit::SafetyStop(why).into()),
     }
 }
 

@@ -3,18 +3,18 @@
 //! (`<!-- figures:results begin ... -->` ... `<!-- figures:results end -->`); `--check FILE` fails
 //! (exit 1) when any of FILE's tables is not what the model gives now, `--update FILE` rewrites them.
 
-mod calibration;
-mod commands;
+mod calibration_example;
+mod commands_table;
 mod first_run;
-mod human;
+mod human_table;
+mod paper_walks;
 mod results;
 mod robot_drawing;
-mod robustness;
-mod stability;
+mod robustness_table;
+mod stability_tables;
 mod step;
 mod stiffness_map;
-mod tuning;
-mod walks;
+mod tuning_table;
 
 use std::path::{Path, PathBuf};
 
@@ -77,17 +77,17 @@ impl Table {
         match self {
             Table::Results => results::table(),
             Table::PaperErrors => results::table_iv(),
-            Table::Robustness => robustness::table(),
+            Table::Robustness => robustness_table::table(),
             Table::Step => step::table(),
             Table::StiffnessMap => stiffness_map::table(root),
             Table::Parameters => parameters_table(),
-            Table::Tuning => tuning::table(&root.join("sweeps/tuned")),
-            Table::Human => human::table(root),
-            Table::Stability => stability::table(),
-            Table::StabilityExample => stability::example(),
-            Table::CalibrationExample => calibration::example(root),
+            Table::Tuning => tuning_table::table(&root.join("sweeps/tuned")),
+            Table::Human => human_table::table(root),
+            Table::Stability => stability_tables::table(),
+            Table::StabilityExample => stability_tables::example(),
+            Table::CalibrationExample => calibration_example::example(root),
             Table::FirstRun => first_run::sample(),
-            Table::Commands => Ok(commands::list(cli)),
+            Table::Commands => Ok(commands_table::list(cli)),
             Table::RobotDrawing => robot_drawing::svg(),
         }
     }

@@ -148,78 +148,11 @@ fn default_library(host: Platform) -> Result<Library> {
 
 pub fn run(args: Args) -> Result<()> {
     match args.command {
-        FmuCommand::Build { out_dir, dist, require_all_platforms, lib, mut platform_libs } => {
-            let host = Platform::host().context("this machine's platform has no FMU binary folder")?;
-            let host_given = platform_libs.iter().any(|(p, _)| *p == host);
-            let mut libraries = Vec::new();
-            match lib {
-                Some(_) if host_given => {
-                    return Err(crate::bad_input!(
-                        "--lib and --platform-lib {}=... both give this machine's library",
-                        host.name()
-                    ));
-                }
-                Some(l) if !l.is_file() => {
-                    return Err(crate::bad_input!("--lib {}: no such file (the FMU shared library)", l.display()));
-                }
-                Some(l) => platform_libs.push((host, l)),
-                None if !host_given => libraries.push(default_library(host)?),
-                None => {}
-            }
-            for (platform, path) in &platform_libs {
-                libraries.push(Library::read(*platform, path)?);
-            }
-            let mut platforms: Vec<&str> = libraries.iter().map(|l| l.platform.name()).collect();
-            platforms.sort();
-            let missing: Vec<&str> =
-                Platform::ALL.iter().map(|p| p.name()).filter(|p| !platforms.contains(p)).collect();
-            if require_all_platforms && !missing.is_empty() {
-                return Err(crate::bad_input!(
-                    "--require-all-platforms: no library for {} (scripts/build-fmu-platforms.sh builds them; pass each \
-                     as --platform-lib PLATFORM=PATH)",
-                    missing.join(", ")
-                ));
-            }
-            let written = match &dist {
-                Some(dir) => ecowalker_fmu::dist::write(libraries, dir)?,
-                None => package::build_all(libraries, &out_dir)?,
-            };
-            outln!("platforms: {}", platforms.join(", "))?;
-            for path in written {
-                outln!("wrote {}", path.display())?;
-            }
-            Ok(())
+        FmuCommand::Build { out_dir, dist, require_all_platforms, lib, platform_libs } => {
+            build(out_dir, dist, require_all_platforms, lib, platform_libs)
         }
         FmuCommand::Cosim(a) => cosim(a),
-        FmuCommand::Parameters { config, component } => {
-            let config = config.load()?;
-            let [plant, controller] = ecowalker_fmu::components();
-            let c = match component {
-                Which::Plant => plant,
-                Which::Controller => controller,
-            };
-            let index = ecowalker_fmu_host::configure::configuration_index(&config);
-            let start = ecowalker_fmu_host::configure::start_pose(&config);
-            let mut out = serde_json::Map::new();
-            for v in c.variables.iter().filter(|v| v.causality == ecowalker_fmu::variables::Causality::Parameter) {
-                let value = if v.name == "configuration" {
-                    Some(serde_json::Value::from(index))
-                } else if let Some((_, deg)) = start.iter().find(|(n, _)| *n == v.name) {
-                    Some(serde_json::Value::from(*deg))
-                } else {
-                    ecowalker_model::keys::find::<ecowalker_model::Config>(&v.name).ok().map(|k| {
-                        let x = (k.get)(&config);
-                        if k.is_switch() { serde_json::Value::from(x != 0.0) } else { serde_json::Value::from(x) }
-                    })
-                };
-                // Fault injection and the like are no configuration's.
-                if let Some(value) = value {
-                    out.insert(v.name.clone(), value);
-                }
-            }
-            out!("{}", serde_json::to_string_pretty(&out)?)?;
-            Ok(())
-        }
+        FmuCommand::Parameters { config, component } => parameters(config, component),
         FmuCommand::Description { component, fmi } => {
             let standard = match fmi {
                 2 => Standard::Fmi2,
@@ -235,6 +168,86 @@ pub fn run(args: Args) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// `fmu build`: the FMUs (or the downloadable set) from this machine's library and the others given.
+fn build(
+    out_dir: PathBuf,
+    dist: Option<PathBuf>,
+    require_all_platforms: bool,
+    lib: Option<PathBuf>,
+    mut platform_libs: Vec<(Platform, PathBuf)>,
+) -> Result<()> {
+    let host = Platform::host().context("this machine's platform has no FMU binary folder")?;
+    let host_given = platform_libs.iter().any(|(p, _)| *p == host);
+    let mut libraries = Vec::new();
+    match lib {
+        Some(_) if host_given => {
+            return Err(crate::bad_input!(
+                "--lib and --platform-lib {}=... both give this machine's library",
+                host.name()
+            ));
+        }
+        Some(l) if !l.is_file() => {
+            return Err(crate::bad_input!("--lib {}: no such file (the FMU shared library)", l.display()));
+        }
+        Some(l) => platform_libs.push((host, l)),
+        None if !host_given => libraries.push(default_library(host)?),
+        None => {}
+    }
+    for (platform, path) in &platform_libs {
+        libraries.push(Library::read(*platform, path)?);
+    }
+    let mut platforms: Vec<&str> = libraries.iter().map(|l| l.platform.name()).collect();
+    platforms.sort();
+    let missing: Vec<&str> = Platform::ALL.iter().map(|p| p.name()).filter(|p| !platforms.contains(p)).collect();
+    if require_all_platforms && !missing.is_empty() {
+        return Err(crate::bad_input!(
+            "--require-all-platforms: no library for {} (scripts/build-fmu-platforms.sh builds them; pass each \
+             as --platform-lib PLATFORM=PATH)",
+            missing.join(", ")
+        ));
+    }
+    let written = match &dist {
+        Some(dir) => ecowalker_fmu::dist::write(libraries, dir)?,
+        None => package::build_all(libraries, &out_dir)?,
+    };
+    outln!("platforms: {}", platforms.join(", "))?;
+    for path in written {
+        outln!("wrote {}", path.display())?;
+    }
+    Ok(())
+}
+
+/// `fmu parameters`: the parameter values that run `config` on a component, as JSON.
+fn parameters(config: crate::config_arg::ConfigArgs, component: Which) -> Result<()> {
+    let config = config.load()?;
+    let [plant, controller] = ecowalker_fmu::components();
+    let c = match component {
+        Which::Plant => plant,
+        Which::Controller => controller,
+    };
+    let index = ecowalker_fmu_host::configure::configuration_index(&config);
+    let start = ecowalker_fmu_host::configure::start_pose(&config);
+    let mut out = serde_json::Map::new();
+    for v in c.variables.iter().filter(|v| v.causality == ecowalker_fmu::variables::Causality::Parameter) {
+        let value = if v.name == "configuration" {
+            Some(serde_json::Value::from(index))
+        } else if let Some((_, deg)) = start.iter().find(|(n, _)| *n == v.name) {
+            Some(serde_json::Value::from(*deg))
+        } else {
+            ecowalker_model::keys::find::<ecowalker_model::Config>(&v.name).ok().map(|k| {
+                let x = (k.get)(&config);
+                if k.is_switch() { serde_json::Value::from(x != 0.0) } else { serde_json::Value::from(x) }
+            })
+        };
+        // Fault injection and the like are no configuration's.
+        if let Some(value) = value {
+            out.insert(v.name.clone(), value);
+        }
+    }
+    out!("{}", serde_json::to_string_pretty(&out)?)?;
+    Ok(())
 }
 
 fn cosim(a: CosimArgs) -> Result<()> {

@@ -76,8 +76,11 @@ fn print(r: &HumanReference) -> Result<()> {
     let span = |v: &[f64]| {
         (v.iter().copied().fold(f64::INFINITY, f64::min), v.iter().copied().fold(f64::NEG_INFINITY, f64::max))
     };
-    for (name, c) in [("hip flexion", &r.hip_deg), ("knee flexion", &r.knee_deg), ("ankle dorsiflexion", &r.ankle_deg)]
-    {
+    for (name, c) in [
+        ("hip flexion", &r.per_kg.hip_deg),
+        ("knee flexion", &r.per_kg.knee_deg),
+        ("ankle dorsiflexion", &r.per_kg.ankle_deg),
+    ] {
         let (lo, hi) = span(&c.mean);
         outln!("{:<44} {:>10}", format!("{name} range [deg]"), format!("{lo:.1} to {hi:.1}"))?;
     }

@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use ecowalker_sweep::robustness::{self, CaseResult, Family, SetOptions};
+use ecowalker_model::Config;
+use ecowalker_sweep::robustness::{self, Case, CaseResult, Family, SetOptions};
 use serde::Serialize;
 
 use crate::config_arg::ConfigArgs;
@@ -79,9 +80,35 @@ pub fn run(a: Args) -> Result<()> {
     }
     progress.into_inner().expect("progress lock").finish();
 
+    print_tables(&bases, &all, a.all_cases)?;
+    let walks: usize = all.iter().flatten().filter(|r| r.walks).count();
+    eprintln!("{walks} of {total} walk; {:.0} s", started.elapsed().as_secs_f64());
+    if let Some(path) = &a.json {
+        let report = Report {
+            seed: a.seed,
+            quick: a.quick,
+            configs: bases
+                .iter()
+                .zip(&all)
+                .map(|((base, _), results)| ConfigReport {
+                    config: base.name.clone(),
+                    walks: results.iter().filter(|r| r.walks).count(),
+                    cases: results.len(),
+                    results,
+                })
+                .collect(),
+        };
+        crate::output::write_json(path, &report)?;
+    }
+    Ok(())
+}
+
+/// The tally per configuration and family, then the cases that do not walk (or, with
+/// `all_cases`, every case).
+fn print_tables(bases: &[(Config, Vec<Case>)], all: &[Vec<CaseResult>], all_cases: bool) -> Result<()> {
     outln!("{:<10} {:<32} {:>8}", "config", "family", "walk")?;
     outln!("{:-<52}", "")?;
-    for ((base, _), results) in bases.iter().zip(&all) {
+    for ((base, _), results) in bases.iter().zip(all) {
         for family in Family::ALL {
             let (ok, n) = robustness::tally(results, family);
             outln!("{:<10} {:<32} {:>8}", base.name, family.name(), format!("{ok}/{n}"))?;
@@ -96,10 +123,10 @@ pub fn run(a: Args) -> Result<()> {
         "config", "case", "outcome", "speed", "CoT", "amp", "scuffs", "MTC [mm]"
     );
     let mut printed_header = false;
-    for ((base, _), results) in bases.iter().zip(&all) {
-        for r in results.iter().filter(|r| a.all_cases || !r.walks) {
+    for ((base, _), results) in bases.iter().zip(all) {
+        for r in results.iter().filter(|r| all_cases || !r.walks) {
             if !printed_header {
-                outln!("{}", if a.all_cases { "every case:" } else { "cases that do not walk:" })?;
+                outln!("{}", if all_cases { "every case:" } else { "cases that do not walk:" })?;
                 outln!("{header}")?;
                 printed_header = true;
             }
@@ -122,25 +149,6 @@ pub fn run(a: Args) -> Result<()> {
     }
     if !printed_header {
         outln!("every case walks")?;
-    }
-    let walks: usize = all.iter().flatten().filter(|r| r.walks).count();
-    eprintln!("{walks} of {total} walk; {:.0} s", started.elapsed().as_secs_f64());
-    if let Some(path) = &a.json {
-        let report = Report {
-            seed: a.seed,
-            quick: a.quick,
-            configs: bases
-                .iter()
-                .zip(&all)
-                .map(|((base, _), results)| ConfigReport {
-                    config: base.name.clone(),
-                    walks: results.iter().filter(|r| r.walks).count(),
-                    cases: results.len(),
-                    results,
-                })
-                .collect(),
-        };
-        crate::output::write_json(path, &report)?;
     }
     Ok(())
 }

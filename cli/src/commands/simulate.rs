@@ -5,11 +5,11 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use ecowalker_model::analysis;
 use ecowalker_model::simulate::{self, Outcome};
-use ecowalker_model::{Model, Recording};
+use ecowalker_model::{Config, Model, Recording};
 
 use crate::commands::view::{Loaded, show};
 use crate::config_arg::ConfigArgs;
-use crate::human_arg::HumanArgs;
+use crate::human_arg::{Human, HumanArgs};
 use crate::output::write_json;
 use crate::report;
 use ecowalker_viewer::{Destination, LiveRun};
@@ -64,29 +64,12 @@ pub fn run(args: Args) -> Result<()> {
     let duration = config.protocol.duration_s;
     // A named human reference that cannot be read is refused before the walk.
     let human = args.human.load()?;
-    let outputs = [args.out.as_ref(), args.json.as_ref(), args.curves_json.as_ref(), args.rrd.as_ref()];
-    for path in outputs.into_iter().flatten() {
-        // Refused before a long walk, not after it.
-        let dir = ecowalker_io::atomic::directory_of(path);
-        if !dir.is_dir() {
-            return Err(crate::bad_input!("cannot write {}: no directory {}", path.display(), dir.display()));
-        }
-    }
-    if !(args.series_rate_hz.is_finite() && args.series_rate_hz > 0.0) {
-        return Err(crate::bad_input!("--series-rate-hz must be a positive number, got {}", args.series_rate_hz));
-    }
+    check_outputs(&args)?;
     let bar = report::seconds_bar(duration, format!("simulating {}", config.name));
     // A live viewer is checked before the walk starts, and gets the data as it is simulated.
     let name = ecowalker_viewer::path_safe(&config.name);
     let mut live = match &args.rerun {
-        Some(url) => {
-            let color = ecowalker_viewer::style::run_color(&config.name, 0);
-            let stride = ecowalker_viewer::series::stride_for(config.controller.rate_hz, args.series_rate_hz);
-            Some(
-                LiveRun::start(&Destination::Connect(url.clone()), &name, color, stride)?
-                    .with_human(human.reference().cloned()),
-            )
-        }
+        Some(url) => Some(start_live(url, &name, &config, args.series_rate_hz, &human)?),
         None => None,
     };
     let mut live_error = None;
@@ -107,25 +90,7 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(e) = live_error {
         return Err(e).context("streaming to the viewer");
     }
-    let wall = started.elapsed().as_secs_f64();
-    eprintln!(
-        "simulated {:.1} s of {} in {:.2} s wall ({:.0}x real time): {}",
-        walk.recording.len() as f64 / config.controller.rate_hz,
-        config.name,
-        wall,
-        duration / wall,
-        walk.outcome.name()
-    );
-    match walk.outcome {
-        Outcome::Walked => {}
-        Outcome::Fell { t, hip_height } => {
-            eprintln!(
-                "FELL: the hip dropped to {hip_height:.3} m at t = {t:.3} s (fall height {} m)",
-                config.protocol.fall_hip_height_m
-            )
-        }
-        Outcome::Diverged { t, error } => eprintln!("DIVERGED at t = {t:.3} s: {error}"),
-    }
+    say_outcome(&config, &walk, started.elapsed().as_secs_f64());
 
     if let Some(out) = &args.out {
         report::write_recording(&walk.recording, &config, out)?;
@@ -164,4 +129,49 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The outputs' folders and the series rate, refused before a long walk, not after it.
+fn check_outputs(args: &Args) -> Result<()> {
+    let outputs = [args.out.as_ref(), args.json.as_ref(), args.curves_json.as_ref(), args.rrd.as_ref()];
+    for path in outputs.into_iter().flatten() {
+        let dir = ecowalker_io::atomic::directory_of(path);
+        if !dir.is_dir() {
+            return Err(crate::bad_input!("cannot write {}: no directory {}", path.display(), dir.display()));
+        }
+    }
+    if !(args.series_rate_hz.is_finite() && args.series_rate_hz > 0.0) {
+        return Err(crate::bad_input!("--series-rate-hz must be a positive number, got {}", args.series_rate_hz));
+    }
+    Ok(())
+}
+
+/// How long the walk took and how it ended, on standard error.
+fn say_outcome(config: &Config, walk: &simulate::Run, wall: f64) {
+    eprintln!(
+        "simulated {:.1} s of {} in {:.2} s wall ({:.0}x real time): {}",
+        walk.recording.len() as f64 / config.controller.rate_hz,
+        config.name,
+        wall,
+        config.protocol.duration_s / wall,
+        walk.outcome.name()
+    );
+    match walk.outcome {
+        Outcome::Walked => {}
+        Outcome::Fell { t, hip_height } => {
+            eprintln!(
+                "FELL: the hip dropped to {hip_height:.3} m at t = {t:.3} s (fall height {} m)",
+                config.protocol.fall_hip_height_m
+            )
+        }
+        Outcome::Diverged { t, error } => eprintln!("DIVERGED at t = {t:.3} s: {error}"),
+    }
+}
+
+/// A live run streamed to the viewer at `url` (checked before the walk starts).
+fn start_live(url: &str, name: &str, config: &Config, series_rate_hz: f64, human: &Human) -> Result<LiveRun> {
+    let color = ecowalker_viewer::style::run_color(&config.name, 0);
+    let stride = ecowalker_viewer::series::stride_for(config.controller.rate_hz, series_rate_hz);
+    Ok(LiveRun::start(&Destination::Connect(url.to_string()), name, color, stride)?
+        .with_human(human.reference().cloned()))
 }

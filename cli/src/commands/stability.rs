@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use ecowalker_model::stability::{self, Options};
-use ecowalker_sweep::basin_sampling::{self, BasinOptions};
+use ecowalker_sweep::basin_sampling::{self, Basin, BasinOptions};
 use ecowalker_sweep::stability_study::Report;
 use serde::Serialize;
 
@@ -198,30 +198,39 @@ pub fn render(r: &Report) -> String {
         );
     }
     if let Some(b) = &r.basin {
-        let (returned, fell, away) = basin_sampling::tally(b);
-        let o = &b.options;
-        row(
-            "basin",
-            format!(
-                "{:.0} % ({returned} of {} returned within {} cycles, {fell} fell, {away} did not return)",
-                100.0 * b.fraction,
-                b.samples.len(),
-                o.cycles
-            ),
-        );
-        row(
-            "  of the box",
-            format!(
-                "push +-{} m/s, phase +-{} cycles, ankles +-{} deg (Sobol, seed {}); tolerance {}",
-                o.push_mps, o.phase_cycles, o.ankle_deg, o.seed, o.tolerance
-            ),
-        );
-        if !b.grid.is_empty() {
-            let back = b.grid.iter().filter(|t| t.fate.returned()).count();
-            row("  grid push x phase", format!("{back} of {} returned", b.grid.len()));
+        for (name, value) in basin_rows(b) {
+            row(name, value);
         }
     }
     t
+}
+
+/// The basin's rows of the table: the fraction that returned, the box, the grid.
+fn basin_rows(b: &Basin) -> Vec<(&'static str, String)> {
+    let mut rows = Vec::new();
+    let (returned, fell, away) = basin_sampling::tally(b);
+    let o = &b.options;
+    rows.push((
+        "basin",
+        format!(
+            "{:.0} % ({returned} of {} returned within {} cycles, {fell} fell, {away} did not return)",
+            100.0 * b.fraction,
+            b.samples.len(),
+            o.cycles
+        ),
+    ));
+    rows.push((
+        "  of the box",
+        format!(
+            "push +-{} m/s, phase +-{} cycles, ankles +-{} deg (Sobol, seed {}); tolerance {}",
+            o.push_mps, o.phase_cycles, o.ankle_deg, o.seed, o.tolerance
+        ),
+    ));
+    if !b.grid.is_empty() {
+        let back = b.grid.iter().filter(|t| t.fate.returned()).count();
+        rows.push(("  grid push x phase", format!("{back} of {} returned", b.grid.len())));
+    }
+    rows
 }
 
 fn complex(re: f64, im: f64) -> String {

@@ -124,7 +124,27 @@ pub fn run(a: Args) -> Result<()> {
     };
     crate::output::write_json(&summary_path, &summary)?;
 
-    outln!("{:<34} {:>10} {:>10}", format!("{} ({})", base.name, objective.name()), "paper", "tuned")?;
+    print_table(&base.name, objective, &result)?;
+    eprintln!(
+        "{} walks in {:.0} s ({} restarts); {}; wrote {}, {}, {}",
+        result.evals_used,
+        result.wall_s,
+        result.restarts,
+        if result.improved {
+            "improved on the paper's parameters"
+        } else {
+            "did NOT improve on the paper's parameters"
+        },
+        a.out.display(),
+        log_path.display(),
+        summary_path.display()
+    );
+    Ok(())
+}
+
+/// The paper's and the tuned parameters side by side, and their walks from each start.
+fn print_table(name: &str, objective: Objective, result: &tuning::Tuning) -> Result<()> {
+    outln!("{:<34} {:>10} {:>10}", format!("{} ({})", name, objective.name()), "paper", "tuned")?;
     outln!("{:-<56}", "")?;
     for ((key, p), (_, t)) in result.paper.parameters.iter().zip(&result.tuned.parameters) {
         outln!("{:<34} {p:>10.4} {t:>10.4}", key.trim_start_matches("controller."))?;
@@ -140,19 +160,5 @@ pub fn run(a: Args) -> Result<()> {
         show(result.tuned.mean)
     )?;
     outln!("{:<34} {:>10} {:>10}", "falls", result.paper.falls, result.tuned.falls)?;
-    eprintln!(
-        "{} walks in {:.0} s ({} restarts); {}; wrote {}, {}, {}",
-        result.evals_used,
-        result.wall_s,
-        result.restarts,
-        if result.improved {
-            "improved on the paper's parameters"
-        } else {
-            "did NOT improve on the paper's parameters"
-        },
-        a.out.display(),
-        log_path.display(),
-        summary_path.display()
-    );
     Ok(())
 }

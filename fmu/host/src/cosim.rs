@@ -43,6 +43,27 @@ enum Source {
     Controller(usize),
 }
 
+/// The plant's and the controller's value references of the recorded columns, and each column's source.
+type Wiring = (Vec<u32>, Vec<u32>, Vec<Source>);
+
+/// Where each recorded column comes from: the plant's value references, the controller's, and
+/// each column's source (a name the plant lacks is the controller's).
+fn recorded(p: &Slave, c: &Slave, names: &[String]) -> Result<Wiring, HostError> {
+    let (mut p_rec, mut c_rec, mut sources) = (Vec::new(), Vec::new(), Vec::new());
+    for n in names {
+        if n == channels::TIME {
+            sources.push(Source::Time);
+        } else if let Ok(v) = p.var(n) {
+            sources.push(Source::Plant(p_rec.len()));
+            p_rec.push(v.vr);
+        } else {
+            sources.push(Source::Controller(c_rec.len()));
+            c_rec.push(c.vr(n)?);
+        }
+    }
+    Ok((p_rec, c_rec, sources))
+}
+
 /// Loads both FMUs and walks. `progress` gets the simulated time about every second.
 pub fn run(
     plant: &Path,
@@ -65,18 +86,7 @@ pub fn run(
     let p_commands: Vec<u32> = command_names.iter().map(|n| p.vr(n)).collect::<Result<_, _>>()?;
 
     let names = spec.record.clone();
-    let (mut p_rec, mut c_rec, mut sources) = (Vec::new(), Vec::new(), Vec::new());
-    for n in &names {
-        if n == channels::TIME {
-            sources.push(Source::Time);
-        } else if let Ok(v) = p.var(n) {
-            sources.push(Source::Plant(p_rec.len()));
-            p_rec.push(v.vr);
-        } else {
-            sources.push(Source::Controller(c_rec.len()));
-            c_rec.push(c.vr(n)?);
-        }
-    }
+    let (p_rec, c_rec, sources) = recorded(&p, &c, &names)?;
     let z_vr = p.vr(channels::TRUNK_Z)?;
     // The treadmill's belt is an input of the plant that no controller drives: the configuration's.
     if let Ok(belt) = p.vr(channels::BELT) {

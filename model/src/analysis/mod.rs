@@ -250,7 +250,6 @@ fn figures_of(curves: &Curves, toe_off_percent: f64) -> cycle_figures::CycleFigu
     )
 }
 
-/// Analyses a recording with the robot described by `model`, skipping the first `transient_s`.
 /// The shortest window the analysis takes after the transient, s.
 pub const MIN_WINDOW_S: f64 = 3.0;
 
@@ -262,6 +261,24 @@ pub fn default_transient_s(protocol_transient_s: f64, rec: &Recording) -> f64 {
     if recorded - protocol_transient_s >= MIN_WINDOW_S { protocol_transient_s } else { 0.25 * recorded }
 }
 
+/// The analysis window of a recording on the uniform grid: its columns from the first sample after
+/// the transient on.
+struct Window<'a> {
+    rec: &'a Recording,
+    first: usize,
+}
+
+impl<'a> Window<'a> {
+    fn col(&self, name: &str) -> Result<&'a [f64], AnalysisError> {
+        self.rec.get(name).map(|c| &c[self.first..])
+    }
+}
+
+/// Analyses a recording with the robot described by `model`, skipping the first `transient_s`:
+/// each leg's cycles, then the walk's speed, power and cost of transport over the left leg's
+/// whole cycles, then the figures of each leg's and of the pooled averaged cycle.
+// Long because: the summary is one struct literal that names each of its figures; the legs,
+// the power and the symmetry are computed apart.
 pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analysis, AnalysisError> {
     check_columns(rec)?;
     let rec = resample::to_uniform(rec, GRID_HZ)?;
@@ -274,101 +291,19 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
             time[time.len() - 1] - start
         )));
     }
-    let col = |name: &str| rec.get(name).map(|c| &c[first..]);
-    let t = col(channels::TIME)?;
+    let w = Window { rec: &rec, first };
+    let t = w.col(channels::TIME)?;
     let weight = model.total_mass_kg() * model.gravity;
-    let threshold = TOE_OFF_SHARE_OF_WEIGHT * weight;
-
-    let leg = |side: Side| -> Result<LegCycles, AnalysisError> {
-        let knee = col(&channels::angle(side, Joint::Knee))?;
-        let ankle = col(&channels::angle(side, Joint::Ankle))?;
-        let hip = col(&channels::angle(side, Joint::Hip))?;
-        let grf = col(&channels::grf_z(side)).ok();
-        let tds = touch_downs_filtered(knee, ankle);
-        if tds.len() < 3 {
-            return Err(AnalysisError::NoCycles(format!(
-                "{} touch-downs of the {} leg in {:.1} s (the robot does not walk?)",
-                tds.len(),
-                side.name(),
-                t[t.len() - 1] - t[0]
-            )));
-        }
-        // Ankle power (paper's formula) with the ankle velocity from the angle, central differences.
-        let h = 1.0 / GRID_HZ;
-        let power: Vec<f64> = (0..t.len())
-            .map(|i| {
-                let (lo, hi) = (i.saturating_sub(1), (i + 1).min(t.len() - 1));
-                let rate = (ankle[hi] - ankle[lo]) / ((hi - lo) as f64 * h);
-                passive::ankle_power_paper(model, knee[i], ankle[i], rate)
-            })
-            .collect();
-        let pairs: Vec<(usize, usize)> = tds.windows(2).map(|w| (w[0], w[1])).collect();
-        let deg = |x: &[f64]| x.iter().map(|v| v.to_degrees()).collect::<Vec<f64>>();
-        let norm = |s: &[f64]| pairs.iter().map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS)).collect::<Vec<_>>();
-        let toe_offs: Vec<usize> =
-            pairs.iter().map(|&(p, q)| cycles::toe_off(p, q, knee, ankle, grf, threshold)).collect();
-        let toe_off_percent =
-            pairs.iter().zip(&toe_offs).map(|(&(p, q), &to)| 100.0 * (to - p) as f64 / (q - p) as f64).collect();
-        let clearance = grf.map(|f| {
-            let landing_force = LANDING_SHARE_OF_WEIGHT * weight;
-            let windows: Vec<(usize, usize)> = pairs
-                .iter()
-                .zip(&toe_offs)
-                .map(|(&(_, q), &to)| {
-                    let peak = (to..q).max_by(|&a, &b| knee[a].total_cmp(&knee[b])).unwrap_or(to);
-                    clearance::swing_window(f, to, peak, q, landing_force, (LANDING_RISE_S * GRID_HZ) as usize)
-                })
-                .collect();
-            let bounces =
-                pairs.iter().zip(&windows).map(|(&(_, q), &(_, land))| clearance::landing_bounces(f, land, q)).sum();
-            let heights = channels::foot_heights(side).map(|name| col(&name).ok());
-            let heights = match heights {
-                [Some(a), Some(b), Some(c)] => Some([a, b, c]),
-                _ => None,
-            };
-            clearance::swing_clearance(f, heights, &windows, bounces)
-        });
-        Ok(LegCycles {
-            hip: norm(&deg(hip)),
-            knee: norm(&deg(knee)),
-            ankle: norm(&deg(ankle)),
-            power: norm(&power),
-            toe_off_percent,
-            clearance,
-            touch_downs: tds,
-        })
-    };
-    let legs = [leg(Side::Left)?, leg(Side::Right)?];
+    let legs = [leg_cycles(&w, model, Side::Left)?, leg_cycles(&w, model, Side::Right)?];
     let (a, b) = (legs[0].touch_downs[0], legs[0].touch_downs[legs[0].touch_downs.len() - 1]);
 
     // Speed over the left leg's whole cycles: trunk displacement plus belt.
-    let x = col(channels::TRUNK_X)?;
+    let x = w.col(channels::TRUNK_X)?;
     let duration = t[b] - t[a];
     let belt = rec.get(channels::BELT).ok().map(|c| &c[first..]);
     let belt_mean = belt.map_or(0.0, |v| v[a..b].iter().sum::<f64>() / (b - a) as f64);
     let speed = (x[b] - x[a]) / duration + belt_mean;
-
-    // Positive electrical power: each motor's negative (regenerating) power removed, plus standby.
-    let mut motor = [[0.0; 2]; 2];
-    for &(side, joint) in &MOTORS {
-        let p = col(&channels::power(side, joint))?;
-        motor[side.index()][usize::from(joint == Joint::Knee)] =
-            p[a..b].iter().map(|v| v.max(0.0)).sum::<f64>() / (b - a) as f64;
-    }
-    let motor_power: f64 = motor.iter().flatten().sum();
-    let motor_equation_power = motor_power + model.motor.standby_power;
-    // A measured bus power (the paper's "all actuators and motor drivers") is the headline when
-    // the recording has it: its negative values (the whole robot regenerating) removed.
-    // A bus column with any non-finite value in the window (no power board, or one that read no
-    // voltage) is no measurement.
-    let bus_power = rec
-        .get(channels::BUS_POWER)
-        .ok()
-        .map(|c| &c[first..][a..b])
-        .filter(|w| w.iter().all(|v| v.is_finite()))
-        .map(|w| w.iter().map(|v| v.max(0.0)).sum::<f64>() / w.len() as f64);
-    let total_power = bus_power.unwrap_or(motor_equation_power);
-    let net_power = bus_power.map_or(motor_power, |p| p - model.motor.standby_power);
+    let power = Power::of(&w, model, a, b)?;
 
     let leg_curves = [curves_of(&[&legs[0]], t), curves_of(&[&legs[1]], t)];
     let leg_summary = |s: usize| {
@@ -380,27 +315,14 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
             stride_time_s: (t[tds[tds.len() - 1]] - t[tds[0]]) / (tds.len() - 1) as f64,
             toe_off_percent,
             figures: figures_of(&leg_curves[s], toe_off_percent),
-            hip_motor_power_w: motor[s][0],
-            knee_motor_power_w: motor[s][1],
+            hip_motor_power_w: power.motor[s][0],
+            knee_motor_power_w: power.motor[s][1],
             swing_clearance: l.clearance,
         }
     };
     let per_leg = [leg_summary(0), leg_summary(1)];
     let [l, r] = &per_leg;
-    let symmetry = Symmetry {
-        hip_motor_power: symmetry_index(l.hip_motor_power_w, r.hip_motor_power_w),
-        knee_motor_power: symmetry_index(l.knee_motor_power_w, r.knee_motor_power_w),
-        positive_ankle_power_peak: symmetry_index(
-            l.figures.positive_ankle_power_peak_w,
-            r.figures.positive_ankle_power_peak_w,
-        ),
-        ankle_power_amplification: symmetry_index(
-            l.figures.ankle_power_amplification,
-            r.figures.ankle_power_amplification,
-        ),
-        stride_time: symmetry_index(l.stride_time_s, r.stride_time_s),
-        toe_off: symmetry_index(l.toe_off_percent, r.toe_off_percent),
-    };
+    let symmetry = Symmetry::of(l, r);
 
     // Both legs' cycles pooled.
     let curves = curves_of(&[&legs[0], &legs[1]], t);
@@ -417,17 +339,17 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let cot = |p: f64| if speed > 0.0 { p / (weight * speed) } else { f64::NAN };
     let summary = Summary {
         speed_mps: speed,
-        cot_total: cot(total_power),
-        cot_net: cot(net_power),
-        power_source: if bus_power.is_some() { PowerSource::Bus } else { PowerSource::MotorEquation },
+        cot_total: cot(power.total),
+        cot_net: cot(power.net),
+        power_source: if power.bus.is_some() { PowerSource::Bus } else { PowerSource::MotorEquation },
         motor_equation: MotorEquation {
-            mean_power_w: motor_equation_power,
-            cot_total: cot(motor_equation_power),
-            cot_net: cot(motor_power),
+            mean_power_w: power.motor_equation,
+            cot_total: cot(power.motor_equation),
+            cot_net: cot(power.motors),
         },
         ankle_power_amplification: f.ankle_power_amplification,
-        mean_power_w: total_power,
-        mean_motor_power_w: motor_power,
+        mean_power_w: power.total,
+        mean_motor_power_w: power.motors,
         cycles: per_leg[0].cycles,
         stride_time_s: stride_time,
         stride_length_m: speed * stride_time,
@@ -448,6 +370,142 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         human_likeness: None,
     };
     Ok(Analysis { summary, curves, legs: leg_curves })
+}
+
+/// One leg's cycles in the window: touch-downs, each cycle's normalised angles and ankle power,
+/// toe-offs and, with a force column, the swing's clearance.
+fn leg_cycles(w: &Window, model: &Model, side: Side) -> Result<LegCycles, AnalysisError> {
+    let t = w.col(channels::TIME)?;
+    let knee = w.col(&channels::angle(side, Joint::Knee))?;
+    let ankle = w.col(&channels::angle(side, Joint::Ankle))?;
+    let hip = w.col(&channels::angle(side, Joint::Hip))?;
+    let grf = w.col(&channels::grf_z(side)).ok();
+    let weight = model.total_mass_kg() * model.gravity;
+    let tds = touch_downs_filtered(knee, ankle);
+    if tds.len() < 3 {
+        return Err(AnalysisError::NoCycles(format!(
+            "{} touch-downs of the {} leg in {:.1} s (the robot does not walk?)",
+            tds.len(),
+            side.name(),
+            t[t.len() - 1] - t[0]
+        )));
+    }
+    // Ankle power (paper's formula) with the ankle velocity from the angle, central differences.
+    let h = 1.0 / GRID_HZ;
+    let power: Vec<f64> = (0..t.len())
+        .map(|i| {
+            let (lo, hi) = (i.saturating_sub(1), (i + 1).min(t.len() - 1));
+            let rate = (ankle[hi] - ankle[lo]) / ((hi - lo) as f64 * h);
+            passive::ankle_power_paper(model, knee[i], ankle[i], rate)
+        })
+        .collect();
+    let pairs: Vec<(usize, usize)> = tds.windows(2).map(|w| (w[0], w[1])).collect();
+    let deg = |x: &[f64]| x.iter().map(|v| v.to_degrees()).collect::<Vec<f64>>();
+    let norm = |s: &[f64]| pairs.iter().map(|&(p, q)| cycles::normalise(s, p, q, CYCLE_POINTS)).collect::<Vec<_>>();
+    let threshold = TOE_OFF_SHARE_OF_WEIGHT * weight;
+    let toe_offs: Vec<usize> = pairs.iter().map(|&(p, q)| cycles::toe_off(p, q, knee, ankle, grf, threshold)).collect();
+    let toe_off_percent =
+        pairs.iter().zip(&toe_offs).map(|(&(p, q), &to)| 100.0 * (to - p) as f64 / (q - p) as f64).collect();
+    let clearance = grf.map(|f| leg_clearance(w, side, f, knee, &pairs, &toe_offs, weight));
+    Ok(LegCycles {
+        hip: norm(&deg(hip)),
+        knee: norm(&deg(knee)),
+        ankle: norm(&deg(ankle)),
+        power: norm(&power),
+        toe_off_percent,
+        clearance,
+        touch_downs: tds,
+    })
+}
+
+/// The swing clearance of a leg with a vertical force column `f`: each swing from toe-off to its
+/// landing, the landings' bounces, and the feet's heights when recorded.
+fn leg_clearance(
+    w: &Window,
+    side: Side,
+    f: &[f64],
+    knee: &[f64],
+    pairs: &[(usize, usize)],
+    toe_offs: &[usize],
+    weight: f64,
+) -> SwingClearance {
+    let landing_force = LANDING_SHARE_OF_WEIGHT * weight;
+    let windows: Vec<(usize, usize)> = pairs
+        .iter()
+        .zip(toe_offs)
+        .map(|(&(_, q), &to)| {
+            let peak = (to..q).max_by(|&a, &b| knee[a].total_cmp(&knee[b])).unwrap_or(to);
+            clearance::swing_window(f, to, peak, q, landing_force, (LANDING_RISE_S * GRID_HZ) as usize)
+        })
+        .collect();
+    let bounces = pairs.iter().zip(&windows).map(|(&(_, q), &(_, land))| clearance::landing_bounces(f, land, q)).sum();
+    let heights = channels::foot_heights(side).map(|name| w.col(&name).ok());
+    let heights = match heights {
+        [Some(a), Some(b), Some(c)] => Some([a, b, c]),
+        _ => None,
+    };
+    clearance::swing_clearance(f, heights, &windows, bounces)
+}
+
+/// The walk's mean powers over samples `a..b`, W.
+struct Power {
+    /// Each motor's positive electrical power (its regenerating power removed): [side][hip, knee].
+    motor: [[f64; 2]; 2],
+    /// The four motors' sum.
+    motors: f64,
+    /// The motors' sum plus the standby.
+    motor_equation: f64,
+    /// The measured bus power, when the recording has a finite one (its regenerating part removed).
+    bus: Option<f64>,
+    /// The headline: the bus power when measured (the paper's "all actuators and motor drivers"),
+    /// else the motor equation's.
+    total: f64,
+    /// The total without the standby.
+    net: f64,
+}
+
+impl Power {
+    fn of(w: &Window, model: &Model, a: usize, b: usize) -> Result<Power, AnalysisError> {
+        let mut motor = [[0.0; 2]; 2];
+        for &(side, joint) in &MOTORS {
+            let p = w.col(&channels::power(side, joint))?;
+            motor[side.index()][usize::from(joint == Joint::Knee)] =
+                p[a..b].iter().map(|v| v.max(0.0)).sum::<f64>() / (b - a) as f64;
+        }
+        let motors: f64 = motor.iter().flatten().sum();
+        let motor_equation = motors + model.motor.standby_power;
+        // A bus column with any non-finite value in the window (no power board, or one that read no
+        // voltage) is no measurement.
+        let bus = w
+            .col(channels::BUS_POWER)
+            .ok()
+            .map(|c| &c[a..b])
+            .filter(|w| w.iter().all(|v| v.is_finite()))
+            .map(|w| w.iter().map(|v| v.max(0.0)).sum::<f64>() / w.len() as f64);
+        let total = bus.unwrap_or(motor_equation);
+        let net = bus.map_or(motors, |p| p - model.motor.standby_power);
+        Ok(Power { motor, motors, motor_equation, bus, total, net })
+    }
+}
+
+impl Symmetry {
+    /// The symmetry indices of the two legs' figures.
+    fn of(l: &LegSummary, r: &LegSummary) -> Symmetry {
+        Symmetry {
+            hip_motor_power: symmetry_index(l.hip_motor_power_w, r.hip_motor_power_w),
+            knee_motor_power: symmetry_index(l.knee_motor_power_w, r.knee_motor_power_w),
+            positive_ankle_power_peak: symmetry_index(
+                l.figures.positive_ankle_power_peak_w,
+                r.figures.positive_ankle_power_peak_w,
+            ),
+            ankle_power_amplification: symmetry_index(
+                l.figures.ankle_power_amplification,
+                r.figures.ankle_power_amplification,
+            ),
+            stride_time: symmetry_index(l.stride_time_s, r.stride_time_s),
+            toe_off: symmetry_index(l.toe_off_percent, r.toe_off_percent),
+        }
+    }
 }
 
 /// The columns the analysis needs, each present and finite.

@@ -92,18 +92,18 @@ pub fn add_likeness(a: &mut Analysis, model: &Model, human: Option<&HumanReferen
 pub fn human_likeness(a: &Analysis, robot_mass_kg: f64, human: &HumanReference) -> HumanLikeness {
     let c = &a.curves;
     let robot_power: Vec<f64> = c.ankle_power_w.mean.iter().map(|p| p / robot_mass_kg).collect();
-    let hip = rms(&c.hip_deg.mean, &human.hip_deg.mean);
-    let knee = rms(&c.knee_deg.mean, &human.knee_deg.mean);
-    let ankle = rms(&c.ankle_deg.mean, &human.ankle_deg.mean);
-    let power = rms(&robot_power, &human.ankle_power_w_per_kg.mean);
+    let hip = rms(&c.hip_deg.mean, &human.per_kg.hip_deg.mean);
+    let knee = rms(&c.knee_deg.mean, &human.per_kg.knee_deg.mean);
+    let ankle = rms(&c.ankle_deg.mean, &human.per_kg.ankle_deg.mean);
+    let power = rms(&robot_power, &human.per_kg.ankle_power_w.mean);
     let phase_overlap = overlap(
         &stance_loop(&c.ankle_deg.mean, &c.knee_deg.mean, a.summary.toe_off_percent),
-        &stance_loop(&human.ankle_deg.mean, &human.knee_deg.mean, human.toe_off_percent),
+        &stance_loop(&human.per_kg.ankle_deg.mean, &human.per_kg.knee_deg.mean, human.toe_off_percent),
     );
-    let error = (hip / range(&human.hip_deg.mean)
-        + knee / range(&human.knee_deg.mean)
-        + ankle / range(&human.ankle_deg.mean)
-        + power / range(&human.ankle_power_w_per_kg.mean)
+    let error = (hip / range(&human.per_kg.hip_deg.mean)
+        + knee / range(&human.per_kg.knee_deg.mean)
+        + ankle / range(&human.per_kg.ankle_deg.mean)
+        + power / range(&human.per_kg.ankle_power_w.mean)
         + (1.0 - phase_overlap))
         / 5.0;
     HumanLikeness {
@@ -141,14 +141,16 @@ mod tests {
         HumanReference {
             source: "test".into(),
             body_mass_kg: 70.0,
-            percent: (0..101).map(f64::from).collect(),
-            hip_deg: c(&|p| 20.0 * (tau * p).cos()),
-            knee_deg: c(&|p| 30.0 - 25.0 * (tau * p).cos()),
-            ankle_deg: c(&|p| 10.0 * (tau * p).sin()),
-            ankle_power_w_per_kg: c(&|p| 3.0 * (tau * p).sin()),
-            knee_cycles_deg: Vec::new(),
-            ankle_cycles_deg: Vec::new(),
-            initial_contact_s: Vec::new(),
+            per_kg: Curves {
+                percent: (0..101).map(f64::from).collect(),
+                hip_deg: c(&|p| 20.0 * (tau * p).cos()),
+                knee_deg: c(&|p| 30.0 - 25.0 * (tau * p).cos()),
+                ankle_deg: c(&|p| 10.0 * (tau * p).sin()),
+                ankle_power_w: c(&|p| 3.0 * (tau * p).sin()),
+                knee_cycles_deg: Vec::new(),
+                ankle_cycles_deg: Vec::new(),
+                touch_down_s: Vec::new(),
+            },
             cycles: 2,
             stride_time_s: 1.2,
             toe_off_percent: 60.0,
@@ -159,19 +161,8 @@ mod tests {
     /// A robot walk whose curves are the human's (its power per kg of `mass`), shifted by `dk` deg
     /// at the knee.
     fn robot_like(h: &HumanReference, mass: f64, dk: f64) -> Analysis {
-        let curves = Curves {
-            percent: h.percent.clone(),
-            hip_deg: h.hip_deg.clone(),
-            knee_deg: CycleCurve { mean: h.knee_deg.mean.iter().map(|v| v + dk).collect(), sd: h.knee_deg.sd.clone() },
-            ankle_deg: h.ankle_deg.clone(),
-            ankle_power_w: CycleCurve {
-                mean: h.ankle_power_w_per_kg.mean.iter().map(|v| v * mass).collect(),
-                sd: vec![0.0; 101],
-            },
-            knee_cycles_deg: Vec::new(),
-            ankle_cycles_deg: Vec::new(),
-            touch_down_s: Vec::new(),
-        };
+        let mut curves = h.curves_for(mass);
+        curves.knee_deg.mean.iter_mut().for_each(|v| *v += dk);
         let summary = Summary { toe_off_percent: h.toe_off_percent, ..Summary::default() };
         Analysis { summary, legs: [curves.clone(), curves.clone()], curves }
     }

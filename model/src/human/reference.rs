@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::inverse_dynamics::{GRAVITY, HumanDataError, InverseDynamics};
 use crate::analysis::cycle_figures::cycle_figures;
 use crate::analysis::resample::interpolate;
-use crate::analysis::{CYCLE_POINTS, CycleCurve, GRID_HZ, TOE_OFF_SHARE_OF_WEIGHT, curve, cycles};
+use crate::analysis::{CYCLE_POINTS, Curves, CycleCurve, GRID_HZ, TOE_OFF_SHARE_OF_WEIGHT, curve, cycles};
 
 /// The human's cycle-averaged curves and the figures read off them (angles in degrees at this edge,
 /// ankle power in W per kg of body mass).
@@ -21,19 +21,27 @@ pub struct HumanReference {
     /// Where the data come from (shown beside the curves).
     pub source: String,
     pub body_mass_kg: f64,
-    pub percent: Vec<f64>,
-    pub hip_deg: CycleCurve,
-    pub knee_deg: CycleCurve,
-    pub ankle_deg: CycleCurve,
-    pub ankle_power_w_per_kg: CycleCurve,
-    pub knee_cycles_deg: Vec<Vec<f64>>,
-    pub ankle_cycles_deg: Vec<Vec<f64>>,
-    /// Initial contacts of the cycles used, s.
-    pub initial_contact_s: Vec<f64>,
+    /// The averaged cycle in the analysis' own form, for a body of 1 kg: its `ankle_power_w` is the
+    /// human's ankle power per kg of body mass (W/kg; [`HumanReference::curves_for`] scales it), its
+    /// `touch_down_s` the initial contacts of the cycles used.
+    pub per_kg: Curves,
     pub cycles: usize,
     pub stride_time_s: f64,
     pub toe_off_percent: f64,
     pub figures: HumanFigures,
+}
+
+impl HumanReference {
+    /// The averaged cycle with the ankle power of a body of `mass_kg` (the human's per kg times it),
+    /// to draw beside a robot's.
+    pub fn curves_for(&self, mass_kg: f64) -> Curves {
+        let c = &self.per_kg;
+        let scaled = |v: &[f64]| v.iter().map(|x| x * mass_kg).collect();
+        Curves {
+            ankle_power_w: CycleCurve { mean: scaled(&c.ankle_power_w.mean), sd: scaled(&c.ankle_power_w.sd) },
+            ..c.clone()
+        }
+    }
 }
 
 /// The paper's figures of the human's averaged cycle, as the robot's (`analysis::cycle_figures`).
@@ -91,14 +99,16 @@ pub fn reference(id: &InverseDynamics, body_mass_kg: f64, source: &str) -> Resul
     Ok(HumanReference {
         source: source.to_string(),
         body_mass_kg,
-        percent: (0..CYCLE_POINTS).map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64).collect(),
-        hip_deg,
-        knee_deg,
-        ankle_deg,
-        ankle_power_w_per_kg: power_curve,
-        knee_cycles_deg: knee_cycles,
-        ankle_cycles_deg: ankle_cycles,
-        initial_contact_s: contacts.iter().map(|&k| grid[k]).collect(),
+        per_kg: Curves {
+            percent: (0..CYCLE_POINTS).map(|k| k as f64 * 100.0 / (CYCLE_POINTS - 1) as f64).collect(),
+            hip_deg,
+            knee_deg,
+            ankle_deg,
+            ankle_power_w: power_curve,
+            knee_cycles_deg: knee_cycles,
+            ankle_cycles_deg: ankle_cycles,
+            touch_down_s: contacts.iter().map(|&k| grid[k]).collect(),
+        },
         cycles: pairs.len(),
         stride_time_s: (grid[last] - grid[first]) / pairs.len() as f64,
         toe_off_percent,

@@ -150,6 +150,8 @@ fn acting(model: &Model, eval: &Evaluated, q0: &VecN, dq: &VecN, v1: &VecN) -> u
 /// `guess` (the last step's, else the elements pushing now); returns `dv` and the final set.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
+// Long because: the active-set iteration of one step shares the step's matrices and buffers;
+// split, the hot loop would pass them between functions at every iteration.
 fn solve(
     model: &Model,
     eval: &Evaluated,

@@ -12,9 +12,7 @@ use crate::physics::passive::{self, SpringForces};
 use crate::physics::state::State;
 use crate::physics::static_model::Model;
 
-/// A generalised velocity beyond this (m/s or rad/s) means the integration blew up: finite, but not
-/// physics (the fastest joint of a walk turns at tens of rad/s).
-pub const DIVERGED_RATE: f64 = 1e4;
+pub use crate::error::DIVERGED_RATE;
 
 /// How far from a whole number of physics steps (in steps) a communication step may be and still be
 /// taken as that whole number: far above a master clock's rounding (1e-16 s .. 1e-12 s on steps of
@@ -197,7 +195,7 @@ impl Plant {
         self.state.t = t0 + h;
         // Once per call (a controller period), not per physics step.
         if let Some(&rate) = self.state.v.iter().find(|v| v.abs() > DIVERGED_RATE) {
-            return Err(StepError::Diverged { t: self.state.t, rate, limit: DIVERGED_RATE });
+            return Err(StepError::Diverged { t: self.state.t, rate });
         }
         Ok(())
     }

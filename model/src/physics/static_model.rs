@@ -159,17 +159,16 @@ pub struct Model {
     pub substeps: usize,
 }
 
-impl Model {
-    /// Builds the model from a configuration (validate it first: [`Config::validate`]).
-    pub fn from_config(c: &Config) -> Self {
-        let b = &c.body;
+impl Segments {
+    /// The segments' masses, inertias and geometry in SI from the configuration's body.
+    fn of(b: &crate::config::BodyParams) -> Self {
         let g = b.gyration_ratio;
         let toe_mass = b.foot_mass_kg * b.toe_mass_fraction;
         let foot_mass = b.foot_mass_kg - toe_mass;
         let foot_len = b.heel_behind_ankle_m + b.ankle_to_toe_joint_m;
         // Midway between the heel and the toe joint, along the sole.
         let mid_sole = (b.ankle_to_toe_joint_m - b.heel_behind_ankle_m) / 2.0;
-        let seg = Segments {
+        Segments {
             thigh_mass: b.thigh_mass_kg,
             shank_mass: b.shank_mass_kg,
             foot_mass,
@@ -192,9 +191,14 @@ impl Model {
                 -b.ankle_height_m + (b.sole_radius_m.powi(2) - (foot_len / 2.0).powi(2)).max(0.0).sqrt(),
             ],
             sole_half_arc_sine: if b.sole_radius_m > 0.0 { foot_len / 2.0 / b.sole_radius_m } else { 0.0 },
-        };
-        let s = &c.springs;
-        let springs = Springs {
+        }
+    }
+}
+
+impl Springs {
+    /// The spring-tendons in SI from the configuration's springs.
+    fn of(s: &crate::config::SpringParams) -> Self {
+        Springs {
             k_sol: units::n_per_mm(s.k_sol_n_per_mm),
             k_gas: units::n_per_mm(s.k_gas_n_per_mm),
             r_sol: s.r_sol_m,
@@ -214,9 +218,14 @@ impl Model {
             toe_tendon_r_toe: s.toe_tendon_r_toe_m,
             toe_tendon_r_ankle: s.toe_tendon_r_ankle_m,
             toe_tendon_slack_knee: s.toe_tendon_slack_knee_deg.to_radians(),
-        };
-        let m = &c.motor;
-        let motor = Motor {
+        }
+    }
+}
+
+impl Motor {
+    /// The actuator in SI from the configuration's motor.
+    fn of(m: &crate::config::MotorParams) -> Self {
+        Motor {
             kt: m.torque_constant_nm_per_a,
             gear: m.gear_ratio,
             current_limit: m.current_limit_a,
@@ -227,7 +236,17 @@ impl Model {
             back_emf_limit: m.back_emf_limit,
             standby_power: m.standby_power_w,
             armature: m.rotor_inertia_kgm2 * m.gear_ratio * m.gear_ratio,
-        };
+        }
+    }
+}
+
+impl Model {
+    /// Builds the model from a configuration (validate it first: [`Config::validate`]).
+    pub fn from_config(c: &Config) -> Self {
+        let b = &c.body;
+        let seg = Segments::of(b);
+        let springs = Springs::of(&c.springs);
+        let motor = Motor::of(&c.motor);
         let st = &c.stops;
         let ranges = st.ranges_rad();
         let control_period = 1.0 / c.controller.rate_hz;

@@ -39,7 +39,14 @@ pub struct Identifiability {
     pub failed_moves: Vec<String>,
 }
 
-pub fn identifiability(cal: &Calibration, loaded: &Loaded, unit: &[f64], threads: usize) -> Identifiability {
+/// Each target's sensitivity to each parameter (a central difference of `STEP` in the unit box; None
+/// where a move broke a constraint or a figure is missing), and the parameters whose moves failed.
+fn sensitivities(
+    cal: &Calibration,
+    loaded: &Loaded,
+    unit: &[f64],
+    threads: usize,
+) -> (Vec<Vec<Option<f64>>>, Vec<String>) {
     let params = &cal.spec.parameters;
     let terms = &loaded.terms;
     let n = params.len();
@@ -78,6 +85,14 @@ pub fn identifiability(cal: &Calibration, loaded: &Loaded, unit: &[f64], threads
             _ => failed_moves.push(params[j].key.clone()),
         }
     }
+    (sensitivity, failed_moves)
+}
+
+pub fn identifiability(cal: &Calibration, loaded: &Loaded, unit: &[f64], threads: usize) -> Identifiability {
+    let params = &cal.spec.parameters;
+    let terms = &loaded.terms;
+    let n = params.len();
+    let (sensitivity, failed_moves) = sensitivities(cal, loaded, unit, threads);
     // The SVD over the parameters whose every sensitivity is there.
     let cols: Vec<usize> = (0..n).filter(|&j| sensitivity.iter().all(|row| row[j].is_some())).collect();
     let (mut singular_values, mut combinations, mut not_pinned) = (Vec::new(), Vec::new(), Vec::new());

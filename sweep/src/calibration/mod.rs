@@ -1,5 +1,5 @@
 //! Calibration (docs/calibration.md, "ecowalker calibrate"): fit configuration parameters to a
-//! robot's measurements. A spec ([`spec`]) names the parameters with their bounds, the base
+//! robot's measurements. A spec ([`sweep_spec`]) names the parameters with their bounds, the base
 //! configurations that share them, the targets ([`targets`]: summary figures, recordings, the human
 //! reference) and the hard constraints ([`walks`]); CMA-ES with restarts searches the box on all
 //! cores with every candidate logged to Parquet and a resume from the log ([`search`]); at the
@@ -127,6 +127,40 @@ pub fn calibrate(
     Ok(report)
 }
 
+/// The held-out figures of each configuration before and after the fit, beside the paper's.
+fn held_out(cal: &Calibration, before: &walks::Outcome, after: &walks::Outcome) -> Vec<HeldOut> {
+    let mut held_out = Vec::new();
+    for (i, name) in cal.spec.configs.iter().enumerate() {
+        for f in &cal.held_out {
+            let metric = METRICS.iter().find(|(m, _)| m == f).map(|(_, m)| *m).expect("checked in parse");
+            let get = |w: &walks::Outcome| w.walks[i].0.forward_summary().map(metric).filter(|x| x.is_finite());
+            held_out.push(HeldOut {
+                config: name.clone(),
+                figure: f.clone(),
+                before: get(before),
+                after: get(after),
+                paper: paper_value(name, f),
+            });
+        }
+    }
+    held_out
+}
+
+/// Each configuration with the fitted values, written as `fitted-NAME.json` in the output folder.
+fn write_fitted(cal: &Calibration, o: &CalibrateOptions, values: &[f64]) -> Result<Vec<PathBuf>, Error> {
+    let mut fitted_files = Vec::new();
+    for (i, base) in cal.bases.iter().enumerate() {
+        let mut c = walks::configure(cal, base, Some(values), None).map_err(Error::Other)?;
+        c.name = format!("{}-{}", base.name, cal.spec.name);
+        let name = cal.spec.configs[i].replace(['/', '.'], "_");
+        let path = o.out_dir.join(format!("fitted-{name}{}.json", shard_suffix(o.shard)));
+        let text = serde_json::to_string_pretty(&c).map_err(|e| Error::Other(e.to_string()))? + "\n";
+        ecowalker_io::atomic::write_bytes(&path, text.as_bytes()).map_err(|e| Error::Other(e.to_string()))?;
+        fitted_files.push(path);
+    }
+    Ok(fitted_files)
+}
+
 fn finish(
     cal: &Calibration,
     loaded: &Loaded,
@@ -154,30 +188,8 @@ fn finish(
             after: *a,
         })
         .collect();
-    let mut held_out = Vec::new();
-    for (i, name) in cal.spec.configs.iter().enumerate() {
-        for f in &cal.held_out {
-            let metric = METRICS.iter().find(|(m, _)| m == f).map(|(_, m)| *m).expect("checked in parse");
-            let get = |w: &walks::Outcome| w.walks[i].0.forward_summary().map(metric).filter(|x| x.is_finite());
-            held_out.push(HeldOut {
-                config: name.clone(),
-                figure: f.clone(),
-                before: get(&before),
-                after: get(&after),
-                paper: paper_value(name, f),
-            });
-        }
-    }
-    let mut fitted_files = Vec::new();
-    for (i, base) in cal.bases.iter().enumerate() {
-        let mut c = walks::configure(cal, base, Some(&found.values), None).map_err(Error::Other)?;
-        c.name = format!("{}-{}", base.name, cal.spec.name);
-        let name = cal.spec.configs[i].replace(['/', '.'], "_");
-        let path = o.out_dir.join(format!("fitted-{name}{}.json", shard_suffix(o.shard)));
-        let text = serde_json::to_string_pretty(&c).map_err(|e| Error::Other(e.to_string()))? + "\n";
-        ecowalker_io::atomic::write_bytes(&path, text.as_bytes()).map_err(|e| Error::Other(e.to_string()))?;
-        fitted_files.push(path);
-    }
+    let held_out = held_out(cal, &before, &after);
+    let fitted_files = write_fitted(cal, o, &found.values)?;
     let ok = |w: &walks::Outcome| w.failed.is_none().then_some(w.score);
     Ok(Report {
         name: cal.spec.name.clone(),

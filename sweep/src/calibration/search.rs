@@ -137,6 +137,28 @@ fn read_log(path: &Path, cal: &Calibration, loaded: &Loaded, hash: &str) -> Resu
     Ok(out)
 }
 
+/// An empty search log whose metadata say what made it (the program, the spec and its hash, the seed).
+fn new_log(cal: &Calibration, loaded: &Loaded, o: &SearchOptions, hash: String) -> Table {
+    let metadata = vec![
+        ("ecowalker.program".to_string(), o.program.clone()),
+        ("ecowalker.calibration".into(), cal.spec.name.clone()),
+        ("ecowalker.calibration_spec_sha256".into(), hash),
+        ("ecowalker.calibration_spec".into(), cal.text.clone()),
+        ("ecowalker.seed".into(), (cal.spec.search.seed.wrapping_add(o.seed_offset)).to_string()),
+    ];
+    Table::new(log_columns(cal, loaded), metadata)
+}
+
+/// Where the search starts, in the unit box: the first configuration's values (a key it lacks:
+/// the box's middle).
+fn start_point(cal: &Calibration) -> Vec<f64> {
+    cal.spec
+        .parameters
+        .iter()
+        .map(|p| p.unit(ecowalker_model::keys::get(&cal.bases[0], &p.key).unwrap_or(0.5 * (p.lo + p.hi))))
+        .collect()
+}
+
 /// Runs the search, logging to `log_path` (resuming from it if it exists).
 pub fn search(
     cal: &Calibration,
@@ -147,26 +169,13 @@ pub fn search(
 ) -> Result<Found, Error> {
     let hash = spec_hash(cal, loaded);
     let previous = read_log(log_path, cal, loaded, &hash)?;
-    let metadata = vec![
-        ("ecowalker.program".to_string(), o.program.clone()),
-        ("ecowalker.calibration".into(), cal.spec.name.clone()),
-        ("ecowalker.calibration_spec_sha256".into(), hash),
-        ("ecowalker.calibration_spec".into(), cal.text.clone()),
-        ("ecowalker.seed".into(), (cal.spec.search.seed.wrapping_add(o.seed_offset)).to_string()),
-    ];
-    let mut log = Table::new(log_columns(cal, loaded), metadata);
+    let mut log = new_log(cal, loaded, o, hash);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(o.threads)
         .build()
         .map_err(|e| Error::Other(format!("cannot start the worker threads: {e}")))?;
     let params = &cal.spec.parameters;
-    let first: Vec<f64> = params
-        .iter()
-        .map(|p| {
-            let v = ecowalker_model::keys::get(&cal.bases[0], &p.key).ok().unwrap_or(0.5 * (p.lo + p.hi));
-            p.unit(v)
-        })
-        .collect();
+    let first = start_point(cal);
     let budget = cal.spec.search.candidates;
     let seed = cal.spec.search.seed.wrapping_add(o.seed_offset);
     let mut best: Option<Best> = None;
@@ -190,56 +199,14 @@ pub fn search(
             let values: Vec<Vec<f64>> =
                 xs.iter().map(|x| params.iter().zip(x.iter()).map(|(p, u)| p.value(*u)).collect()).collect();
             let ids: Vec<i64> = (0..xs.len()).map(|c| (used + c) as i64).collect();
-            for (c, id) in ids.iter().enumerate() {
-                if let Some(l) = previous.get(id)
-                    && !l.values.iter().zip(&values[c]).all(|(a, b)| a.to_bits() == b.to_bits())
-                {
-                    return Err(Error::Input(format!(
-                        "{}: candidate {id} differs from this run's (the log was written by another build or seed); \
-                         remove it or use another --out",
-                        log_path.display()
-                    )));
-                }
-            }
-            let todo: Vec<usize> = (0..xs.len()).filter(|c| !previous.contains_key(&ids[*c])).collect();
-            let walked: Vec<(usize, Outcome)> = pool.install(|| {
-                todo.par_iter()
-                    .with_max_len(1)
-                    .map(|&c| (c, walks::walk(cal, loaded, Some(&values[c]), Some(cal.spec.protocol), true)))
-                    .collect()
-            });
-            let mut results: Vec<Option<Logged>> = (0..xs.len()).map(|c| previous.get(&ids[c]).cloned()).collect();
-            let resumed = results.iter().filter(|r| r.is_some()).count();
-            for (c, out) in walked {
-                results[c] = Some(Logged {
-                    values: values[c].clone(),
-                    terms: out.values,
-                    checks: out.checks,
-                    score: out.score,
-                    failed: out.failed,
-                    checks_failed: out.checks_failed,
-                    wall_time_s: out.wall_time_s,
-                });
-            }
+            check_resumable(&previous, &ids, &values, log_path)?;
+            let results = walk_generation(&pool, cal, loaded, &previous, &ids, &values);
+            let resumed = ids.iter().filter(|id| previous.contains_key(id)).count();
             let mut fitness = Vec::with_capacity(xs.len());
             for (c, r) in results.iter().enumerate() {
-                let r = r.as_ref().expect("every candidate walked or read");
                 let outside: f64 = xs[c].iter().map(|u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
                 fitness.push(r.score + 10.0 * outside);
-                let mut row = vec![
-                    Cell::Int(ids[c]),
-                    Cell::Int(restart as i64),
-                    Cell::Int(generation as i64),
-                    Cell::Int(c as i64),
-                ];
-                row.extend(r.values.iter().map(|v| Cell::Float(*v)));
-                row.extend(r.terms.iter().map(|v| Cell::OptFloat(*v)));
-                row.extend(r.checks.iter().map(|v| Cell::Text(v.clone())));
-                row.push(Cell::Float(r.score));
-                row.push(Cell::OptText(r.failed.clone()));
-                row.push(Cell::Int(r.checks_failed as i64));
-                row.push(Cell::Float(r.wall_time_s));
-                log.rows.push(row);
+                log.rows.push(log_row(r, ids[c], restart, generation, c));
                 let unit: Vec<f64> = xs[c].iter().map(|u| u.clamp(0.0, 1.0)).collect();
                 if best.as_ref().is_none_or(|b| r.score < b.score) {
                     best = Some(Best { score: r.score, unit, values: r.values.clone(), failed: r.failed.clone() });
@@ -270,6 +237,71 @@ pub fn search(
     let Best { score, unit, values, failed } =
         best.ok_or_else(|| Error::Input(format!("a budget of {budget} candidates is less than one generation")))?;
     Ok(Found { unit, values, score, failed, log, candidates: used, restarts: restart, resumed: resumed_total })
+}
+
+/// A resumed log must be this run's: each logged candidate's values those this run draws.
+fn check_resumable(
+    previous: &HashMap<i64, Logged>,
+    ids: &[i64],
+    values: &[Vec<f64>],
+    log_path: &Path,
+) -> Result<(), Error> {
+    for (c, id) in ids.iter().enumerate() {
+        if let Some(l) = previous.get(id)
+            && !l.values.iter().zip(&values[c]).all(|(a, b)| a.to_bits() == b.to_bits())
+        {
+            return Err(Error::Input(format!(
+                "{}: candidate {id} differs from this run's (the log was written by another build or seed); \
+                 remove it or use another --out",
+                log_path.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Each candidate of a generation: read from the resumed log, or walked now on all cores.
+fn walk_generation(
+    pool: &rayon::ThreadPool,
+    cal: &Calibration,
+    loaded: &Loaded,
+    previous: &HashMap<i64, Logged>,
+    ids: &[i64],
+    values: &[Vec<f64>],
+) -> Vec<Logged> {
+    let todo: Vec<usize> = (0..ids.len()).filter(|c| !previous.contains_key(&ids[*c])).collect();
+    let walked: Vec<(usize, Outcome)> = pool.install(|| {
+        todo.par_iter()
+            .with_max_len(1)
+            .map(|&c| (c, walks::walk(cal, loaded, Some(&values[c]), Some(cal.spec.protocol), true)))
+            .collect()
+    });
+    let mut results: Vec<Option<Logged>> = ids.iter().map(|id| previous.get(id).cloned()).collect();
+    for (c, out) in walked {
+        results[c] = Some(Logged {
+            values: values[c].clone(),
+            terms: out.values,
+            checks: out.checks,
+            score: out.score,
+            failed: out.failed,
+            checks_failed: out.checks_failed,
+            wall_time_s: out.wall_time_s,
+        });
+    }
+    results.into_iter().map(|r| r.expect("every candidate walked or read")).collect()
+}
+
+/// The log's row of candidate `c` of a generation.
+fn log_row(r: &Logged, id: i64, restart: usize, generation: usize, c: usize) -> Vec<Cell> {
+    let mut row = vec![Cell::Int(id), Cell::Int(restart as i64), Cell::Int(generation as i64), Cell::Int(c as i64)];
+    row.extend(r.values.iter().map(|v| Cell::Float(*v)));
+    row.extend(r.terms.iter().map(|v| Cell::OptFloat(*v)));
+    row.extend(r.checks.iter().map(|v| Cell::Text(v.clone())));
+    row.push(Cell::Float(r.score));
+    row.push(Cell::OptText(r.failed.clone()));
+    row.push(Cell::Int(r.checks_failed as i64));
+    row.push(Cell::Float(r.wall_time_s));
+    row
 }
 
 /// The best candidate so far: its score, point in the unit box, values and broken constraint.

@@ -255,6 +255,60 @@ fn key_err(key: &str, message: impl Into<String>) -> SpecError {
     SpecError::Key { key: key.into(), message: message.into() }
 }
 
+/// Each fitted parameter a key, fitted once, in a box its scale can take.
+fn check_parameters(parameters: &[Parameter]) -> Result<(), SpecError> {
+    for (i, p) in parameters.iter().enumerate() {
+        let at = format!("parameters[{i}]");
+        keys::find::<Config>(&p.key).map_err(|e| SpecError::config(&format!("{at}.key"), e))?;
+        if !(p.lo.is_finite() && p.hi.is_finite() && p.lo < p.hi) {
+            return Err(key_err(&at, format!("bounds [{}, {}]: need lo < hi, both finite", p.lo, p.hi)));
+        }
+        if p.log && p.lo <= 0.0 {
+            return Err(key_err(&at, "a log scale needs lo > 0"));
+        }
+        if parameters[..i].iter().any(|q| q.key == p.key) {
+            return Err(key_err(&at, format!("`{}` is fitted twice", p.key)));
+        }
+    }
+    Ok(())
+}
+
+/// Each target of a configuration the calibration walks, with a figure that exists and a tolerance.
+fn check_targets(spec: &CalibrationSpec, summary: &[SummaryTarget]) -> Result<(), SpecError> {
+    let known = |c: &str| spec.configs.iter().any(|n| n == c);
+    for (i, t) in summary.iter().enumerate() {
+        let at = format!("targets.summary[{i}]");
+        if !known(&t.config) {
+            return Err(key_err(&at, format!("config `{}` is not one of `configs`", t.config)));
+        }
+        if !METRICS.iter().any(|(m, _)| *m == t.figure) {
+            let names: Vec<&str> = METRICS.iter().map(|(m, _)| *m).collect();
+            return Err(key_err(&at, format!("unknown figure `{}`; known: {}", t.figure, names.join(", "))));
+        }
+        if !(t.tolerance > 0.0 && t.value.is_finite()) {
+            return Err(key_err(&at, "needs a finite value and a tolerance above 0"));
+        }
+    }
+    for (i, r) in spec.targets.recordings.iter().enumerate() {
+        let at = format!("targets.recordings[{i}]");
+        if !known(&r.config) {
+            return Err(key_err(&at, format!("config `{}` is not one of `configs`", r.config)));
+        }
+        if !(r.angle_tolerance_deg > 0.0 && r.power_tolerance_w > 0.0 && r.transient_s >= 0.0) {
+            return Err(key_err(&at, "tolerances must be above 0 and the transient not negative"));
+        }
+    }
+    if let Some(h) = &spec.targets.human {
+        if !known(&h.config) {
+            return Err(key_err("targets.human", format!("config `{}` is not one of `configs`", h.config)));
+        }
+        if h.tolerance <= 0.0 {
+            return Err(key_err("targets.human.tolerance", "must be above 0"));
+        }
+    }
+    Ok(())
+}
+
 impl Calibration {
     pub fn read(path: &Path) -> Result<Calibration, SpecError> {
         let text = std::fs::read_to_string(path)
@@ -272,26 +326,13 @@ impl Calibration {
         }
         let mut bases = Vec::new();
         for name in &spec.configs {
-            let base = crate::spec::resolve_config(&serde_json::Value::String(name.clone()), dir)?;
+            let base = crate::sweep_spec::resolve_config(&serde_json::Value::String(name.clone()), dir)?;
             bases.push(presets::apply_overrides(&base, &spec.sets).map_err(|e| SpecError::config("sets", e))?);
         }
         if spec.parameters.is_empty() {
             return Err(key_err("parameters", "names no parameter to fit"));
         }
-        for (i, p) in spec.parameters.iter().enumerate() {
-            let at = format!("parameters[{i}]");
-            keys::find::<Config>(&p.key).map_err(|e| SpecError::config(&format!("{at}.key"), e))?;
-            if !(p.lo.is_finite() && p.hi.is_finite() && p.lo < p.hi) {
-                return Err(key_err(&at, format!("bounds [{}, {}]: need lo < hi, both finite", p.lo, p.hi)));
-            }
-            if p.log && p.lo <= 0.0 {
-                return Err(key_err(&at, "a log scale needs lo > 0"));
-            }
-            if spec.parameters[..i].iter().any(|q| q.key == p.key) {
-                return Err(key_err(&at, format!("`{}` is fitted twice", p.key)));
-            }
-        }
-        let known = |c: &str| spec.configs.iter().any(|n| n == c);
+        check_parameters(&spec.parameters)?;
         let no_targets =
             spec.targets.summary.is_none() && spec.targets.recordings.is_empty() && spec.targets.human.is_none();
         let summary = match &spec.targets.summary {
@@ -307,36 +348,7 @@ impl Calibration {
                     .map_err(|e| key_err(&format!("targets.summary ({f}) {}", e.path()), e.inner().to_string()))?
             }
         };
-        for (i, t) in summary.iter().enumerate() {
-            let at = format!("targets.summary[{i}]");
-            if !known(&t.config) {
-                return Err(key_err(&at, format!("config `{}` is not one of `configs`", t.config)));
-            }
-            if !METRICS.iter().any(|(m, _)| *m == t.figure) {
-                let names: Vec<&str> = METRICS.iter().map(|(m, _)| *m).collect();
-                return Err(key_err(&at, format!("unknown figure `{}`; known: {}", t.figure, names.join(", "))));
-            }
-            if !(t.tolerance > 0.0 && t.value.is_finite()) {
-                return Err(key_err(&at, "needs a finite value and a tolerance above 0"));
-            }
-        }
-        for (i, r) in spec.targets.recordings.iter().enumerate() {
-            let at = format!("targets.recordings[{i}]");
-            if !known(&r.config) {
-                return Err(key_err(&at, format!("config `{}` is not one of `configs`", r.config)));
-            }
-            if !(r.angle_tolerance_deg > 0.0 && r.power_tolerance_w > 0.0 && r.transient_s >= 0.0) {
-                return Err(key_err(&at, "tolerances must be above 0 and the transient not negative"));
-            }
-        }
-        if let Some(h) = &spec.targets.human {
-            if !known(&h.config) {
-                return Err(key_err("targets.human", format!("config `{}` is not one of `configs`", h.config)));
-            }
-            if h.tolerance <= 0.0 {
-                return Err(key_err("targets.human.tolerance", "must be above 0"));
-            }
-        }
+        check_targets(&spec, &summary)?;
         if summary.is_empty() && spec.targets.recordings.is_empty() && spec.targets.human.is_none() {
             return Err(key_err(
                 "targets",

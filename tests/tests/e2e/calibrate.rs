@@ -5,7 +5,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use crate::util::{ecowalker, python_stdout, read_json, run_err, run_ok};
+use ecowalker_tests::{ecowalker, python_stdout, read_json, run_err, run_ok};
 
 /// SOL with three parameters moved by known amounts.
 const PLANTED: &str = r#"{"base": "sol", "controller": {"hip_offset_deg": 4.0}, "springs": {"k_sol_n_per_mm": 7.5}, "body": {"trunk_pitch_deg": -1.0}}"#;

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::util::{ecowalker, run_err, run_ok, run_stdout};
+use ecowalker_tests::{ecowalker, run_err, run_ok, run_stdout};
 
 /// A short walk: 12 s with the first 5 s dropped.
 fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, serde_json::Value) {
@@ -142,7 +142,7 @@ fn a_failed_write_leaves_nothing_behind() {
     let target = dir.path().join("run.csv");
     std::fs::create_dir(&target).unwrap();
     std::fs::write(target.join("keep"), "x").unwrap();
-    let e = crate::util::run_code(ecowalker().args(["simulate", "--duration", "1", "--out"]).arg(&target), 1);
+    let e = ecowalker_tests::run_code(ecowalker().args(["simulate", "--duration", "1", "--out"]).arg(&target), 1);
     assert!(e.contains("run.csv"), "{e}");
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(left, vec![std::ffi::OsString::from("run.csv")], "left behind: {left:?}");
@@ -325,7 +325,7 @@ fn completions_and_man_pages_are_generated_from_the_commands() {
 /// refused, and `--update` restores it.
 #[test]
 fn the_generated_tables_are_not_stale() {
-    let root = crate::util::repo();
+    let root = ecowalker_tests::repo();
     let expected: [(&str, &[&str]); 8] = [
         ("README.md", &["first-run", "human"]),
         ("docs/results.md", &["results", "table-iv", "robustness", "step"]),
@@ -361,7 +361,7 @@ fn the_generated_tables_are_not_stale() {
     let dir = tempfile::tempdir().unwrap();
     let copy = dir.path().join("results.md");
     std::fs::write(&copy, stale).unwrap();
-    let err = crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 1);
+    let err = ecowalker_tests::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 1);
     assert!(err.contains("is stale") && err.contains(&moved), "{err}");
     // --update repairs it.
     run_ok(ecowalker().args(["figures", "--update"]).arg(&copy));
@@ -372,7 +372,7 @@ fn the_generated_tables_are_not_stale() {
 /// `figures --table robot-drawing` draws now.
 #[test]
 fn the_robot_drawing_is_the_models() {
-    let root = crate::util::repo();
+    let root = ecowalker_tests::repo();
     let now = run_stdout(ecowalker().args(["figures", "--table", "robot-drawing"]));
     let committed = std::fs::read_to_string(root.join("docs/img/robot.svg")).unwrap();
     assert!(
@@ -438,14 +438,14 @@ fn the_parameter_table_in_the_docs_is_the_codes() {
     let dir = tempfile::tempdir().unwrap();
     let copy = dir.path().join("parameters.md");
     std::fs::write(&copy, &edited).unwrap();
-    let err = crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 1);
+    let err = ecowalker_tests::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 1);
     assert!(err.contains("parameters table") && err.contains("is stale"), "{err}");
     run_ok(ecowalker().args(["figures", "--update"]).arg(&copy));
     assert_eq!(std::fs::read_to_string(&copy).unwrap(), text);
     // A file without markers, or with an unknown table, is bad input.
     std::fs::write(&copy, "no tables here\n").unwrap();
-    crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 2);
+    ecowalker_tests::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 2);
     std::fs::write(&copy, "<!-- figures:nonsense begin -->\n<!-- figures:nonsense end -->\n").unwrap();
-    let err = crate::util::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 2);
+    let err = ecowalker_tests::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 2);
     assert!(err.contains("unknown generated table `nonsense`"), "{err}");
 }

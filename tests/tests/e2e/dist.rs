@@ -5,7 +5,7 @@
 
 use std::process::Command;
 
-use crate::util::{ecowalker, foreign_platform_libs, pinned, repo, run_code, run_ok, run_stdout};
+use ecowalker_tests::{ecowalker, foreign_platform_libs, pinned, repo, run_code, run_ok, run_stdout};
 
 #[test]
 fn the_dist_set_runs_in_a_fresh_environment_with_only_fmpy() {

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use crate::util::{analyze_summary, ecowalker, fixture_dir, python, read_json, run_ok, venv_bin};
+use ecowalker_tests::{analyze_summary, ecowalker, fixture_dir, python, read_json, read_recording, run_ok, venv_bin};
 
 /// The FMUs and the SSP, built once for all tests.
 fn fmu_dir() -> &'static Path {
@@ -25,7 +25,7 @@ fn native() -> &'static (Csv, serde_json::Value) {
         let dir = fixture_dir("e2e-native");
         let (csv, json) = (dir.join("native.csv"), dir.join("native.json"));
         run_ok(ecowalker().args(["simulate", "--out"]).arg(&csv).arg("--json").arg(&json));
-        (read_csv(&csv), read_json(&json))
+        (read_recording(&csv), read_json(&json))
     })
 }
 
@@ -33,13 +33,8 @@ fn script(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu").join(name)
 }
 
-/// A CSV read into columns by name.
 /// A recording read back, with its columns by name.
 type Csv = ecowalker_model::Recording;
-
-fn read_csv(path: &Path) -> Csv {
-    ecowalker_io::recording_csv::read(path).unwrap_or_else(|e| panic!("{e}"))
-}
 
 /// A recording's column that must be there.
 trait Col {
@@ -61,7 +56,7 @@ fn analyze(csv: &Path) -> serde_json::Value {
 /// recordings have, over the whole 120 s, and so the summary's figures.
 fn assert_reproduces_native(what: &str, csv: &Path) {
     let (native_csv, native_json) = native();
-    let run = read_csv(csv);
+    let run = read_recording(csv);
     let mut compared = 0;
     for name in native_csv.names.iter().filter(|n| run.get(n).is_ok()) {
         assert_eq!(run.col(name), native_csv.col(name), "{what}: {name} differs from simulate");
@@ -122,7 +117,7 @@ fn fmpy_simulates_each_fmu_alone_from_an_input_file() {
                 .output()
                 .unwrap();
             assert!(out.status.success(), "{}: {}", fmu.display(), String::from_utf8_lossy(&out.stderr));
-            let r = read_csv(&out_csv);
+            let r = read_recording(&out_csv);
             assert_eq!(r.col("time").len(), 2001, "{component}: 2 s at 1 ms");
             assert!(r.columns.iter().all(|c| c.iter().all(|x| x.is_finite())), "{component}: non-finite output");
             if component == "EcoWalkerPlant" {
@@ -169,7 +164,7 @@ fn fmpy_master_reproduces_native_fmi2_and_fmi3_agree() {
     assert_reproduces_native("fmpy master, FMI 2.0", &a);
     let b = fmpy_loop("fmi3", dir.path());
     assert_reproduces_native("fmpy master, FMI 3.0", &b);
-    let (a, b) = (read_csv(&a), read_csv(&b));
+    let (a, b) = (read_recording(&a), read_recording(&b));
     for name in &a.names {
         assert_eq!(a.col(name), b.col(name), "FMI 2.0 and FMI 3.0 disagree on {name}");
     }
@@ -187,7 +182,7 @@ fn grid_stepping_and_a_restart_from_saved_states_change_nothing() {
             let out = dir.path().join(format!("{standard}-{name}.csv"));
             let args: Vec<&std::ffi::OsStr> = args.iter().map(|a| a.as_ref()).collect();
             run_fmpy_loop(standard, "11", &out, &args);
-            read_csv(&out)
+            read_recording(&out)
         };
         let constant = run("constant", &["--stepping", "constant"]);
         let grid = run("grid", &["--stepping", "grid"]);
@@ -209,7 +204,7 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
     let dir = tempfile::tempdir().unwrap();
     let native = dir.path().join("native.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "20", "--config"]).arg(&tuned).arg("--out").arg(&native));
-    let native_csv = read_csv(&native);
+    let native_csv = read_recording(&native);
     // The FMUs' parameters for the file, as a user of another tool gets them.
     let parameters = |component: &str| {
         let out = ecowalker().args(["fmu", "parameters", "--component", component, "--config"]).arg(&tuned).output();
@@ -234,7 +229,7 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
             columns.as_ref(),
         ];
         run_fmpy_loop(standard, "20", &out, &args);
-        let run = read_csv(&out);
+        let run = read_recording(&out);
         for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
             assert_eq!(run.col(name), native_csv.col(name), "{standard}: {name} differs from simulate");
         }
@@ -254,7 +249,7 @@ fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
                 .arg("--out")
                 .arg(&out),
         );
-        let run = read_csv(&out);
+        let run = read_recording(&out);
         for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
             assert_eq!(run.col(name), native_csv.col(name), "fmu cosim {standard}: {name} differs from simulate");
         }
@@ -296,7 +291,7 @@ fn native_latency_1() -> &'static (Csv, serde_json::Value) {
                 .arg("--json")
                 .arg(&json),
         );
-        (read_csv(&csv), read_json(&json))
+        (read_recording(&csv), read_json(&json))
     })
 }
 
@@ -330,7 +325,7 @@ fn ecospy_runs_the_ssp_and_reproduces_the_native_loop_with_its_latency() {
             100.0 * (a - zero) / zero
         );
     }
-    let run = read_csv(&out);
+    let run = read_recording(&out);
     for name in reference_csv.names.iter().filter(|n| n.ends_with("_angle_rad")) {
         let (a, b) = (&run.col(name)[..10_000], &reference_csv.col(name)[..10_000]);
         let worst = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max).to_degrees();
@@ -386,12 +381,12 @@ fn every_bad_call_returns_an_error_with_a_logged_message() {
 
 #[test]
 fn cosim_refuses_bad_arguments_and_files() {
-    let err = crate::util::run_err(ecowalker().args(["fmu", "cosim", "--plant", "/nonexistent.fmu"]));
+    let err = ecowalker_tests::run_err(ecowalker().args(["fmu", "cosim", "--plant", "/nonexistent.fmu"]));
     assert!(err.contains("/nonexistent.fmu"), "{err}");
-    let err = crate::util::run_err(ecowalker().args(["fmu", "cosim", "--duration=-1"]));
+    let err = ecowalker_tests::run_err(ecowalker().args(["fmu", "cosim", "--duration=-1"]));
     assert!(err.contains("--duration"), "{err}");
     let err =
-        crate::util::run_err(ecowalker().args(["fmu", "build", "--lib", "/nonexistent.so", "--out-dir", "/tmp/x"]));
+        ecowalker_tests::run_err(ecowalker().args(["fmu", "build", "--lib", "/nonexistent.so", "--out-dir", "/tmp/x"]));
     assert!(err.contains("/nonexistent.so"), "{err}");
 }
 

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use ecowalker_model::human::{self, Anthropometry};
 
-use crate::util::*;
+use ecowalker_tests::*;
 
 /// The fetched data's folder, the per-user one every command uses (scripts/test-all.sh runs
 /// `ecowalker human --fetch` first).
@@ -113,7 +113,7 @@ fn the_human_reference_is_a_human_gait() {
     let num = |v: &serde_json::Value| v.as_f64().unwrap();
     let to = num(&r["toe_off_percent"]);
     assert!((55.0..70.0).contains(&to), "toe-off {to} %");
-    let knee = r["knee_deg"]["mean"].as_array().unwrap().iter().map(num).fold(f64::MIN, f64::max);
+    let knee = r["per_kg"]["knee_deg"]["mean"].as_array().unwrap().iter().map(num).fold(f64::MIN, f64::max);
     assert!((50.0..75.0).contains(&knee), "knee swing peak {knee} deg");
     let f = &r["figures"];
     let at = num(&f["positive_ankle_power_peak_percent"]);

@@ -6,7 +6,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use crate::util::{repo, run_stdout};
+use ecowalker_tests::{repo, run_stdout};
 
 #[test]
 fn the_installed_program_builds_fmus_and_simulates_from_anywhere() {

@@ -1,4 +1,4 @@
-//! End-to-end tests of the `ecowalker` program: one test binary, shared helpers in `util`.
+//! End-to-end tests of the `ecowalker` program: one test binary; the helpers are the `ecowalker-tests` library's.
 
 mod calibrate;
 mod cli;
@@ -10,5 +10,4 @@ mod platforms;
 mod stability;
 mod sweep;
 mod tutorial;
-mod util;
 mod viewer;

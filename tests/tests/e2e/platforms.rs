@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use crate::util::{ecowalker, fixture_dir, foreign_platform_libs, python, repo, run_ok, run_stdout, venv_bin};
+use ecowalker_tests::{ecowalker, fixture_dir, foreign_platform_libs, python, repo, run_ok, run_stdout, venv_bin};
 
 const WINE: &str = "/usr/lib/wine/wine64";
 /// The closed loop's length: 10 s of walking (the robot is on its feet and stepping from about 1 s).
@@ -63,7 +63,7 @@ fn every_platform_is_in_the_archives_under_one_description() {
                 path = path.display().to_string(),
                 other = linux_only.join(standard).join(format!("{id}.fmu")).display().to_string()
             );
-            let out = crate::util::python_stdout(&script);
+            let out = ecowalker_tests::python_stdout(&script);
             let lines: Vec<&str> = out.lines().collect();
             let mut want: Vec<String> = binaries.iter().map(|b| format!("'{}'", b.replace("{id}", id))).collect();
             want.sort();
@@ -79,7 +79,7 @@ fn every_platform_is_in_the_archives_under_one_description() {
 #[test]
 fn a_library_of_the_wrong_platform_is_refused() {
     let so = fmu_lib_here();
-    let err = crate::util::run_err(
+    let err = ecowalker_tests::run_err(
         ecowalker()
             .args(["fmu", "build", "--out-dir"])
             .arg(fixture_dir("platform-wrong"))
@@ -87,7 +87,7 @@ fn a_library_of_the_wrong_platform_is_refused() {
             .arg(format!("x86_64-windows={}", so.display())),
     );
     assert!(err.contains("not a shared library for x86_64-windows") && err.contains("x86_64-linux"), "{err}");
-    let err = crate::util::run_err(ecowalker().args(["fmu", "build", "--platform-lib", "macos=/bin/sh"]));
+    let err = ecowalker_tests::run_err(ecowalker().args(["fmu", "build", "--platform-lib", "macos=/bin/sh"]));
     assert!(err.contains("unknown platform macos"), "{err}");
 }
 

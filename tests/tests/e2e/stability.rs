@@ -3,7 +3,7 @@
 
 use std::process::Command;
 
-use crate::util::{ecowalker, rerun_cli, run_err};
+use ecowalker_tests::{ecowalker, rerun_cli, run_err};
 
 #[test]
 fn stability_reports_multipliers_basin_and_picture() {

@@ -7,7 +7,7 @@ use std::process::{Command, Stdio};
 
 use std::time::{Duration, Instant};
 
-use crate::util::{
+use ecowalker_tests::{
     SWEEP_SPEC as SPEC, assert_same_sweep_results, ecowalker, python_stdout as py, read_json, rerun_cli, run_err,
     run_ok,
 };

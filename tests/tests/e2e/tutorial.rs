@@ -4,7 +4,7 @@
 
 use std::process::Command;
 
-use crate::util::{ecowalker, repo, venv_bin};
+use ecowalker_tests::{ecowalker, repo, venv_bin};
 
 /// The `sh` blocks of a Markdown text, in order.
 fn shell_blocks(markdown: &str) -> Vec<String> {

@@ -3,7 +3,7 @@
 
 use std::process::Command;
 
-use crate::util::{ecowalker, rerun_cli, run_err, run_ok};
+use ecowalker_tests::{ecowalker, rerun_cli, run_err, run_ok};
 
 #[test]
 fn simulate_rrd_and_view_overlay_pass_rerun_verify() {
@@ -57,13 +57,13 @@ fn bad_input_to_view_fails_cleanly() {
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
     let csv = d.join("walk.csv");
     run_ok(ecowalker().args(["simulate", "--duration", "4"]).arg("--out").arg(&csv));
-    let e = crate::util::run_code(
+    let e = ecowalker_tests::run_code(
         ecowalker().arg("view").arg(&csv).args(["--rerun", &format!("rerun+http://127.0.0.1:{port}/proxy")]),
         1,
     );
     // (A runtime failure, exit code 1: the viewer is not there.)
     assert!(e.contains("cannot reach a Rerun viewer"), "{e}");
-    let e = crate::util::run_code(
+    let e = ecowalker_tests::run_code(
         ecowalker().args([
             "simulate",
             "--duration",
@@ -98,7 +98,7 @@ fn simulate_streams_live_to_a_running_viewer() {
     // inherits SIGINT ignored, and the server would never finish its file.
     let reset_sigint =
         "import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], sys.argv[1:])";
-    let mut server = Command::new(crate::util::python())
+    let mut server = Command::new(ecowalker_tests::python())
         .args(["-c", reset_sigint])
         .arg(rerun_cli())
         .args(["--port", &port.to_string(), "--save"])

@@ -12,13 +12,57 @@ const CONFIGS: [&str; 3] = ["gas-sol", "sol", "gas"];
 /// The three configurations' walks (each walked once per `figures` run, in parallel).
 fn walks() -> Result<Vec<Evaluation>> {
     let walks: Vec<Result<Evaluation>> = std::thread::scope(|s| {
-        CONFIGS.map(|c| s.spawn(move || super::walks::preset(c))).map(|h| h.join().expect("a walk panicked")).into()
+        CONFIGS
+            .map(|c| s.spawn(move || super::paper_walks::preset(c)))
+            .map(|h| h.join().expect("a walk panicked"))
+            .into()
     });
     walks.into_iter().collect()
 }
 
 /// A row of the table: its name, the figure, its digits, and the paper's value with its digits.
 type Figure = (&'static str, fn(&Summary) -> f64, usize, Option<(fn(&paper::PaperResults) -> f64, usize)>);
+
+/// The figures of the results table, each with its digits and the paper's value where it has one.
+const FIGURES: [Figure; 12] = [
+    ("walking speed [m/s]", |s| s.speed_mps, 3, Some((|p| p.speed_mps, 2))),
+    ("total positive-power CoT", |s| s.cot_total, 2, Some((|p| p.cot_total, 2))),
+    ("net positive-power CoT", |s| s.cot_net, 2, Some((|p| p.cot_net, 2))),
+    (
+        "ankle power amplification (push-off / storage)",
+        |s| s.ankle_power_amplification,
+        2,
+        Some((|p| p.ankle_power_amplification, 2)),
+    ),
+    ("total power [W]", |s| s.mean_power_w, 1, Some((|p| p.total_power_w, 0))),
+    (
+        "push-off ankle power peak [% cycle]",
+        |s| s.positive_ankle_power_peak_percent,
+        0,
+        Some((|p| p.positive_peak_percent, 1)),
+    ),
+    (
+        "storage ankle power peak [% cycle]",
+        |s| s.negative_ankle_power_peak_percent,
+        0,
+        Some((|p| p.negative_peak_percent, 1)),
+    ),
+    ("swing ankle power peak [W] (reported apart)", |s| s.swing_ankle_power_peak_w, 2, None),
+    ("toe-off [% cycle]", |s| s.toe_off_percent, 0, None),
+    (
+        "knee flexion at push-off start [deg]",
+        |s| s.knee_at_push_off_start_deg,
+        1,
+        Some((|p| p.knee_at_push_off_start_deg, 0)),
+    ),
+    (
+        "ankle DF as the knee starts flexing [deg]",
+        |s| s.ankle_at_knee_flexion_start_deg,
+        1,
+        Some((|p| p.ankle_at_knee_flexion_start_deg, 0)),
+    ),
+    ("stride time [s]", |s| s.stride_time_s, 3, None),
+];
 
 /// The Markdown table: one row per figure, each configuration's value beside the paper's.
 pub fn table() -> Result<String> {
@@ -49,46 +93,7 @@ pub fn table() -> Result<String> {
         walked.push(String::new());
     }
     row(walked);
-    let figures: [Figure; 12] = [
-        ("walking speed [m/s]", |s| s.speed_mps, 3, Some((|p| p.speed_mps, 2))),
-        ("total positive-power CoT", |s| s.cot_total, 2, Some((|p| p.cot_total, 2))),
-        ("net positive-power CoT", |s| s.cot_net, 2, Some((|p| p.cot_net, 2))),
-        (
-            "ankle power amplification (push-off / storage)",
-            |s| s.ankle_power_amplification,
-            2,
-            Some((|p| p.ankle_power_amplification, 2)),
-        ),
-        ("total power [W]", |s| s.mean_power_w, 1, Some((|p| p.total_power_w, 0))),
-        (
-            "push-off ankle power peak [% cycle]",
-            |s| s.positive_ankle_power_peak_percent,
-            0,
-            Some((|p| p.positive_peak_percent, 1)),
-        ),
-        (
-            "storage ankle power peak [% cycle]",
-            |s| s.negative_ankle_power_peak_percent,
-            0,
-            Some((|p| p.negative_peak_percent, 1)),
-        ),
-        ("swing ankle power peak [W] (reported apart)", |s| s.swing_ankle_power_peak_w, 2, None),
-        ("toe-off [% cycle]", |s| s.toe_off_percent, 0, None),
-        (
-            "knee flexion at push-off start [deg]",
-            |s| s.knee_at_push_off_start_deg,
-            1,
-            Some((|p| p.knee_at_push_off_start_deg, 0)),
-        ),
-        (
-            "ankle DF as the knee starts flexing [deg]",
-            |s| s.ankle_at_knee_flexion_start_deg,
-            1,
-            Some((|p| p.ankle_at_knee_flexion_start_deg, 0)),
-        ),
-        ("stride time [s]", |s| s.stride_time_s, 3, None),
-    ];
-    for (name, get, digits, paper_value) in figures {
+    for (name, get, digits, paper_value) in FIGURES {
         let mut cells = vec![name.to_string()];
         for (c, w) in CONFIGS.iter().zip(&walks) {
             cells.push(w.summary.as_ref().map_or("-".into(), |s| format!("{:.*}", digits, get(s))));

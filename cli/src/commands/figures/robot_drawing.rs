@@ -75,6 +75,7 @@ const JOINT: &str = "#0d47a1";
 const CONTACT: &str = "#ef6c00";
 
 /// The drawing as SVG text.
+// Long because: the drawing is a list of shapes in the order they are drawn, each a line.
 pub fn svg() -> Result<String> {
     let config = presets::preset("gas-sol")?;
     let model = Model::from_config(&config);
@@ -124,7 +125,7 @@ pub fn svg() -> Result<String> {
     svg.label((h + k) / 2.0, -150.0, 10.0, &format!("thigh {:.0} mm", seg.thigh_length * 1000.0), BODY);
     svg.label((k + a) / 2.0, -150.0, 30.0, &format!("shank {:.0} mm", seg.shank_length * 1000.0), BODY);
     svg.label((ball + tip) / 2.0, 150.0, 28.0, &format!("toe {:.0} mm", seg.toe_length * 1000.0), BODY);
-    let [sol, gas, vas, tendon] = ecowalker_viewer::robot::tendon_ends(&model, near);
+    let [sol, gas, vas, tendon] = ecowalker_viewer::animation::tendon_ends(&model, near);
     let mid = |(p, q): (V2, V2), f: f64| p + (q - p) * f;
     svg.label(mid(sol, 0.5), -130.0, 10.0, "SOL (ankle)", TENDON);
     svg.label(mid(gas, 0.35), -150.0, -30.0, "GAS (knee and ankle)", TENDON);
@@ -192,7 +193,7 @@ fn draw_leg(svg: &mut Svg, model: &Model, p: &[V2; 6], color: &str, weight: f64)
         return;
     }
     let tendon = format!(r#"stroke="{TENDON}" stroke-width="2.5""#);
-    for (from, to) in ecowalker_viewer::robot::tendon_ends(model, *p) {
+    for (from, to) in ecowalker_viewer::animation::tendon_ends(model, *p) {
         svg.line(from, to, &tendon);
     }
     // The toe spring: a coil drawn around the toe joint.

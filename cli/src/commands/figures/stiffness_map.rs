@@ -7,7 +7,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use ecowalker_sweep::evaluate::{Evaluation, PointOutcome, evaluate};
-use ecowalker_sweep::spec::Spec;
+use ecowalker_sweep::sweep_spec::Spec;
 use rayon::prelude::*;
 
 /// A walked point: total stiffness, SOL share, and how it went.

@@ -48,7 +48,7 @@ fn row(dir: &Path, config: &str, objective_name: &str) -> Result<Row> {
         .collect();
     let results = robustness::run(&tuned, &cases, 0, &|_| {}).map_err(anyhow::Error::msg)?;
     Ok(Row {
-        paper: objective(objective_name, &super::walks::preset(config)?),
+        paper: objective(objective_name, &super::paper_walks::preset(config)?),
         tuned: objective(objective_name, &evaluate(&tuned)),
         values,
         perturbed: robustness::tally(&results, Family::Start),
