@@ -214,14 +214,10 @@ fn main() {
     let seed: u64 = args.get(1).map_or(1, |v| v.parse().expect("SEED"));
     let fixed: Vec<String> = args.iter().skip(2).cloned().collect();
     // The start: the defaults, read from the gas-sol file.
-    let base =
-        serde_json::to_value(presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &fixed).unwrap()).unwrap();
+    let base = presets::apply_overrides(&presets::preset("gas-sol").unwrap(), &fixed).unwrap();
     let start = DVector::from_iterator(
         DIMS.len(),
-        DIMS.iter().map(|d| {
-            let (sec, key) = d.key.split_once('.').unwrap();
-            to_unit(d, base[sec][key].as_f64().unwrap()).clamp(0.0, 1.0)
-        }),
+        DIMS.iter().map(|d| to_unit(d, ecowalker_model::keys::get(&base, d.key).unwrap()).clamp(0.0, 1.0)),
     );
     let plan = walks();
     let evaluate_all = |points: &[DVector<f64>]| -> Vec<(f64, Vec<String>, Vec<String>)> {

@@ -33,14 +33,7 @@ fn row(dir: &Path, config: &str, objective_name: &str) -> Result<Row> {
     let path = dir.join(format!("tuned-{config}-{objective_name}.json"));
     let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let tuned = presets::from_json_str(&text).with_context(|| format!("{}", path.display()))?;
-    let value = serde_json::to_value(&tuned)?;
-    let values = BOUNDS
-        .iter()
-        .map(|b| {
-            let (section, key) = b.key.split_once('.').expect("section.key");
-            value[section][key].as_f64().unwrap_or(f64::NAN)
-        })
-        .collect();
+    let values = BOUNDS.iter().map(|b| ecowalker_model::keys::get(&tuned, b.key)).collect::<Result<Vec<f64>, _>>()?;
     let cases: Vec<_> = robustness::cases(&tuned, &SetOptions::default())
         .map_err(anyhow::Error::msg)?
         .into_iter()
