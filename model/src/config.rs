@@ -246,6 +246,38 @@ declare_config! {
             /// Encoder counts per joint revolution used to quantise measured angles (0 = ideal; SOLO:
             /// 20000 x 9).
             encoder_counts_per_joint_rev: f64 = (Protocol, Between(0.0, 1e9)),
+            /// Start of the hip's low-gain window, as a fraction of its leg's oscillator cycle (0 at
+            /// the CPG's phase 0); the window runs to `hip_low_gain_end_cycles`, across 1 if it ends
+            /// before it starts; start = end: no window, the paper's controller.
+            #[serde(default)]
+            hip_low_gain_start_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// End of the hip's low-gain window, fraction of the cycle.
+            #[serde(default)]
+            hip_low_gain_end_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the hip's kp inside its window (1 = unchanged, 0 = no proportional current).
+            #[serde(default = "one")]
+            hip_low_gain_kp_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the hip's kd inside its window (1 = unchanged, 0 = no damping current).
+            #[serde(default = "one")]
+            hip_low_gain_kd_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Start of the knee's low-gain window, as a fraction of its leg's oscillator cycle; the
+            /// window runs to `knee_low_gain_end_cycles`, across 1 if it ends before it starts;
+            /// start = end: no window, the paper's controller.
+            #[serde(default)]
+            knee_low_gain_start_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// End of the knee's low-gain window, fraction of the cycle.
+            #[serde(default)]
+            knee_low_gain_end_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the knee's kp inside its window (1 = unchanged, 0 = no proportional current).
+            #[serde(default = "one")]
+            knee_low_gain_kp_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the knee's kd inside its window (1 = unchanged, 0 = no damping current).
+            #[serde(default = "one")]
+            knee_low_gain_kd_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Length of the smooth (raised-cosine) change of the gains at each edge of a low-gain
+            /// window, inside it, fraction of the cycle (0 = stepped gains).
+            #[serde(default)]
+            gain_transition_cycles: f64 = (Protocol, Between(0.0, 0.5)),
         }
         /// The simulation protocol: steps, duration, start state and the analysis window.
         protocol: ProtocolParams {
@@ -273,6 +305,11 @@ declare_config! {
             command_latency_samples: f64 = (Protocol, Between(0.0, 1000.0)),
         }
     }
+}
+
+/// The default of a factor that leaves a value as it is.
+fn one() -> f64 {
+    1.0
 }
 
 impl Keyed for Config {
@@ -342,6 +379,19 @@ impl Config {
                 k.hip_duty_factor + k.hip_swing_steady
             );
             fail("controller.hip_swing_steady", why);
+        }
+        for (joint, start, end) in [
+            ("hip", k.hip_low_gain_start_cycles, k.hip_low_gain_end_cycles),
+            ("knee", k.knee_low_gain_start_cycles, k.knee_low_gain_end_cycles),
+        ] {
+            let length = (end - start).rem_euclid(1.0);
+            if length > 0.0 && 2.0 * k.gain_transition_cycles > length {
+                let why = format!(
+                    "the {joint}'s low-gain window is {length} cycles long, shorter than its two transitions of gain_transition_cycles = {}",
+                    k.gain_transition_cycles
+                );
+                fail(&format!("controller.{joint}_low_gain_end_cycles"), why);
+            }
         }
         let p = &self.protocol;
         if p.command_latency_samples.fract() != 0.0 {

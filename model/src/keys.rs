@@ -197,7 +197,7 @@ pub fn nearest<T: Keyed>(path: &str) -> Option<&'static str> {
                 strsim::jaro_winkler(path, k.path).max(strsim::jaro_winkler(&field(path), &field(k.path)) - 0.02);
             (score, k.path)
         })
-        .filter(|(score, _)| *score > 0.85)
+        .filter(|(score, k)| *score > 0.85 && *k != path)
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, k)| k)
 }

@@ -38,8 +38,8 @@ pub fn from_json_str(text: &str) -> Result<Config, ConfigError> {
         let base_name = base
             .as_str()
             .ok_or_else(|| ConfigError::Field { path: "base".into(), message: "must be a preset name".into() })?;
-        let base_text = preset_json(base_name).ok_or_else(|| ConfigError::UnknownPreset(base_name.to_string()))?;
-        let mut merged: Value = serde_json::from_str(base_text).map_err(|e| ConfigError::Json(e.to_string()))?;
+        // Over the base as the model reads it (keys its file leaves to their defaults included).
+        let mut merged = serde_json::to_value(preset(base_name)?).map_err(|e| ConfigError::Json(e.to_string()))?;
         merge(&mut merged, value, "")?;
         value = merged;
     }

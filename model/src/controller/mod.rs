@@ -3,6 +3,7 @@
 
 pub mod cpg;
 pub mod pd;
+pub mod schedule;
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -10,6 +11,7 @@ use std::f64::consts::TAU;
 use crate::config::ControllerParams;
 use cpg::CpgParams;
 use pd::PdGains;
+use schedule::GainSchedule;
 
 /// Controller settings in SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,6 +25,8 @@ pub struct ControllerSettings {
     pub startup_ramp: f64,
     /// Share of the amplitudes at the first sample, from which the ramp starts.
     pub startup_fraction: f64,
+    /// The hip's and knee's low-gain windows (empty: the paper's controller).
+    pub schedule: GainSchedule,
 }
 
 impl ControllerSettings {
@@ -46,6 +50,7 @@ impl ControllerSettings {
             initial_phase: [c.left_initial_phase_cycles * TAU, c.right_initial_phase_cycles * TAU],
             startup_ramp: c.startup_ramp_s,
             startup_fraction: c.startup_amplitude_fraction,
+            schedule: GainSchedule::from_config(c),
         }
     }
 }
@@ -108,7 +113,9 @@ impl Controller {
         let references = self.references();
         let error: [f64; 4] = std::array::from_fn(|i| references[i] - measured[i]);
         let currents = std::array::from_fn(|i| {
-            let gains = if i % 2 == 0 { s.hip } else { s.knee };
+            let (gains, window) = if i % 2 == 0 { (s.hip, &s.schedule.hip) } else { (s.knee, &s.schedule.knee) };
+            let (kp, kd) = s.schedule.factors(window, self.state.phase[i / 2] / TAU);
+            let gains = PdGains { kp: gains.kp * kp, kd: gains.kd * kd };
             pd::current(gains, error[i], self.state.previous_error.map(|p| p[i]), s.period)
         });
         (ControllerOutput { currents, references, phases: self.state.phase }, error)

@@ -1,0 +1,109 @@
+//! Phase-scheduled gains: for each of hip and knee, a window of its leg's oscillator cycle in which
+//! the PD gains are scaled (down to zero current), with stepped or raised-cosine transitions. The
+//! paper's controller is the empty schedule: every factor is exactly 1, so its currents are bit for
+//! bit those without a schedule. What the paper proposes as its next step ("switching knee and hip
+//! actuators to low gain control in selected parts of the gait cycle"), docs/model.md.
+
+use std::f64::consts::PI;
+
+use crate::config::ControllerParams;
+
+/// One joint's low-gain window: from `start` to `end` (fractions of the cycle, across 1 when `end`
+/// is before `start`; equal: no window), with `kp` and `kd` multiplied by the scales inside.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GainWindow {
+    pub start: f64,
+    pub end: f64,
+    pub kp_scale: f64,
+    pub kd_scale: f64,
+}
+
+/// Both joints' windows and the length of their transitions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GainSchedule {
+    pub hip: GainWindow,
+    pub knee: GainWindow,
+    /// Length of the change of the gains at each edge, inside the window, fraction of the cycle
+    /// (0 = stepped).
+    pub transition: f64,
+}
+
+impl GainSchedule {
+    pub fn from_config(c: &ControllerParams) -> Self {
+        GainSchedule {
+            hip: GainWindow {
+                start: c.hip_low_gain_start_cycles,
+                end: c.hip_low_gain_end_cycles,
+                kp_scale: c.hip_low_gain_kp_factor,
+                kd_scale: c.hip_low_gain_kd_factor,
+            },
+            knee: GainWindow {
+                start: c.knee_low_gain_start_cycles,
+                end: c.knee_low_gain_end_cycles,
+                kp_scale: c.knee_low_gain_kp_factor,
+                kd_scale: c.knee_low_gain_kd_factor,
+            },
+            transition: c.gain_transition_cycles,
+        }
+    }
+
+    /// The factors (kp, kd) of `window` at `cycle` (the leg's phase as a fraction of its cycle):
+    /// exactly 1 outside the window.
+    pub fn factors(&self, window: &GainWindow, cycle: f64) -> (f64, f64) {
+        let w = self.weight(window, cycle);
+        if w == 0.0 {
+            return (1.0, 1.0);
+        }
+        (1.0 + w * (window.kp_scale - 1.0), 1.0 + w * (window.kd_scale - 1.0))
+    }
+
+    /// How far into the window `cycle` is: 0 outside, 1 inside but for the transitions, which rise
+    /// as a raised cosine over `transition` from each edge.
+    pub fn weight(&self, window: &GainWindow, cycle: f64) -> f64 {
+        let length = (window.end - window.start).rem_euclid(1.0);
+        let into = (cycle - window.start).rem_euclid(1.0);
+        if length == 0.0 || into >= length {
+            return 0.0;
+        }
+        if self.transition <= 0.0 {
+            return 1.0;
+        }
+        let edge = (into.min(length - into) / self.transition).min(1.0);
+        0.5 - 0.5 * crate::trig::cos(PI * edge)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn schedule(start: f64, end: f64, transition: f64) -> GainSchedule {
+        let none = GainWindow { start: 0.0, end: 0.0, kp_scale: 1.0, kd_scale: 1.0 };
+        GainSchedule { hip: none, knee: GainWindow { start, end, kp_scale: 0.0, kd_scale: 0.25 }, transition }
+    }
+
+    #[test]
+    fn a_stepped_window_scales_inside_only_and_may_cross_the_cycles_end() {
+        let s = schedule(0.55, 0.75, 0.0);
+        assert_eq!(s.factors(&s.knee, 0.54), (1.0, 1.0));
+        assert_eq!(s.factors(&s.knee, 0.55), (0.0, 0.25));
+        assert_eq!(s.factors(&s.knee, 0.7), (0.0, 0.25));
+        assert_eq!(s.factors(&s.knee, 0.75), (1.0, 1.0));
+        assert_eq!(s.factors(&s.hip, 0.6), (1.0, 1.0), "the empty window");
+        let across = schedule(0.9, 0.1, 0.0);
+        assert_eq!(across.factors(&across.knee, 0.95), (0.0, 0.25));
+        assert_eq!(across.factors(&across.knee, 0.05), (0.0, 0.25));
+        assert_eq!(across.factors(&across.knee, 0.5), (1.0, 1.0));
+    }
+
+    #[test]
+    fn a_smooth_window_ramps_over_its_transitions() {
+        let s = schedule(0.5, 0.8, 0.05);
+        assert_eq!(s.weight(&s.knee, 0.5), 0.0);
+        assert!((s.weight(&s.knee, 0.525) - 0.5).abs() < 1e-12);
+        assert_eq!(s.weight(&s.knee, 0.6), 1.0);
+        assert!((s.weight(&s.knee, 0.775) - 0.5).abs() < 1e-9);
+        let (kp, kd) = s.factors(&s.knee, 0.525);
+        assert!((kp - 0.5).abs() < 1e-12 && (kd - 0.625).abs() < 1e-12, "{kp} {kd}");
+    }
+}
