@@ -50,6 +50,10 @@ impl GainSchedule {
     /// The factors (kp, kd) of `window` at `cycle` (the leg's phase as a fraction of its cycle):
     /// exactly 1 outside the window.
     pub fn factors(&self, window: &GainWindow, cycle: f64) -> (f64, f64) {
+        // The paper's controller pays nothing for the schedule it does not have.
+        if window.start == window.end {
+            return (1.0, 1.0);
+        }
         let w = self.weight(window, cycle);
         if w == 0.0 {
             return (1.0, 1.0);
