@@ -272,7 +272,7 @@ impl Core for ControllerCore {
     }
 
     fn setup(&self) -> String {
-        let rate = self.params.get("controller.rate_hz");
+        let rate = self.params.current().controller.rate_hz;
         let faults: Vec<String> = FAULTS
             .iter()
             .zip(self.faults)

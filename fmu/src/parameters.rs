@@ -148,9 +148,9 @@ impl ParamValues {
         (param.key().get)(&self.config)
     }
 
-    /// The value of the key `key` now, NaN for a path that names none.
-    pub fn get(&self, key: &str) -> f64 {
-        keys::get(&self.config, key).unwrap_or(f64::NAN)
+    /// The selected configuration with the overrides, as it is now (not validated as a whole).
+    pub fn current(&self) -> &Config {
+        &self.config
     }
 
     /// Sets `param`, checked against its key's range; a refused value is not kept.
@@ -230,11 +230,11 @@ mod tests {
         let mut v = ParamValues::default();
         v.set(k_gas, 2.0).unwrap();
         v.set_configuration(2).unwrap();
-        assert_eq!(v.get("springs.k_gas_n_per_mm"), 2.0);
-        assert_eq!(v.get("springs.k_sol_n_per_mm"), 6.1);
+        assert_eq!(v.current().springs.k_gas_n_per_mm, 2.0);
+        assert_eq!(v.current().springs.k_sol_n_per_mm, 6.1);
         assert_eq!(v.config().unwrap().springs.k_gas_n_per_mm, 2.0);
         let e = v.set(k_gas, -1.0).unwrap_err();
         assert!(e.contains("springs.k_gas_n_per_mm"), "{e}");
-        assert_eq!(v.get("springs.k_gas_n_per_mm"), 2.0, "a refused value is not kept");
+        assert_eq!(v.current().springs.k_gas_n_per_mm, 2.0, "a refused value is not kept");
     }
 }

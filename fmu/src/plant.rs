@@ -444,7 +444,7 @@ impl Core for PlantCore {
     }
 
     fn setup(&self) -> String {
-        let dt = self.params.get("protocol.physics_dt_s");
+        let dt = self.params.current().protocol.physics_dt_s;
         let set: Vec<String> = START_JOINTS
             .iter()
             .zip(self.start.0)

@@ -190,11 +190,20 @@ fn check(what: &'static str, b: &[u8], expected: usize) -> Result<(), DecodeErro
     if b.len() == expected { Ok(()) } else { Err(DecodeError::Length { what, expected, got: b.len() }) }
 }
 
-/// The payload of a packet of `T`.
-fn encode<T: Wire, const N: usize>(x: &T) -> [u8; N] {
-    let mut b = [0; N];
-    x.put(&mut b);
-    b
+/// A packet's `encode` (its payload) and `decode` (its length checked), both from its layout.
+macro_rules! packet {
+    ($name:ident, $size:expr, $what:literal) => {
+        impl $name {
+            pub fn encode(&self) -> [u8; $size] {
+                let mut b = [0; $size];
+                self.put(&mut b);
+                b
+            }
+            pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
+                check($what, b, $size).map(|()| $name::get(b))
+            }
+        }
+    };
 }
 
 /// PC → master board: start a session.
@@ -206,14 +215,7 @@ pub struct Init {
 
 layout!(Init, INIT_SIZE, { version @ 0, session @ 2 });
 
-impl Init {
-    pub fn encode(&self) -> [u8; INIT_SIZE] {
-        encode(self)
-    }
-    pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("init", b, INIT_SIZE).map(|()| Init::get(b))
-    }
-}
+packet!(Init, INIT_SIZE, "init");
 
 /// Master board → PC: session accepted (or the board's own version on a mismatch).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -226,14 +228,7 @@ pub struct Ack {
 
 layout!(Ack, ACK_SIZE, { version @ 0, session @ 2, spi_connected @ 4 });
 
-impl Ack {
-    pub fn encode(&self) -> [u8; ACK_SIZE] {
-        encode(self)
-    }
-    pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("ack", b, ACK_SIZE).map(|()| Ack::get(b))
-    }
-}
+packet!(Ack, ACK_SIZE, "ack");
 
 /// One driver's command (raw fixed-point fields).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -267,14 +262,7 @@ layout!(DriverCommand, DRIVER_CMD_SIZE, {
 
 layout!(Command, COMMAND_SIZE, { session @ 0, drivers @ 2, index @ 170 });
 
-impl Command {
-    pub fn encode(&self) -> [u8; COMMAND_SIZE] {
-        encode(self)
-    }
-    pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("command", b, COMMAND_SIZE).map(|()| Command::get(b))
-    }
-}
+packet!(Command, COMMAND_SIZE, "command");
 
 /// One driver's sensor data (raw fixed-point fields).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -331,14 +319,7 @@ layout!(Sensor, SENSOR_SIZE, {
     last_command_index @ 206,
 });
 
-impl Sensor {
-    pub fn encode(&self) -> [u8; SENSOR_SIZE] {
-        encode(self)
-    }
-    pub fn decode(b: &[u8]) -> Result<Self, DecodeError> {
-        check("sensor", b, SENSOR_SIZE).map(|()| Sensor::get(b))
-    }
-}
+packet!(Sensor, SENSOR_SIZE, "sensor");
 
 /// What a received payload is (the SDK tells them apart by length).
 #[derive(Debug, Clone, PartialEq)]

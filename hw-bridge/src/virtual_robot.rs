@@ -446,7 +446,7 @@ impl<'a> VirtualBoard<'a> {
             sensor.session = self.session.wrapping_add(1).max(1);
         }
         let joint_rates = [out.rates[0][0], out.rates[0][1], out.rates[1][0], out.rates[1][1]];
-        let currents = self.drive_joints(out, &mut sensor);
+        let currents = self.drive_joints(out, &joint_rates, &mut sensor);
         // The power board: the bus feeds the four motors' electrical power and the standby; its
         // energy count sums the raw readings over the board's milliseconds.
         let power = self.motor.standby_power
@@ -476,9 +476,13 @@ impl<'a> VirtualBoard<'a> {
 
     /// Each joint's driver: its current loop (reference plus on-board PD, saturated) on the
     /// encoder's reading, and its part of the sensor packet. Returns the joints' currents.
-    fn drive_joints(&mut self, out: &ecowalker_model::Outputs, sensor: &mut Sensor) -> [f64; 4] {
+    fn drive_joints(
+        &mut self,
+        out: &ecowalker_model::Outputs,
+        joint_rates: &[f64; 4],
+        sensor: &mut Sensor,
+    ) -> [f64; 4] {
         let joint_angles = [out.angles[0][0], out.angles[0][1], out.angles[1][0], out.angles[1][1]];
-        let joint_rates = [out.rates[0][0], out.rates[0][1], out.rates[1][0], out.rates[1][1]];
         let mut currents = [0.0; 4];
         for (k, j) in self.robot.joints.iter().enumerate() {
             let d = &self.command.drivers[j.driver];

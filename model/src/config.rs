@@ -384,7 +384,7 @@ impl Config {
             ("hip", k.hip_low_gain_start_cycles, k.hip_low_gain_end_cycles),
             ("knee", k.knee_low_gain_start_cycles, k.knee_low_gain_end_cycles),
         ] {
-            let length = (end - start).rem_euclid(1.0);
+            let length = crate::controller::schedule::window_length(start, end);
             if length > 0.0 && 2.0 * k.gain_transition_cycles > length {
                 let why = format!(
                     "the {joint}'s low-gain window is {length} cycles long, shorter than its two transitions of gain_transition_cycles = {}",

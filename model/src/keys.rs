@@ -75,9 +75,7 @@ impl Range {
             Range::Between(..) if !v.is_finite() => {
                 Some(format!("{v} must be finite, within the range [{}, {}]", self.bounds().0, self.bounds().1))
             }
-            Range::Between(lo, hi) if !v.is_finite() || v < lo || v > hi => {
-                Some(format!("{v} is outside [{lo}, {hi}]"))
-            }
+            Range::Between(lo, hi) if v < lo || v > hi => Some(format!("{v} is outside [{lo}, {hi}]")),
             Range::Positive if !v.is_finite() || v <= 0.0 => Some(format!("{v} must be positive and finite")),
             Range::NonNegative if !v.is_finite() || v < 0.0 => Some(format!("{v} must be zero or positive and finite")),
             Range::Switch if v != 0.0 && v != 1.0 => Some(format!("{v} must be a switch, true (1) or false (0)")),
@@ -116,10 +114,15 @@ impl<T> Key<T> {
         self.range == Range::Switch
     }
 
+    /// The value in `config` as the configuration's JSON holds it (a number, or a boolean).
+    pub fn json_value(&self, config: &T) -> serde_json::Value {
+        let v = (self.get)(config);
+        if self.is_switch() { serde_json::Value::from(v != 0.0) } else { serde_json::Value::from(v) }
+    }
+
     /// The value in `config` as the configuration's JSON writes it (`4.5`, `0.0`, `true`).
     pub fn value_text(&self, config: &T) -> String {
-        let v = (self.get)(config);
-        if self.is_switch() { (v != 0.0).to_string() } else { serde_json::Value::from(v).to_string() }
+        self.json_value(config).to_string()
     }
 
     /// The range as a reader writes it: `[lo, hi]`, `> 0`, `>= 0`, or `true/false`.
@@ -197,7 +200,7 @@ pub fn nearest<T: Keyed>(path: &str) -> Option<&'static str> {
                 strsim::jaro_winkler(path, k.path).max(strsim::jaro_winkler(&field(path), &field(k.path)) - 0.02);
             (score, k.path)
         })
-        .filter(|(score, k)| *score > 0.85 && *k != path)
+        .filter(|(score, _)| *score > 0.85)
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, k)| k)
 }

@@ -236,10 +236,7 @@ fn parameters(config: crate::config_arg::ConfigArgs, component: Which) -> Result
         } else if let Some((_, deg)) = start.iter().find(|(n, _)| *n == v.name) {
             Some(serde_json::Value::from(*deg))
         } else {
-            ecowalker_model::keys::find::<ecowalker_model::Config>(&v.name).ok().map(|k| {
-                let x = (k.get)(&config);
-                if k.is_switch() { serde_json::Value::from(x != 0.0) } else { serde_json::Value::from(x) }
-            })
+            ecowalker_model::keys::find::<ecowalker_model::Config>(&v.name).ok().map(|k| k.json_value(&config))
         };
         // Fault injection and the like are no configuration's.
         if let Some(value) = value {

@@ -6,16 +6,14 @@
 
 use std::f64::consts::PI;
 
-use crate::config::ControllerParams;
-
 /// One joint's low-gain window: from `start` to `end` (fractions of the cycle, across 1 when `end`
-/// is before `start`; equal: no window), with `kp` and `kd` multiplied by the scales inside.
+/// is before `start`; equal: no window), with `kp` and `kd` multiplied by the factors inside.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GainWindow {
     pub start: f64,
     pub end: f64,
-    pub kp_scale: f64,
-    pub kd_scale: f64,
+    pub kp_factor: f64,
+    pub kd_factor: f64,
 }
 
 /// Both joints' windows and the length of their transitions.
@@ -29,24 +27,6 @@ pub struct GainSchedule {
 }
 
 impl GainSchedule {
-    pub fn from_config(c: &ControllerParams) -> Self {
-        GainSchedule {
-            hip: GainWindow {
-                start: c.hip_low_gain_start_cycles,
-                end: c.hip_low_gain_end_cycles,
-                kp_scale: c.hip_low_gain_kp_factor,
-                kd_scale: c.hip_low_gain_kd_factor,
-            },
-            knee: GainWindow {
-                start: c.knee_low_gain_start_cycles,
-                end: c.knee_low_gain_end_cycles,
-                kp_scale: c.knee_low_gain_kp_factor,
-                kd_scale: c.knee_low_gain_kd_factor,
-            },
-            transition: c.gain_transition_cycles,
-        }
-    }
-
     /// The factors (kp, kd) of `window` at `cycle` (the leg's phase as a fraction of its cycle):
     /// exactly 1 outside the window.
     pub fn factors(&self, window: &GainWindow, cycle: f64) -> (f64, f64) {
@@ -58,15 +38,15 @@ impl GainSchedule {
         if w == 0.0 {
             return (1.0, 1.0);
         }
-        (1.0 + w * (window.kp_scale - 1.0), 1.0 + w * (window.kd_scale - 1.0))
+        (1.0 + w * (window.kp_factor - 1.0), 1.0 + w * (window.kd_factor - 1.0))
     }
 
     /// How far into the window `cycle` is: 0 outside, 1 inside but for the transitions, which rise
     /// as a raised cosine over `transition` from each edge.
     pub fn weight(&self, window: &GainWindow, cycle: f64) -> f64 {
-        let length = (window.end - window.start).rem_euclid(1.0);
+        let length = window_length(window.start, window.end);
         let into = (cycle - window.start).rem_euclid(1.0);
-        if length == 0.0 || into >= length {
+        if into >= length {
             return 0.0;
         }
         if self.transition <= 0.0 {
@@ -77,13 +57,19 @@ impl GainSchedule {
     }
 }
 
+/// The length of the window from `start` to `end` (fractions of the cycle, across 1 when `end` is
+/// before `start`), what the configuration's check and the schedule both read.
+pub fn window_length(start: f64, end: f64) -> f64 {
+    (end - start).rem_euclid(1.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn schedule(start: f64, end: f64, transition: f64) -> GainSchedule {
-        let none = GainWindow { start: 0.0, end: 0.0, kp_scale: 1.0, kd_scale: 1.0 };
-        GainSchedule { hip: none, knee: GainWindow { start, end, kp_scale: 0.0, kd_scale: 0.25 }, transition }
+        let none = GainWindow { start: 0.0, end: 0.0, kp_factor: 1.0, kd_factor: 1.0 };
+        GainSchedule { hip: none, knee: GainWindow { start, end, kp_factor: 0.0, kd_factor: 0.25 }, transition }
     }
 
     #[test]
