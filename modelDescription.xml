@@ -227,7 +227,7 @@
     <ScalarVariable name="stops.knee_max_deg" valueReference="1047" description="Knee flexion limit (assumed). Source: assumed." causality="parameter" variability="fixed">
       <Real unit="deg" start="110" min="-180" max="180"/>
     </ScalarVariable>
-    <ScalarVariable name="stops.knee_min_deg" valueReference="1048" description="Knee limit at full extension (assumed, calibrated: 5 deg, the upper bound of the 0-5 deg search box; docs/calibration.md). Source: assumed, calibrated." causality="parameter" variability="fixed">
+    <ScalarVariable name="stops.knee_min_deg" valueReference="1048" description="Knee limit at full extension: a fitted value, not the straight knee (0), 5 deg, on the upper bound of the 0-5 deg box of the search that chose the defaults (docs/calibration.md). Source: assumed, calibrated." causality="parameter" variability="fixed">
       <Real unit="deg" start="5" min="-180" max="180"/>
     </ScalarVariable>
     <ScalarVariable name="stops.stiffness_nm_per_rad" valueReference="1049" description="Stop stiffness (assumed). Source: assumed, calibrated." causality="parameter" variability="fixed">

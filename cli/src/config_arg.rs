@@ -9,8 +9,9 @@ use ecowalker_model::{Config, presets};
 /// Configuration selection shared by the commands.
 #[derive(ClapArgs, Debug, Clone)]
 pub struct ConfigArgs {
-    /// A paper configuration (gas-sol, sol, gas) or a JSON file (whole, or partial with "base": "sol").
-    /// Default: gas-sol (for `analyze`: the configuration saved beside the recording, if any).
+    /// A paper configuration (gas-sol, sol, gas), one with a built-in gain schedule
+    /// (sol+passive-knee-flexion; passive-knee-flexion alone is gas-sol's) or a JSON file (whole,
+    /// or partial with "base": "sol"). Default: gas-sol (for `analyze`: the configuration saved beside the recording, if any).
     #[arg(long)]
     pub config: Option<String>,
     /// Override one parameter, e.g. --set springs.k_sol_n_per_mm=5.0 (repeatable).
@@ -26,7 +27,7 @@ impl ConfigArgs {
             (None, Some(path)) => path.display().to_string(),
             (None, None) => "gas-sol".to_string(),
         };
-        let base = if presets::preset_json(&name).is_some() {
+        let base = if presets::is_builtin(&name) {
             presets::preset(&name)?
         } else if name.ends_with(".json") || Path::new(&name).exists() {
             let text = std::fs::read_to_string(&name)

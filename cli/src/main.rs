@@ -89,6 +89,13 @@ enum Command {
         ecowalker robustness                                # the whole set, 291 walks\n  \
         ecowalker robustness --configs sol --quick --json robustness.json")]
     Robustness(commands::robustness::Args),
+    /// Compare the paper's controller (the CPG holds the knee through stance) with a gain schedule
+    /// (passive knee flexion initiation) on each configuration: speed, CoT, gait events, momentum
+    /// changes, human-likeness and robustness.
+    #[command(after_help = "Examples:\n  \
+        ecowalker compare                                   # three configurations, 588 walks\n  \
+        ecowalker compare --configs sol --quick --json compare.json")]
+    Compare(commands::compare::Args),
     /// Print a generated table of the README or the docs (results, Table IV's errors, robustness,
     /// step, tuning, parameters) as Markdown; --check FILE fails when a table of FILE is stale,
     /// --update FILE rewrites them. A maintainer's command: hidden from the help.
@@ -152,6 +159,7 @@ fn main() -> ExitCode {
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Tune(a) => commands::tune::run(a),
         Command::Robustness(a) => commands::robustness::run(a),
+        Command::Compare(a) => commands::compare::run(a),
         Command::Figures(a) => commands::figures::run(a, &<Cli as clap::CommandFactory>::command()),
         Command::Human(a) => commands::human::run(a),
         Command::Stability(a) => commands::stability::run(a),

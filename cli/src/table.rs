@@ -34,16 +34,36 @@ pub struct PaperJson {
     pub cot_net: f64,
     pub ankle_power_amplification: f64,
     pub total_power_w: f64,
+    /// Every figure the paper states beside the walk's, each fitted or predicted.
+    pub comparisons: Vec<Comparison>,
 }
 
-impl From<PaperResults> for PaperJson {
-    fn from(p: PaperResults) -> Self {
+/// One of the paper's figures beside the walk's.
+#[derive(Serialize)]
+pub struct Comparison {
+    pub figure: &'static str,
+    pub paper: f64,
+    pub simulated: Option<f64>,
+    pub standing: paper::Standing,
+}
+
+impl PaperJson {
+    fn new(p: PaperResults, summary: Option<&Summary>) -> Self {
         PaperJson {
             speed_mps: p.speed_mps,
             cot_total: p.cot_total,
             cot_net: p.cot_net,
             ankle_power_amplification: p.ankle_power_amplification,
             total_power_w: p.total_power_w,
+            comparisons: paper::FIGURES
+                .iter()
+                .map(|f| Comparison {
+                    figure: f.key,
+                    paper: (f.paper)(&p),
+                    simulated: summary.map(f.model),
+                    standing: f.standing,
+                })
+                .collect(),
         }
     }
 }
@@ -73,7 +93,7 @@ pub fn summary_json<'a>(
         cycles: summary.map_or(0, |s| s.cycles),
         analysis: summary,
         analysis_error: error,
-        paper: paper_for(config).map(PaperJson::from),
+        paper: paper_for(config).map(|p| PaperJson::new(p, summary)),
     }
 }
 
@@ -154,21 +174,33 @@ fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
     let p = paper_for(config);
     let modified = p.is_none() && paper::results(&config.name).is_some();
     let config = config.name.as_str();
-    let paper = |f: fn(&PaperResults) -> f64, digits: usize| {
-        p.as_ref().map_or("-".to_string(), |p| format!("{:.*}", digits, f(p)))
-    };
     let title = if modified { format!("EcoWalker {config} (modified)") } else { format!("EcoWalker {config}") };
-    outln!("{title:<38} {:>10} {:>10}", "simulated", if p.is_some() { "paper" } else { "" })?;
+    let (paper_head, fit_head) = if p.is_some() { ("paper", "defaults") } else { ("", "") };
+    outln!("{title:<38} {:>10} {paper_head:>10} {fit_head:>10}", "simulated")?;
     if modified {
         outln!("(not the paper's {config} as it is: its Table IV values are not comparable and not shown)")?;
     }
-    outln!("{:-<60}", "")?;
+    outln!("{:-<71}", "")?;
     let row = |name: &str, v: f64, digits: usize, pv: String| outln!("{name:<38} {v:>10.digits$} {pv:>10}");
-    row("ankle power amplification [-]", s.ankle_power_amplification, 2, paper(|p| p.ankle_power_amplification, 2))?;
-    row("walking speed [m/s]", s.speed_mps, 3, paper(|p| p.speed_mps, 2))?;
-    row("total positive-power CoT [-]", s.cot_total, 2, paper(|p| p.cot_total, 2))?;
-    row("net positive-power CoT [-]", s.cot_net, 2, paper(|p| p.cot_net, 2))?;
-    row("total power [W]", s.mean_power_w, 1, paper(|p| p.total_power_w, 0))?;
+    // A figure the paper states: its value, and whether the defaults were fitted to it or the model
+    // predicts it (docs/results.md#what-the-model-predicts).
+    let stated = |key: &str, v: f64, digits: usize| {
+        let f = paper::figure(key).expect("a figure of paper::FIGURES");
+        match &p {
+            Some(p) => outln!(
+                "{:<38} {v:>10.digits$} {:>10} {:>10}",
+                f.label,
+                format!("{:.*}", f.digits, (f.paper)(p)),
+                f.standing.name()
+            ),
+            None => outln!("{:<38} {v:>10.digits$} {:>10}", f.label, "-"),
+        }
+    };
+    stated("ankle_power_amplification", s.ankle_power_amplification, 2)?;
+    stated("speed_mps", s.speed_mps, 3)?;
+    stated("cot_total", s.cot_total, 2)?;
+    stated("cot_net", s.cot_net, 2)?;
+    stated("mean_power_w", s.mean_power_w, 1)?;
     row("motor power [W]", s.mean_motor_power_w, 1, "-".into())?;
     if s.power_source == PowerSource::Bus {
         // The headline figures above are the power board's; the motor equation's beside them.
@@ -178,34 +210,23 @@ fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
         row("net CoT, motor equation [-]", m.cot_net, 2, "-".into())?;
         row("total power, motor equation [W]", m.mean_power_w, 1, "-".into())?;
     }
-    row(
-        "push-off ankle power peak [% cycle]",
-        s.positive_ankle_power_peak_percent,
-        0,
-        paper(|p| p.positive_peak_percent, 1),
-    )?;
-    row(
-        "storage ankle power peak [% cycle]",
-        s.negative_ankle_power_peak_percent,
-        0,
-        paper(|p| p.negative_peak_percent, 1),
-    )?;
+    stated("positive_ankle_power_peak_percent", s.positive_ankle_power_peak_percent, 0)?;
+    stated("negative_ankle_power_peak_percent", s.negative_ankle_power_peak_percent, 0)?;
     row("push-off ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into())?;
     row("storage ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into())?;
     row("swing ankle power peak [W] (apart)", s.swing_ankle_power_peak_w, 2, "-".into())?;
     row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into())?;
-    row(
-        "knee flexion at push-off start [deg]",
-        s.knee_at_push_off_start_deg,
-        1,
-        paper(|p| p.knee_at_push_off_start_deg, 0),
-    )?;
-    row(
-        "ankle DF as the knee flexes [deg]",
-        s.ankle_at_knee_flexion_start_deg,
-        1,
-        paper(|p| p.ankle_at_knee_flexion_start_deg, 0),
-    )?;
+    stated("knee_at_push_off_start_deg", s.knee_at_push_off_start_deg, 1)?;
+    stated("ankle_at_knee_flexion_start_deg", s.ankle_at_knee_flexion_start_deg, 1)?;
+    stated("ankle_dorsiflexion_after_knee_flexion_deg", s.ankle_dorsiflexion_after_knee_flexion_deg, 1)?;
+    row("ankle plantarflexion onset [% cycle]", s.ankle_plantarflexion_onset_percent, 0, "-".into())?;
+    row("knee flexion onset [% cycle]", s.knee_flexion_onset_percent, 0, "-".into())?;
+    row("other foot's touch-down [% cycle]", s.other_touch_down_percent, 1, "-".into())?;
+    if let Some(t) = &s.step_transition {
+        row("double support [% cycle] (< 0: none)", t.double_support_percent, 1, "-".into())?;
+        row("trailing leg momentum change [kg m/s]", t.trailing_leg_momentum_change_kg_mps, 3, "-".into())?;
+        row("robot momentum change [kg m/s]", t.com_momentum_change_kg_mps, 3, "-".into())?;
+    }
     row("stride time [s]", s.stride_time_s, 3, "1.00".into())?;
     row("stride length [m]", s.stride_length_m, 3, "-".into())?;
     row("cadence [steps/min]", s.cadence_steps_per_min, 1, "120.0".into())?;

@@ -1,6 +1,6 @@
 //! EcoWalkerController: the paper's CPG and PD law as a co-simulation component, sampled at
 //! `controller.rate_hz`. Inputs: the measured hip and knee angles; outputs: the four motor current
-//! commands, the four reference angles and the two oscillator phases.
+//! commands, the four reference angles, the two oscillator phases and the gain schedule's factors.
 //!
 //! Timing: samples fall at `start + k T`; a sample is taken when a measurement arrives, as on the
 //! robot's computer. At a sample instant, once the angles have been set, the current commands are
@@ -96,6 +96,17 @@ impl Table {
                 .describe(format!("{} oscillator phase, in [0, 2 pi)", side.name()));
             v.depends_on = angles.clone();
             out(&mut variables, v);
+        }
+        for &(side, joint) in &MOTORS {
+            for (name, gain) in [(channels::kp_factor(side, joint), "kp"), (channels::kd_factor(side, joint), "kd")] {
+                let mut v = Variable::real(name, 0, Causality::Output, None).describe(format!(
+                    "The gain schedule's factor on the {} {} motor's {gain} at this sample (1: the paper's gain)",
+                    side.name(),
+                    joint.name()
+                ));
+                v.depends_on = angles.clone();
+                out(&mut variables, v);
+            }
         }
         let component = Component::new(
             MODEL_IDENTIFIER,
@@ -209,6 +220,10 @@ impl Core for ControllerCore {
             Some(i @ 0..4) => Ok(out.currents[i as usize]),
             Some(i @ 4..8) => Ok(out.references[i as usize - 4]),
             Some(i @ 8..10) => Ok(out.phases[i as usize - 8]),
+            Some(i @ 10..18) => {
+                let (m, k) = ((i as usize - 10) / 2, i % 2);
+                Ok(if k == 0 { out.kp_factors[m] } else { out.kd_factors[m] })
+            }
             _ => Err(format!("unknown value reference {vr}")),
         }
     }
@@ -323,7 +338,9 @@ impl Core for ControllerCore {
             .u8(u8::from(self.measured_now))
             .f64s(&self.faults);
         match &self.held {
-            Some(o) => w.u8(1).f64s(&o.currents).f64s(&o.references).f64s(&o.phases),
+            Some(o) => {
+                w.u8(1).f64s(&o.currents).f64s(&o.references).f64s(&o.phases).f64s(&o.kp_factors).f64s(&o.kd_factors)
+            }
             None => w.u8(0),
         };
         match &self.built {
@@ -350,7 +367,13 @@ impl Core for ControllerCore {
         let measured_now = r.u8()? != 0;
         let faults = r.f64s::<2>()?;
         let held = if r.u8()? == 1 {
-            Some(ControllerOutput { currents: r.f64s::<4>()?, references: r.f64s::<4>()?, phases: r.f64s::<2>()? })
+            Some(ControllerOutput {
+                currents: r.f64s::<4>()?,
+                references: r.f64s::<4>()?,
+                phases: r.f64s::<2>()?,
+                kp_factors: r.f64s::<4>()?,
+                kd_factors: r.f64s::<4>()?,
+            })
         } else {
             None
         };

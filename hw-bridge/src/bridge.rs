@@ -80,6 +80,8 @@ fn recording_columns(robot: &Robot) -> Vec<String> {
         v.push(channels::current(side, joint));
         v.push(channels::current_command(side, joint));
         v.push(channels::power(side, joint));
+        v.push(channels::kp_factor(side, joint));
+        v.push(channels::kd_factor(side, joint));
     }
     v.push(channels::TOTAL_POWER.into());
     for side in ecowalker_model::conventions::Side::BOTH {
@@ -92,12 +94,22 @@ fn recording_columns(robot: &Robot) -> Vec<String> {
     v
 }
 
+/// How many of the controller FMU's outputs the bridge reads: the four current commands, the four
+/// references, the two phases, and each motor's kp and kd factors.
+const OUTPUTS: usize = 18;
+
+/// Motor `k`'s gain-schedule factors (kp, kd) among the controller FMU's outputs.
+fn gain_factors(outs: &[f64; OUTPUTS], k: usize) -> [f64; 2] {
+    [outs[10 + 2 * k], outs[11 + 2 * k]]
+}
+
 /// One recorded row, in the order of [`recording_columns`].
 struct RowValues<'a> {
     t: f64,
     sensed: &'a [f64],
-    /// Per motor: angle, rate, reference, measured current, commanded current, electrical power.
-    motors: [[f64; 6]; 4],
+    /// Per motor: angle, rate, reference, measured current, commanded current, electrical power,
+    /// the gain schedule's kp and kd factors.
+    motors: [[f64; 8]; 4],
     total_power: f64,
     phases: [f64; 2],
     bus: [f64; 4],
@@ -243,7 +255,9 @@ pub fn run(
         .map(|&(s, j)| channels::current_command(s, j))
         .chain(MOTORS.iter().map(|&(s, j)| channels::reference(s, j)))
         .chain(ecowalker_model::conventions::Side::BOTH.iter().map(|&s| channels::cpg_phase(s)))
+        .chain(MOTORS.iter().flat_map(|&(s, j)| [channels::kp_factor(s, j), channels::kd_factor(s, j)]))
         .collect();
+    debug_assert_eq!(out_names.len(), OUTPUTS);
     let out_vrs: Vec<u32> = out_names.iter().map(|n| ctrl.vr(n)).collect::<Result<_, _>>()?;
     ctrl.initialize(0.0, None)?;
     settings.verify(&mut ctrl)?;
@@ -309,7 +323,7 @@ fn walk(
         board_ms: 0,
         sensed: vec![0.0; robot.sensors.len()],
         angles: [0.0; 4],
-        outs: [0.0; 10],
+        outs: [0.0; OUTPUTS],
         bus: [f64::NAN; 4],
     };
     let ending = match enable(&mut board, robot, &mut buf, timeout) {
@@ -418,7 +432,10 @@ fn safe_stop(
                 t: last.board_ms as f64 * 1e-3,
                 sensed: &last.sensed,
                 // Zero current: no motor power, the references as they were.
-                motors: std::array::from_fn(|k| [last.angles[k], 0.0, last.outs[4 + k], 0.0, 0.0, 0.0]),
+                motors: std::array::from_fn(|k| {
+                    let [kp, kd] = gain_factors(&last.outs, k);
+                    [last.angles[k], 0.0, last.outs[4 + k], 0.0, 0.0, 0.0, kp, kd]
+                }),
                 total_power: model.motor.standby_power,
                 phases: [last.outs[8], last.outs[9]],
                 bus: last.bus,
@@ -469,7 +486,7 @@ struct Last {
     board_ms: u64,
     sensed: Vec<f64>,
     angles: [f64; 4],
-    outs: [f64; 10],
+    outs: [f64; OUTPUTS],
     /// The power board's bus voltage, current, power and energy (NaN without one).
     bus: [f64; 4],
 }
@@ -689,8 +706,8 @@ impl Loop<'_> {
 
     /// The controller FMU's currents for `angles`, and all its outputs (currents, references,
     /// phases); non-finite outputs end the walk.
-    fn decide(&mut self, angles: &[f64; 4]) -> Result<([f64; 4], [f64; 10]), Ending> {
-        let mut outs = [0.0; 10];
+    fn decide(&mut self, angles: &[f64; 4]) -> Result<([f64; 4], [f64; OUTPUTS]), Ending> {
+        let mut outs = [0.0; OUTPUTS];
         self.ctrl.set_reals(self.angle_vrs, angles).map_err(|e| Ending::Safety(e.to_string()))?;
         self.ctrl.get_reals(self.out_vrs, &mut outs).map_err(|e| Ending::Safety(e.to_string()))?;
         let currents = [outs[0], outs[1], outs[2], outs[3]];
@@ -701,11 +718,12 @@ impl Loop<'_> {
     }
 
     /// The recording's row of this cycle.
-    fn record(&mut self, r: &Readings, currents: &[f64; 4], outs: &[f64; 10], board_ms: u64, last: &mut Last) {
-        let motors: [[f64; 6]; 4] = std::array::from_fn(|k| {
+    fn record(&mut self, r: &Readings, currents: &[f64; 4], outs: &[f64; OUTPUTS], board_ms: u64, last: &mut Last) {
+        let motors: [[f64; 8]; 4] = std::array::from_fn(|k| {
             let i = self.robot.joints[k].joint_current(r.iq[k]);
             let p = actuation::electrical_power(&self.model.motor, i, r.rates[k]);
-            [r.angles[k], r.rates[k], outs[4 + k], i, currents[k], p]
+            let [kp, kd] = gain_factors(outs, k);
+            [r.angles[k], r.rates[k], outs[4 + k], i, currents[k], p, kp, kd]
         });
         RowValues {
             t: board_ms as f64 * 1e-3,

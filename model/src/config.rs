@@ -134,8 +134,9 @@ declare_config! {
             hip_min_deg: f64 = (Assumed, Between(-180.0, 180.0)),
             /// Hip flexion limit (assumed).
             hip_max_deg: f64 = (Assumed, Between(-180.0, 180.0)),
-            /// Knee limit at full extension (assumed, calibrated: 5 deg, the upper bound of the 0-5 deg
-            /// search box; docs/calibration.md).
+            /// Knee limit at full extension: a fitted value, not the straight knee (0), 5 deg, on the
+            /// upper bound of the 0-5 deg box of the search that chose the defaults
+            /// (docs/calibration.md).
             knee_min_deg: f64 = (Calibrated, Between(-180.0, 180.0)),
             /// Knee flexion limit (assumed).
             knee_max_deg: f64 = (Assumed, Between(-180.0, 180.0)),
@@ -274,6 +275,32 @@ declare_config! {
             /// Factor on the knee's kd inside its window (1 = unchanged, 0 = no damping current).
             #[serde(default = "one")]
             knee_low_gain_kd_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Start of the hip's second low-gain window, fraction of the cycle (as the first; it may
+            /// not overlap the first; start = end: none).
+            #[serde(default)]
+            hip_low_gain_2_start_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// End of the hip's second low-gain window, fraction of the cycle.
+            #[serde(default)]
+            hip_low_gain_2_end_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the hip's kp inside its second window.
+            #[serde(default = "one")]
+            hip_low_gain_2_kp_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the hip's kd inside its second window.
+            #[serde(default = "one")]
+            hip_low_gain_2_kd_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Start of the knee's second low-gain window, fraction of the cycle (as the first; it may
+            /// not overlap the first; start = end: none).
+            #[serde(default)]
+            knee_low_gain_2_start_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// End of the knee's second low-gain window, fraction of the cycle.
+            #[serde(default)]
+            knee_low_gain_2_end_cycles: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the knee's kp inside its second window.
+            #[serde(default = "one")]
+            knee_low_gain_2_kp_factor: f64 = (Protocol, Between(0.0, 1.0)),
+            /// Factor on the knee's kd inside its second window.
+            #[serde(default = "one")]
+            knee_low_gain_2_kd_factor: f64 = (Protocol, Between(0.0, 1.0)),
             /// Length of the smooth (raised-cosine) change of the gains at each edge of a low-gain
             /// window, inside it, fraction of the cycle (0 = stepped gains).
             #[serde(default)]
@@ -346,7 +373,8 @@ impl Config {
     }
 
     /// The checks of keys against each other: the sole's arc, each stop's min below its max, the
-    /// hip's duty factor and steady part, the physics step dividing the controller period.
+    /// hip's duty factor and steady part, the gain schedule's windows, the physics step dividing
+    /// the controller period.
     fn check_together(&self, errors: &mut Vec<(String, String)>) {
         let mut fail = |key: &str, why: String| errors.push((key.to_string(), why));
         let b = &self.body;
@@ -380,19 +408,7 @@ impl Config {
             );
             fail("controller.hip_swing_steady", why);
         }
-        for (joint, start, end) in [
-            ("hip", k.hip_low_gain_start_cycles, k.hip_low_gain_end_cycles),
-            ("knee", k.knee_low_gain_start_cycles, k.knee_low_gain_end_cycles),
-        ] {
-            let length = crate::controller::schedule::window_length(start, end);
-            if length > 0.0 && 2.0 * k.gain_transition_cycles > length {
-                let why = format!(
-                    "the {joint}'s low-gain window is {length} cycles long, shorter than its two transitions of gain_transition_cycles = {}",
-                    k.gain_transition_cycles
-                );
-                fail(&format!("controller.{joint}_low_gain_end_cycles"), why);
-            }
-        }
+        check_schedule(k, &mut fail);
         let p = &self.protocol;
         if p.command_latency_samples.fract() != 0.0 {
             fail("protocol.command_latency_samples", "must be a whole number of samples".into());
@@ -406,6 +422,46 @@ impl Config {
                 );
                 fail("protocol.physics_dt_s", why);
             }
+        }
+    }
+}
+
+/// The gain schedule's checks: each window at least as long as its two transitions, a joint's
+/// second window apart from its first.
+fn check_schedule(k: &ControllerParams, fail: &mut impl FnMut(&str, String)) {
+    for (joint, windows) in [
+        (
+            "hip",
+            [
+                (k.hip_low_gain_start_cycles, k.hip_low_gain_end_cycles),
+                (k.hip_low_gain_2_start_cycles, k.hip_low_gain_2_end_cycles),
+            ],
+        ),
+        (
+            "knee",
+            [
+                (k.knee_low_gain_start_cycles, k.knee_low_gain_end_cycles),
+                (k.knee_low_gain_2_start_cycles, k.knee_low_gain_2_end_cycles),
+            ],
+        ),
+    ] {
+        for (n, &(start, end)) in windows.iter().enumerate() {
+            let length = crate::controller::schedule::window_length(start, end);
+            let which = if n == 0 { "" } else { "2_" };
+            if length > 0.0 && 2.0 * k.gain_transition_cycles > length {
+                let why = format!(
+                    "the {joint}'s low-gain window is {length} cycles long, shorter than its two transitions of gain_transition_cycles = {}",
+                    k.gain_transition_cycles
+                );
+                fail(&format!("controller.{joint}_low_gain_{which}end_cycles"), why);
+            }
+        }
+        let [(a0, a1), (b0, b1)] = windows;
+        if crate::controller::schedule::windows_overlap((a0, a1), (b0, b1)) {
+            let why = format!(
+                "the {joint}'s second low-gain window {b0}-{b1} overlaps its first {a0}-{a1} (fractions of the cycle)"
+            );
+            fail(&format!("controller.{joint}_low_gain_2_start_cycles"), why);
         }
     }
 }

@@ -5,7 +5,9 @@ use thiserror::Error;
 /// Why a configuration could not be built.
 #[derive(Debug, Error)]
 pub enum ConfigError {
-    #[error("unknown configuration `{0}` (known: gas-sol, sol, gas, or a path to a .json file)")]
+    #[error(
+        "unknown configuration `{0}` (known: gas-sol, sol, gas, each with a gain schedule as `sol+passive-knee-flexion` (alone: over gas-sol), or a path to a .json file)"
+    )]
     UnknownPreset(String),
     #[error("malformed configuration JSON: {0}")]
     Json(String),

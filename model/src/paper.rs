@@ -1,4 +1,10 @@
-//! The paper's reported results (Table IV and text), for comparison tables.
+//! The paper's reported results (Table IV and text), for comparison tables, and which of them the
+//! model's adopted defaults were fitted to (docs/calibration.md, the `rocker-sym` search) and which
+//! it predicts.
+
+use serde::Serialize;
+
+use crate::analysis::Summary;
 
 /// Table IV of the paper for one configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,11 +22,15 @@ pub struct PaperResults {
     pub knee_at_push_off_start_deg: f64,
     /// Ankle dorsiflexion at which the knee starts flexing, deg (text: GAS 8, the others 18-20).
     pub ankle_at_knee_flexion_start_deg: f64,
+    /// How much further the ankle dorsiflexes after the knee starts flexing, deg (text: in SOL the
+    /// ankle plantarflexes as soon as the knee flexes, 0; GAS+SOL and GAS 5 and 10 more). It does not
+    /// depend on where the ankle's zero is.
+    pub ankle_dorsiflexion_after_knee_flexion_deg: f64,
 }
 
 /// The paper's results for a preset name, if it is one of the three.
 pub fn results(name: &str) -> Option<PaperResults> {
-    let r = |a, v, c, n, p, pp, np, kp, ak| PaperResults {
+    let r = |a, v, c, n, p, pp, np, kp, ak, after| PaperResults {
         ankle_power_amplification: a,
         speed_mps: v,
         cot_total: c,
@@ -30,11 +40,141 @@ pub fn results(name: &str) -> Option<PaperResults> {
         negative_peak_percent: np,
         knee_at_push_off_start_deg: kp,
         ankle_at_knee_flexion_start_deg: ak,
+        ankle_dorsiflexion_after_knee_flexion_deg: after,
     };
     match name {
-        "gas-sol" => Some(r(2.73, 0.55, 1.50, 0.74, 18.0, 54.5, 50.5, 15.0, 19.0)),
-        "sol" => Some(r(5.16, 0.57, 1.47, 0.68, 17.0, 54.5, 40.0, 5.0, 19.0)),
-        "gas" => Some(r(0.50, 0.35, 2.93, 1.63, 20.0, 54.5, 50.5, 20.0, 8.0)),
+        "gas-sol" => Some(r(2.73, 0.55, 1.50, 0.74, 18.0, 54.5, 50.5, 15.0, 19.0, 5.0)),
+        "sol" => Some(r(5.16, 0.57, 1.47, 0.68, 17.0, 54.5, 40.0, 5.0, 19.0, 0.0)),
+        "gas" => Some(r(0.50, 0.35, 2.93, 1.63, 20.0, 54.5, 50.5, 20.0, 8.0, 10.0)),
         _ => None,
     }
 }
+
+/// Whether the adopted defaults were fitted to a figure or the model predicts it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Standing {
+    /// A target of the search that chose the assumed values' defaults (`rocker-sym`,
+    /// `sweeps/calibration/twin-targets-rocker-sym.json`).
+    Fitted,
+    /// Never scored by that search: what the model predicts.
+    Predicted,
+}
+
+impl Standing {
+    pub fn name(self) -> &'static str {
+        match self {
+            Standing::Fitted => "fitted",
+            Standing::Predicted => "predicted",
+        }
+    }
+}
+
+/// One of the paper's figures of a configuration's walk, beside the model's.
+#[derive(Debug, Clone, Copy)]
+pub struct Figure {
+    /// What it is, with its unit.
+    pub label: &'static str,
+    /// The summary's (and the paper results') field.
+    pub key: &'static str,
+    pub digits: usize,
+    pub paper: fn(&PaperResults) -> f64,
+    pub model: fn(&Summary) -> f64,
+    pub standing: Standing,
+}
+
+/// Every figure the paper states for each configuration's walk, in Table IV's order then the text's.
+/// The stride time (1 s) is the CPG's frequency, set, not a result; the 1/3 of the body weight the
+/// springs hold at 15 deg of dorsiflexion is a design value of the springs (docs/model.md).
+pub const FIGURES: [Figure; 10] = [
+    Figure {
+        label: "ankle power amplification",
+        key: "ankle_power_amplification",
+        digits: 2,
+        paper: |p| p.ankle_power_amplification,
+        model: |s| s.ankle_power_amplification,
+        standing: Standing::Fitted,
+    },
+    Figure {
+        label: "walking speed [m/s]",
+        key: "speed_mps",
+        digits: 2,
+        paper: |p| p.speed_mps,
+        model: |s| s.speed_mps,
+        standing: Standing::Fitted,
+    },
+    Figure {
+        label: "total positive-power CoT",
+        key: "cot_total",
+        digits: 2,
+        paper: |p| p.cot_total,
+        model: |s| s.cot_total,
+        standing: Standing::Fitted,
+    },
+    Figure {
+        label: "net positive-power CoT",
+        key: "cot_net",
+        digits: 2,
+        paper: |p| p.cot_net,
+        model: |s| s.cot_net,
+        standing: Standing::Fitted,
+    },
+    Figure {
+        label: "total power [W]",
+        key: "mean_power_w",
+        digits: 0,
+        paper: |p| p.total_power_w,
+        model: |s| s.mean_power_w,
+        standing: Standing::Fitted,
+    },
+    Figure {
+        label: "push-off ankle power peak [% cycle]",
+        key: "positive_ankle_power_peak_percent",
+        digits: 1,
+        paper: |p| p.positive_peak_percent,
+        model: |s| s.positive_ankle_power_peak_percent,
+        standing: Standing::Fitted,
+    },
+    Figure {
+        label: "storage ankle power peak [% cycle]",
+        key: "negative_ankle_power_peak_percent",
+        digits: 1,
+        paper: |p| p.negative_peak_percent,
+        model: |s| s.negative_ankle_power_peak_percent,
+        standing: Standing::Predicted,
+    },
+    Figure {
+        label: "knee flexion at push-off start [deg]",
+        key: "knee_at_push_off_start_deg",
+        digits: 0,
+        paper: |p| p.knee_at_push_off_start_deg,
+        model: |s| s.knee_at_push_off_start_deg,
+        standing: Standing::Fitted,
+    },
+    Figure {
+        label: "ankle DF at knee flexion onset [deg]",
+        key: "ankle_at_knee_flexion_start_deg",
+        digits: 0,
+        paper: |p| p.ankle_at_knee_flexion_start_deg,
+        model: |s| s.ankle_at_knee_flexion_start_deg,
+        standing: Standing::Predicted,
+    },
+    Figure {
+        label: "further DF after knee flexion [deg]",
+        key: "ankle_dorsiflexion_after_knee_flexion_deg",
+        digits: 0,
+        paper: |p| p.ankle_dorsiflexion_after_knee_flexion_deg,
+        model: |s| s.ankle_dorsiflexion_after_knee_flexion_deg,
+        standing: Standing::Predicted,
+    },
+];
+
+/// The figure whose summary field is `key`.
+pub fn figure(key: &str) -> Option<&'static Figure> {
+    FIGURES.iter().find(|f| f.key == key)
+}
+
+/// The paper's one figure across configurations: in GAS the knee starts flexing at about 12 deg less
+/// ankle dorsiflexion than in GAS+SOL and SOL (8 against about 20 deg), independent of the ankle's
+/// zero; predicted. GAS's figure less the mean of the other two's, deg.
+pub const GAS_KNEE_FLEXION_DF_DIFFERENCE_DEG: f64 = -12.0;

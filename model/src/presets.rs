@@ -3,6 +3,9 @@
 //! A user's JSON file is either a whole configuration, or a partial one with `"base": "gas-sol"`
 //! (or `sol`, `gas`) whose keys replace the base's. `--set section.key=value` overrides one key
 //! ([`crate::keys`] checks it).
+//!
+//! A named gain schedule (`model/configs/schedules/`) holds controller keys only; `sol+NAME` is the
+//! configuration `sol` with that schedule, and `NAME` alone is `gas-sol+NAME`.
 
 use serde_json::Value;
 
@@ -23,10 +26,44 @@ pub fn preset_json(name: &str) -> Option<&'static str> {
     }
 }
 
-/// A built-in configuration by name.
+/// The names of the built-in gain schedules.
+pub const SCHEDULE_NAMES: [&str; 1] = ["passive-knee-flexion"];
+
+/// The JSON text of a built-in gain schedule (controller keys over any configuration).
+pub fn schedule_json(name: &str) -> Option<&'static str> {
+    match name {
+        "passive-knee-flexion" => Some(include_str!("../configs/schedules/passive-knee-flexion.json")),
+        _ => None,
+    }
+}
+
+/// Whether `name` names a built-in configuration: a paper configuration, a schedule, or
+/// `configuration+schedule`.
+pub fn is_builtin(name: &str) -> bool {
+    split_schedule(name).is_some()
+}
+
+/// The paper configuration and the schedule (if any) a built-in name stands for.
+fn split_schedule(name: &str) -> Option<(&str, Option<&str>)> {
+    if preset_json(name).is_some() {
+        return Some((name, None));
+    }
+    let (base, schedule) = name.split_once('+').unwrap_or(("gas-sol", name));
+    (preset_json(base).is_some() && schedule_json(schedule).is_some()).then_some((base, Some(schedule)))
+}
+
+/// A built-in configuration by name (`gas-sol`, `sol+passive-knee-flexion`, ...; the schedule's
+/// configurations are named `base+schedule`).
 pub fn preset(name: &str) -> Result<Config, ConfigError> {
-    let text = preset_json(name).ok_or_else(|| ConfigError::UnknownPreset(name.to_string()))?;
-    from_json_str(text)
+    let (base, schedule) = split_schedule(name).ok_or_else(|| ConfigError::UnknownPreset(name.to_string()))?;
+    let text = preset_json(base).expect("split_schedule checked it");
+    let Some(schedule) = schedule else { return from_json_str(text) };
+    let mut value: Value = serde_json::from_str(text).map_err(|e| ConfigError::Json(e.to_string()))?;
+    let over: Value = serde_json::from_str(schedule_json(schedule).expect("split_schedule checked it"))
+        .map_err(|e| ConfigError::Json(e.to_string()))?;
+    merge(&mut value, over, "")?;
+    value["name"] = format!("{base}+{schedule}").into();
+    from_value(value)
 }
 
 /// Parses a configuration from JSON text: a whole one, or a partial one with a `"base"` preset.

@@ -53,6 +53,14 @@ pub mod channels {
     pub fn power(side: Side, joint: Joint) -> String {
         format!("{}_{}_electrical_power_w", side.name(), joint.name())
     }
+    /// The gain schedule's factor on a motor's kp (1: the paper's gain, 0: no proportional current).
+    pub fn kp_factor(side: Side, joint: Joint) -> String {
+        format!("{}_{}_kp_factor", side.name(), joint.name())
+    }
+    /// ... and on its kd.
+    pub fn kd_factor(side: Side, joint: Joint) -> String {
+        format!("{}_{}_kd_factor", side.name(), joint.name())
+    }
     pub fn grf_x(side: Side) -> String {
         format!("{}_grf_x_n", side.name())
     }
@@ -92,7 +100,7 @@ pub mod channels {
     }
 
     /// How many columns a simulated recording has ([`all`]'s length).
-    pub const COUNT: usize = 76;
+    pub const COUNT: usize = 84;
 
     /// Every column of a simulated recording, in order.
     pub fn all() -> Vec<String> {
@@ -110,6 +118,8 @@ pub mod channels {
             v.push(current(side, joint));
             v.push(torque(side, joint));
             v.push(power(side, joint));
+            v.push(kp_factor(side, joint));
+            v.push(kd_factor(side, joint));
         }
         v.push(TOTAL_POWER.into());
         for side in Side::BOTH {
@@ -224,6 +234,8 @@ fn sample_values(out: &Outputs, ctrl: &ControllerOutput, mut put: impl FnMut(f64
         put(out.currents[m]);
         put(out.motor_torques[m]);
         put(out.motor_power[m]);
+        put(ctrl.kp_factors[m]);
+        put(ctrl.kd_factors[m]);
     }
     put(out.total_power);
     for s in 0..2 {

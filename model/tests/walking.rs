@@ -182,7 +182,17 @@ fn the_analysis_columns_alone_give_the_same_analysis() {
         assert!(column.iter().zip(reference).all(|(p, q)| p.to_bits() == q.to_bits()), "{name}");
     }
     let a = analysis::analyze(&full.recording, &model, 5.0).unwrap();
-    let b = analysis::analyze(&lean.recording, &model, 5.0).unwrap();
+    let mut b = analysis::analyze(&lean.recording, &model, 5.0).unwrap();
+    // The step-to-step transition's momenta need the velocities too: with them, the same analysis.
+    assert!(a.summary.step_transition.is_some() && b.summary.step_transition.is_none());
+    let with_momenta = [analysis::read_columns(), analysis::momentum_columns()].concat();
+    let c = simulate::run_into(&c, 20.0, Recording::with_columns(with_momenta), &mut |_, _| {});
+    assert_eq!(a, analysis::analyze(&c.recording, &model, 5.0).unwrap());
+    b.summary.step_transition = a.summary.step_transition;
+    for (leg, full) in b.summary.legs.iter_mut().zip(&a.summary.legs) {
+        assert!(leg.step_transition.is_none());
+        leg.step_transition = full.step_transition;
+    }
     assert_eq!(a, b);
 }
 

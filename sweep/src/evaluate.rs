@@ -102,7 +102,9 @@ pub fn evaluate_with_curves(config: &Config, human: Option<&HumanReference>) -> 
     // walk cost a sweep a tenth of its time, most of it in the kernel).
     thread_local! {
         static BUFFER: std::cell::RefCell<Recording> =
-            std::cell::RefCell::new(Recording::with_columns(analysis::read_columns()));
+            std::cell::RefCell::new(Recording::with_columns(
+                [analysis::read_columns(), analysis::momentum_columns()].concat()
+            ));
     }
     let buffer = BUFFER.with(|b| b.take());
     let walk = simulate::run_into(config, config.protocol.duration_s, buffer, &mut |_, _| {});

@@ -11,7 +11,9 @@
 //! - **robustness**: [`robustness`] walks a configuration's robustness set (friction, perturbed
 //!   starts, assumed parameters, physics steps);
 //! - **stability**: [`basin_sampling`] samples a gait's basin of attraction and [`stability_study`]
-//!   runs the whole analysis of `ecowalker stability` (docs/stability.md).
+//!   runs the whole analysis of `ecowalker stability` (docs/stability.md);
+//! - **gain schedules**: [`schedule_comparison`] walks the paper's controller against a schedule
+//!   (passive knee flexion initiation) on each configuration.
 
 pub mod basin_sampling;
 pub mod calibration;
@@ -25,6 +27,7 @@ pub mod heatmap;
 pub mod parquet_table;
 pub mod robustness;
 pub mod runner;
+pub mod schedule_comparison;
 pub mod slurm;
 pub mod stability_study;
 pub mod store;

@@ -198,7 +198,7 @@ impl Sweep {
 /// A spec's configuration: a preset name, a file (relative to the spec's folder) or an object.
 pub(crate) fn resolve_config(config: &Value, dir: &Path) -> Result<Config, SpecError> {
     match config {
-        Value::String(name) if presets::preset_json(name).is_some() => {
+        Value::String(name) if presets::is_builtin(name) => {
             presets::preset(name).map_err(|e| SpecError::config("config", e))
         }
         Value::String(file) => {

@@ -1,6 +1,6 @@
-//! Black-box tuning of the CPG: CMA-ES with restarts (each restart doubles the population and
-//! starts from the best point so far) over the eight Table III parameters, scaled to [0, 1] within
-//! their bounds ([`BOUNDS`]). Each candidate walks from several start states (the documented one and
+//! Black-box tuning of the controller: CMA-ES with restarts (each restart doubles the population and
+//! starts from the best point so far) over the eight Table III parameters ([`BOUNDS`]) or the knee's
+//! low-gain window ([`KNEE_SCHEDULE_BOUNDS`]), scaled to [0, 1] within their bounds. Each candidate walks from several start states (the documented one and
 //! seeded perturbations of it, the same for every candidate); a fall scores a finite penalty graded by
 //! how early it came. The best candidates are walked again with the full protocol, beside the
 //! configuration's own (the paper's) parameters on the same starts.
@@ -38,6 +38,41 @@ pub const BOUNDS: [Bound; 8] = [
     Bound { key: key_path!(controller.knee_offset_deg), lo: 0.0, hi: 10.0 },
     Bound { key: key_path!(controller.hip_swing_steady), lo: 0.0, hi: 0.15 },
 ];
+
+/// The knee's low-gain window (passive knee flexion initiation, docs/model.md): from late stance
+/// (0.40-0.62 of its cycle) to early swing (0.63-0.90), its kp and kd factors down to 0.
+pub const KNEE_SCHEDULE_BOUNDS: [Bound; 4] = [
+    Bound { key: key_path!(controller.knee_low_gain_start_cycles), lo: 0.40, hi: 0.62 },
+    Bound { key: key_path!(controller.knee_low_gain_end_cycles), lo: 0.63, hi: 0.90 },
+    Bound { key: key_path!(controller.knee_low_gain_kp_factor), lo: 0.0, hi: 1.0 },
+    Bound { key: key_path!(controller.knee_low_gain_kd_factor), lo: 0.0, hi: 1.0 },
+];
+
+/// Which of the controller's values a tuning searches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Space {
+    /// The CPG's eight Table III parameters.
+    Cpg,
+    /// The knee's low-gain window and its factors.
+    KneeSchedule,
+}
+
+impl Space {
+    pub fn name(self) -> &'static str {
+        match self {
+            Space::Cpg => "cpg",
+            Space::KneeSchedule => "knee-schedule",
+        }
+    }
+
+    pub fn bounds(self) -> &'static [Bound] {
+        match self {
+            Space::Cpg => &BOUNDS,
+            Space::KneeSchedule => &KNEE_SCHEDULE_BOUNDS,
+        }
+    }
+}
 
 /// What to optimise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -120,6 +155,7 @@ impl Objective {
 #[derive(Debug, Clone)]
 pub struct TuneOptions {
     pub objective: Objective,
+    pub space: Space,
     /// Budget of walks (candidates x starts).
     pub evals: usize,
     pub seed: u64,
@@ -194,9 +230,9 @@ pub fn starts(base: &Config, count: usize, seed: u64) -> Vec<Vec<(String, f64)>>
         .collect()
 }
 
-/// The configuration's tuned values, scaled to [0, 1].
-pub fn scaled(config: &Config) -> Result<Vec<f64>, Error> {
-    BOUNDS
+/// The configuration's values of `bounds`, scaled to [0, 1].
+pub fn scaled(config: &Config, bounds: &[Bound]) -> Result<Vec<f64>, Error> {
+    bounds
         .iter()
         .map(|b| {
             let v = keys::get(config, b.key).map_err(|e| Error::Other(e.to_string()))?;
@@ -206,8 +242,8 @@ pub fn scaled(config: &Config) -> Result<Vec<f64>, Error> {
 }
 
 /// Physical values of a scaled point (clamped into the bounds).
-pub fn unscaled(x: &[f64]) -> Vec<(String, f64)> {
-    BOUNDS.iter().zip(x).map(|(b, &u)| (b.key.to_string(), b.lo + (b.hi - b.lo) * u.clamp(0.0, 1.0))).collect()
+pub fn unscaled(x: &[f64], bounds: &[Bound]) -> Vec<(String, f64)> {
+    bounds.iter().zip(x).map(|(b, &u)| (b.key.to_string(), b.lo + (b.hi - b.lo) * u.clamp(0.0, 1.0))).collect()
 }
 
 fn with_values(base: &Config, values: &[(String, f64)], extra: &[(String, f64)]) -> Result<Config, Error> {
@@ -215,10 +251,10 @@ fn with_values(base: &Config, values: &[(String, f64)], extra: &[(String, f64)])
     keys::with_values(base, &sets).map_err(|e| Error::Other(e.to_string()))
 }
 
-fn log_columns() -> Vec<(String, Kind)> {
+fn log_columns(bounds: &[Bound]) -> Vec<(String, Kind)> {
     let mut c: Vec<(String, Kind)> =
         ["eval_id", "restart", "generation", "candidate", "start"].iter().map(|n| (n.to_string(), Kind::Int)).collect();
-    c.extend(BOUNDS.iter().map(|b| (b.key.to_string(), Kind::Float)));
+    c.extend(bounds.iter().map(|b| (b.key.to_string(), Kind::Float)));
     c.push(("outcome".into(), Kind::Text));
     c.push(("fall_time_s".into(), Kind::OptFloat));
     for m in ["speed_mps", "cot_total", "cot_net", "ankle_power_amplification"] {
@@ -251,6 +287,7 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
         ("ecowalker.program".to_string(), o.program.clone()),
         ("ecowalker.base_config".into(), serde_json::to_string(base).unwrap_or_default()),
         ("ecowalker.objective".into(), o.objective.name().into()),
+        ("ecowalker.space".into(), o.space.name().into()),
         ("ecowalker.seed".into(), o.seed.to_string()),
         ("ecowalker.starts".into(), o.starts.to_string()),
     ];
@@ -259,11 +296,12 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
         short: &short,
         start_sets: starts(base, o.starts, o.seed),
         pool: &pool,
-        log: Table::new(log_columns(), metadata),
+        log: Table::new(log_columns(o.space.bounds()), metadata),
         best: Vec::new(),
         evals_used: 0,
     };
-    let restarts = search.run(&DVector::from_vec(scaled(base)?), on_generation);
+    let bounds = o.space.bounds();
+    let restarts = search.run(&DVector::from_vec(scaled(base, bounds)?), on_generation);
     if search.best.is_empty() {
         return Err(Error::Input(format!("--evals {} is too small for one generation", o.evals)));
     }
@@ -272,10 +310,10 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
     let mut best = std::mem::take(&mut search.best);
     best.sort_by(|a, b| a.0.total_cmp(&b.0));
     best.dedup_by(|a, b| a.1 == b.1);
-    let paper = search.check(base, &unscaled(&scaled(base)?))?;
+    let paper = search.check(base, &unscaled(&scaled(base, bounds)?, bounds))?;
     let mut tuned: Option<Check> = None;
     for (_, x) in best.iter().take(FINALISTS) {
-        let c = search.check(base, &unscaled(x))?;
+        let c = search.check(base, &unscaled(x, bounds))?;
         if tuned.as_ref().is_none_or(|t| better(o.objective, c.mean, t.mean)) {
             tuned = Some(c);
         }
@@ -283,7 +321,10 @@ pub fn tune(base: &Config, o: &TuneOptions, on_generation: &mut dyn FnMut(&Gener
     let tuned = tuned.expect("one finalist at least");
     let improved = tuned.falls == 0 && better(o.objective, tuned.mean, paper.mean);
     let mut config = with_values(base, &tuned.parameters, &[])?;
-    config.name = format!("{}-tuned-{}", base.name, o.objective.name());
+    config.name = match o.space {
+        Space::Cpg => format!("{}-tuned-{}", base.name, o.objective.name()),
+        space => format!("{}-tuned-{}-{}", base.name, space.name(), o.objective.name()),
+    };
     Ok(Tuning {
         config,
         paper,
@@ -375,7 +416,7 @@ impl Search<'_> {
         let results: Vec<Walk> = self.pool.install(|| {
             jobs.par_iter()
                 .map(|&(c, s)| {
-                    let values = unscaled(xs[c].as_slice());
+                    let values = unscaled(xs[c].as_slice(), o.space.bounds());
                     let walk =
                         with_values(short, &values, &start_sets[s]).map(|cfg| evaluate_against(&cfg, o.human.as_ref()));
                     (c, s, values, walk.map_err(|e| e.to_string()))
@@ -460,10 +501,24 @@ mod tests {
     fn the_paper_values_lie_inside_the_bounds() {
         for name in presets::PRESET_NAMES {
             let c = presets::preset(name).unwrap();
-            let x = scaled(&c).unwrap();
+            let x = scaled(&c, &BOUNDS).unwrap();
             assert!(x.iter().all(|u| *u > 0.0 && *u < 1.0), "{name}: {x:?}");
-            let back = with_values(&c, &unscaled(&x), &[]).unwrap();
+            let back = with_values(&c, &unscaled(&x, &BOUNDS), &[]).unwrap();
             assert!((back.controller.frequency_hz - c.controller.frequency_hz).abs() < 1e-12);
+        }
+    }
+
+    /// The built-in passive knee flexion schedule lies inside the knee schedule's box (its factors of
+    /// 0 on the box's edge), and every point of the box is a valid schedule (start before end).
+    #[test]
+    fn the_knee_schedule_box_holds_the_built_in_schedule() {
+        let c = presets::preset("passive-knee-flexion").unwrap();
+        let x = scaled(&c, &KNEE_SCHEDULE_BOUNDS).unwrap();
+        assert!(x[..2].iter().all(|u| *u > 0.0 && *u < 1.0), "{x:?}");
+        for corner in [[0.0, 0.0, 0.0, 0.0], [1.0, 1.0, 1.0, 1.0], [1.0, 0.0, 0.5, 0.5]] {
+            let values = unscaled(&corner, &KNEE_SCHEDULE_BOUNDS);
+            let back = with_values(&c, &values, &[]).unwrap();
+            assert!(back.controller.knee_low_gain_start_cycles < back.controller.knee_low_gain_end_cycles);
         }
     }
 
@@ -502,6 +557,7 @@ mod tests {
         let base = presets::preset("sol").unwrap();
         let o = TuneOptions {
             objective: Objective::Speed,
+            space: Space::Cpg,
             evals: 69,
             seed: 1,
             starts: 1,

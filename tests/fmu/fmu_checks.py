@@ -321,7 +321,10 @@ def check_dependencies(d):
             declared = declared_dependencies(fmu)
             outputs = [u.variable.name for u in fmu.md.outputs]
             mine = {o: found[(fmu.md.modelName, o)] for o in outputs}
-            wrong = {o: (sorted(declared[o]), sorted(mine[o])) for o in outputs if declared[o] != mine[o]}
+            # A gain factor moves when setting the angles takes a sample only where the schedule
+            # changes the gains (an empty schedule: never), so the scan may find less than declared.
+            wrong = {o: (sorted(declared[o]), sorted(mine[o])) for o in outputs
+                     if declared[o] != mine[o] and not (o.endswith("_factor") and mine[o] <= declared[o])}
             if wrong:
                 fail(f"{v} {fmu.md.modelName}: declared dependencies differ from the scan (declared, found): {wrong}")
             moved = sum(1 for o in outputs if mine[o])

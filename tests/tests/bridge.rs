@@ -705,3 +705,59 @@ fn native_preset(dir: &Path) -> PathBuf {
     run_ok(ecowalker().args(["simulate", "--duration", "20", "--config", "sol", "--out"]).arg(&out));
     out
 }
+
+/// A gain schedule from a configuration file runs on the robot: the bridge sets its keys on the
+/// controller FMU, and the recorded current commands of both knees are zero at every sample whose
+/// oscillator phase is inside the window (the recorded kp factor 0 there and 1 elsewhere), driven
+/// outside it; the safety latches are those of every run (the session completes).
+#[test]
+fn a_gain_schedule_runs_through_the_bridge_with_its_window_in_the_currents() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("passive-knee.json");
+    let (start, end) = (0.55, 0.72);
+    let config = serde_json::json!({
+        "base": "gas-sol",
+        "controller": {
+            "knee_low_gain_start_cycles": start,
+            "knee_low_gain_end_cycles": end,
+            "knee_low_gain_kp_factor": 0.0,
+            "knee_low_gain_kd_factor": 0.0,
+        }
+    });
+    std::fs::write(&file, config.to_string()).unwrap();
+    let file = file.to_str().unwrap();
+    let rec = dir.path().join("bridge.csv");
+    let robot_file = lockstep_robot(dir.path(), file);
+    let robot_file = robot_file.to_str().unwrap();
+    let (bridge, robot) = session("g", &["--duration", "8", "--config", file, "--lockstep"], |link| {
+        link.bridge(&["--robot", robot_file, "--duration", "6", "--config", file, "--out", rec.to_str().unwrap()])
+            .wait_with_output()
+            .unwrap()
+    });
+    assert!(bridge.status.success(), "bridge: {}\nrobot: {}", text(&bridge), text(&robot));
+    assert_eq!(read_json(&rec.with_extension("stats.json"))["ending"], "completed");
+    let (names, rows) = names_and_rows(&rec);
+    let col = |name: &str| names.iter().position(|n| n == name).unwrap_or_else(|| panic!("no column {name}"));
+    let safe = col("safe_mode");
+    for side in ["left", "right"] {
+        let (phase, command) = (col(&format!("{side}_cpg_phase_rad")), col(&format!("{side}_knee_current_command_a")));
+        let kp = col(&format!("{side}_knee_kp_factor"));
+        let (mut inside, mut driven) = (0, 0);
+        for r in rows.iter().filter(|r| r[safe] == 0.0) {
+            let cycle = r[phase] / std::f64::consts::TAU;
+            if (start..end).contains(&cycle) {
+                assert_eq!(r[command], 0.0, "{side} knee command at cycle {cycle:.3}");
+                assert_eq!(r[kp], 0.0, "{side} knee kp factor at cycle {cycle:.3}");
+                inside += 1;
+            } else {
+                assert_eq!(r[kp], 1.0, "{side} knee kp factor at cycle {cycle:.3}");
+                driven += usize::from(r[command] != 0.0);
+            }
+        }
+        eprintln!("{side} knee: {inside} samples without current in the window, {driven} driven outside it");
+        // 6 s of a 1 s cycle: about 6 x 170 samples inside, the rest driven.
+        assert!(inside > 800, "{side}: {inside} samples in the window");
+        assert!(driven > 3500, "{side}: {driven} driven samples outside it");
+    }
+}

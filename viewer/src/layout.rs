@@ -56,10 +56,14 @@ pub fn blueprint(first: Option<&str>) -> Node {
         for side in Side::BOTH {
             let (s, j) = (side.name(), joint.name());
             let mut c = vec![format!("/{s}/{j}/angle_deg")];
-            if matches!(joint, Joint::Hip | Joint::Knee) {
+            let title = if matches!(joint, Joint::Hip | Joint::Knee) {
                 c.push(format!("/{s}/{j}/reference_deg"));
-            }
-            joint_views.push(series(&format!("{s} {j} [deg] (CPG reference faint)"), &c));
+                c.push(format!("/{s}/{j}/low_gain_deg"));
+                format!("{s} {j} [deg] (CPG reference faint, low-gain window dotted)")
+            } else {
+                format!("{s} {j} [deg]")
+            };
+            joint_views.push(series(&title, &c));
         }
     }
     let joints = grid("Joints", joint_views, 2);

@@ -14,6 +14,10 @@ pub fn angle(side: Side, joint: Joint, run: &str) -> String {
 pub fn reference(side: Side, joint: Joint, run: &str) -> String {
     format!("/{}/{}/reference_deg/{run}", side.name(), joint.name())
 }
+/// The joint's angle at the samples where the gain schedule lowers its gains (points over the angle).
+pub fn low_gain(side: Side, joint: Joint, run: &str) -> String {
+    format!("/{}/{}/low_gain_deg/{run}", side.name(), joint.name())
+}
 pub fn current(side: Side, joint: Joint, run: &str) -> String {
     format!("/{}/{}/current_a/{run}", side.name(), joint.name())
 }

@@ -78,7 +78,23 @@ pub fn log_styles(rec: &RecordingStream, recording: &Recording, run: &str, color
             .with_widths([s.width]);
         rec.log_static(s.path.as_str(), &style)?;
     }
+    for &(side, joint) in &MOTORS {
+        if low_gain_rows(recording, side, joint).next().is_some() {
+            let style = rerun::SeriesPoints::new()
+                .with_colors([style::rgba(style::LOW_GAIN, 255)])
+                .with_names([format!("{run}: low gain")])
+                .with_marker_sizes([1.5]);
+            rec.log_static(paths::low_gain(side, joint, run), &style)?;
+        }
+    }
     Ok(())
+}
+
+/// The rows where the gain schedule scales a motor's kp or kd (none without the factor columns).
+fn low_gain_rows(recording: &Recording, side: Side, joint: Joint) -> impl Iterator<Item = usize> {
+    let kp = recording.get(&channels::kp_factor(side, joint)).unwrap_or_default();
+    let kd = recording.get(&channels::kd_factor(side, joint)).unwrap_or_default();
+    (0..kp.len().min(kd.len())).filter(move |&i| kp[i] != 1.0 || kd[i] != 1.0)
 }
 
 /// Sends the rows of `rows` whose index is a multiple of `stride`, for run `run` (styles: see
@@ -100,6 +116,19 @@ pub fn log(
         let Ok(col) = recording.get(&s.column) else { continue };
         let values = picked.iter().map(|&i| col[i] * s.scale);
         rec.send_columns(s.path.as_str(), [times.clone()], rerun::Scalars::new(values).columns_of_unit_batches()?)?;
+    }
+    // The low-gain windows: the angle again, as points, at the picked rows inside a window.
+    let deg = 180.0 / std::f64::consts::PI;
+    for &(side, joint) in &MOTORS {
+        let inside: Vec<usize> =
+            low_gain_rows(recording, side, joint).filter(|&i| rows.contains(&i) && i % stride == 0).collect();
+        if inside.is_empty() {
+            continue;
+        }
+        let angle = recording.get(&channels::angle(side, joint))?;
+        let times = rerun::TimeColumn::new_duration_secs(paths::TIME, inside.iter().map(|&i| time[i]));
+        let values = rerun::Scalars::new(inside.iter().map(|&i| angle[i] * deg));
+        rec.send_columns(paths::low_gain(side, joint, run), [times], values.columns_of_unit_batches()?)?;
     }
     Ok(())
 }

@@ -13,6 +13,9 @@ pub fn rgb(c: [u8; 3]) -> rerun::Color {
     rerun::Color::from_rgb(c[0], c[1], c[2])
 }
 
+/// The low-gain windows' points over the joint angles (cyan: far from every run's colour).
+pub const LOW_GAIN: [u8; 3] = [0, 210, 210];
+
 pub fn rgba(c: [u8; 3], alpha: u8) -> rerun::Color {
     rerun::Color::from_unmultiplied_rgba(c[0], c[1], c[2], alpha)
 }

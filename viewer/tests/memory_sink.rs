@@ -84,3 +84,46 @@ fn logged_series_and_curves_equal_the_recording_and_the_analysis() {
         assert!(entities.contains(&e), "no entity {e}");
     }
 }
+
+/// A gain schedule's low-gain windows reach the viewer as points over the knee angle, at exactly
+/// the samples whose recorded kp factor is 0, with the angle's value; the paper's controller logs
+/// none.
+#[test]
+fn the_low_gain_windows_are_drawn_over_the_joint_angles() {
+    let log = |name: &str| {
+        let mut config = presets::preset(name).unwrap();
+        config.protocol.duration_s = 6.0;
+        config.protocol.transient_s = 2.0;
+        let run = simulate::run(&config, 6.0, true, &mut |_, _| {});
+        let model = Model::from_config(&config);
+        let (rec, storage) = rerun::RecordingStreamBuilder::new("test").memory().unwrap();
+        let view = RunView {
+            name: "run".into(),
+            config: name.into(),
+            recording: &run.recording,
+            model: &model,
+            analysis: None,
+            color: [153, 50, 204],
+            note: None,
+        };
+        let options = ecowalker_viewer::Options { series_rate_hz: 1000.0, ..Default::default() };
+        ecowalker_viewer::log_runs(&rec, &[view], &options).unwrap();
+        rec.flush_blocking().unwrap();
+        (run, chunks(storage.take()))
+    };
+    let (run, logged) = log("passive-knee-flexion");
+    let points = scalars(&logged, &paths::low_gain(Side::Right, Joint::Knee, "run"), paths::TIME);
+    let kp = run.recording.get(&channels::kp_factor(Side::Right, Joint::Knee)).unwrap();
+    let angle = run.recording.get(&channels::angle(Side::Right, Joint::Knee)).unwrap();
+    let t = run.recording.get(channels::TIME).unwrap();
+    let inside: Vec<usize> = (0..kp.len()).filter(|&i| kp[i] == 0.0).collect();
+    assert!(inside.len() > 800, "{} samples in the windows", inside.len());
+    assert_eq!(points.len(), inside.len());
+    for ((time_ns, value), &i) in points.iter().zip(&inside) {
+        assert_eq!(*time_ns, (t[i] * 1e9).round() as i64);
+        assert!((value - angle[i].to_degrees()).abs() < 1e-12, "row {i}");
+    }
+    let (_, plain) = log("gas-sol");
+    assert!(scalars(&plain, &paths::low_gain(Side::Right, Joint::Knee, "run"), paths::TIME).is_empty());
+    assert!(scalars(&plain, &paths::angle(Side::Right, Joint::Knee, "run"), paths::TIME).len() > 5000);
+}

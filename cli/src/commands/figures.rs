@@ -7,7 +7,9 @@ mod calibration_example;
 mod commands_table;
 mod first_run;
 mod human_table;
+mod knee_flexion_table;
 mod paper_walks;
+mod predictions;
 mod results;
 mod robot_drawing;
 mod robustness_table;
@@ -28,8 +30,25 @@ pub enum Table {
     /// Table IV's 15 numbers with the model's errors (the same three walks).
     #[value(name = "table-iv")]
     PaperErrors,
+    /// Every figure the paper states for the three walks beside the model's, fitted or predicted
+    /// (the same three walks).
+    Predictions,
+    /// The search that chose the defaults (sweeps/calibration/twin-rocker-sym.json of the Markdown
+    /// file's repository) at the defaults: identifiability and the values on a bound (about 140
+    /// walks of 40 s).
+    #[value(name = "defaults-fit")]
+    DefaultsFit,
     /// The robustness set of the three paper configurations (`ecowalker robustness`, 291 walks).
     Robustness,
+    /// Active against passive knee flexion initiation on the three paper configurations (`ecowalker
+    /// compare` with the full robustness sets, 588 walks; the human reference is fetched on first use).
+    #[value(name = "knee-flexion")]
+    KneeFlexion,
+    /// GAS+SOL's knee schedule tuned for CoT (sweeps/tuned/tuned-gas-sol-knee-schedule-cot.json of
+    /// the Markdown file's repository) beside the built-in schedule and the paper's controller, with
+    /// their robustness sets (about 300 walks).
+    #[value(name = "knee-schedule-tuning")]
+    KneeScheduleTuning,
     /// The three paper configurations at 1, 0.5, 0.25 and 0.125 ms physics steps (12 walks).
     Step,
     /// The SOL-GAS stiffness map of sweeps/stiffness-map.json (of the Markdown file's repository) summarised
@@ -77,7 +96,11 @@ impl Table {
         match self {
             Table::Results => results::table(),
             Table::PaperErrors => results::table_iv(),
+            Table::Predictions => predictions::table(),
+            Table::DefaultsFit => predictions::defaults_fit(root),
             Table::Robustness => robustness_table::table(),
+            Table::KneeFlexion => knee_flexion_table::table(),
+            Table::KneeScheduleTuning => knee_flexion_table::tuned(root),
             Table::Step => step::table(),
             Table::StiffnessMap => stiffness_map::table(root),
             Table::Parameters => parameters_table(),

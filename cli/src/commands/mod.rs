@@ -4,6 +4,7 @@ pub mod analyze;
 pub mod bench;
 pub mod bridge;
 pub mod calibrate;
+pub mod compare;
 pub mod config;
 pub mod figures;
 pub mod fmu;

@@ -1,5 +1,5 @@
-//! `ecowalker tune`: CMA-ES over the CPG parameters of a configuration, for speed, cost of
-//! transport or human-likeness; writes the tuned configuration, the log of every walk (Parquet) and a JSON summary.
+//! `ecowalker tune`: CMA-ES over the CPG parameters of a configuration (or its knee's low-gain
+//! window), for speed, cost of transport or human-likeness; writes the tuned configuration, the log of every walk (Parquet) and a JSON summary.
 
 use std::path::PathBuf;
 
@@ -16,6 +16,11 @@ pub struct Args {
     /// human-likeness (the error against the human reference walk, minimised; docs/human.md).
     #[arg(long, value_enum)]
     objective: ObjectiveArg,
+    /// What to search: cpg (the eight Table III parameters) or knee-schedule (the knee's low-gain
+    /// window: start 0.40-0.62 and end 0.63-0.90 of its cycle, kp and kd factors 0-1; from the
+    /// configuration's own window, e.g. --config passive-knee-flexion).
+    #[arg(long, value_enum, default_value = "cpg")]
+    parameters: SpaceArg,
     #[command(flatten)]
     human: crate::human_arg::HumanArgs,
     /// Budget of walks (candidates x start states).
@@ -47,6 +52,12 @@ pub struct Args {
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
+enum SpaceArg {
+    Cpg,
+    KneeSchedule,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
 enum ObjectiveArg {
     Speed,
     Cot,
@@ -57,6 +68,7 @@ enum ObjectiveArg {
 struct SummaryJson<'a> {
     config: &'a str,
     objective: &'a str,
+    parameters: &'a str,
     evals_used: usize,
     restarts: usize,
     wall_s: f64,
@@ -81,6 +93,10 @@ pub fn run(a: Args) -> Result<()> {
     let human = if objective == Objective::HumanLikeness { Some(a.human.require()?) } else { None };
     let options = TuneOptions {
         objective,
+        space: match a.parameters {
+            SpaceArg::Cpg => tuning::Space::Cpg,
+            SpaceArg::KneeSchedule => tuning::Space::KneeSchedule,
+        },
         evals: a.evals,
         seed: a.seed,
         starts: a.starts,
@@ -113,6 +129,7 @@ pub fn run(a: Args) -> Result<()> {
     let summary = SummaryJson {
         config: &base.name,
         objective: objective.name(),
+        parameters: options.space.name(),
         evals_used: result.evals_used,
         restarts: result.restarts,
         wall_s: result.wall_s,
@@ -124,16 +141,17 @@ pub fn run(a: Args) -> Result<()> {
     };
     crate::output::write_json(&summary_path, &summary)?;
 
-    print_table(&base.name, objective, &result)?;
+    print_table(&base.name, objective, options.space, &result)?;
+    let given = if options.space == tuning::Space::Cpg { "the paper's" } else { "the configuration's" };
     eprintln!(
         "{} walks in {:.0} s ({} restarts); {}; wrote {}, {}, {}",
         result.evals_used,
         result.wall_s,
         result.restarts,
         if result.improved {
-            "improved on the paper's parameters"
+            format!("improved on {given} parameters")
         } else {
-            "did NOT improve on the paper's parameters"
+            format!("did NOT improve on {given} parameters")
         },
         a.out.display(),
         log_path.display(),
@@ -143,8 +161,10 @@ pub fn run(a: Args) -> Result<()> {
 }
 
 /// The paper's and the tuned parameters side by side, and their walks from each start.
-fn print_table(name: &str, objective: Objective, result: &tuning::Tuning) -> Result<()> {
-    outln!("{:<34} {:>10} {:>10}", format!("{} ({})", name, objective.name()), "paper", "tuned")?;
+fn print_table(name: &str, objective: Objective, space: tuning::Space, result: &tuning::Tuning) -> Result<()> {
+    // The CPG's starting values are the paper's; a schedule's are the configuration's own.
+    let given = if space == tuning::Space::Cpg { "paper" } else { "given" };
+    outln!("{:<34} {given:>10} {:>10}", format!("{} ({})", name, objective.name()), "tuned")?;
     outln!("{:-<56}", "")?;
     for ((key, p), (_, t)) in result.paper.parameters.iter().zip(&result.tuned.parameters) {
         outln!("{:<34} {p:>10.4} {t:>10.4}", key.trim_start_matches("controller."))?;

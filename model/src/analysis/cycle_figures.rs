@@ -28,6 +28,18 @@ pub struct CycleFigures {
     /// Ankle dorsiflexion when the knee starts flexing in late stance (the knee's last stance
     /// minimum before toe-off), deg.
     pub ankle_at_knee_flexion_start_deg: f64,
+    /// Where the ankle starts plantarflexing in late stance (push-off start, as above), % of the
+    /// cycle.
+    #[serde(default)]
+    pub ankle_plantarflexion_onset_percent: f64,
+    /// Where the knee starts flexing in late stance (as above), % of the cycle.
+    #[serde(default)]
+    pub knee_flexion_onset_percent: f64,
+    /// How much further the ankle dorsiflexes after the knee starts flexing, up to toe-off: its
+    /// largest angle there less its angle at the knee's flexion onset, deg (0: it plantarflexes at
+    /// once). Independent of the ankle's zero.
+    #[serde(default)]
+    pub ankle_dorsiflexion_after_knee_flexion_deg: f64,
 }
 
 /// Reads the figures off the averaged ankle power, ankle and knee curves (equal lengths, first point
@@ -64,6 +76,10 @@ pub fn cycle_figures(power: &[f64], ankle_deg: &[f64], knee_deg: &[f64], toe_off
         swing_ankle_power_peak_percent: per(swing_i),
         knee_at_push_off_start_deg: knee_deg[push_i],
         ankle_at_knee_flexion_start_deg: ankle_deg[flex_i],
+        ankle_plantarflexion_onset_percent: per(push_i),
+        knee_flexion_onset_percent: per(flex_i),
+        ankle_dorsiflexion_after_knee_flexion_deg: ankle_deg[flex_i..=to].iter().copied().fold(f64::MIN, f64::max)
+            - ankle_deg[flex_i],
     }
 }
 
@@ -96,5 +112,8 @@ mod tests {
         assert_eq!((f.swing_ankle_power_peak_w, f.swing_ankle_power_peak_percent), (-5.0, 70.0));
         assert_eq!(f.knee_at_push_off_start_deg, 5.0);
         assert_eq!(f.ankle_at_knee_flexion_start_deg, ankle[52]);
+        assert_eq!((f.ankle_plantarflexion_onset_percent, f.knee_flexion_onset_percent), (49.0, 52.0));
+        // The ankle plantarflexes from before the knee flexes: no further dorsiflexion.
+        assert_eq!(f.ankle_dorsiflexion_after_knee_flexion_deg, 0.0);
     }
 }

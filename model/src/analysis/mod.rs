@@ -15,6 +15,7 @@ pub mod clearance;
 pub mod cycle_figures;
 pub mod cycles;
 pub mod resample;
+pub mod step_transition;
 
 use serde::{Deserialize, Serialize};
 
@@ -24,6 +25,7 @@ use crate::physics::passive;
 use crate::physics::static_model::Model;
 use crate::recording::{Recording, channels};
 pub use clearance::SwingClearance;
+pub use step_transition::StepTransition;
 
 /// Analysis grid, Hz (the paper's interpolation rate).
 pub const GRID_HZ: f64 = 1000.0;
@@ -85,6 +87,23 @@ pub struct Summary {
     /// Ankle dorsiflexion when the knee starts flexing in late stance (the knee's last stance
     /// minimum before toe-off), deg.
     pub ankle_at_knee_flexion_start_deg: f64,
+    /// Gait events, % of the cycle (from its touch-down): the ankle's plantarflexion onset and the
+    /// knee's flexion onset (of the averaged cycle, as the two figures above), the other foot's
+    /// touch-down (mean over cycles; toe-off is `toe_off_percent`).
+    #[serde(default)]
+    pub ankle_plantarflexion_onset_percent: f64,
+    #[serde(default)]
+    pub knee_flexion_onset_percent: f64,
+    #[serde(default)]
+    pub other_touch_down_percent: f64,
+    /// How much further the ankle dorsiflexes after the knee starts flexing (as in
+    /// `cycle_figures`), deg.
+    #[serde(default)]
+    pub ankle_dorsiflexion_after_knee_flexion_deg: f64,
+    /// The step-to-step transition, both legs pooled (`None` without the trunk's and the joints'
+    /// velocities in the recording).
+    #[serde(default)]
+    pub step_transition: Option<StepTransition>,
     /// Both feet's swing clearance (`None` without ground forces in the recording).
     pub swing_clearance: Option<SwingClearance>,
     /// Each leg's own figures: left, right.
@@ -149,6 +168,12 @@ pub struct LegSummary {
     pub hip_motor_power_w: f64,
     pub knee_motor_power_w: f64,
     pub swing_clearance: Option<SwingClearance>,
+    /// The other foot's touch-down, % of this leg's cycle (mean over cycles).
+    #[serde(default)]
+    pub other_touch_down_percent: f64,
+    /// This leg as the trailing one (`None` without velocities in the recording).
+    #[serde(default)]
+    pub step_transition: Option<StepTransition>,
 }
 
 /// Symmetry indices, `100 (L - R) / ((L + R) / 2)` % (Robinson et al. 1987): 0 is a symmetric gait,
@@ -202,6 +227,9 @@ pub struct Analysis {
 /// One leg's cycles: touch-downs, the normalised cycles of its signals and its toe-offs.
 struct LegCycles {
     touch_downs: Vec<usize>,
+    /// Each cycle's first and last sample (consecutive touch-downs).
+    pairs: Vec<(usize, usize)>,
+    toe_offs: Vec<usize>,
     hip: Vec<Vec<f64>>,
     knee: Vec<Vec<f64>>,
     ankle: Vec<Vec<f64>>,
@@ -306,8 +334,11 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let power = Power::of(&w, model, a, b)?;
 
     let leg_curves = [curves_of(&[&legs[0]], t), curves_of(&[&legs[1]], t)];
+    let momenta = body_columns(&w)?.map(|c| step_transition::Momenta::of(model, &c));
     let leg_summary = |s: usize| {
         let l = &legs[s];
+        let other = &legs[1 - s].touch_downs;
+        let landings: Vec<f64> = step_transition::other_touch_downs(&l.pairs, other).into_iter().flatten().collect();
         let toe_off_percent = l.toe_off_mean();
         let tds = &l.touch_downs;
         LegSummary {
@@ -318,6 +349,10 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
             hip_motor_power_w: power.motor[s][0],
             knee_motor_power_w: power.motor[s][1],
             swing_clearance: l.clearance,
+            other_touch_down_percent: mean(&landings),
+            step_transition: momenta
+                .as_ref()
+                .map(|m| step_transition::step_transition(&l.pairs, &l.toe_offs, other, m, s)),
         }
     };
     let per_leg = [leg_summary(0), leg_summary(1)];
@@ -363,6 +398,16 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         swing_ankle_power_peak_percent: f.swing_ankle_power_peak_percent,
         knee_at_push_off_start_deg: f.knee_at_push_off_start_deg,
         ankle_at_knee_flexion_start_deg: f.ankle_at_knee_flexion_start_deg,
+        ankle_plantarflexion_onset_percent: f.ankle_plantarflexion_onset_percent,
+        knee_flexion_onset_percent: f.knee_flexion_onset_percent,
+        ankle_dorsiflexion_after_knee_flexion_deg: f.ankle_dorsiflexion_after_knee_flexion_deg,
+        other_touch_down_percent: (l.other_touch_down_percent * l.cycles as f64
+            + r.other_touch_down_percent * r.cycles as f64)
+            / (l.cycles + r.cycles) as f64,
+        step_transition: match (&l.step_transition, &r.step_transition) {
+            (Some(a), Some(b)) => Some(step_transition::pooled(a, b)),
+            _ => None,
+        },
         swing_clearance,
         legs: per_leg,
         symmetry_index_percent: symmetry,
@@ -415,6 +460,8 @@ fn leg_cycles(w: &Window, model: &Model, side: Side) -> Result<LegCycles, Analys
         toe_off_percent,
         clearance,
         touch_downs: tds,
+        pairs,
+        toe_offs,
     })
 }
 
@@ -445,6 +492,38 @@ fn leg_clearance(
         _ => None,
     };
     clearance::swing_clearance(f, heights, &windows, bounces)
+}
+
+/// The mean of `v` (NaN when empty).
+fn mean(v: &[f64]) -> f64 {
+    if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 }
+}
+
+/// The trunk's velocity and both legs' joint angles and rates, when the recording has them all.
+fn body_columns<'a>(w: &Window<'a>) -> Result<Option<step_transition::BodyColumns<'a>>, AnalysisError> {
+    if momentum_columns().iter().any(|c| w.rec.get(c).is_err()) {
+        return Ok(None);
+    }
+    let leg = |side: Side, name: fn(Side, Joint) -> String| -> Result<[&'a [f64]; 4], AnalysisError> {
+        let [a, b, c, d] = Joint::ALL.map(|j| w.col(&name(side, j)));
+        Ok([a?, b?, c?, d?])
+    };
+    Ok(Some(step_transition::BodyColumns {
+        trunk_v: [w.col(channels::TRUNK_VX)?, w.col(channels::TRUNK_VZ)?],
+        angles: [leg(Side::Left, channels::angle)?, leg(Side::Right, channels::angle)?],
+        rates: [leg(Side::Left, channels::velocity)?, leg(Side::Right, channels::velocity)?],
+    }))
+}
+
+/// The columns the step-to-step transition's momenta need beside [`read_columns`]: the trunk's
+/// velocity, the toes' angles and every joint's rate.
+pub fn momentum_columns() -> Vec<String> {
+    let mut v = vec![channels::TRUNK_VX.to_string(), channels::TRUNK_VZ.to_string()];
+    for side in Side::BOTH {
+        v.push(channels::angle(side, Joint::Toe));
+        v.extend(Joint::ALL.map(|j| channels::velocity(side, j)));
+    }
+    v
 }
 
 /// The walk's mean powers over samples `a..b`, W.

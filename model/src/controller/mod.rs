@@ -51,18 +51,34 @@ impl ControllerSettings {
             startup_ramp: c.startup_ramp_s,
             startup_fraction: c.startup_amplitude_fraction,
             schedule: GainSchedule {
-                hip: GainWindow {
-                    start: c.hip_low_gain_start_cycles,
-                    end: c.hip_low_gain_end_cycles,
-                    kp_factor: c.hip_low_gain_kp_factor,
-                    kd_factor: c.hip_low_gain_kd_factor,
-                },
-                knee: GainWindow {
-                    start: c.knee_low_gain_start_cycles,
-                    end: c.knee_low_gain_end_cycles,
-                    kp_factor: c.knee_low_gain_kp_factor,
-                    kd_factor: c.knee_low_gain_kd_factor,
-                },
+                hip: [
+                    GainWindow {
+                        start: c.hip_low_gain_start_cycles,
+                        end: c.hip_low_gain_end_cycles,
+                        kp_factor: c.hip_low_gain_kp_factor,
+                        kd_factor: c.hip_low_gain_kd_factor,
+                    },
+                    GainWindow {
+                        start: c.hip_low_gain_2_start_cycles,
+                        end: c.hip_low_gain_2_end_cycles,
+                        kp_factor: c.hip_low_gain_2_kp_factor,
+                        kd_factor: c.hip_low_gain_2_kd_factor,
+                    },
+                ],
+                knee: [
+                    GainWindow {
+                        start: c.knee_low_gain_start_cycles,
+                        end: c.knee_low_gain_end_cycles,
+                        kp_factor: c.knee_low_gain_kp_factor,
+                        kd_factor: c.knee_low_gain_kd_factor,
+                    },
+                    GainWindow {
+                        start: c.knee_low_gain_2_start_cycles,
+                        end: c.knee_low_gain_2_end_cycles,
+                        kp_factor: c.knee_low_gain_2_kp_factor,
+                        kd_factor: c.knee_low_gain_2_kd_factor,
+                    },
+                ],
                 transition: c.gain_transition_cycles,
             },
         }
@@ -84,6 +100,9 @@ pub struct ControllerOutput {
     pub references: [f64; 4],
     /// Oscillator phases (left, right) at this sample, rad in `[0, 2 pi)`.
     pub phases: [f64; 2],
+    /// The gain schedule's factors on each motor's kp and kd at this sample (1: the paper's gains).
+    pub kp_factors: [f64; 4],
+    pub kd_factors: [f64; 4],
 }
 
 /// The CPG + PD controller.
@@ -126,13 +145,21 @@ impl Controller {
         let s = &self.settings;
         let references = self.references();
         let error: [f64; 4] = std::array::from_fn(|i| references[i] - measured[i]);
+        let factors = s.schedule.motor_factors(self.state.phase);
         let currents = std::array::from_fn(|i| {
-            let (gains, window) = if i % 2 == 0 { (s.hip, &s.schedule.hip) } else { (s.knee, &s.schedule.knee) };
-            let (kp, kd) = s.schedule.factors(window, self.state.phase[i / 2] / TAU);
+            let gains = if i % 2 == 0 { s.hip } else { s.knee };
+            let (kp, kd) = factors[i];
             let gains = PdGains { kp: gains.kp * kp, kd: gains.kd * kd };
             pd::current(gains, error[i], self.state.previous_error.map(|p| p[i]), s.period)
         });
-        (ControllerOutput { currents, references, phases: self.state.phase }, error)
+        let output = ControllerOutput {
+            currents,
+            references,
+            phases: self.state.phase,
+            kp_factors: factors.map(|f| f.0),
+            kd_factors: factors.map(|f| f.1),
+        };
+        (output, error)
     }
 
     /// One controller sample: measured angles (motor order) in, currents out; then the CPG advances one period.

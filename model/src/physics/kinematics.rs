@@ -144,3 +144,51 @@ pub fn leg_points(model: &Model, hip_pos: V2, q: [f64; 4]) -> [V2; 6] {
     let tip = ball + dir(a[3]) * seg.toe_length;
     [hip_pos, knee, ankle, heel, ball, tip]
 }
+
+/// One leg's linear momentum, kg m/s, its hip moving at `hip_vel`, with joint angles `q` and rates
+/// `v` (hip, knee, ankle, toe): `m_leg H' + sum_k perp(D_k) w_k`, the chain's moments `D_k` (see
+/// [`crate::physics::static_model::Chain`]) turned with their segments' absolute rates `w_k`.
+pub fn leg_momentum(model: &Model, hip_vel: V2, q: [f64; 4], v: [f64; 4]) -> V2 {
+    let chain = &model.chain;
+    let a = segment_angles(model.pitch, q);
+    let w = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
+    let moments = [
+        dir(a[0]) * chain.moment[0],
+        dir(a[1]) * chain.moment[1],
+        in_foot(dir(a[2]), chain.foot_moment),
+        dir(a[3]) * chain.moment[3],
+    ];
+    let turning: V2 = (0..4).map(|k| perp(moments[k]) * w[k]).sum();
+    hip_vel * chain.leg_mass + turning
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    /// The leg's mass centre times its mass, from the drawn points and each segment's own mass.
+    fn leg_mass_moment(model: &Model, hip: V2, q: [f64; 4]) -> V2 {
+        let s = &model.seg;
+        let [hip, knee, ankle, _, ball, tip] = leg_points(model, hip, q);
+        let fwd = dir(segment_angles(model.pitch, q)[2]);
+        let thigh = hip + (knee - hip) * s.thigh_com_fraction;
+        let shank = knee + (ankle - knee) * s.shank_com_fraction;
+        let foot = ankle + in_foot(fwd, s.foot_com);
+        let toe = (ball + tip) / 2.0;
+        thigh * s.thigh_mass + shank * s.shank_mass + foot * s.foot_mass + toe * s.toe_mass
+    }
+
+    #[test]
+    fn the_legs_momentum_is_the_rate_of_its_mass_moment() {
+        let model = Model::from_config(&presets::preset("gas-sol").unwrap());
+        let (hip, hip_vel) = (V2::new(0.1, 0.45), V2::new(0.5, -0.05));
+        let (q, v) = ([0.3, 0.5, -0.2, 0.1], [2.0, -3.0, 4.0, 1.5]);
+        let h = 1e-6;
+        let at = |t: f64| leg_mass_moment(&model, hip + hip_vel * t, std::array::from_fn(|k| q[k] + v[k] * t));
+        let numeric = (at(h) - at(-h)) / (2.0 * h);
+        let p = leg_momentum(&model, hip_vel, q, v);
+        assert!((p - numeric).norm() < 1e-6, "{p} vs {numeric}");
+        assert!(p.x.abs() > 0.1, "a moving leg has momentum: {p}");
+    }
+}

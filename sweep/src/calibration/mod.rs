@@ -7,6 +7,7 @@
 //! ([`identifiability`]). The report holds every target before and after, the held-out figures,
 //! and writes the fitted configuration files.
 
+pub mod at_defaults;
 pub mod identifiability;
 pub mod search;
 pub mod spec;

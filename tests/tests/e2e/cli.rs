@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use ecowalker_tests::{ecowalker, run_err, run_ok, run_stdout};
+use ecowalker_tests::{ecowalker, read_json, run_code, run_err, run_ok, run_stdout};
 
 /// A short walk: 12 s with the first 5 s dropped.
 fn short_walk(dir: &Path, name: &str, extra: &[&str]) -> (std::path::PathBuf, serde_json::Value) {
@@ -448,4 +448,61 @@ fn the_parameter_table_in_the_docs_is_the_codes() {
     std::fs::write(&copy, "<!-- figures:nonsense begin -->\n<!-- figures:nonsense end -->\n").unwrap();
     let err = ecowalker_tests::run_code(ecowalker().args(["figures", "--check"]).arg(&copy), 2);
     assert!(err.contains("unknown generated table `nonsense`"), "{err}");
+}
+
+/// `compare` sets each configuration's paper controller against its passive knee flexion schedule:
+/// both arms walk, the schedule's arm is named for it, the knee starts flexing earlier, every figure
+/// of the table is in the JSON, and the robustness sets are walked; bad names are refused.
+#[test]
+fn compare_sets_the_schedule_against_the_papers_controller() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("compare.json");
+    let out =
+        run_stdout(ecowalker().args(["compare", "--configs", "sol", "--quick", "--no-human", "--json"]).arg(&json));
+    assert!(out.contains("SOL active") && out.contains("SOL passive") && out.contains("robustness cases"), "{out}");
+    let report = read_json(&json);
+    assert_eq!(report["schedule"], "passive-knee-flexion");
+    let c = &report["comparisons"][0];
+    assert_eq!(c["active"]["config"], "sol");
+    assert_eq!(c["passive"]["config"], "sol+passive-knee-flexion");
+    for arm in ["active", "passive"] {
+        let a = &c[arm];
+        assert_eq!(a["outcome"], "walked", "{arm}: {a}");
+        assert_eq!(a["robustness_cases"], 14, "{arm}: the quick set");
+        let s = &a["summary"];
+        for key in ["ankle_plantarflexion_onset_percent", "knee_flexion_onset_percent", "other_touch_down_percent"] {
+            assert!(s[key].as_f64().is_some_and(|v| (0.0..100.0).contains(&v)), "{arm} {key}: {s}");
+        }
+        let t = &s["step_transition"];
+        assert!(t["trailing_leg_momentum_change_kg_mps"].as_f64().is_some_and(f64::is_finite), "{arm}: {t}");
+        assert!(t["cycles"].as_u64().unwrap() > 100, "{arm}: both legs' cycles: {t}");
+    }
+    let onset = |arm: &str| c[arm]["summary"]["knee_flexion_onset_percent"].as_f64().unwrap();
+    assert!(onset("passive") < onset("active") - 3.0, "the knee flexes earlier without current");
+    let e = run_code(ecowalker().args(["compare", "--schedule", "nope"]), 2);
+    assert!(e.contains("nope") && e.contains("passive-knee-flexion"), "{e}");
+    let e = run_code(ecowalker().args(["compare", "--configs", "sol+passive-knee-flexion"]), 2);
+    assert!(e.contains("not a paper configuration"), "{e}");
+}
+
+/// `simulate`'s table and JSON mark each of the paper's figures as fitted or predicted.
+#[test]
+fn simulate_marks_each_paper_figure_fitted_or_predicted() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("s.json");
+    let out = run_stdout(
+        ecowalker().args(["simulate", "--duration", "30", "--no-recording", "--no-human", "--json"]).arg(&json),
+    );
+    let line = |label: &str| out.lines().find(|l| l.starts_with(label)).unwrap_or_else(|| panic!("no {label}: {out}"));
+    assert!(line("walking speed").ends_with("fitted"), "{out}");
+    assert!(line("storage ankle power peak [%").ends_with("predicted"), "{out}");
+    assert!(line("ankle DF at knee flexion onset").ends_with("predicted"), "{out}");
+    let comparisons = read_json(&json)["paper"]["comparisons"].as_array().unwrap().clone();
+    assert_eq!(comparisons.len(), ecowalker_model::paper::FIGURES.len());
+    let speed = comparisons.iter().find(|c| c["figure"] == "speed_mps").unwrap();
+    assert_eq!(speed["standing"], "fitted");
+    assert_eq!(speed["paper"], 0.55);
+    assert!(speed["simulated"].as_f64().unwrap() > 0.4);
+    let after = comparisons.iter().find(|c| c["figure"] == "ankle_dorsiflexion_after_knee_flexion_deg").unwrap();
+    assert_eq!(after["standing"], "predicted");
 }

@@ -201,59 +201,7 @@ fn grid_stepping_and_a_restart_from_saved_states_change_nothing() {
 fn a_tuned_configuration_file_runs_in_the_fmus_as_in_simulate() {
     // The committed result of `ecowalker tune --config sol --objective speed`.
     let tuned = Path::new(env!("CARGO_MANIFEST_DIR")).join("../sweeps/tuned/tuned-sol-speed.json");
-    let dir = tempfile::tempdir().unwrap();
-    let native = dir.path().join("native.csv");
-    run_ok(ecowalker().args(["simulate", "--duration", "20", "--config"]).arg(&tuned).arg("--out").arg(&native));
-    let native_csv = read_recording(&native);
-    // The FMUs' parameters for the file, as a user of another tool gets them.
-    let parameters = |component: &str| {
-        let out = ecowalker().args(["fmu", "parameters", "--component", component, "--config"]).arg(&tuned).output();
-        let out = out.unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        let path = dir.path().join(format!("{component}-parameters.json"));
-        std::fs::write(&path, &out.stdout).unwrap();
-        path
-    };
-    let (plant_parameters, controller_parameters) = (parameters("plant"), parameters("controller"));
-    let set: serde_json::Value = serde_json::from_slice(&std::fs::read(&plant_parameters).unwrap()).unwrap();
-    assert!(set.get("start.left_hip_rad").is_some() && set.get("controller.frequency_hz").is_none(), "{set}");
-    for standard in ["fmi2", "fmi3"] {
-        let out = dir.path().join(format!("{standard}.csv"));
-        let columns = native_csv.names.join(",");
-        let args = [
-            "--plant-parameters".as_ref(),
-            plant_parameters.as_os_str(),
-            "--controller-parameters".as_ref(),
-            controller_parameters.as_os_str(),
-            "--columns".as_ref(),
-            columns.as_ref(),
-        ];
-        run_fmpy_loop(standard, "20", &out, &args);
-        let run = read_recording(&out);
-        for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
-            assert_eq!(run.col(name), native_csv.col(name), "{standard}: {name} differs from simulate");
-        }
-    }
-    // The Rust importer (`fmu cosim --config FILE`) sets the file on both FMUs key by key.
-    for standard in ["fmi2", "fmi3"] {
-        let out = dir.path().join(format!("cosim-{standard}.csv"));
-        let d = fmu_dir().join(standard);
-        run_ok(
-            ecowalker()
-                .args(["fmu", "cosim", "--duration", "20", "--config"])
-                .arg(&tuned)
-                .arg("--plant")
-                .arg(d.join("EcoWalkerPlant.fmu"))
-                .arg("--controller")
-                .arg(d.join("EcoWalkerController.fmu"))
-                .arg("--out")
-                .arg(&out),
-        );
-        let run = read_recording(&out);
-        for name in native_csv.names.iter().filter(|n| n.ends_with("_angle_rad") || n.starts_with("trunk_")) {
-            assert_eq!(run.col(name), native_csv.col(name), "fmu cosim {standard}: {name} differs from simulate");
-        }
-    }
+    let native_csv = runs_in_the_fmus_as_in_simulate(tuned.as_os_str(), &|n| n.starts_with("trunk_"));
     // And it is not the preset's walk: the tuned CPG is much faster.
     let x = native_csv.col("trunk_x_m");
     assert!(x[x.len() - 1] > 15.0, "the tuned walk covers {} m in 20 s", x[x.len() - 1]);
@@ -414,4 +362,81 @@ fn cosim_without_a_recording_still_writes_its_summary() {
     }
     let files: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(files.len(), 2, "only the two summaries: {files:?}");
+}
+
+/// `config` (a file or a built-in name) walked 20 s by `simulate`, by fmpy's loop of the FMUs with
+/// the parameters `fmu parameters` gives for it, and by `fmu cosim --config`: every joint angle, and
+/// every column `also` picks, the same bit for bit. The native recording.
+fn runs_in_the_fmus_as_in_simulate(
+    config: &std::ffi::OsStr,
+    also: &dyn Fn(&str) -> bool,
+) -> ecowalker_model::Recording {
+    let dir = tempfile::tempdir().unwrap();
+    let native = dir.path().join("native.csv");
+    run_ok(ecowalker().args(["simulate", "--duration", "20", "--config"]).arg(config).arg("--out").arg(&native));
+    let native_csv = read_recording(&native);
+    let compared = |n: &str| n.ends_with("_angle_rad") || also(n);
+    // The FMUs' parameters for the file, as a user of another tool gets them.
+    let parameters = |component: &str| {
+        let out = ecowalker().args(["fmu", "parameters", "--component", component, "--config"]).arg(config).output();
+        let out = out.unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let path = dir.path().join(format!("{component}-parameters.json"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        path
+    };
+    let (plant_parameters, controller_parameters) = (parameters("plant"), parameters("controller"));
+    let set: serde_json::Value = serde_json::from_slice(&std::fs::read(&plant_parameters).unwrap()).unwrap();
+    assert!(set.get("start.left_hip_rad").is_some() && set.get("controller.frequency_hz").is_none(), "{set}");
+    for standard in ["fmi2", "fmi3"] {
+        let out = dir.path().join(format!("{standard}.csv"));
+        let columns = native_csv.names.join(",");
+        let args = [
+            "--plant-parameters".as_ref(),
+            plant_parameters.as_os_str(),
+            "--controller-parameters".as_ref(),
+            controller_parameters.as_os_str(),
+            "--columns".as_ref(),
+            columns.as_ref(),
+        ];
+        run_fmpy_loop(standard, "20", &out, &args);
+        let run = read_recording(&out);
+        for name in native_csv.names.iter().filter(|n| compared(n)) {
+            assert_eq!(run.col(name), native_csv.col(name), "{standard}: {name} differs from simulate");
+        }
+    }
+    // The Rust importer (`fmu cosim --config FILE`) sets the file on both FMUs key by key.
+    for standard in ["fmi2", "fmi3"] {
+        let out = dir.path().join(format!("cosim-{standard}.csv"));
+        let d = fmu_dir().join(standard);
+        run_ok(
+            ecowalker()
+                .args(["fmu", "cosim", "--duration", "20", "--config"])
+                .arg(config)
+                .arg("--plant")
+                .arg(d.join("EcoWalkerPlant.fmu"))
+                .arg("--controller")
+                .arg(d.join("EcoWalkerController.fmu"))
+                .arg("--out")
+                .arg(&out),
+        );
+        let run = read_recording(&out);
+        for name in native_csv.names.iter().filter(|n| compared(n)) {
+            assert_eq!(run.col(name), native_csv.col(name), "fmu cosim {standard}: {name} differs from simulate");
+        }
+    }
+    native_csv
+}
+
+/// The passive knee flexion schedule runs in the FMUs as in `simulate`: its low-gain windows (the
+/// controller FMU's gain factors) and the knees' currents are simulate's, bit for bit, and the
+/// knee's factor is 0 over about 17 % of the walk.
+#[test]
+fn a_gain_schedule_runs_in_the_fmus_as_in_simulate() {
+    let native = runs_in_the_fmus_as_in_simulate("passive-knee-flexion".as_ref(), &|n| {
+        n.starts_with("trunk_") || n.ends_with("_factor") || n.ends_with("_knee_current_a")
+    });
+    let kp = native.col("left_knee_kp_factor");
+    let off = kp.iter().filter(|k| **k == 0.0).count() as f64 / kp.len() as f64;
+    assert!((0.15..0.19).contains(&off), "the knee's kp factor is 0 over {:.1} % of the walk", 100.0 * off);
 }

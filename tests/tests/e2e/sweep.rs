@@ -273,3 +273,42 @@ fn a_small_tuning_run_gives_a_configuration_simulate_accepts() {
     );
     assert!(e.contains("--evals"), "{e}");
 }
+
+/// `tune --parameters knee-schedule` searches the knee's low-gain window from the configuration's
+/// own, logs its four values, and writes a schedule that `simulate` walks with; the CPG is left as
+/// it was.
+#[test]
+fn a_tuning_run_over_the_knee_schedule_tunes_only_the_window() {
+    let dir = tempfile::tempdir().unwrap();
+    let tuned = dir.path().join("knee.json");
+    let o = ecowalker()
+        .args(["tune", "--config", "passive-knee-flexion", "--parameters", "knee-schedule", "--objective", "cot"])
+        .args(["--evals", "16", "--starts", "2", "--duration", "12", "--transient", "6", "--out"])
+        .arg(&tuned)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(table.contains("knee_low_gain_start_cycles") && table.contains("given"), "{table}");
+    assert!(!table.contains("frequency_hz"), "{table}");
+    let summary = read_json(&dir.path().join("knee.summary.json"));
+    assert_eq!(summary["parameters"], "knee-schedule");
+    let given = &summary["paper"]["parameters"];
+    assert_eq!(given[0][0], "controller.knee_low_gain_start_cycles");
+    assert_eq!(given[0][1].as_f64(), Some(0.55), "the search starts from the configuration's window");
+    let log = py(&format!(
+        "import pandas as pd; d = pd.read_parquet({:?}); print(d['controller.knee_low_gain_kp_factor'].nunique(), 'controller.frequency_hz' in d)",
+        dir.path().join("knee.log.parquet").display().to_string()
+    ));
+    assert!(log.trim().ends_with("False") && !log.starts_with("1 "), "{log}");
+    let config = read_json(&tuned);
+    assert_eq!(config["name"], "gas-sol+passive-knee-flexion-tuned-knee-schedule-cot");
+    let base = read_json(&ecowalker_tests::repo().join("model/configs/gas-sol.json"));
+    assert_eq!(config["controller"]["frequency_hz"], base["controller"]["frequency_hz"]);
+    let (start, end) = (
+        config["controller"]["knee_low_gain_start_cycles"].as_f64().unwrap(),
+        config["controller"]["knee_low_gain_end_cycles"].as_f64().unwrap(),
+    );
+    assert!((0.40..=0.62).contains(&start) && (0.63..=0.90).contains(&end), "{start}-{end}");
+    run_ok(ecowalker().args(["simulate", "--duration", "12", "--no-recording", "--config"]).arg(&tuned));
+}

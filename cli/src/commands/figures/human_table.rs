@@ -14,7 +14,7 @@ use ecowalker_sweep::evaluate::{PointOutcome, evaluate_against};
 pub const TUNED: &str = "sweeps/tuned/tuned-gas-sol-human-likeness.json";
 
 /// The human reference, from the per-user data folder (fetched there on first use).
-fn reference() -> Result<HumanReference> {
+pub(super) fn reference() -> Result<HumanReference> {
     Ok(human_data::load_reference(
         &crate::human_arg::fetched_reference()?,
         human_data::TOOLKIT_SUBJECT_MASS_KG,
