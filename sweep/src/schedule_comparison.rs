@@ -5,12 +5,13 @@
 
 use serde::Serialize;
 
+use ecowalker_model::Config;
 use ecowalker_model::analysis::Summary;
 use ecowalker_model::human::HumanReference;
 use ecowalker_model::presets;
 
-use crate::evaluate::evaluate_against;
-use crate::robustness::{self, SetOptions};
+use crate::evaluate::{Evaluation, evaluate_against};
+use crate::robustness::{self, CaseResult, SetOptions};
 
 /// One controller on one configuration.
 #[derive(Debug, Clone, Serialize)]
@@ -48,6 +49,19 @@ pub struct Options {
     pub threads: usize,
 }
 
+/// One arm from its walk `e` and its robustness cases' `results`.
+pub fn arm(config: &Config, e: &Evaluation, results: &[CaseResult]) -> Arm {
+    Arm {
+        config: config.name.clone(),
+        outcome: e.outcome.name(),
+        fall_time_s: e.fall_time_s,
+        summary: e.forward_summary().cloned(),
+        robustness_walks: results.iter().filter(|r| r.walks).count(),
+        robustness_cases: results.len(),
+        robustness_failures: results.iter().filter(|r| !r.walks).map(|r| r.case.label.clone()).collect(),
+    }
+}
+
 /// How many walks [`compare`] takes: the robustness cases of both arms of each configuration, and
 /// each arm's own walk.
 pub fn walks(o: &Options) -> Result<usize, String> {
@@ -79,15 +93,7 @@ pub fn compare(
             step();
             let cases = robustness::cases(&config, &o.robustness)?;
             let results = robustness::run(&config, &cases, o.threads, &|_| step())?;
-            Ok(Arm {
-                config: config.name.clone(),
-                outcome: e.outcome.name(),
-                fall_time_s: e.fall_time_s,
-                summary: e.forward_summary().cloned(),
-                robustness_walks: results.iter().filter(|r| r.walks).count(),
-                robustness_cases: results.len(),
-                robustness_failures: results.iter().filter(|r| !r.walks).map(|r| r.case.label.clone()).collect(),
-            })
+            Ok(arm(&config, &e, &results))
         };
         let active = arm(c)?;
         let passive = arm(&format!("{c}+{}", o.schedule))?;

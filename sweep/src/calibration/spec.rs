@@ -431,6 +431,22 @@ mod tests {
         assert!(e.contains("mine.json") || e.contains("parameter"), "{e}");
     }
 
+    /// A calibration may fit a gain schedule's keys on a schedule's configuration: the spec reads,
+    /// and the candidate's window is set on each base.
+    #[test]
+    fn a_schedules_keys_can_be_fitted() {
+        let spec = r#"{"name": "s", "configs": ["gas-sol+passive-knee-flexion", "sol+passive-knee-flexion"],
+            "parameters": [{"key": "controller.knee_low_gain_start_cycles", "lo": 0.4, "hi": 0.62},
+                           {"key": "controller.knee_low_gain_kp_factor", "lo": 0, "hi": 1}],
+            "targets": {"summary": [{"config": "sol+passive-knee-flexion", "figure": "cot_total",
+                                     "value": 1.3, "tolerance": 0.05}]}}"#;
+        let cal = Calibration::parse(spec, &repo()).unwrap();
+        assert_eq!(cal.bases[1].name, "sol+passive-knee-flexion");
+        assert_eq!(cal.bases[1].controller.knee_low_gain_end_cycles, 0.72);
+        let c = super::super::walks::configure(&cal, &cal.bases[1], Some(&[0.5, 0.25]), None).unwrap();
+        assert_eq!((c.controller.knee_low_gain_start_cycles, c.controller.knee_low_gain_kp_factor), (0.5, 0.25));
+    }
+
     /// The twin searches (docs/calibration.md) fit assumed values only, to Table IV and the knee
     /// angle and peak timing at push-off of each configuration, for three flat foot layouts and the
     /// rocker sole on the heel's-lever layout.

@@ -328,10 +328,13 @@ fn the_generated_tables_are_not_stale() {
     let root = ecowalker_tests::repo();
     let expected: [(&str, &[&str]); 8] = [
         ("README.md", &["first-run", "human"]),
-        ("docs/results.md", &["results", "table-iv", "robustness", "step"]),
+        (
+            "docs/results.md",
+            &["results", "table-iv", "robustness", "predictions", "knee-flexion", "knee-schedule-tuning", "step"],
+        ),
         ("docs/sweeps.md", &["stiffness-map", "tuning"]),
         ("docs/stability.md", &["stability-example", "stability"]),
-        ("docs/calibration.md", &["calibration-example"]),
+        ("docs/calibration.md", &["defaults-fit", "calibration-example"]),
         ("docs/human.md", &["human"]),
         ("docs/cli.md", &["commands"]),
         ("docs/parameters.md", &["parameters"]),

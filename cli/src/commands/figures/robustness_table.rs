@@ -3,8 +3,7 @@
 //! changes, 2 steps), walked now, with every case that does not walk listed.
 
 use anyhow::Result;
-use ecowalker_model::presets;
-use ecowalker_sweep::robustness::{self, Family, SetOptions};
+use ecowalker_sweep::robustness::{self, Family};
 
 const CONFIGS: [&str; 3] = ["gas-sol", "sol", "gas"];
 
@@ -12,9 +11,7 @@ pub fn table() -> Result<String> {
     let mut t = String::from("| | friction | starts | parameters | steps | all |\n|---|---|---|---|---|---|\n");
     let mut failing = Vec::new();
     for c in CONFIGS {
-        let base = presets::preset(c)?;
-        let cases = robustness::cases(&base, &SetOptions::default()).map_err(anyhow::Error::msg)?;
-        let results = robustness::run(&base, &cases, 0, &|_| {}).map_err(anyhow::Error::msg)?;
+        let results = super::paper_walks::robustness(c)?;
         let cell = |f: Family| {
             let (ok, n) = robustness::tally(&results, f);
             format!("{ok}/{n}")
