@@ -184,8 +184,9 @@ fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
     let row = |name: &str, v: f64, digits: usize, pv: String| outln!("{name:<38} {v:>10.digits$} {pv:>10}");
     // A figure the paper states: its value, and whether the defaults were fitted to it or the model
     // predicts it (docs/results.md#what-the-model-predicts).
-    let stated = |key: &str, v: f64, digits: usize| {
+    let stated = |key: &str| {
         let f = paper::figure(key).expect("a figure of paper::FIGURES");
+        let (v, digits) = ((f.model)(s), f.model_digits);
         match &p {
             Some(p) => outln!(
                 "{:<38} {v:>10.digits$} {:>10} {:>10}",
@@ -196,11 +197,11 @@ fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
             None => outln!("{:<38} {v:>10.digits$} {:>10}", f.label, "-"),
         }
     };
-    stated("ankle_power_amplification", s.ankle_power_amplification, 2)?;
-    stated("speed_mps", s.speed_mps, 3)?;
-    stated("cot_total", s.cot_total, 2)?;
-    stated("cot_net", s.cot_net, 2)?;
-    stated("mean_power_w", s.mean_power_w, 1)?;
+    stated("ankle_power_amplification")?;
+    stated("speed_mps")?;
+    stated("cot_total")?;
+    stated("cot_net")?;
+    stated("mean_power_w")?;
     row("motor power [W]", s.mean_motor_power_w, 1, "-".into())?;
     if s.power_source == PowerSource::Bus {
         // The headline figures above are the power board's; the motor equation's beside them.
@@ -210,15 +211,15 @@ fn print_robot(config: &Config, s: &Summary) -> std::io::Result<()> {
         row("net CoT, motor equation [-]", m.cot_net, 2, "-".into())?;
         row("total power, motor equation [W]", m.mean_power_w, 1, "-".into())?;
     }
-    stated("positive_ankle_power_peak_percent", s.positive_ankle_power_peak_percent, 0)?;
-    stated("negative_ankle_power_peak_percent", s.negative_ankle_power_peak_percent, 0)?;
+    stated("positive_ankle_power_peak_percent")?;
+    stated("negative_ankle_power_peak_percent")?;
     row("push-off ankle power peak [W]", s.positive_ankle_power_peak_w, 2, "-".into())?;
     row("storage ankle power peak [W]", s.negative_ankle_power_peak_w, 2, "-".into())?;
     row("swing ankle power peak [W] (apart)", s.swing_ankle_power_peak_w, 2, "-".into())?;
     row("toe-off [% cycle]", s.toe_off_percent, 1, "-".into())?;
-    stated("knee_at_push_off_start_deg", s.knee_at_push_off_start_deg, 1)?;
-    stated("ankle_at_knee_flexion_start_deg", s.ankle_at_knee_flexion_start_deg, 1)?;
-    stated("ankle_dorsiflexion_after_knee_flexion_deg", s.ankle_dorsiflexion_after_knee_flexion_deg, 1)?;
+    stated("knee_at_push_off_start_deg")?;
+    stated("ankle_at_knee_flexion_start_deg")?;
+    stated("ankle_dorsiflexion_after_knee_flexion_deg")?;
     row("ankle plantarflexion onset [% cycle]", s.ankle_plantarflexion_onset_percent, 0, "-".into())?;
     row("knee flexion onset [% cycle]", s.knee_flexion_onset_percent, 0, "-".into())?;
     row("other foot's touch-down [% cycle]", s.other_touch_down_percent, 1, "-".into())?;

@@ -8,6 +8,7 @@
 //!
 //! A configuration is validated as a whole ([`Config::validate`]) and every error names its key.
 
+use crate::controller::schedule::{GainSchedule, GainWindow, window_length, windows_overlap};
 use crate::declare_config;
 use crate::error::ConfigError;
 use crate::keys::Range::{Between, NonNegative, Positive, Switch};
@@ -426,40 +427,65 @@ impl Config {
     }
 }
 
+impl ControllerParams {
+    /// The gain schedule these keys describe: each joint's two windows and their transitions.
+    pub fn gain_schedule(&self) -> GainSchedule {
+        let window = |start, end, kp_factor, kd_factor| GainWindow { start, end, kp_factor, kd_factor };
+        GainSchedule {
+            hip: [
+                window(
+                    self.hip_low_gain_start_cycles,
+                    self.hip_low_gain_end_cycles,
+                    self.hip_low_gain_kp_factor,
+                    self.hip_low_gain_kd_factor,
+                ),
+                window(
+                    self.hip_low_gain_2_start_cycles,
+                    self.hip_low_gain_2_end_cycles,
+                    self.hip_low_gain_2_kp_factor,
+                    self.hip_low_gain_2_kd_factor,
+                ),
+            ],
+            knee: [
+                window(
+                    self.knee_low_gain_start_cycles,
+                    self.knee_low_gain_end_cycles,
+                    self.knee_low_gain_kp_factor,
+                    self.knee_low_gain_kd_factor,
+                ),
+                window(
+                    self.knee_low_gain_2_start_cycles,
+                    self.knee_low_gain_2_end_cycles,
+                    self.knee_low_gain_2_kp_factor,
+                    self.knee_low_gain_2_kd_factor,
+                ),
+            ],
+            transition: self.gain_transition_cycles,
+        }
+    }
+}
+
 /// The gain schedule's checks: each window at least as long as its two transitions, a joint's
 /// second window apart from its first.
 fn check_schedule(k: &ControllerParams, fail: &mut impl FnMut(&str, String)) {
-    for (joint, windows) in [
-        (
-            "hip",
-            [
-                (k.hip_low_gain_start_cycles, k.hip_low_gain_end_cycles),
-                (k.hip_low_gain_2_start_cycles, k.hip_low_gain_2_end_cycles),
-            ],
-        ),
-        (
-            "knee",
-            [
-                (k.knee_low_gain_start_cycles, k.knee_low_gain_end_cycles),
-                (k.knee_low_gain_2_start_cycles, k.knee_low_gain_2_end_cycles),
-            ],
-        ),
-    ] {
-        for (n, &(start, end)) in windows.iter().enumerate() {
-            let length = crate::controller::schedule::window_length(start, end);
+    let schedule = k.gain_schedule();
+    for (joint, windows) in [("hip", schedule.hip), ("knee", schedule.knee)] {
+        for (n, w) in windows.iter().enumerate() {
+            let length = window_length(w.start, w.end);
             let which = if n == 0 { "" } else { "2_" };
-            if length > 0.0 && 2.0 * k.gain_transition_cycles > length {
+            if length > 0.0 && 2.0 * schedule.transition > length {
                 let why = format!(
                     "the {joint}'s low-gain window is {length} cycles long, shorter than its two transitions of gain_transition_cycles = {}",
-                    k.gain_transition_cycles
+                    schedule.transition
                 );
                 fail(&format!("controller.{joint}_low_gain_{which}end_cycles"), why);
             }
         }
-        let [(a0, a1), (b0, b1)] = windows;
-        if crate::controller::schedule::windows_overlap((a0, a1), (b0, b1)) {
+        let [a, b] = windows;
+        if windows_overlap((a.start, a.end), (b.start, b.end)) {
             let why = format!(
-                "the {joint}'s second low-gain window {b0}-{b1} overlaps its first {a0}-{a1} (fractions of the cycle)"
+                "the {joint}'s second low-gain window {}-{} overlaps its first {}-{} (fractions of the cycle)",
+                b.start, b.end, a.start, a.end
             );
             fail(&format!("controller.{joint}_low_gain_2_start_cycles"), why);
         }

@@ -77,96 +77,77 @@ pub struct Figure {
     pub label: &'static str,
     /// The summary's (and the paper results') field.
     pub key: &'static str,
+    /// Digits of the paper's value as the paper gives it, and of the model's in the tables.
     pub digits: usize,
+    pub model_digits: usize,
     pub paper: fn(&PaperResults) -> f64,
     pub model: fn(&Summary) -> f64,
     pub standing: Standing,
 }
 
-/// Every figure the paper states for each configuration's walk, in Table IV's order then the text's.
-/// The stride time (1 s) is the CPG's frequency, set, not a result; the 1/3 of the body weight the
-/// springs hold at 15 deg of dorsiflexion is a design value of the springs (docs/model.md).
+const fn stated(
+    (label, key): (&'static str, &'static str),
+    (digits, model_digits): (usize, usize),
+    paper: fn(&PaperResults) -> f64,
+    model: fn(&Summary) -> f64,
+    standing: Standing,
+) -> Figure {
+    Figure { label, key, digits, model_digits, paper, model, standing }
+}
+
+/// How many of [`FIGURES`], the first, are Table IV's.
+pub const TABLE_IV: usize = 5;
+
+/// Every figure the paper states for each configuration's walk: Table IV's five first, then the
+/// text's. The stride time (1 s) is the CPG's frequency, set, not a result; the 1/3 of the body
+/// weight the springs hold at 15 deg of dorsiflexion is a design value of the springs (docs/model.md).
 pub const FIGURES: [Figure; 10] = [
-    Figure {
-        label: "ankle power amplification",
-        key: "ankle_power_amplification",
-        digits: 2,
-        paper: |p| p.ankle_power_amplification,
-        model: |s| s.ankle_power_amplification,
-        standing: Standing::Fitted,
-    },
-    Figure {
-        label: "walking speed [m/s]",
-        key: "speed_mps",
-        digits: 2,
-        paper: |p| p.speed_mps,
-        model: |s| s.speed_mps,
-        standing: Standing::Fitted,
-    },
-    Figure {
-        label: "total positive-power CoT",
-        key: "cot_total",
-        digits: 2,
-        paper: |p| p.cot_total,
-        model: |s| s.cot_total,
-        standing: Standing::Fitted,
-    },
-    Figure {
-        label: "net positive-power CoT",
-        key: "cot_net",
-        digits: 2,
-        paper: |p| p.cot_net,
-        model: |s| s.cot_net,
-        standing: Standing::Fitted,
-    },
-    Figure {
-        label: "total power [W]",
-        key: "mean_power_w",
-        digits: 0,
-        paper: |p| p.total_power_w,
-        model: |s| s.mean_power_w,
-        standing: Standing::Fitted,
-    },
-    Figure {
-        label: "push-off ankle power peak [% cycle]",
-        key: "positive_ankle_power_peak_percent",
-        digits: 1,
-        paper: |p| p.positive_peak_percent,
-        model: |s| s.positive_ankle_power_peak_percent,
-        standing: Standing::Fitted,
-    },
-    Figure {
-        label: "storage ankle power peak [% cycle]",
-        key: "negative_ankle_power_peak_percent",
-        digits: 1,
-        paper: |p| p.negative_peak_percent,
-        model: |s| s.negative_ankle_power_peak_percent,
-        standing: Standing::Predicted,
-    },
-    Figure {
-        label: "knee flexion at push-off start [deg]",
-        key: "knee_at_push_off_start_deg",
-        digits: 0,
-        paper: |p| p.knee_at_push_off_start_deg,
-        model: |s| s.knee_at_push_off_start_deg,
-        standing: Standing::Fitted,
-    },
-    Figure {
-        label: "ankle DF at knee flexion onset [deg]",
-        key: "ankle_at_knee_flexion_start_deg",
-        digits: 0,
-        paper: |p| p.ankle_at_knee_flexion_start_deg,
-        model: |s| s.ankle_at_knee_flexion_start_deg,
-        standing: Standing::Predicted,
-    },
-    Figure {
-        label: "further DF after knee flexion [deg]",
-        key: "ankle_dorsiflexion_after_knee_flexion_deg",
-        digits: 0,
-        paper: |p| p.ankle_dorsiflexion_after_knee_flexion_deg,
-        model: |s| s.ankle_dorsiflexion_after_knee_flexion_deg,
-        standing: Standing::Predicted,
-    },
+    stated(("walking speed [m/s]", "speed_mps"), (2, 3), |p| p.speed_mps, |s| s.speed_mps, Standing::Fitted),
+    stated(("total positive-power CoT", "cot_total"), (2, 2), |p| p.cot_total, |s| s.cot_total, Standing::Fitted),
+    stated(("net positive-power CoT", "cot_net"), (2, 2), |p| p.cot_net, |s| s.cot_net, Standing::Fitted),
+    stated(
+        ("ankle power amplification", "ankle_power_amplification"),
+        (2, 2),
+        |p| p.ankle_power_amplification,
+        |s| s.ankle_power_amplification,
+        Standing::Fitted,
+    ),
+    stated(("total power [W]", "mean_power_w"), (0, 1), |p| p.total_power_w, |s| s.mean_power_w, Standing::Fitted),
+    stated(
+        ("push-off ankle power peak [% cycle]", "positive_ankle_power_peak_percent"),
+        (1, 0),
+        |p| p.positive_peak_percent,
+        |s| s.positive_ankle_power_peak_percent,
+        Standing::Fitted,
+    ),
+    stated(
+        ("storage ankle power peak [% cycle]", "negative_ankle_power_peak_percent"),
+        (1, 0),
+        |p| p.negative_peak_percent,
+        |s| s.negative_ankle_power_peak_percent,
+        Standing::Predicted,
+    ),
+    stated(
+        ("knee flexion at push-off start [deg]", "knee_at_push_off_start_deg"),
+        (0, 1),
+        |p| p.knee_at_push_off_start_deg,
+        |s| s.knee_at_push_off_start_deg,
+        Standing::Fitted,
+    ),
+    stated(
+        ("ankle DF at knee flexion onset [deg]", "ankle_at_knee_flexion_start_deg"),
+        (0, 1),
+        |p| p.ankle_at_knee_flexion_start_deg,
+        |s| s.ankle_at_knee_flexion_start_deg,
+        Standing::Predicted,
+    ),
+    stated(
+        ("further DF after knee flexion [deg]", "ankle_dorsiflexion_after_knee_flexion_deg"),
+        (0, 1),
+        |p| p.ankle_dorsiflexion_after_knee_flexion_deg,
+        |s| s.ankle_dorsiflexion_after_knee_flexion_deg,
+        Standing::Predicted,
+    ),
 ];
 
 /// The figure whose summary field is `key`.

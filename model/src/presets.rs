@@ -56,19 +56,25 @@ fn split_schedule(name: &str) -> Option<(&str, Option<&str>)> {
 /// configurations are named `base+schedule`).
 pub fn preset(name: &str) -> Result<Config, ConfigError> {
     let (base, schedule) = split_schedule(name).ok_or_else(|| ConfigError::UnknownPreset(name.to_string()))?;
-    let text = preset_json(base).expect("split_schedule checked it");
-    let Some(schedule) = schedule else { return from_json_str(text) };
-    let mut value: Value = serde_json::from_str(text).map_err(|e| ConfigError::Json(e.to_string()))?;
-    let over: Value = serde_json::from_str(schedule_json(schedule).expect("split_schedule checked it"))
-        .map_err(|e| ConfigError::Json(e.to_string()))?;
-    merge(&mut value, over, "")?;
-    value["name"] = format!("{base}+{schedule}").into();
-    from_value(value)
+    let Some(schedule) = schedule else { return from_json_str(preset_json(base).expect("split_schedule checked it")) };
+    // The schedule is a partial file over its configuration, named for both.
+    let mut partial = parse(schedule_json(schedule).expect("split_schedule checked it"))?;
+    partial["base"] = base.into();
+    partial["name"] = format!("{base}+{schedule}").into();
+    from_json_value(partial)
+}
+
+fn parse(text: &str) -> Result<Value, ConfigError> {
+    serde_json::from_str(text).map_err(|e| ConfigError::Json(e.to_string()))
 }
 
 /// Parses a configuration from JSON text: a whole one, or a partial one with a `"base"` preset.
 pub fn from_json_str(text: &str) -> Result<Config, ConfigError> {
-    let mut value: Value = serde_json::from_str(text).map_err(|e| ConfigError::Json(e.to_string()))?;
+    from_json_value(parse(text)?)
+}
+
+/// A configuration from a JSON value: a whole one, or a partial one with a `"base"` preset.
+fn from_json_value(mut value: Value) -> Result<Config, ConfigError> {
     if let Some(obj) = value.as_object_mut()
         && let Some(base) = obj.remove("base")
     {

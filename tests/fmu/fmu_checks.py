@@ -83,10 +83,13 @@ def loop(plant, ctrl, until):
     return rows
 
 
-def initialised_pair(d, v):
-    """The plant and the controller of standard `v`, instantiated and initialised."""
+def initialised_pair(d, v, controller_parameters=None):
+    """The plant and the controller of standard `v`, instantiated and initialised (the controller
+    with `controller_parameters`, {name: value}, set first)."""
     plant = Fmu(os.path.join(d, v, "EcoWalkerPlant.fmu"), "plant")
     ctrl = Fmu(os.path.join(d, v, "EcoWalkerController.fmu"), "controller")
+    for name, value in (controller_parameters or {}).items():
+        ctrl.set([name], [value])
     plant.init()
     ctrl.init()
     return plant, ctrl
@@ -292,9 +295,19 @@ def scan(fmu, inputs, outputs, base, prepare):
     return found
 
 
+# A gain schedule whose factors move at every sample (one raised-cosine window over the whole cycle,
+# gains down to 90 % at its middle), so that the scan sees the gain factors follow the sample that
+# setting the angles takes, as it sees the references and phases do; the robot walks as with none.
+MOVING_SCHEDULE = {
+    f"controller.{joint}_low_gain_{key}": value
+    for joint in ("hip", "knee")
+    for key, value in (("start_cycles", 0.001), ("end_cycles", 0.999), ("kp_factor", 0.9), ("kd_factor", 0.9))
+} | {"controller.gain_transition_cycles": 0.499}
+
+
 def check_dependencies(d):
     for v in ("fmi2", "fmi3"):
-        plant, ctrl = initialised_pair(d, v)
+        plant, ctrl = initialised_pair(d, v, MOVING_SCHEDULE)
         found = {}
         # Mid-walk, at four instants of one cycle (each foot in stance at one of them at least).
         for until in (12.0, 12.25, 12.5, 12.75):
@@ -321,10 +334,7 @@ def check_dependencies(d):
             declared = declared_dependencies(fmu)
             outputs = [u.variable.name for u in fmu.md.outputs]
             mine = {o: found[(fmu.md.modelName, o)] for o in outputs}
-            # A gain factor moves when setting the angles takes a sample only where the schedule
-            # changes the gains (an empty schedule: never), so the scan may find less than declared.
-            wrong = {o: (sorted(declared[o]), sorted(mine[o])) for o in outputs
-                     if declared[o] != mine[o] and not (o.endswith("_factor") and mine[o] <= declared[o])}
+            wrong = {o: (sorted(declared[o]), sorted(mine[o])) for o in outputs if declared[o] != mine[o]}
             if wrong:
                 fail(f"{v} {fmu.md.modelName}: declared dependencies differ from the scan (declared, found): {wrong}")
             moved = sum(1 for o in outputs if mine[o])

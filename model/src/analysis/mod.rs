@@ -334,11 +334,18 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
     let power = Power::of(&w, model, a, b)?;
 
     let leg_curves = [curves_of(&[&legs[0]], t), curves_of(&[&legs[1]], t)];
-    let momenta = body_columns(&w)?.map(|c| step_transition::Momenta::of(model, &c));
+    let momenta = body_columns(&w)?.map(|columns| step_transition::Momenta { model, columns });
+    let transitions =
+        [0, 1].map(|s| step_transition::transitions(s, &legs[s].pairs, &legs[s].toe_offs, &legs[1 - s].touch_downs));
+    // The figures of some legs' transitions: the other foot's landing, and the momenta's changes.
+    let landing = |ts: &[step_transition::Transition]| {
+        mean(&ts.iter().map(step_transition::Transition::landing_percent).collect::<Vec<_>>())
+    };
+    let transition = |ts: &[step_transition::Transition]| {
+        momenta.as_ref().map(|m| step_transition::mean(ts, |s, i| m.leg(s, i), |i| m.robot(i)))
+    };
     let leg_summary = |s: usize| {
         let l = &legs[s];
-        let other = &legs[1 - s].touch_downs;
-        let landings: Vec<f64> = step_transition::other_touch_downs(&l.pairs, other).into_iter().flatten().collect();
         let toe_off_percent = l.toe_off_mean();
         let tds = &l.touch_downs;
         LegSummary {
@@ -349,10 +356,8 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
             hip_motor_power_w: power.motor[s][0],
             knee_motor_power_w: power.motor[s][1],
             swing_clearance: l.clearance,
-            other_touch_down_percent: mean(&landings),
-            step_transition: momenta
-                .as_ref()
-                .map(|m| step_transition::step_transition(&l.pairs, &l.toe_offs, other, m, s)),
+            other_touch_down_percent: landing(&transitions[s]),
+            step_transition: transition(&transitions[s]),
         }
     };
     let per_leg = [leg_summary(0), leg_summary(1)];
@@ -361,6 +366,7 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
 
     // Both legs' cycles pooled.
     let curves = curves_of(&[&legs[0], &legs[1]], t);
+    let both_transitions = transitions.concat();
     let all_toe_offs: Vec<f64> = legs.iter().flat_map(|l| l.toe_off_percent.iter().copied()).collect();
     let toe_off_percent = all_toe_offs.iter().sum::<f64>() / all_toe_offs.len() as f64;
     let f = figures_of(&curves, toe_off_percent);
@@ -401,13 +407,8 @@ pub fn analyze(rec: &Recording, model: &Model, transient_s: f64) -> Result<Analy
         ankle_plantarflexion_onset_percent: f.ankle_plantarflexion_onset_percent,
         knee_flexion_onset_percent: f.knee_flexion_onset_percent,
         ankle_dorsiflexion_after_knee_flexion_deg: f.ankle_dorsiflexion_after_knee_flexion_deg,
-        other_touch_down_percent: (l.other_touch_down_percent * l.cycles as f64
-            + r.other_touch_down_percent * r.cycles as f64)
-            / (l.cycles + r.cycles) as f64,
-        step_transition: match (&l.step_transition, &r.step_transition) {
-            (Some(a), Some(b)) => Some(step_transition::pooled(a, b)),
-            _ => None,
-        },
+        other_touch_down_percent: landing(&both_transitions),
+        step_transition: transition(&both_transitions),
         swing_clearance,
         legs: per_leg,
         symmetry_index_percent: symmetry,

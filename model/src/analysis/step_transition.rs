@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::physics::kinematics::{V2, leg_momentum};
 use crate::physics::static_model::Model;
 
-/// One leg's mean step-to-step transition over its cycles.
+/// The mean step-to-step transition over cycles (one leg's, or both legs' pooled).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct StepTransition {
     /// Cycles with both events (the other foot landing inside the cycle).
@@ -24,10 +24,40 @@ pub struct StepTransition {
     pub com_momentum_change_kg_mps: f64,
 }
 
-/// Horizontal momenta on the analysis grid, kg m/s: each leg's and the whole robot's.
-pub struct Momenta {
-    pub legs: [Vec<f64>; 2],
-    pub robot: Vec<f64>,
+/// One cycle's events, window samples: the cycle from `start` to `end`, this foot's toe-off and
+/// the other foot's landing in the cycle nearest to it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transition {
+    /// 0 for the left leg, 1 for the right (whose momentum is the trailing leg's).
+    pub side: usize,
+    pub start: usize,
+    pub end: usize,
+    pub toe_off: usize,
+    pub landing: usize,
+}
+
+impl Transition {
+    fn percent(&self, i: usize) -> f64 {
+        100.0 * (i as f64 - self.start as f64) / (self.end - self.start) as f64
+    }
+
+    /// The other foot's landing, % of the cycle.
+    pub fn landing_percent(&self) -> f64 {
+        self.percent(self.landing)
+    }
+}
+
+/// The transitions of one leg (`side`) with cycles `pairs` and toe-offs `toe_offs`, against the
+/// other leg's touch-downs `other`; a cycle the other foot does not land in has none.
+pub fn transitions(side: usize, pairs: &[(usize, usize)], toe_offs: &[usize], other: &[usize]) -> Vec<Transition> {
+    pairs
+        .iter()
+        .zip(toe_offs)
+        .filter_map(|(&(start, end), &toe_off)| {
+            let landing = *other.iter().filter(|&&t| t > start && t < end).min_by_key(|&&t| t.abs_diff(toe_off))?;
+            Some(Transition { side, start, end, toe_off, landing })
+        })
+        .collect()
 }
 
 /// The velocity columns the momenta are computed from, window samples: the trunk's (x, z) and each
@@ -38,94 +68,48 @@ pub struct BodyColumns<'a> {
     pub rates: [[&'a [f64]; 4]; 2],
 }
 
-impl Momenta {
-    pub fn of(model: &Model, c: &BodyColumns) -> Momenta {
-        let n = c.trunk_v[0].len();
-        let leg = |s: usize| -> Vec<f64> {
-            (0..n)
-                .map(|i| {
-                    let hip_vel = V2::new(c.trunk_v[0][i], c.trunk_v[1][i]);
-                    let q = c.angles[s].map(|col| col[i]);
-                    let v = c.rates[s].map(|col| col[i]);
-                    leg_momentum(model, hip_vel, q, v).x
-                })
-                .collect()
-        };
-        let legs = [leg(0), leg(1)];
-        let robot = (0..n).map(|i| model.trunk_mass * c.trunk_v[0][i] + legs[0][i] + legs[1][i]).collect();
-        Momenta { legs, robot }
+/// Horizontal momenta at a sample, kg m/s, computed where they are asked for (a few samples a
+/// cycle), never over the whole window.
+pub struct Momenta<'a> {
+    pub model: &'a Model,
+    pub columns: BodyColumns<'a>,
+}
+
+impl Momenta<'_> {
+    /// Leg `side`'s at sample `i`.
+    pub fn leg(&self, side: usize, i: usize) -> f64 {
+        let c = &self.columns;
+        let hip_vel = V2::new(c.trunk_v[0][i], c.trunk_v[1][i]);
+        leg_momentum(self.model, hip_vel, c.angles[side].map(|col| col[i]), c.rates[side].map(|col| col[i])).x
+    }
+
+    /// The robot's (trunk and both legs) at sample `i`.
+    pub fn robot(&self, i: usize) -> f64 {
+        self.model.trunk_mass * self.columns.trunk_v[0][i] + self.leg(0, i) + self.leg(1, i)
     }
 }
 
-/// Each cycle's other-foot touch-down, % of the cycle: the first of `other` inside `(p, q)`; `None`
-/// for a cycle without one.
-pub fn other_touch_downs(pairs: &[(usize, usize)], other: &[usize]) -> Vec<Option<f64>> {
-    pairs
-        .iter()
-        .map(|&(p, q)| {
-            let i = other.partition_point(|&t| t <= p);
-            other.get(i).filter(|&&t| t < q).map(|&t| 100.0 * (t - p) as f64 / (q - p) as f64)
-        })
-        .collect()
-}
-
-/// The mean transition of one leg with cycles `pairs`, toe-offs `toe_offs` and the other leg's
-/// touch-downs `other` (window samples), `side` 0 (left) or 1 (right) of `momenta`.
-pub fn step_transition(
-    pairs: &[(usize, usize)],
-    toe_offs: &[usize],
-    other: &[usize],
-    momenta: &Momenta,
-    side: usize,
+/// The mean over `transitions` (of one leg or both), with the horizontal momenta `leg(side, i)`
+/// and `robot(i)`; NaN figures when there are none.
+pub fn mean(
+    transitions: &[Transition],
+    leg: impl Fn(usize, usize) -> f64,
+    robot: impl Fn(usize) -> f64,
 ) -> StepTransition {
-    let mut sum = StepTransition::default();
-    for (&(p, q), &to) in pairs.iter().zip(toe_offs) {
-        // The other foot's landing in this cycle nearest to this foot's toe-off.
-        let Some(&td) = other.iter().filter(|&&t| t > p && t < q).min_by_key(|&&t| t.abs_diff(to)) else {
-            continue;
-        };
-        let (first, last) = (td.min(to), td.max(to));
-        sum.cycles += 1;
-        sum.double_support_percent += 100.0 * (to as f64 - td as f64) / (q - p) as f64;
-        sum.trailing_leg_momentum_change_kg_mps += momenta.legs[side][last] - momenta.legs[side][first];
-        sum.com_momentum_change_kg_mps += momenta.robot[last] - momenta.robot[first];
+    let n = transitions.len() as f64;
+    let mut sum = [0.0; 3];
+    for t in transitions {
+        let (first, last) = (t.landing.min(t.toe_off), t.landing.max(t.toe_off));
+        sum[0] += t.percent(t.toe_off) - t.landing_percent();
+        sum[1] += leg(t.side, last) - leg(t.side, first);
+        sum[2] += robot(last) - robot(first);
     }
-    if sum.cycles == 0 {
-        let nan = f64::NAN;
-        return StepTransition {
-            cycles: 0,
-            double_support_percent: nan,
-            trailing_leg_momentum_change_kg_mps: nan,
-            com_momentum_change_kg_mps: nan,
-        };
-    }
-    let n = sum.cycles as f64;
+    let [double_support, leg, robot] = sum.map(|s| if transitions.is_empty() { f64::NAN } else { s / n });
     StepTransition {
-        cycles: sum.cycles,
-        double_support_percent: sum.double_support_percent / n,
-        trailing_leg_momentum_change_kg_mps: sum.trailing_leg_momentum_change_kg_mps / n,
-        com_momentum_change_kg_mps: sum.com_momentum_change_kg_mps / n,
-    }
-}
-
-/// The mean of both legs' transitions, weighted by their cycles.
-pub fn pooled(l: &StepTransition, r: &StepTransition) -> StepTransition {
-    let n = (l.cycles + r.cycles) as f64;
-    let mean = |a: f64, b: f64| (a * l.cycles as f64 + b * r.cycles as f64) / n;
-    if l.cycles == 0 {
-        return *r;
-    }
-    if r.cycles == 0 {
-        return *l;
-    }
-    StepTransition {
-        cycles: l.cycles + r.cycles,
-        double_support_percent: mean(l.double_support_percent, r.double_support_percent),
-        trailing_leg_momentum_change_kg_mps: mean(
-            l.trailing_leg_momentum_change_kg_mps,
-            r.trailing_leg_momentum_change_kg_mps,
-        ),
-        com_momentum_change_kg_mps: mean(l.com_momentum_change_kg_mps, r.com_momentum_change_kg_mps),
+        cycles: transitions.len(),
+        double_support_percent: double_support,
+        trailing_leg_momentum_change_kg_mps: leg,
+        com_momentum_change_kg_mps: robot,
     }
 }
 
@@ -139,21 +123,22 @@ mod tests {
         let pairs = [(0, 100), (100, 200)];
         let toe_offs = [60, 160];
         let other = [50, 150, 250];
-        assert_eq!(other_touch_downs(&pairs, &other), vec![Some(50.0), Some(50.0)]);
-        let ramp: Vec<f64> = (0..300).map(|i| i as f64 * 0.01).collect();
-        let m = Momenta { legs: [ramp.clone(), vec![0.0; 300]], robot: ramp.iter().map(|x| 2.0 * x).collect() };
-        let t = step_transition(&pairs, &toe_offs, &other, &m, 0);
+        let ts = transitions(0, &pairs, &toe_offs, &other);
+        assert_eq!(ts.iter().map(Transition::landing_percent).collect::<Vec<_>>(), vec![50.0, 50.0]);
+        let leg = |_: usize, i: usize| i as f64 * 0.01;
+        let robot = |i: usize| 2.0 * leg(0, i);
+        let t = mean(&ts, leg, robot);
         assert_eq!(t.cycles, 2);
         assert!((t.double_support_percent - 10.0).abs() < 1e-12);
         assert!((t.trailing_leg_momentum_change_kg_mps - 0.1).abs() < 1e-12);
         assert!((t.com_momentum_change_kg_mps - 0.2).abs() < 1e-12);
         // The other foot lands after this one's toe-off: no double support, the gap between them.
-        let gap = step_transition(&pairs, &toe_offs, &[70, 170], &m, 0);
+        let gap = mean(&transitions(0, &pairs, &toe_offs, &[70, 170]), leg, robot);
         assert_eq!(gap.cycles, 2);
         assert!((gap.double_support_percent + 10.0).abs() < 1e-12);
         assert!((gap.trailing_leg_momentum_change_kg_mps - 0.1).abs() < 1e-12);
         // No landing of the other foot inside the cycles: nothing to average.
-        let none = step_transition(&pairs, &toe_offs, &[250], &m, 0);
+        let none = mean(&transitions(0, &pairs, &toe_offs, &[250]), leg, robot);
         assert_eq!(none.cycles, 0);
         assert!(none.trailing_leg_momentum_change_kg_mps.is_nan());
     }

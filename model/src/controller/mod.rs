@@ -11,7 +11,7 @@ use std::f64::consts::TAU;
 use crate::config::ControllerParams;
 use cpg::CpgParams;
 use pd::PdGains;
-use schedule::{GainSchedule, GainWindow};
+use schedule::GainSchedule;
 
 /// Controller settings in SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,37 +50,7 @@ impl ControllerSettings {
             initial_phase: [c.left_initial_phase_cycles * TAU, c.right_initial_phase_cycles * TAU],
             startup_ramp: c.startup_ramp_s,
             startup_fraction: c.startup_amplitude_fraction,
-            schedule: GainSchedule {
-                hip: [
-                    GainWindow {
-                        start: c.hip_low_gain_start_cycles,
-                        end: c.hip_low_gain_end_cycles,
-                        kp_factor: c.hip_low_gain_kp_factor,
-                        kd_factor: c.hip_low_gain_kd_factor,
-                    },
-                    GainWindow {
-                        start: c.hip_low_gain_2_start_cycles,
-                        end: c.hip_low_gain_2_end_cycles,
-                        kp_factor: c.hip_low_gain_2_kp_factor,
-                        kd_factor: c.hip_low_gain_2_kd_factor,
-                    },
-                ],
-                knee: [
-                    GainWindow {
-                        start: c.knee_low_gain_start_cycles,
-                        end: c.knee_low_gain_end_cycles,
-                        kp_factor: c.knee_low_gain_kp_factor,
-                        kd_factor: c.knee_low_gain_kd_factor,
-                    },
-                    GainWindow {
-                        start: c.knee_low_gain_2_start_cycles,
-                        end: c.knee_low_gain_2_end_cycles,
-                        kp_factor: c.knee_low_gain_2_kp_factor,
-                        kd_factor: c.knee_low_gain_2_kd_factor,
-                    },
-                ],
-                transition: c.gain_transition_cycles,
-            },
+            schedule: c.gain_schedule(),
         }
     }
 }

@@ -57,6 +57,13 @@ fn dir(a: f64) -> V2 {
     V2::new(s, -c)
 }
 
+/// Absolute segment angular velocities (thigh, shank, foot, toe) from the joint rates `v` (hip,
+/// knee, ankle, toe): the rates of [`segment_angles`]' sums, the knee's sign flipped.
+#[inline]
+fn segment_rates(v: [f64; 4]) -> [f64; 4] {
+    [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]]
+}
+
 /// The vector turned a quarter to the left.
 #[inline]
 pub fn perp(v: V2) -> V2 {
@@ -98,7 +105,7 @@ fn site(base: V2, base_vel: V2, c: [V2; 4], p: [V2; 4], w: [f64; 4]) -> Site {
 pub fn leg_into(model: &Model, hip_pos: V2, hip_vel: V2, q: [f64; 4], v: [f64; 4], out: &mut LegKinematics) {
     let seg = &model.seg;
     let a = segment_angles(model.pitch, q);
-    let w = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
+    let w = segment_rates(v);
     let dirs = [dir(a[0]), dir(a[1]), dir(a[2]), dir(a[3])];
     let thigh = dirs[0] * seg.thigh_length;
     let shank = dirs[1] * seg.shank_length;
@@ -151,7 +158,7 @@ pub fn leg_points(model: &Model, hip_pos: V2, q: [f64; 4]) -> [V2; 6] {
 pub fn leg_momentum(model: &Model, hip_vel: V2, q: [f64; 4], v: [f64; 4]) -> V2 {
     let chain = &model.chain;
     let a = segment_angles(model.pitch, q);
-    let w = [v[0], v[0] - v[1], v[0] - v[1] + v[2], v[0] - v[1] + v[2] + v[3]];
+    let w = segment_rates(v);
     let moments = [
         dir(a[0]) * chain.moment[0],
         dir(a[1]) * chain.moment[1],

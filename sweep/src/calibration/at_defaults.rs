@@ -8,7 +8,7 @@ use serde::Serialize;
 use ecowalker_model::{Config, keys};
 
 use super::identifiability::{Identifiability, identifiability};
-use super::spec::{Calibration, Parameter};
+use super::spec::Calibration;
 use super::targets::Loaded;
 use super::walks;
 
@@ -44,12 +44,6 @@ pub struct AtDefaults {
     pub at_bounds: Vec<BoundMove>,
 }
 
-/// A value `BEYOND` of the box past `p`'s bound (`upper` or not), on the box's scale.
-fn beyond(p: &Parameter, upper: bool) -> f64 {
-    let u = if upper { 1.0 + BEYOND } else { -BEYOND };
-    if p.log { (p.lo.ln() + u * (p.hi.ln() - p.lo.ln())).exp() } else { p.lo + u * (p.hi - p.lo) }
-}
-
 /// `cal`'s view of the values `defaults` gives its parameters.
 pub fn at_defaults(
     cal: &Calibration,
@@ -71,7 +65,7 @@ pub fn at_defaults(
             continue;
         }
         let mut moved = values.clone();
-        moved[j] = beyond(p, upper);
+        moved[j] = p.extrapolated(if upper { 1.0 + BEYOND } else { -BEYOND });
         let out = walks::walk(cal, loaded, Some(&moved), protocol, true);
         at_bounds.push(BoundMove {
             key: p.key.clone(),

@@ -51,7 +51,10 @@ pub struct Parameter {
 impl Parameter {
     /// The value at `u` in [0, 1] of the box (clamped).
     pub fn value(&self, u: f64) -> f64 {
-        let u = u.clamp(0.0, 1.0);
+        self.extrapolated(u.clamp(0.0, 1.0))
+    }
+    /// The value at `u` on the box's scale, also outside [0, 1] (past a bound).
+    pub fn extrapolated(&self, u: f64) -> f64 {
         if self.log {
             (self.lo.ln() + u * (self.hi.ln() - self.lo.ln())).exp()
         } else {
@@ -429,6 +432,18 @@ mod tests {
         let mine = r#"{"name": "d", "configs": ["mine.json"], "parameters": []}"#;
         let e = Calibration::parse(mine, &repo()).unwrap_err().to_string();
         assert!(e.contains("mine.json") || e.contains("parameter"), "{e}");
+    }
+
+    /// A paper figure is marked fitted (`paper::FIGURES`, what `simulate` and docs/results.md say)
+    /// exactly when the search that chose the defaults scored it.
+    #[test]
+    fn the_paper_figures_marked_fitted_are_the_default_searchs_targets() {
+        use ecowalker_model::paper::{FIGURES, Standing};
+        let cal = Calibration::read(&repo().join("sweeps/calibration/twin-rocker-sym.json")).unwrap();
+        for f in FIGURES {
+            let scored = cal.summary.iter().any(|t| t.figure == f.key);
+            assert_eq!(f.standing == Standing::Fitted, scored, "{}", f.key);
+        }
     }
 
     /// A calibration may fit a gain schedule's keys on a schedule's configuration: the spec reads,

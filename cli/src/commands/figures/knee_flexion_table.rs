@@ -36,14 +36,7 @@ pub fn table() -> Result<String> {
         .filter(|a| !a.robustness_failures.is_empty())
         .map(|a| format!("- {}: {}", a.config, a.robustness_failures.join("; ")))
         .collect();
-    t.push('\n');
-    if failing.is_empty() {
-        t.push_str("Every robustness case walks.\n");
-    } else {
-        t.push_str("The robustness cases that do not walk:\n\n");
-        t.push_str(&failing.join("\n"));
-        t.push('\n');
-    }
+    t.push_str(&super::robustness_table::not_walking(&failing));
     Ok(t)
 }
 

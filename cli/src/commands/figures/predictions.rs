@@ -29,9 +29,7 @@ pub fn table() -> Result<String> {
         t.push_str(&format!("| {} | {} |", f.label, f.standing.name()));
         for (c, s) in CONFIGS.iter().zip(&summaries) {
             let p = paper::results(c).with_context(|| format!("the paper's results of {c}"))?;
-            // The model's to the paper's digits, and a decimal where the paper gives none.
-            let model_digits = f.digits.max(1);
-            t.push_str(&format!(" {:.*} | {:.*} |", f.digits, (f.paper)(&p), model_digits, (f.model)(s)));
+            t.push_str(&format!(" {:.*} | {:.*} |", f.digits, (f.paper)(&p), f.model_digits, (f.model)(s)));
         }
         t.push('\n');
     }

@@ -20,48 +20,27 @@ fn walks() -> Result<Vec<Evaluation>> {
     walks.into_iter().collect()
 }
 
-/// A row of the table: its name, the figure, its digits, and the paper's value with its digits.
-type Figure = (&'static str, fn(&Summary) -> f64, usize, Option<(fn(&paper::PaperResults) -> f64, usize)>);
+/// A row of the table: one of the paper's figures (`paper::FIGURES`' key, its model and paper
+/// values and digits from there) under the table's own name, or a figure of the model's alone.
+enum Row {
+    Paper(&'static str, &'static str),
+    Model(&'static str, fn(&Summary) -> f64, usize),
+}
 
-/// The figures of the results table, each with its digits and the paper's value where it has one.
-const FIGURES: [Figure; 12] = [
-    ("walking speed [m/s]", |s| s.speed_mps, 3, Some((|p| p.speed_mps, 2))),
-    ("total positive-power CoT", |s| s.cot_total, 2, Some((|p| p.cot_total, 2))),
-    ("net positive-power CoT", |s| s.cot_net, 2, Some((|p| p.cot_net, 2))),
-    (
-        "ankle power amplification (push-off / storage)",
-        |s| s.ankle_power_amplification,
-        2,
-        Some((|p| p.ankle_power_amplification, 2)),
-    ),
-    ("total power [W]", |s| s.mean_power_w, 1, Some((|p| p.total_power_w, 0))),
-    (
-        "push-off ankle power peak [% cycle]",
-        |s| s.positive_ankle_power_peak_percent,
-        0,
-        Some((|p| p.positive_peak_percent, 1)),
-    ),
-    (
-        "storage ankle power peak [% cycle]",
-        |s| s.negative_ankle_power_peak_percent,
-        0,
-        Some((|p| p.negative_peak_percent, 1)),
-    ),
-    ("swing ankle power peak [W] (reported apart)", |s| s.swing_ankle_power_peak_w, 2, None),
-    ("toe-off [% cycle]", |s| s.toe_off_percent, 0, None),
-    (
-        "knee flexion at push-off start [deg]",
-        |s| s.knee_at_push_off_start_deg,
-        1,
-        Some((|p| p.knee_at_push_off_start_deg, 0)),
-    ),
-    (
-        "ankle DF as the knee starts flexing [deg]",
-        |s| s.ankle_at_knee_flexion_start_deg,
-        1,
-        Some((|p| p.ankle_at_knee_flexion_start_deg, 0)),
-    ),
-    ("stride time [s]", |s| s.stride_time_s, 3, None),
+/// The rows of the results table.
+const ROWS: [Row; 12] = [
+    Row::Paper("walking speed [m/s]", "speed_mps"),
+    Row::Paper("total positive-power CoT", "cot_total"),
+    Row::Paper("net positive-power CoT", "cot_net"),
+    Row::Paper("ankle power amplification (push-off / storage)", "ankle_power_amplification"),
+    Row::Paper("total power [W]", "mean_power_w"),
+    Row::Paper("push-off ankle power peak [% cycle]", "positive_ankle_power_peak_percent"),
+    Row::Paper("storage ankle power peak [% cycle]", "negative_ankle_power_peak_percent"),
+    Row::Model("swing ankle power peak [W] (reported apart)", |s| s.swing_ankle_power_peak_w, 2),
+    Row::Model("toe-off [% cycle]", |s| s.toe_off_percent, 0),
+    Row::Paper("knee flexion at push-off start [deg]", "knee_at_push_off_start_deg"),
+    Row::Paper("ankle DF as the knee starts flexing [deg]", "ankle_at_knee_flexion_start_deg"),
+    Row::Model("stride time [s]", |s| s.stride_time_s, 3),
 ];
 
 /// The Markdown table: one row per figure, each configuration's value beside the paper's.
@@ -93,11 +72,18 @@ pub fn table() -> Result<String> {
         walked.push(String::new());
     }
     row(walked);
-    for (name, get, digits, paper_value) in FIGURES {
+    for r in &ROWS {
+        let (name, get, digits, stated) = match r {
+            Row::Paper(name, key) => {
+                let f = paper::figure(key).with_context(|| format!("no paper figure {key}"))?;
+                (*name, f.model, f.model_digits, Some(f))
+            }
+            Row::Model(name, get, digits) => (*name, *get, *digits, None),
+        };
         let mut cells = vec![name.to_string()];
         for (c, w) in CONFIGS.iter().zip(&walks) {
             cells.push(w.summary.as_ref().map_or("-".into(), |s| format!("{:.*}", digits, get(s))));
-            let p = paper::results(c).zip(paper_value).map(|(p, (f, d))| format!("{:.*}", d, f(&p)));
+            let p = paper::results(c).zip(stated).map(|(p, f)| format!("{:.*}", f.digits, (f.paper)(&p)));
             cells.push(p.unwrap_or_default());
         }
         row(cells);
@@ -125,22 +111,15 @@ pub fn table() -> Result<String> {
 /// count within 15 % (the twin issue's target: 12), and how far apart the CoTs of GAS+SOL and SOL are.
 pub fn table_iv() -> Result<String> {
     let walks = walks()?;
-    type Number = (&'static str, fn(&Summary) -> f64, fn(&paper::PaperResults) -> f64, usize);
-    let numbers: [Number; 5] = [
-        ("walking speed [m/s]", |s| s.speed_mps, |p| p.speed_mps, 3),
-        ("total positive-power CoT", |s| s.cot_total, |p| p.cot_total, 2),
-        ("net positive-power CoT", |s| s.cot_net, |p| p.cot_net, 2),
-        ("ankle power amplification", |s| s.ankle_power_amplification, |p| p.ankle_power_amplification, 2),
-        ("total power [W]", |s| s.mean_power_w, |p| p.total_power_w, 1),
-    ];
     let mut t = String::from(
         "| configuration | Table IV figure | model | paper | error | within 15 % |\n|---|---|---|---|---|---|\n",
     );
     let mut within = 0;
     for (c, w) in CONFIGS.iter().zip(&walks) {
         let p = paper::results(c).with_context(|| format!("the paper's results of {c}"))?;
-        for (name, model, paper_value, digits) in numbers {
-            let (m, pv) = (w.summary.as_ref().map(model), paper_value(&p));
+        for f in &paper::FIGURES[..paper::TABLE_IV] {
+            let (name, digits) = (f.label, f.model_digits);
+            let (m, pv) = (w.summary.as_ref().map(f.model), (f.paper)(&p));
             let error = m.map(|m| 100.0 * (m - pv) / pv);
             let ok = error.is_some_and(|e| e.abs() <= 15.0);
             within += usize::from(ok);

@@ -36,13 +36,16 @@ pub fn table() -> Result<String> {
             failing.push(format!("- {name}, {}: {why}", r.case.label));
         }
     }
-    t.push('\n');
-    if failing.is_empty() {
-        t.push_str("Every case walks.\n");
-    } else {
-        t.push_str("The cases that do not walk:\n\n");
-        t.push_str(&failing.join("\n"));
-        t.push('\n');
-    }
+    t.push_str(&not_walking(&failing));
     Ok(t)
+}
+
+/// The paragraph under a robustness tally: every case walks, or the list of `failing` (Markdown
+/// list items).
+pub(super) fn not_walking(failing: &[String]) -> String {
+    if failing.is_empty() {
+        "\nEvery case walks.\n".into()
+    } else {
+        format!("\nThe cases that do not walk:\n\n{}\n", failing.join("\n"))
+    }
 }
